@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.20)
+project(caldem VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CALDEM_SANITIZE "Build with ASan and UBSan" OFF)
+option(CALDEM_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+add_compile_options(-Wall -Wextra)
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  # No -ffast-math: results must be reproducible and NaN checks must work.
+  add_compile_options(-O3)
+endif()
+if(CALDEM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(OpenMP REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(CALDEM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,43 @@
+// caldem: the headless command line.
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "app/commands.h"
+
+namespace {
+
+const char* kUsage = R"(caldem - DEM simulation of electrode calendering
+
+Usage:
+  caldem run [SCENARIO] [--out DIR] [--threads N]   run a scenario headless (the built-in
+                                                    default without SCENARIO)
+  caldem check SCENARIO...                          validate scenario files without running
+  caldem bench [--n N] [--threads LIST] [--data FILE] [--reps R]
+                                                    the peer benchmark (../shared/peers case)
+  caldem --help | COMMAND --help                    this text, or a command's help
+  caldem --version
+
+Scenario files are YAML (docs/scenario.md); values take units ("76.5 um", "0.45 GPa").
+A bad file is reported with its file, line, column and key, and nothing is written.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
+    std::fputs(kUsage, stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  if (!std::strcmp(argv[1], "--version")) {
+    std::printf("caldem %s\n", CALDEM_VERSION);
+    return 0;
+  }
+  const std::string command = argv[1];
+  caldem::app::Args args(argv + 2, argv + argc);
+  if (command == "run") return caldem::app::command_run(args);
+  if (command == "check") return caldem::app::command_check(args);
+  if (command == "bench") return caldem::app::command_bench(args);
+  std::fprintf(stderr, "caldem: unknown command '%s' (see caldem --help)\n", command.c_str());
+  return 2;
+}

@@ -1,0 +1,173 @@
+// caldem bench: the peer benchmark of ../shared/peers (in.calender.lmp) run by
+// caldem's engine on the same packing files: Hertz-Mindlin, e = 0.5, mu = 0.4,
+// E = 1 GPa, nu = 0.3, rho = 2200, dt = 0.2 Rayleigh times of the smallest
+// sphere, skin 2 um, top wall from 120 um at 2 m/s for 3000 steps ("compact"),
+// then at 0.02 m/s ("dense", 1.2e8 particle-steps in all). Each configuration
+// runs in its own process so that its peak memory is its own.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <omp.h>
+
+#include "app/commands.h"
+#include "core/engine/engine.h"
+#include "core/engine/time_step.h"
+#include "core/io/particle_files.h"
+
+namespace caldem::app {
+
+namespace {
+
+const char* kBenchHelp = R"(caldem bench [--n 10000,100000] [--threads 1,2] [--reps 1] [--data DIR]
+
+Runs the peer calendering benchmark (../shared/peers/in.calender.lmp) on the
+packing files DIR/data.nN written by ../shared/peers/gen_packing.py
+(bench/make_packings.sh makes them) and prints, per N and thread count, the
+particle-steps per second of both stages, the mean coordination number and the
+top-wall force at the end of each stage (compare ../shared/peers/RESULTS.md),
+and the peak resident memory.
+)";
+
+std::vector<int> parse_list(const std::string& s) {
+  std::vector<int> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(std::stoi(item));
+  return out;
+}
+
+Scenario peer_scenario(const std::string& data_file, int64_t dense_steps) {
+  Scenario s;
+  s.name = "peer-" + std::filesystem::path(data_file).filename().string();
+  s.source_file = data_file;
+  s.materials.push_back({"grain", 2200.0, 1.0e9, 0.3});
+  const LammpsData data = read_lammps_data(data_file);
+  s.box_x = data.hi[0] - data.lo[0];
+  s.box_y = data.hi[1] - data.lo[1];
+  for (const ParticleRecord& r : data.particles) {
+    ParticleInit p;
+    p.position = {r.position.x - data.lo[0], r.position.y - data.lo[1], r.position.z};
+    p.radius = r.radius;
+    s.particles.push_back(p);
+  }
+  WallSpec bottom{"collector", 0.0, 0, +1, {}};
+  WallSpec top{"plate", 120e-6, 0, -1, {}};
+  WallStage compact;
+  compact.kind = WallStage::Kind::velocity;
+  compact.velocity = -2.0;
+  compact.steps = 3000;
+  WallStage dense = compact;
+  dense.velocity = -0.02;
+  dense.steps = dense_steps;
+  top.stages = {compact, dense};
+  s.walls = {bottom, top};
+  s.contacts.push_back({0, 0, "hertz_mindlin", {{"restitution", 0.5}, {"friction", 0.4}, {"rolling_friction", 0.0}}});
+  s.time_step.rayleigh_fraction = 0.2;
+  s.neighbor_skin = 2e-6;
+  s.run.steps = 3000 + dense_steps;
+  return s;
+}
+
+struct StageResult {
+  double seconds = 0, rate = 0, coordination = 0, wall_force = 0, wall_z = 0;
+};
+
+void run_one(const std::string& data_file, int64_t dense_steps, int threads, int fd) {
+  omp_set_num_threads(threads);
+  Engine engine(peer_scenario(data_file, dense_steps));
+  const double n = static_cast<double>(engine.state().particles.size());
+  StageResult stages[2];
+  const int64_t lengths[2] = {3000, dense_steps};
+  for (int st = 0; st < 2; ++st) {
+    const auto t0 = std::chrono::steady_clock::now();
+    engine.run(lengths[st]);
+    stages[st].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    stages[st].rate = n * lengths[st] / stages[st].seconds;
+    const Diagnostics d = engine.diagnostics();
+    stages[st].coordination = 2.0 * d.contact_count / n;
+    stages[st].wall_force = engine.state().walls[1].force.z;
+    stages[st].wall_z = engine.state().walls[1].z;
+  }
+  char line[512];
+  const int len = std::snprintf(line, sizeof line, "%.4f %.5g %.4f %.5g %.6g %.4f %.5g %.4f %.5g %.6g %lld\n",
+                                stages[0].seconds, stages[0].rate, stages[0].coordination, stages[0].wall_force,
+                                stages[0].wall_z, stages[1].seconds, stages[1].rate, stages[1].coordination,
+                                stages[1].wall_force, stages[1].wall_z,
+                                static_cast<long long>(engine.neighbor_rebuilds()));
+  if (write(fd, line, len) != len) _exit(1);
+}
+
+}  // namespace
+
+int command_bench(const Args& args) {
+  if (wants_help(args)) {
+    std::fputs(kBenchHelp, stdout);
+    return 0;
+  }
+  std::vector<int> sizes = {10000, 100000}, thread_counts = {1, 2};
+  int reps = 1;
+  std::string dir = "bench/data";
+  for (size_t k = 0; k + 1 < args.size(); k += 2) {
+    if (args[k] == "--n") sizes = parse_list(args[k + 1]);
+    else if (args[k] == "--threads") thread_counts = parse_list(args[k + 1]);
+    else if (args[k] == "--reps") reps = std::stoi(args[k + 1]);
+    else if (args[k] == "--data") dir = args[k + 1];
+    else {
+      std::fprintf(stderr, "caldem bench: unknown option '%s'\n", args[k].c_str());
+      return 2;
+    }
+  }
+  std::printf("%-8s %-7s %-4s | %-8s %-10s %-5s %-8s | %-8s %-10s %-5s %-8s | %-8s %s\n", "N", "threads", "rep",
+              "s1 [s]", "s1 p-st/s", "Z1", "F1 [N]", "s2 [s]", "s2 p-st/s", "Z2", "F2 [N]", "peak MB", "B/particle");
+  for (int n : sizes) {
+    const std::string file = (std::filesystem::path(dir) / ("data.n" + std::to_string(n))).string();
+    if (!std::filesystem::exists(file)) {
+      std::fprintf(stderr, "caldem bench: %s is missing; run bench/make_packings.sh first\n", file.c_str());
+      return 1;
+    }
+    const int64_t dense_steps = static_cast<int64_t>(1.2e8 / n);
+    for (int rep = 0; rep < reps; ++rep)
+      for (int threads : thread_counts) {
+        int pipe_fd[2];
+        if (pipe(pipe_fd) != 0) return 1;
+        std::fflush(stdout);
+        const pid_t child = fork();
+        if (child == 0) {
+          close(pipe_fd[0]);
+          try {
+            run_one(file, dense_steps, threads, pipe_fd[1]);
+          } catch (const std::exception& e) {
+            std::fprintf(stderr, "caldem bench: %s\n", e.what());
+            _exit(1);
+          }
+          _exit(0);
+        }
+        close(pipe_fd[1]);
+        char buf[512] = {0};
+        const ssize_t got = read(pipe_fd[0], buf, sizeof buf - 1);
+        close(pipe_fd[0]);
+        int status = 0;
+        struct rusage usage {};
+        wait4(child, &status, 0, &usage);
+        if (got <= 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+          std::fprintf(stderr, "caldem bench: the run for N = %d failed\n", n);
+          return 1;
+        }
+        double s1, r1, z1, f1, h1, s2, r2, z2, f2, h2;
+        long long rebuilds;
+        std::sscanf(buf, "%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lld", &s1, &r1, &z1, &f1, &h1, &s2, &r2, &z2, &f2,
+                    &h2, &rebuilds);
+        const double peak_mb = usage.ru_maxrss / 1024.0;
+        std::printf("%-8d %-7d %-4d | %-8.2f %-10.3g %-5.2f %-8.4f | %-8.2f %-10.3g %-5.2f %-8.4f | %-8.1f %.0f\n", n,
+                    threads, rep, s1, r1, z1, f1, s2, r2, z2, f2, peak_mb, usage.ru_maxrss * 1024.0 / n);
+        std::fflush(stdout);
+      }
+  }
+  return 0;
+}
+
+}  // namespace caldem::app

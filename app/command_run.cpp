@@ -1,0 +1,109 @@
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "app/commands.h"
+#include "core/engine/engine.h"
+#include "core/io/scenario_loader.h"
+#include "core/io/yaml_reader.h"
+#include "core/run/runner.h"
+
+namespace caldem::app {
+
+bool wants_help(const Args& args) {
+  for (const std::string& a : args)
+    if (a == "-h" || a == "--help") return true;
+  return false;
+}
+
+namespace {
+
+const char* kRunHelp = R"(caldem run [SCENARIO] [--out DIR] [--threads N]
+
+Runs SCENARIO (a YAML file; the built-in default when omitted) headless and
+writes into DIR (default: caldem-out/<scenario name>):
+  timeseries.csv       time, step, kinetic energy, contacts, max overlap,
+                       max normal force, position and force of each wall
+  particles_final.csv  id, phase, x, y, z, radius, vx, vy, vz, wx, wy, wz
+  summary.json         counts, steps, wall time, particle-steps/s, final values
+Each file is written to a temporary name and renamed, so earlier outputs are
+never left half-written. A progress line goes to stderr.
+  --threads N   OpenMP threads (results are identical for any N)
+)";
+
+const char* kCheckHelp = R"(caldem check SCENARIO...
+
+Loads and validates each scenario (keys, types, units, ranges, files, models,
+the time step) without running it. Prints "ok" with the particle count, or the
+error with file, line, column and key. Exit code 1 if any file is bad.
+)";
+
+}  // namespace
+
+int command_run(const Args& args) {
+  if (wants_help(args)) {
+    std::fputs(kRunHelp, stdout);
+    return 0;
+  }
+  std::string file, out;
+  int threads = 0;
+  for (size_t k = 0; k < args.size(); ++k) {
+    if (args[k] == "--out" && k + 1 < args.size()) out = args[++k];
+    else if (args[k] == "--threads" && k + 1 < args.size()) threads = std::stoi(args[++k]);
+    else if (!args[k].empty() && args[k][0] == '-') {
+      std::fprintf(stderr, "caldem run: unknown option '%s' (see caldem run --help)\n", args[k].c_str());
+      return 2;
+    } else if (file.empty()) file = args[k];
+    else {
+      std::fprintf(stderr, "caldem run: one scenario at a time (caldem batch runs several)\n");
+      return 2;
+    }
+  }
+  try {
+    const Scenario scenario = file.empty() ? load_default_scenario() : load_scenario_file(file);
+    RunOptions options;
+    options.out_dir = out.empty() ? (std::filesystem::path("caldem-out") / scenario.name).string() : out;
+    options.threads = threads;
+    options.progress = &std::cerr;
+    std::fprintf(stderr, "caldem run: %s, %zu particles -> %s\n", scenario.name.c_str(), scenario.particles.size(),
+                 options.out_dir.c_str());
+    const RunResult r = run_scenario(scenario, options);
+    std::printf("outputs in %s:\n", std::filesystem::absolute(r.out_dir).c_str());
+    for (const std::string& f : r.files) std::printf("  %s\n", f.c_str());
+    std::printf("%lld steps in %.2f s (%.3g particle-steps/s, %d threads)\n", static_cast<long long>(r.stats.steps),
+                r.stats.wall_seconds,
+                r.stats.wall_seconds > 0 ? scenario.particles.size() * r.stats.steps / r.stats.wall_seconds : 0.0,
+                r.stats.threads);
+    return 0;
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "caldem run: %s\n", e.what());
+    return 1;
+  } catch (const SimulationError& e) {
+    std::fprintf(stderr, "caldem run: the run stopped: %s\n(outputs of the last state were written)\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "caldem run: %s\n", e.what());
+    return 1;
+  }
+}
+
+int command_check(const Args& args) {
+  if (wants_help(args) || args.empty()) {
+    std::fputs(kCheckHelp, stdout);
+    return args.empty() ? 2 : 0;
+  }
+  int bad = 0;
+  for (const std::string& file : args) {
+    try {
+      const Scenario s = load_scenario_file(file);
+      std::printf("%s: ok (%s, %zu particles, %zu walls)\n", file.c_str(), s.name.c_str(), s.particles.size(),
+                  s.walls.size());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      ++bad;
+    }
+  }
+  return bad ? 1 : 0;
+}
+
+}  // namespace caldem::app

@@ -1,0 +1,18 @@
+// Sub-commands of the headless `caldem` program. Each returns the exit code.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace caldem::app {
+
+using Args = std::vector<std::string>;
+
+int command_run(const Args& args);
+int command_check(const Args& args);
+int command_bench(const Args& args);
+
+// True when args holds -h or --help.
+bool wants_help(const Args& args);
+
+}  // namespace caldem::app

@@ -1,0 +1,31 @@
+# caldem_core: the DEM engine. No Qt, no VTK: the layering is enforced here.
+add_library(caldem_core STATIC
+  contact/registry.cpp
+  contact/restitution.cpp
+  contact/hertz_mindlin.cpp
+  engine/engine.cpp
+  engine/time_step.cpp
+  generate/random_insertion.cpp
+  geometry/wall.cpp
+  io/atomic_file.cpp
+  io/particle_files.cpp
+  io/scenario.cpp
+  io/scenario_loader.cpp
+  io/units.cpp
+  io/yaml_reader.cpp
+  model/state.cpp
+  neighbor/neighbor_list.cpp
+  run/runner.cpp
+  run/outputs.cpp
+)
+target_include_directories(caldem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(caldem_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen yaml-cpp)
+target_compile_definitions(caldem_core PUBLIC
+  CALDEM_RESOURCE_DIR="${CMAKE_SOURCE_DIR}/resources"
+  CALDEM_VERSION="${PROJECT_VERSION}")
+
+# The built-in default scenario is compiled in, so `caldem run` works anywhere.
+file(READ ${CMAKE_SOURCE_DIR}/resources/scenarios/default.yaml CALDEM_DEFAULT_SCENARIO)
+configure_file(io/default_scenario.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/resources/scenarios/default.yaml)
+target_sources(caldem_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cpp)

@@ -1,0 +1,46 @@
+// The contact-law registry: one row per law, each naming its parameters with
+// units, defaults, ranges and help. The scenario loader validates against it,
+// the GUI builds its editors from it, the engine derives the law's constants
+// from it. Adding a law: write contact/<law>.h/.cpp, add a row in registry.cpp
+// and a case in engine/contact_laws.h.
+#pragma once
+
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/io/units.h"
+
+namespace caldem {
+
+struct ParamDesc {
+  std::string name;
+  Dimension dimension;
+  std::string unit;  // how the GUI shows it; values in files may use any unit of the dimension
+  double default_value = 0.0;
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_inclusive = true;
+  bool max_inclusive = true;
+  std::string help;
+
+  // Empty when v is in range, else the reason, e.g. "must be in (0, 1], got 1.2".
+  std::string check(double v) const;
+};
+
+struct ContactModelDesc {
+  std::string name;
+  std::string citation;
+  std::string help;
+  std::vector<ParamDesc> params;
+};
+
+const std::vector<ContactModelDesc>& contact_models();
+const ContactModelDesc* find_contact_model(const std::string& name);
+
+// Fills every parameter the model has and the map lacks with its default.
+std::map<std::string, double> with_defaults(const ContactModelDesc& model,
+                                            std::map<std::string, double> params);
+
+}  // namespace caldem

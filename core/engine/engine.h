@@ -1,0 +1,80 @@
+// The engine: one step is a fixed sequence of named stages under a thin
+// orchestrator (step()):
+//   half kick and drift -> walls move -> neighbour update -> pair forces ->
+//   wall forces -> gather -> half kick -> between-step checks.
+// Velocity Verlet for translation and rotation (spheres: I = 2/5 m r^2).
+// Forces are computed once per pair and gathered per particle in a fixed
+// order, so results are bit-identical for any number of OpenMP threads, and
+// no stage allocates once the arrays have grown to their working size.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/contact/hertz_mindlin.h"
+#include "core/io/scenario.h"
+#include "core/model/state.h"
+#include "core/neighbor/neighbor_list.h"
+
+namespace caldem {
+
+// A run that went wrong (NaN, runaway overlap): says what, where and when.
+struct SimulationError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Diagnostics {
+  double kinetic_energy = 0.0;      // translational + rotational, J
+  double elastic_energy = 0.0;      // stored in the Hertz springs, J
+  int64_t contact_count = 0;        // particle-particle pairs touching
+  int64_t wall_contact_count = 0;
+  double max_overlap = 0.0;         // m, pairs and walls
+  double max_normal_force = 0.0;    // N, pairs and walls
+};
+
+class Engine {
+ public:
+  explicit Engine(Scenario scenario);
+
+  void step();
+  void run(int64_t steps) { for (int64_t k = 0; k < steps; ++k) step(); }
+
+  const Scenario& scenario() const { return scenario_; }
+  const State& state() const { return state_; }
+  State& mutable_state() { return state_; }
+  double time_step() const { return dt_; }
+  int64_t total_steps() const;  // of the scenario's run section
+  int64_t neighbor_rebuilds() const { return neighbors_.rebuild_count(); }
+
+  Diagnostics diagnostics() const;
+
+  // Replaces the contact parameters of a pair of materials between steps.
+  void set_contact(const ContactSpec& spec);
+
+ private:
+  Scenario scenario_;
+  State state_;
+  NeighborList neighbors_;
+  double dt_ = 0.0;
+  size_t n_materials_ = 0;
+  std::vector<HertzMindlinParams> pair_params_;  // [a * n_materials + b]
+  std::vector<double> block_scratch_;
+  double max_overlap_ratio_ = 0.0;  // largest overlap / smaller radius of the last force pass
+
+  const HertzMindlinParams& params(int a, int b) const { return pair_params_[a * n_materials_ + b]; }
+  void derive_contact_tables();
+  void initialise_particles();
+
+  void half_kick_and_drift();
+  void move_walls();
+  void update_neighbors();
+  void pair_forces();
+  void wall_forces();
+  void gather_forces();
+  void half_kick();
+  void check_state() const;
+  void compute_forces();
+};
+
+}  // namespace caldem

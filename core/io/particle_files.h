@@ -1,0 +1,31 @@
+// Particle lists from files: CSV (x, y, z, diameter or radius, phase) and
+// LAMMPS data files with `atom_style sphere` (id type diameter density x y z),
+// such as the peer benchmark's packings. Errors name the file and line.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/math/vec3.h"
+
+namespace caldem {
+
+struct ParticleRecord {
+  Vec3 position;      // m
+  double radius = 0;  // m
+  std::string phase;  // material name from the CSV, or the LAMMPS type as text
+};
+
+// CSV with a header row. Columns (any order, case-insensitive): x, y, z, and
+// diameter, radius or volume; optional phase (or material). `length_unit`
+// scales x, y, z, diameter and radius (volume by its cube).
+std::vector<ParticleRecord> read_particle_csv(const std::string& file, double length_unit);
+
+struct LammpsData {
+  std::vector<ParticleRecord> particles;
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+};
+
+LammpsData read_lammps_data(const std::string& file);
+
+}  // namespace caldem

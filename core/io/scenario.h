@@ -1,0 +1,95 @@
+// A scenario as the engine sees it: everything a YAML file says, resolved to SI
+// values and material indices. The loader (scenario_loader.h) builds it and is
+// the only place that knows about YAML; the engine only reads this struct.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/math/vec3.h"
+#include "core/model/material.h"
+
+namespace caldem {
+
+inline constexpr int kScenarioFormatVersion = 1;
+
+struct ParticleInit {
+  Vec3 position;
+  Vec3 velocity;
+  Vec3 angular_velocity;
+  double radius = 0.0;
+  int material = 0;
+};
+
+// One stage of a wall's motion. A stage lasts a number of steps or a simulated
+// time, or, for move_to, until the target is reached.
+struct WallStage {
+  enum class Kind { velocity, move_to, hold };
+  Kind kind = Kind::hold;
+  double velocity = 0.0;   // m/s along z, for Kind::velocity
+  double target = 0.0;     // m, for Kind::move_to
+  double speed = 0.0;      // m/s (> 0), for Kind::move_to
+  int64_t steps = -1;      // duration in steps, or -1
+  double duration = -1.0;  // duration in s, or -1
+};
+
+// A plane wall z = const. The collector faces up (+z), a plate faces down (-z).
+struct WallSpec {
+  std::string name;
+  double z = 0.0;
+  int material = 0;
+  int normal_sign = +1;  // +1: particles live above the wall, -1: below
+  std::vector<WallStage> stages;
+};
+
+// Parameters of one contact law for one pair of materials, by name, in SI.
+// The model registry (contact/registry.h) says which names a model takes.
+struct ContactSpec {
+  int material_a = 0;
+  int material_b = 0;
+  std::string model;
+  std::map<std::string, double> params;
+};
+
+struct TimeStepSpec {
+  double fixed = 0.0;              // s; used when > 0
+  double rayleigh_fraction = 0.2;  // of the smallest particle's Rayleigh time
+};
+
+struct RunSpec {
+  int64_t steps = 0;
+  double time = 0.0;  // used when steps == 0
+};
+
+struct OutputSpec {
+  int64_t every = 1000;  // steps between rows of timeseries.csv
+  bool progress = true;
+};
+
+struct CheckSpec {
+  double max_overlap_fraction = 0.5;  // of the smaller radius: beyond it, the run stops
+};
+
+struct Scenario {
+  int format_version = kScenarioFormatVersion;
+  std::string name = "unnamed";
+  std::string source_file;  // where it was read from, for messages
+  uint64_t seed = 1;
+  std::vector<Material> materials;
+  double box_x = 0.0, box_y = 0.0;  // periodic lengths, m
+  std::vector<ParticleInit> particles;
+  std::vector<WallSpec> walls;
+  std::vector<ContactSpec> contacts;
+  TimeStepSpec time_step;
+  RunSpec run;
+  OutputSpec output;
+  CheckSpec checks;
+  double neighbor_skin = 0.0;  // m; 0 means a quarter of the smallest diameter
+
+  int material_index(const std::string& name) const;  // -1 when unknown
+  const ContactSpec* contact_for(int material_a, int material_b) const;
+};
+
+}  // namespace caldem

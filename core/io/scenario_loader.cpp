@@ -1,0 +1,376 @@
+#include "core/io/scenario_loader.h"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "core/contact/registry.h"
+#include "core/generate/random_insertion.h"
+#include "core/engine/time_step.h"
+#include "core/io/particle_files.h"
+#include "core/io/yaml_reader.h"
+
+namespace caldem {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct LoadContext {
+  std::string base_dir;
+  std::string resolve(const std::string& path) const {
+    if (path.empty() || fs::path(path).is_absolute()) return path;
+    return (fs::path(base_dir) / path).string();
+  }
+};
+
+Vec3 read_vector(const YamlField& f, const Dimension& d) {
+  const std::vector<YamlField> items = f.items();
+  if (items.size() != 3) f.fail("expected a list of 3 values [x, y, z]");
+  return {items[0].quantity(d), items[1].quantity(d), items[2].quantity(d)};
+}
+
+int material_of(const Scenario& s, const YamlField& f) {
+  const std::string name = f.text();
+  const int m = s.material_index(name);
+  if (m < 0) {
+    std::string known;
+    for (const Material& mat : s.materials) known += (known.empty() ? "" : ", ") + mat.name;
+    f.fail("unknown material '" + name + "' (defined: " + known + ")");
+  }
+  return m;
+}
+
+void read_materials(const YamlField& root, Scenario& s) {
+  for (const auto& [name, f] : root.at("materials").entries()) {
+    f.allow_only({"density", "youngs_modulus", "poisson_ratio"});
+    Material m;
+    m.name = name;
+    m.density = f.at("density").quantity(dim::density, 0.0);
+    m.youngs_modulus = f.at("youngs_modulus").quantity(dim::pressure, 0.0);
+    const YamlField nu = f.at("poisson_ratio");
+    m.poisson_ratio = nu.quantity(dim::none);
+    if (!(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5)) nu.fail("must be in (-1, 0.5)");
+    s.materials.push_back(m);
+  }
+  if (s.materials.empty()) root.at("materials").fail("define at least one material");
+}
+
+void read_particle_list(const YamlField& list, Scenario& s) {
+  for (const YamlField& p : list.items()) {
+    p.allow_only({"x", "y", "z", "position", "radius", "diameter", "material", "velocity",
+                  "angular_velocity"});
+    ParticleInit init;
+    if (auto pos = p.find("position")) init.position = read_vector(*pos, dim::length);
+    else init.position = {p.at("x").quantity(dim::length), p.at("y").quantity(dim::length),
+                          p.at("z").quantity(dim::length)};
+    if (auto r = p.find("radius")) init.radius = r->quantity(dim::length, 0.0);
+    else init.radius = 0.5 * p.at("diameter").quantity(dim::length, 0.0);
+    init.material = material_of(s, p.at("material"));
+    if (auto v = p.find("velocity")) init.velocity = read_vector(*v, dim::velocity);
+    if (auto w = p.find("angular_velocity")) init.angular_velocity = read_vector(*w, dim::angular_velocity);
+    s.particles.push_back(init);
+  }
+}
+
+void read_insertion(const YamlField& f, Scenario& s) {
+  f.allow_only({"count", "diameters", "number_fractions", "height", "min_gap", "material"});
+  if (s.box_x <= 0.0) f.fail("random insertion needs 'box' first");
+  InsertionSpec spec;
+  const YamlField count = f.at("count");
+  spec.count = count.integer();
+  if (spec.count <= 0) count.fail("must be > 0");
+  for (const YamlField& d : f.at("diameters").items()) spec.diameters.push_back(d.quantity(dim::length, 0.0));
+  if (auto fr = f.find("number_fractions")) {
+    double sum = 0.0;
+    for (const YamlField& x : fr->items()) {
+      spec.number_fractions.push_back(x.quantity(dim::none));
+      if (spec.number_fractions.back() < 0.0) x.fail("must be >= 0");
+      sum += spec.number_fractions.back();
+    }
+    if (spec.number_fractions.size() != spec.diameters.size()) fr->fail("needs one fraction per diameter");
+    if (std::abs(sum - 1.0) > 1e-6) fr->fail("fractions must sum to 1, they sum to " + std::to_string(sum));
+  } else {
+    spec.number_fractions.assign(spec.diameters.size(), 1.0 / spec.diameters.size());
+  }
+  spec.z_min = 0.0;
+  spec.z_max = f.at("height").quantity(dim::length, 0.0);
+  spec.min_gap = f.quantity_or("min_gap", dim::length, 0.0);
+  spec.material = material_of(s, f.at("material"));
+  try {
+    s.particles = insert_randomly(spec, s.box_x, s.box_y, s.seed);
+  } catch (const std::runtime_error& e) {
+    f.fail(e.what());
+  }
+}
+
+// Maps a file's phase or type names to materials: `materials: {1: grain}` or a
+// single `material: grain` for all.
+int phase_material(const Scenario& s, const YamlField& f, const std::string& phase,
+                   const std::string& file) {
+  if (auto map = f.find("materials")) {
+    for (const auto& [key, value] : map->entries())
+      if (key == phase) return material_of(s, value);
+    map->fail("no material given for phase/type '" + phase + "' of " + file);
+  }
+  if (auto m = f.find("material")) return material_of(s, *m);
+  const int by_name = s.material_index(phase);
+  if (by_name >= 0) return by_name;
+  f.fail("phase '" + phase + "' of " + file + " is not a material; add 'material:' or 'materials:'");
+}
+
+void read_particles(const YamlField& root, const LoadContext& ctx, Scenario& s, bool& box_from_file) {
+  const YamlField f = root.at("particles");
+  f.allow_only({"list", "csv", "lammps_data", "insert", "length_unit", "material", "materials"});
+  if (auto list = f.find("list")) {
+    read_particle_list(*list, s);
+    return;
+  }
+  if (auto ins = f.find("insert")) {
+    read_insertion(*ins, s);
+    return;
+  }
+  std::vector<ParticleRecord> records;
+  std::string file;
+  if (auto csv = f.find("csv")) {
+    file = ctx.resolve(csv->text());
+    const double unit = f.quantity_or("length_unit", dim::length, 1.0);
+    if (!fs::exists(file)) csv->fail("particle file not found: " + file);
+    records = read_particle_csv(file, unit);
+  } else if (auto lmp = f.find("lammps_data")) {
+    file = ctx.resolve(lmp->text());
+    if (!fs::exists(file)) lmp->fail("LAMMPS data file not found: " + file);
+    LammpsData data = read_lammps_data(file);
+    records = std::move(data.particles);
+    if (s.box_x == 0.0) {
+      s.box_x = data.hi[0] - data.lo[0];
+      s.box_y = data.hi[1] - data.lo[1];
+      box_from_file = true;
+    }
+    for (ParticleRecord& r : records) {
+      r.position.x -= data.lo[0];
+      r.position.y -= data.lo[1];
+    }
+  } else {
+    f.fail("give one of 'list', 'csv' or 'lammps_data'");
+  }
+  for (const ParticleRecord& r : records) {
+    ParticleInit init;
+    init.position = r.position;
+    init.radius = r.radius;
+    init.material = phase_material(s, f, r.phase, file);
+    s.particles.push_back(init);
+  }
+}
+
+WallStage read_stage(const YamlField& f) {
+  f.allow_only({"velocity", "move_to", "speed", "hold", "steps", "time"});
+  WallStage st;
+  if (auto v = f.find("velocity")) {
+    st.kind = WallStage::Kind::velocity;
+    st.velocity = v->quantity(dim::velocity);
+  } else if (auto t = f.find("move_to")) {
+    st.kind = WallStage::Kind::move_to;
+    st.target = t->quantity(dim::length);
+    st.speed = f.at("speed").quantity(dim::velocity, 0.0);
+  } else if (f.find("hold")) {
+    st.kind = WallStage::Kind::hold;
+  } else {
+    f.fail("a motion stage needs 'velocity', 'move_to' or 'hold'");
+  }
+  if (auto n = f.find("steps")) {
+    st.steps = n->integer();
+    if (st.steps < 0) n->fail("must be >= 0");
+  }
+  if (auto t = f.find("time")) st.duration = t->quantity(dim::time, 0.0);
+  if (st.kind != WallStage::Kind::move_to && st.steps < 0 && st.duration < 0.0)
+    f.fail("a stage needs a duration: 'steps' or 'time'");
+  return st;
+}
+
+void read_walls(const YamlField& root, Scenario& s) {
+  auto walls = root.find("walls");
+  if (!walls) return;
+  for (const YamlField& w : walls->items()) {
+    w.allow_only({"name", "z", "material", "facing", "motion"});
+    WallSpec spec;
+    spec.name = w.at("name").text();
+    spec.z = w.at("z").quantity(dim::length);
+    spec.material = material_of(s, w.at("material"));
+    const YamlField facing = w.at("facing");
+    const std::string dir = facing.text();
+    if (dir == "up") spec.normal_sign = +1;
+    else if (dir == "down") spec.normal_sign = -1;
+    else facing.fail("must be 'up' (particles above, like the collector) or 'down' (a plate)");
+    if (auto motion = w.find("motion"))
+      for (const YamlField& st : motion->items()) spec.stages.push_back(read_stage(st));
+    s.walls.push_back(spec);
+  }
+}
+
+void read_contacts(const YamlField& root, Scenario& s) {
+  const YamlField list = root.at("contacts");
+  std::vector<ContactSpec> wildcard;
+  for (const YamlField& c : list.items()) {
+    const YamlField between = c.at("between");
+    const std::vector<YamlField> pair = between.items();
+    if (pair.size() != 2) between.fail("expected two material names, e.g. [grain, steel]");
+    const YamlField model_field = c.at("model");
+    const std::string model = model_field.text();
+    const ContactModelDesc* desc = find_contact_model(model);
+    if (!desc) {
+      std::string known;
+      for (const ContactModelDesc& m : contact_models()) known += (known.empty() ? "" : ", ") + m.name;
+      model_field.fail("unknown contact model '" + model + "' (known: " + known + ")");
+    }
+    ContactSpec spec;
+    spec.model = model;
+    for (const auto& [key, value] : c.entries()) {
+      if (key == "between" || key == "model") continue;
+      const ParamDesc* p = nullptr;
+      for (const ParamDesc& d : desc->params) if (d.name == key) p = &d;
+      if (!p) {
+        std::string known;
+        for (const ParamDesc& d : desc->params) known += (known.empty() ? "" : ", ") + d.name;
+        value.fail("unknown parameter '" + key + "' of model " + model + " (known: " + known + ")");
+      }
+      const double v = value.quantity(p->dimension);
+      if (const std::string why = p->check(v); !why.empty()) value.fail(why);
+      spec.params[key] = v;
+    }
+    spec.params = with_defaults(*desc, spec.params);
+    const bool any = pair[0].text() == "*" || pair[1].text() == "*";
+    if (any) {
+      if (pair[0].text() != "*" || pair[1].text() != "*") between.fail("use [\"*\", \"*\"] for a default");
+      wildcard.push_back(spec);
+      continue;
+    }
+    spec.material_a = material_of(s, pair[0]);
+    spec.material_b = material_of(s, pair[1]);
+    if (s.contact_for(spec.material_a, spec.material_b)) between.fail("this pair is given twice");
+    s.contacts.push_back(spec);
+  }
+  // Every pair of materials that can meet needs a law: the wildcard fills the rest.
+  const int n = static_cast<int>(s.materials.size());
+  for (int a = 0; a < n; ++a)
+    for (int b = a; b < n; ++b) {
+      if (s.contact_for(a, b)) continue;
+      if (wildcard.empty()) continue;  // checked against the materials in use below
+      ContactSpec spec = wildcard.front();
+      spec.material_a = a;
+      spec.material_b = b;
+      s.contacts.push_back(spec);
+    }
+}
+
+void check_contacts_cover(const YamlField& root, const Scenario& s) {
+  std::set<int> particle_materials, wall_materials;
+  for (const ParticleInit& p : s.particles) particle_materials.insert(p.material);
+  for (const WallSpec& w : s.walls) wall_materials.insert(w.material);
+  auto require = [&](int a, int b) {
+    if (!s.contact_for(a, b))
+      root.at("contacts").fail("no contact law for the pair [" + s.materials[a].name + ", " +
+                               s.materials[b].name + "]");
+  };
+  for (int a : particle_materials) {
+    for (int b : particle_materials) require(a, b);
+    for (int w : wall_materials) require(a, w);
+  }
+}
+
+void read_time_and_run(const YamlField& root, Scenario& s) {
+  if (auto ts = root.find("time_step")) {
+    if (ts->is_map()) {
+      ts->allow_only({"rayleigh_fraction"});
+      const YamlField fr = ts->at("rayleigh_fraction");
+      s.time_step.rayleigh_fraction = fr.quantity(dim::none, 0.0);
+      if (s.time_step.rayleigh_fraction > 1.0)
+        fr.fail("a step above the Rayleigh time is unstable for Hertz contacts (use <= 0.4)");
+    } else {
+      s.time_step.fixed = ts->quantity(dim::time, 0.0);
+    }
+  }
+  const YamlField run = root.at("run");
+  run.allow_only({"steps", "time"});
+  if (auto n = run.find("steps")) {
+    s.run.steps = n->integer();
+    if (s.run.steps <= 0) n->fail("must be > 0");
+  } else {
+    s.run.time = run.at("time").quantity(dim::time, 0.0);
+  }
+  if (auto out = root.find("output")) {
+    out->allow_only({"every", "progress"});
+    if (auto e = out->find("every")) {
+      s.output.every = e->integer();
+      if (s.output.every <= 0) e->fail("must be > 0");
+    }
+    if (auto p = out->find("progress")) s.output.progress = p->boolean();
+  }
+  if (auto nb = root.find("neighbor")) {
+    nb->allow_only({"skin"});
+    s.neighbor_skin = nb->at("skin").quantity(dim::length, 0.0);
+  }
+  if (auto ch = root.find("checks")) {
+    ch->allow_only({"max_overlap_fraction"});
+    s.checks.max_overlap_fraction = ch->at("max_overlap_fraction").quantity(dim::none, 0.0);
+  }
+}
+
+void check_time_step(const YamlField& root, const Scenario& s) {
+  if (s.time_step.fixed <= 0.0 || s.particles.empty()) return;
+  const double t_r = smallest_rayleigh_time(s);
+  if (s.time_step.fixed > t_r) {
+    std::ostringstream msg;
+    msg << "unstable time step " << s.time_step.fixed << " s: larger than the Rayleigh time "
+        << t_r << " s of the smallest particle (use at most 0.4 of it, or 'rayleigh_fraction')";
+    root.at("time_step").fail(msg.str());
+  }
+}
+
+Scenario load(const YamlField& root, const LoadContext& ctx) {
+  root.allow_only({"caldem", "name", "seed", "materials", "box", "particles", "walls", "contacts",
+                   "time_step", "run", "output", "neighbor", "checks"});
+  Scenario s;
+  s.source_file = root.file();
+  const YamlField version = root.at("caldem");
+  s.format_version = static_cast<int>(version.integer());
+  if (s.format_version != kScenarioFormatVersion)
+    version.fail("format version " + std::to_string(s.format_version) + " is not supported (this caldem reads " +
+                 std::to_string(kScenarioFormatVersion) + ")");
+  s.name = root.text_or("name", "unnamed");
+  s.seed = static_cast<uint64_t>(root.integer_or("seed", 1));
+  read_materials(root, s);
+  if (auto box = root.find("box")) {
+    box->allow_only({"x", "y"});
+    s.box_x = box->at("x").quantity(dim::length, 0.0);
+    s.box_y = box->at("y").quantity(dim::length, 0.0);
+  }
+  bool box_from_file = false;
+  read_particles(root, ctx, s, box_from_file);
+  if (s.box_x <= 0.0) root.fail("missing required key 'box' (x and y of the periodic cell)");
+  read_walls(root, s);
+  read_contacts(root, s);
+  check_contacts_cover(root, s);
+  read_time_and_run(root, s);
+  check_time_step(root, s);
+  return s;
+}
+
+}  // namespace
+
+Scenario load_scenario_text(const std::string& text, const std::string& file_label,
+                            const std::string& base_dir) {
+  return load(YamlField::load_string(text, file_label), LoadContext{base_dir});
+}
+
+Scenario load_scenario_file(const std::string& file) {
+  const YamlField root = YamlField::load_file(file);
+  const fs::path parent = fs::path(file).parent_path();
+  return load(root, LoadContext{parent.empty() ? "." : parent.string()});
+}
+
+Scenario load_default_scenario() {
+  return load_scenario_text(default_scenario_text(), "<built-in default>", ".");
+}
+
+}  // namespace caldem

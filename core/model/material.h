@@ -1,0 +1,20 @@
+// Materials: what a particle or a wall is made of. SI units.
+#pragma once
+
+#include <string>
+
+namespace caldem {
+
+struct Material {
+  std::string name;
+  double density = 0.0;          // kg/m3
+  double youngs_modulus = 0.0;   // Pa
+  double poisson_ratio = 0.0;    // -
+  double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
+};
+
+// Rayleigh time of a sphere of radius r (Li, Xu and Thornton 2005 form, as used by
+// EDEM and the peer deck in.calender.lmp): T_R = pi r sqrt(rho/G) / (0.1631 nu + 0.8766).
+double rayleigh_time(const Material& m, double radius);
+
+}  // namespace caldem

@@ -1,0 +1,67 @@
+#include "core/model/state.h"
+
+namespace caldem {
+
+void ParticleArrays::resize(size_t n) {
+  id.resize(n);
+  material.resize(n);
+  radius.resize(n);
+  inv_mass.resize(n);
+  inv_inertia.resize(n);
+  position.resize(n);
+  image.resize(n);
+  velocity.resize(n);
+  angular_velocity.resize(n);
+  force.resize(n);
+  torque.resize(n);
+  start_position.resize(n);
+}
+
+namespace {
+// new[k] = old[order[k]], through a scratch vector that keeps its capacity.
+template <class T>
+void apply_order(std::vector<T>& v, const std::vector<uint32_t>& order, std::vector<T>& scratch) {
+  scratch.resize(v.size());
+  const size_t n = order.size();
+#pragma omp parallel for schedule(static)
+  for (size_t k = 0; k < n; ++k) scratch[k] = v[order[k]];
+  v.swap(scratch);
+}
+}  // namespace
+
+void ParticleArrays::permute(const std::vector<uint32_t>& order) {
+  apply_order(id, order, scratch_u32_);
+  apply_order(material, order, scratch_u16_);
+  apply_order(radius, order, scratch_double_);
+  apply_order(inv_mass, order, scratch_double_);
+  apply_order(inv_inertia, order, scratch_double_);
+  apply_order(position, order, scratch_vec3_);
+  apply_order(image, order, scratch_image_);
+  apply_order(velocity, order, scratch_vec3_);
+  apply_order(angular_velocity, order, scratch_vec3_);
+  apply_order(force, order, scratch_vec3_);
+  apply_order(torque, order, scratch_vec3_);
+  apply_order(start_position, order, scratch_vec3_);
+}
+
+void State::permute_particles(const std::vector<uint32_t>& order) {
+  particles.permute(order);
+  for (WallState& w : walls) {
+    apply_order(w.history, order, scratch_history_);
+    // force_on_particle is rewritten every step; only its size matters.
+  }
+}
+
+void PairArrays::resize(size_t n) {
+  i.resize(n);
+  j.resize(n);
+  shift.resize(n);
+  history.resize(n);
+  force_on_i.resize(n);
+  torque_on_i.resize(n);
+  torque_on_j.resize(n);
+  overlap.resize(n);
+  normal_force.resize(n);
+}
+
+}  // namespace caldem

@@ -1,0 +1,211 @@
+#include "core/neighbor/neighbor_list.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <omp.h>
+
+namespace caldem {
+
+bool NeighborList::needs_rebuild(const ParticleArrays& p) const {
+  const size_t n = p.size();
+  if (reference_position_.size() != n) return true;
+  double max_d2 = 0.0, max_growth = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : max_d2, max_growth)
+  for (size_t k = 0; k < n; ++k) {
+    max_d2 = std::max(max_d2, norm2(p.position[k] - reference_position_[k]));
+    max_growth = std::max(max_growth, p.radius[k] - reference_radius_[k]);
+  }
+  return std::sqrt(max_d2) + max_growth > 0.5 * skin_;
+}
+
+void NeighborList::save_contacts(const State& state) {
+  const PairArrays& pairs = state.pairs;
+  const ParticleArrays& p = state.particles;
+  old_keys_.clear();
+  old_index_.clear();
+  old_history_.clear();
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    const HertzMindlinHistory& h = pairs.history[k];
+    if (h.tangential_spring.x == 0.0 && h.tangential_spring.y == 0.0 && h.tangential_spring.z == 0.0 &&
+        pairs.overlap[k] <= 0.0)
+      continue;
+    const uint32_t i = pairs.i[k], j = pairs.j[k];
+    old_keys_.push_back({p.id[i], p.id[j], pairs.shift[k][0] + p.image[i][0] - p.image[j][0],
+                         pairs.shift[k][1] + p.image[i][1] - p.image[j][1]});
+    old_history_.push_back(h);
+  }
+  old_index_.resize(old_keys_.size());
+  std::iota(old_index_.begin(), old_index_.end(), 0u);
+  std::sort(old_index_.begin(), old_index_.end(),
+            [this](uint32_t a, uint32_t b) { return old_keys_[a] < old_keys_[b]; });
+}
+
+void NeighborList::wrap_and_sort(State& state, double box_x, double box_y) {
+  ParticleArrays& p = state.particles;
+  const size_t n = p.size();
+  double r_min = INFINITY, r_max = 0.0, z_min = INFINITY, z_max = -INFINITY;
+  for (size_t k = 0; k < n; ++k) {
+    Vec3& x = p.position[k];
+    const double wx = std::floor(x.x / box_x), wy = std::floor(x.y / box_y);
+    x.x -= wx * box_x;
+    x.y -= wy * box_y;
+    if (x.x >= box_x) x.x -= box_x;  // guard the rounding of x = -tiny
+    if (x.y >= box_y) x.y -= box_y;
+    p.image[k][0] += static_cast<int32_t>(wx);
+    p.image[k][1] += static_cast<int32_t>(wy);
+    r_min = std::min(r_min, p.radius[k]);
+    r_max = std::max(r_max, p.radius[k]);
+    z_min = std::min(z_min, x.z);
+    z_max = std::max(z_max, x.z);
+  }
+  // Cells: the largest range over k, k = r_max / r_min clamped to [1, 4].
+  const double ratio = r_max / r_min;
+  const double k_split = std::clamp(std::floor(ratio), 1.0, 4.0);
+  const double h = (2.0 * r_max + skin_) / k_split;
+  nx_ = std::max(1, static_cast<int>(box_x / h));
+  ny_ = std::max(1, static_cast<int>(box_y / h));
+  hx_ = box_x / nx_;
+  hy_ = box_y / ny_;
+  hz_ = h;
+  z0_ = z_min;
+  nz_ = std::max(1, static_cast<int>((z_max - z_min) / h) + 1);
+  const size_t cells = static_cast<size_t>(nx_) * ny_ * nz_;
+
+  cell_of_.resize(n);
+  cell_start_.assign(cells + 1, 0);
+  for (size_t k = 0; k < n; ++k) {
+    const int cx = std::min(nx_ - 1, static_cast<int>(p.position[k].x / hx_));
+    const int cy = std::min(ny_ - 1, static_cast<int>(p.position[k].y / hy_));
+    const int cz = std::min(nz_ - 1, static_cast<int>((p.position[k].z - z0_) / hz_));
+    cell_of_[k] = static_cast<uint32_t>((static_cast<size_t>(cz) * ny_ + cy) * nx_ + cx);
+    ++cell_start_[cell_of_[k] + 1];
+  }
+  for (size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  order_.resize(n);
+  incidence_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);  // reused as a cursor
+  for (size_t k = 0; k < n; ++k) order_[incidence_fill_[cell_of_[k]]++] = static_cast<uint32_t>(k);
+  state.permute_particles(order_);
+}
+
+void NeighborList::find_pairs(State& state, double box_x, double box_y) {
+  const ParticleArrays& p = state.particles;
+  const size_t n = p.size();
+  const int threads = omp_get_max_threads();
+  if (static_cast<int>(thread_pairs_.size()) < threads) thread_pairs_.resize(threads);
+  for (auto& buffer : thread_pairs_) buffer.clear();
+
+#pragma omp parallel
+  {
+    std::vector<Candidate>& out = thread_pairs_[omp_get_thread_num()];
+#pragma omp for schedule(static)
+    for (size_t i = 0; i < n; ++i) {
+      const Vec3 xi = p.position[i];
+      const double ri = p.radius[i];
+      const double reach = 2.0 * ri + skin_;
+      const int rx = static_cast<int>(std::ceil(reach / hx_));
+      const int ry = static_cast<int>(std::ceil(reach / hy_));
+      const int rz = static_cast<int>(std::ceil(reach / hz_));
+      const int cx = std::min(nx_ - 1, static_cast<int>(xi.x / hx_));
+      const int cy = std::min(ny_ - 1, static_cast<int>(xi.y / hy_));
+      const int cz = std::min(nz_ - 1, static_cast<int>((xi.z - z0_) / hz_));
+      for (int dz = -rz; dz <= rz; ++dz) {
+        const int z = cz + dz;
+        if (z < 0 || z >= nz_) continue;
+        for (int dy = -ry; dy <= ry; ++dy) {
+          int y = cy + dy;
+          const int wy = static_cast<int>(std::floor(static_cast<double>(y) / ny_));
+          y -= wy * ny_;
+          for (int dx = -rx; dx <= rx; ++dx) {
+            int x = cx + dx;
+            const int wx = static_cast<int>(std::floor(static_cast<double>(x) / nx_));
+            x -= wx * nx_;
+            const size_t cell = (static_cast<size_t>(z) * ny_ + y) * nx_ + x;
+            const Vec3 offset{wx * box_x, wy * box_y, 0.0};
+            for (uint32_t j = cell_start_[cell]; j < cell_start_[cell + 1]; ++j) {
+              const double rj = p.radius[j];
+              // Each pair once: found from the larger particle, ties by index and image.
+              if (rj > ri) continue;
+              if (rj == ri) {
+                if (j < i) continue;
+                if (j == i && (wx < 0 || (wx == 0 && wy <= 0))) continue;
+              }
+              const Vec3 d = p.position[j] + offset - xi;
+              const double range = ri + rj + skin_;
+              if (norm2(d) >= range * range) continue;
+              Candidate c{static_cast<uint32_t>(i), j, static_cast<int8_t>(wx), static_cast<int8_t>(wy)};
+              if (p.id[j] < p.id[i]) {
+                std::swap(c.i, c.j);
+                c.sx = static_cast<int8_t>(-wx);
+                c.sy = static_cast<int8_t>(-wy);
+              }
+              out.push_back(c);
+            }
+          }
+        }
+      }
+    }
+  }
+
+  size_t total = 0;
+  for (const auto& buffer : thread_pairs_) total += buffer.size();
+  PairArrays& pairs = state.pairs;
+  pairs.resize(total);
+  size_t k = 0;
+  for (const auto& buffer : thread_pairs_)
+    for (const Candidate& c : buffer) {
+      pairs.i[k] = c.i;
+      pairs.j[k] = c.j;
+      pairs.shift[k] = {c.sx, c.sy};
+      ++k;
+    }
+}
+
+void NeighborList::restore_contacts(State& state) {
+  PairArrays& pairs = state.pairs;
+  const ParticleArrays& p = state.particles;
+  const size_t m = pairs.size();
+#pragma omp parallel for schedule(static)
+  for (size_t k = 0; k < m; ++k) {
+    pairs.history[k] = HertzMindlinHistory{};
+    pairs.overlap[k] = 0.0;
+    if (old_index_.empty()) continue;
+    const uint32_t i = pairs.i[k], j = pairs.j[k];
+    const ContactKey key{p.id[i], p.id[j], pairs.shift[k][0] + p.image[i][0] - p.image[j][0],
+                         pairs.shift[k][1] + p.image[i][1] - p.image[j][1]};
+    auto it = std::lower_bound(old_index_.begin(), old_index_.end(), key,
+                               [this](uint32_t a, const ContactKey& b) { return old_keys_[a] < b; });
+    if (it != old_index_.end() && old_keys_[*it] == key) pairs.history[k] = old_history_[*it];
+  }
+}
+
+void NeighborList::build_incidence(const State& state) {
+  const PairArrays& pairs = state.pairs;
+  const size_t n = state.particles.size();
+  incidence_start_.assign(n + 1, 0);
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    ++incidence_start_[pairs.i[k] + 1];
+    ++incidence_start_[pairs.j[k] + 1];
+  }
+  for (size_t k = 0; k < n; ++k) incidence_start_[k + 1] += incidence_start_[k];
+  incidence_.resize(incidence_start_[n]);
+  incidence_fill_.assign(incidence_start_.begin(), incidence_start_.end() - 1);
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    const uint32_t entry = static_cast<uint32_t>(k) << 1;
+    incidence_[incidence_fill_[pairs.i[k]]++] = entry;
+    incidence_[incidence_fill_[pairs.j[k]]++] = entry | 1u;
+  }
+}
+
+void NeighborList::rebuild(State& state, double box_x, double box_y) {
+  save_contacts(state);
+  wrap_and_sort(state, box_x, box_y);
+  find_pairs(state, box_x, box_y);
+  restore_contacts(state);
+  build_incidence(state);
+  reference_position_ = state.particles.position;
+  reference_radius_ = state.particles.radius;
+  ++rebuilds_;
+}
+
+}  // namespace caldem

@@ -1,0 +1,88 @@
+// Cell list plus Verlet list with a skin.
+//
+// The list holds every pair closer than r_i + r_j + skin and is rebuilt only
+// when the largest displacement plus the largest radius growth since the last
+// build exceeds skin / 2 (then no pair can have come into contact unseen).
+//
+// Wide size ratios (carbon-binder 3.4 um beside NMC 20 um) must not make the
+// search quadratic: each pair is found from its larger particle, which scans
+// the cells within 2 r_i + skin, on a grid whose cells are a fraction of the
+// largest interaction range. A small particle scans a few small cells; a large
+// one scans more, but only large particles pay for their reach.
+//
+// Periodic images: a pair stores the image shift of j relative to i (in box
+// lengths, wrapped coordinates), so a box only a few diameters wide, where one
+// particle meets several images of another, is handled exactly. Contact
+// history is matched across rebuilds by (id_i, id_j, shift in unwrapped
+// coordinates), which is invariant when particles wrap.
+//
+// Determinism: particles are processed in cell order in contiguous chunks per
+// thread and the chunks are concatenated in order, so the pair list is the
+// same for any thread count.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/model/state.h"
+
+namespace caldem {
+
+class NeighborList {
+ public:
+  void set_skin(double skin) { skin_ = skin; }
+  double skin() const { return skin_; }
+
+  // True when a rebuild is due. Cheap: one pass over positions and radii.
+  bool needs_rebuild(const ParticleArrays& p) const;
+
+  // Wraps positions, sorts particles by cell, rebuilds the pair list and carries
+  // the history of pairs in contact. Builds the per-particle incidence lists.
+  void rebuild(State& state, double box_x, double box_y);
+
+  int64_t rebuild_count() const { return rebuilds_; }
+
+  // Pairs of particle k, as (pair index << 1) | side, side 0 when k is pair.i.
+  const std::vector<uint32_t>& incidence_start() const { return incidence_start_; }
+  const std::vector<uint32_t>& incidence() const { return incidence_; }
+
+ private:
+  struct ContactKey {
+    uint32_t a, b;
+    int32_t sx, sy;
+    auto operator<=>(const ContactKey&) const = default;
+  };
+
+  double skin_ = 0.0;
+  int64_t rebuilds_ = 0;
+  std::vector<Vec3> reference_position_;
+  std::vector<double> reference_radius_;
+
+  // Cell grid.
+  int nx_ = 1, ny_ = 1, nz_ = 1;
+  double hx_ = 0, hy_ = 0, hz_ = 0, z0_ = 0;
+  std::vector<uint32_t> cell_of_, cell_start_, order_;
+
+  // Per-thread pair buffers, concatenated in thread order.
+  struct Candidate {
+    uint32_t i, j;
+    int8_t sx, sy;
+  };
+  std::vector<std::vector<Candidate>> thread_pairs_;
+
+  // History carried over.
+  std::vector<ContactKey> old_keys_;
+  std::vector<uint32_t> old_index_;
+  std::vector<HertzMindlinHistory> old_history_;
+  std::vector<uint32_t> new_index_of_id_;
+
+  std::vector<uint32_t> incidence_start_, incidence_, incidence_fill_;
+
+  void save_contacts(const State& state);
+  void wrap_and_sort(State& state, double box_x, double box_y);
+  void find_pairs(State& state, double box_x, double box_y);
+  void restore_contacts(State& state);
+  void build_incidence(const State& state);
+};
+
+}  // namespace caldem

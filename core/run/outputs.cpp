@@ -1,0 +1,107 @@
+#include "core/run/outputs.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace caldem {
+
+namespace {
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v + 0.0);  // + 0.0 prints -0 as 0
+  return buf;
+}
+}  // namespace
+
+TimeSeries::TimeSeries(const Scenario& s) {
+  columns_ = {"time [s]", "step", "kinetic_energy [J]", "contacts", "wall_contacts",
+              "max_overlap [m]", "max_normal_force [N]"};
+  for (const WallSpec& w : s.walls) {
+    columns_.push_back(w.name + "_z [m]");
+    columns_.push_back(w.name + "_force_z [N]");
+  }
+}
+
+void TimeSeries::record(const Engine& engine) {
+  const Diagnostics d = engine.diagnostics();
+  const State& st = engine.state();
+  std::vector<double> row = {st.time,
+                             static_cast<double>(st.step),
+                             d.kinetic_energy,
+                             static_cast<double>(d.contact_count),
+                             static_cast<double>(d.wall_contact_count),
+                             d.max_overlap,
+                             d.max_normal_force};
+  for (const WallState& w : st.walls) {
+    row.push_back(w.z);
+    row.push_back(w.force.z);
+  }
+  rows_.push_back(std::move(row));
+}
+
+std::string TimeSeries::csv() const {
+  std::ostringstream out;
+  for (size_t c = 0; c < columns_.size(); ++c) out << (c ? "," : "") << columns_[c];
+  out << '\n';
+  for (const auto& row : rows_) {
+    for (size_t c = 0; c < row.size(); ++c) out << (c ? "," : "") << number(row[c]);
+    out << '\n';
+  }
+  return out.str();
+}
+
+std::string particles_csv(const Engine& engine) {
+  const Scenario& s = engine.scenario();
+  const ParticleArrays& p = engine.state().particles;
+  // Rows by id, so the file does not depend on the internal cell order.
+  std::vector<size_t> by_id(p.size());
+  for (size_t k = 0; k < p.size(); ++k) by_id[p.id[k]] = k;
+  std::ostringstream out;
+  out << "id,phase,x [m],y [m],z [m],radius [m],vx [m/s],vy [m/s],vz [m/s],wx [rad/s],wy [rad/s],wz [rad/s]\n";
+  for (size_t k : by_id) {
+    out << p.id[k] << ',' << s.materials[p.material[k]].name << ',' << number(p.position[k].x) << ','
+        << number(p.position[k].y) << ',' << number(p.position[k].z) << ',' << number(p.radius[k]) << ','
+        << number(p.velocity[k].x) << ',' << number(p.velocity[k].y) << ',' << number(p.velocity[k].z) << ','
+        << number(p.angular_velocity[k].x) << ',' << number(p.angular_velocity[k].y) << ','
+        << number(p.angular_velocity[k].z) << '\n';
+  }
+  return out.str();
+}
+
+std::string summary_json(const Engine& engine, const RunStats& stats) {
+  const Scenario& s = engine.scenario();
+  const State& st = engine.state();
+  const Diagnostics d = engine.diagnostics();
+  nlohmann::ordered_json j;
+  j["scenario"] = s.name;
+  j["source_file"] = s.source_file;
+  j["caldem_version"] = CALDEM_VERSION;
+  j["status"] = stats.error.empty() ? "finished" : "failed";
+  if (!stats.error.empty()) j["error"] = stats.error;
+  j["particles"] = st.particles.size();
+  j["contacts"] = d.contact_count;
+  j["wall_contacts"] = d.wall_contact_count;
+  j["steps"] = stats.steps;
+  j["time_step_s"] = engine.time_step();
+  j["simulated_time_s"] = st.time;
+  j["wall_time_s"] = stats.wall_seconds;
+  j["threads"] = stats.threads;
+  j["particle_steps_per_second"] =
+      stats.wall_seconds > 0 ? static_cast<double>(st.particles.size()) * stats.steps / stats.wall_seconds : 0.0;
+  j["neighbor_rebuilds"] = engine.neighbor_rebuilds();
+  nlohmann::ordered_json fin;
+  fin["kinetic_energy_J"] = d.kinetic_energy;
+  fin["elastic_energy_J"] = d.elastic_energy;
+  fin["max_overlap_m"] = d.max_overlap;
+  fin["max_normal_force_N"] = d.max_normal_force;
+  fin["mean_coordination"] = st.particles.size() ? 2.0 * d.contact_count / st.particles.size() : 0.0;
+  for (size_t w = 0; w < s.walls.size(); ++w) {
+    fin["walls"][s.walls[w].name] = {{"z_m", st.walls[w].z}, {"force_z_N", st.walls[w].force.z}};
+  }
+  j["final"] = fin;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace caldem

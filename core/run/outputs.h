@@ -1,0 +1,37 @@
+// The files a run writes: timeseries.csv, particles_final.csv, summary.json.
+// One header row per CSV, units in the header; every file written atomically.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/engine/engine.h"
+
+namespace caldem {
+
+class TimeSeries {
+ public:
+  explicit TimeSeries(const Scenario& s);
+  void record(const Engine& engine);
+  std::string csv() const;
+  size_t rows() const { return rows_.size(); }
+  const std::vector<std::string>& columns() const { return columns_; }
+  const std::vector<std::vector<double>>& data() const { return rows_; }
+
+ private:
+  std::vector<std::string> columns_;
+  std::vector<std::vector<double>> rows_;
+};
+
+std::string particles_csv(const Engine& engine);
+
+struct RunStats {
+  int64_t steps = 0;
+  double wall_seconds = 0.0;
+  int threads = 1;
+  std::string error;  // empty when the run finished
+};
+
+std::string summary_json(const Engine& engine, const RunStats& stats);
+
+}  // namespace caldem

@@ -1,0 +1,89 @@
+#include "core/run/runner.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <omp.h>
+#include <ostream>
+
+#include "core/io/atomic_file.h"
+
+namespace caldem {
+
+namespace {
+
+std::string clock_text(double seconds) {
+  char buf[32];
+  const long s = static_cast<long>(seconds + 0.5);
+  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
+  else if (s >= 60) std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+  else std::snprintf(buf, sizeof buf, "%lds", s);
+  return buf;
+}
+
+void write_outputs(const Engine& engine, const TimeSeries& series, const RunStats& stats,
+                   const std::string& dir, std::vector<std::string>& files) {
+  namespace fs = std::filesystem;
+  write_file_atomically((fs::path(dir) / "timeseries.csv").string(), series.csv());
+  write_file_atomically((fs::path(dir) / "particles_final.csv").string(), particles_csv(engine));
+  write_file_atomically((fs::path(dir) / "summary.json").string(), summary_json(engine, stats));
+  files = {"timeseries.csv", "particles_final.csv", "summary.json"};
+}
+
+}  // namespace
+
+RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  ensure_directory(options.out_dir);
+  RunResult result;
+  result.out_dir = options.out_dir;
+  result.stats.threads = omp_get_max_threads();
+
+  Engine engine(scenario);
+  TimeSeries series(engine.scenario());
+  const int64_t total = engine.total_steps();
+  const int64_t every = std::max<int64_t>(1, scenario.output.every);
+  series.record(engine);
+  if (options.on_output) options.on_output(engine);
+
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  auto last_progress = start;
+  const size_t n = engine.state().particles.size();
+  try {
+    for (int64_t k = 0; k < total; ++k) {
+      engine.step();
+      const bool last = k + 1 == total;
+      if ((k + 1) % every == 0 || last) {
+        series.record(engine);
+        if (options.on_output) options.on_output(engine);
+      }
+      const auto now = clock::now();
+      if (options.progress && (std::chrono::duration<double>(now - last_progress).count() > 0.5 || last)) {
+        last_progress = now;
+        const double elapsed = std::chrono::duration<double>(now - start).count();
+        const double rate = (k + 1) / std::max(elapsed, 1e-9);
+        char line[200];
+        std::snprintf(line, sizeof line, "\r%s: step %lld/%lld  t = %.4g s  %.0f steps/s  %.3g particle-steps/s  left %s   ",
+                      scenario.name.c_str(), static_cast<long long>(k + 1), static_cast<long long>(total),
+                      engine.state().time, rate, rate * n, clock_text((total - k - 1) / rate).c_str());
+        *options.progress << line << std::flush;
+      }
+    }
+  } catch (const SimulationError& e) {
+    result.stats.steps = engine.state().step;
+    result.stats.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
+    result.stats.error = e.what();
+    series.record(engine);
+    write_outputs(engine, series, result.stats, options.out_dir, result.files);
+    if (options.progress) *options.progress << '\n';
+    throw;
+  }
+  if (options.progress) *options.progress << '\n';
+  result.stats.steps = engine.state().step;
+  result.stats.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
+  write_outputs(engine, series, result.stats, options.out_dir, result.files);
+  return result;
+}
+
+}  // namespace caldem

@@ -1,0 +1,34 @@
+// Runs a scenario to its end and writes its outputs (run/outputs.h). The
+// command line and the GUI both use it, so a scenario gives the same files.
+#pragma once
+
+#include <functional>
+#include <iosfwd>
+#include <string>
+
+#include "core/engine/engine.h"
+#include "core/run/outputs.h"
+
+namespace caldem {
+
+struct RunOptions {
+  std::string out_dir = "caldem-out";
+  int threads = 0;              // 0: OpenMP's default
+  std::ostream* progress = nullptr;  // a progress line, rewritten in place
+  // Called after each output row; later layers hook snapshots in here.
+  std::function<void(const Engine&)> on_output;
+};
+
+struct RunResult {
+  RunStats stats;
+  std::string out_dir;
+  std::vector<std::string> files;  // written, relative to out_dir
+};
+
+// Throws ScenarioError / std::runtime_error before any file is written when
+// the output directory cannot be made; a SimulationError during the run is
+// recorded in summary.json (status "failed") and rethrown after the outputs
+// of the last state are written.
+RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
+
+}  // namespace caldem

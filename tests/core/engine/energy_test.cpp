@@ -1,0 +1,47 @@
+// Without damping and friction the Hertz system is conservative: kinetic plus
+// elastic energy stays constant over 1e5 velocity-Verlet steps. Verlet does
+// not conserve energy exactly; at 0.05 Rayleigh times per step (about 150
+// steps per collision) the error per collision is ~1e-5 of its energy and of
+// random sign, so 1e-3 over the run is a bound that a real bug (a missing
+// force half, a wrong stiffness, a sign) breaks by orders of magnitude.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/engine/engine.h"
+#include "tests/core/test_scenarios.h"
+
+namespace caldem {
+namespace {
+
+TEST(EnergyConservation, ElasticFrictionlessBedOver1e5Steps) {
+  constexpr double kBox = 40e-6;
+  Scenario s = test::bare(1.0, 0.0, kBox);
+  WallSpec top{"plate", 40e-6, 0, -1, {}};
+  s.walls = {test::floor_wall(), top};
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int ix = 0; ix < 3; ++ix)
+    for (int iy = 0; iy < 3; ++iy)
+      for (int iz = 0; iz < 3; ++iz)
+        s.particles.push_back(test::sphere({(ix + 0.5) * kBox / 3, (iy + 0.5) * kBox / 3, (iz + 0.5) * kBox / 3},
+                                           (4.0 + (ix + iy + iz) % 3) * 1e-6, {u(rng), u(rng), u(rng)}));
+  Engine engine(s);
+  const Diagnostics start = engine.diagnostics();
+  const double e0 = start.kinetic_energy + start.elastic_energy;
+  int64_t contacts_seen = 0;
+  double worst = 0.0;
+  for (int k = 0; k < 100000; ++k) {
+    engine.step();
+    if (k % 100 == 0) {
+      const Diagnostics d = engine.diagnostics();
+      contacts_seen += d.contact_count + d.wall_contact_count;
+      worst = std::max(worst, std::abs(d.kinetic_energy + d.elastic_energy - e0) / e0);
+    }
+  }
+  EXPECT_GT(contacts_seen, 100);  // the bed really collides
+  EXPECT_LT(worst, 1e-3);
+}
+
+}  // namespace
+}  // namespace caldem
