@@ -83,6 +83,17 @@ void Engine::set_contact(const ContactSpec& spec) {
   derive_contact_tables();
 }
 
+void Engine::set_radii(const std::vector<double>& radius_by_index) {
+  ParticleArrays& p = state_.particles;
+  for (size_t k = 0; k < p.size(); ++k) {
+    const double r = radius_by_index[k];
+    const double mass = scenario_.materials[p.material[k]].density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    p.radius[k] = r;
+    p.inv_mass[k] = 1.0 / mass;
+    p.inv_inertia[k] = 1.0 / (0.4 * mass * r * r);
+  }
+}
+
 void Engine::initialise_particles() {
   ParticleArrays& p = state_.particles;
   const size_t n = scenario_.particles.size();

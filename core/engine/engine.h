@@ -52,6 +52,11 @@ class Engine {
   // Replaces the contact parameters of a pair of materials between steps.
   void set_contact(const ContactSpec& spec);
 
+  // Sets every particle's radius (by current index) between steps, with mass
+  // and moment of inertia from its material's density. The neighbour list
+  // accounts for the growth (growth packing, gimenez2018 §3.2).
+  void set_radii(const std::vector<double>& radius_by_index);
+
  private:
   Scenario scenario_;
   State state_;
