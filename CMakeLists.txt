@@ -24,8 +24,17 @@ endif()
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+# VTK for scenes/ (pictures, plots, ParaView files); OSMesa for the headless renderer.
+# Debian's VTK config pulls in MPI::MPI_C, which needs the C language enabled.
+enable_language(C)
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonColor FiltersCore FiltersSources FiltersGeneral FiltersExtraction
+  RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType RenderingContext2D
+  RenderingContextOpenGL2 ChartsCore ViewsContext2D InteractionStyle IOImage IOXML)
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(scenes)
 add_subdirectory(app)
 
 if(CALDEM_BUILD_TESTS)

@@ -2,5 +2,25 @@ add_executable(caldem
   caldem_main.cpp
   command_run.cpp
   command_bench.cpp
+  command_generate.cpp
+  command_render.cpp
+  command_batch.cpp
 )
+
+# The OSMesa renderer and its GL shim (app/offscreen.h), for headless programs
+# only: libOSMesa comes first on their link line so the GL 1.1 entry points
+# bind to it, and the shim's symbols are exported for VTK's GLEW to find.
+add_library(caldem_offscreen OBJECT offscreen_window.cpp offscreen_gl_shim.cpp offscreen_run.cpp)
+target_link_libraries(caldem_offscreen PUBLIC caldem_scenes)
+vtk_module_autoinit(TARGETS caldem_offscreen MODULES ${VTK_LIBRARIES})
+function(caldem_link_offscreen target)
+  target_link_libraries(${target} PRIVATE ${OSMESA_LIBRARY} caldem_offscreen caldem_scenes ${CMAKE_DL_LIBS})
+  target_link_options(${target} PRIVATE
+    "LINKER:--export-dynamic-symbol=glXGetProcAddressARB"
+    "LINKER:--export-dynamic-symbol=glXGetProcAddress"
+    "LINKER:--export-dynamic-symbol=glewInit")
+  vtk_module_autoinit(TARGETS ${target} MODULES ${VTK_LIBRARIES})
+endfunction()
+
+caldem_link_offscreen(caldem)
 target_link_libraries(caldem PRIVATE caldem_core)

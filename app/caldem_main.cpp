@@ -13,6 +13,13 @@ Usage:
   caldem run [SCENARIO] [--out DIR] [--threads N]   run a scenario headless (the built-in
                                                     default without SCENARIO)
   caldem check SCENARIO...                          validate scenario files without running
+  caldem generate SCENARIO [--out DIR] [--threads N]
+                                                    build the virtual electrode of the scenario's
+                                                    'electrode:' recipe (packing, bonds, measures)
+  caldem render STATE [--view V] [--color-by Q] [--layers LIST] [--size WxH] --out FILE.png
+                                                    a picture of a run's final state, offscreen
+  caldem batch SCENARIO... [--jobs N] --out DIR     run several scenarios, a summary table and
+                                                    overview plots
   caldem bench [--n N] [--threads LIST] [--data FILE] [--reps R]
                                                     the peer benchmark (../shared/peers case)
   caldem --help | COMMAND --help                    this text, or a command's help
@@ -38,6 +45,9 @@ int main(int argc, char** argv) {
   if (command == "run") return caldem::app::command_run(args);
   if (command == "check") return caldem::app::command_check(args);
   if (command == "bench") return caldem::app::command_bench(args);
+  if (command == "render") return caldem::app::command_render(args);
+  if (command == "batch") return caldem::app::command_batch(args);
+  if (command == "generate") return caldem::app::command_generate(args);
   std::fprintf(stderr, "caldem: unknown command '%s' (see caldem --help)\n", command.c_str());
   return 2;
 }

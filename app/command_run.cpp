@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/offscreen.h"
 #include "core/engine/engine.h"
 #include "core/io/scenario_loader.h"
 #include "core/io/yaml_reader.h"
@@ -67,9 +68,12 @@ int command_run(const Args& args) {
     options.progress = &std::cerr;
     std::fprintf(stderr, "caldem run: %s, %zu particles -> %s\n", scenario.name.c_str(), scenario.particles.size(),
                  options.out_dir.c_str());
+    RunRendering rendering(scenario, options.out_dir);  // snapshots, plots, ParaView (render:)
+    rendering.attach(options);
     const RunResult r = run_scenario(scenario, options);
     std::printf("outputs in %s:\n", std::filesystem::absolute(r.out_dir).c_str());
     for (const std::string& f : r.files) std::printf("  %s\n", f.c_str());
+    for (const std::string& f : rendering.finish()) std::printf("  %s\n", f.c_str());
     std::printf("%lld steps in %.2f s (%.3g particle-steps/s, %d threads)\n", static_cast<long long>(r.stats.steps),
                 r.stats.wall_seconds,
                 r.stats.wall_seconds > 0 ? scenario.particles.size() * r.stats.steps / r.stats.wall_seconds : 0.0,

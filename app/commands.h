@@ -11,6 +11,9 @@ using Args = std::vector<std::string>;
 int command_run(const Args& args);
 int command_check(const Args& args);
 int command_bench(const Args& args);
+int command_render(const Args& args);
+int command_batch(const Args& args);
+int command_generate(const Args& args);
 
 // True when args holds -h or --help.
 bool wants_help(const Args& args);

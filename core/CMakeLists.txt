@@ -2,13 +2,25 @@
 add_library(caldem_core STATIC
   contact/registry.cpp
   contact/restitution.cpp
+  contact/eepa.cpp
   contact/hertz_mindlin.cpp
   engine/engine.cpp
   engine/time_step.cpp
+  analysis/coordination.cpp
+  analysis/porosity.cpp
+  analysis/sphere_pairs.cpp
+  analysis/thickness.cpp
+  generate/bonds.cpp
+  generate/electrode_builder.cpp
+  generate/growth_packing.cpp
+  generate/particle_counts.cpp
   generate/random_insertion.cpp
+  generate/size_distribution.cpp
   geometry/wall.cpp
   io/atomic_file.cpp
+  io/electrode_loader.cpp
   io/particle_files.cpp
+  io/render_spec.cpp
   io/scenario.cpp
   io/scenario_loader.cpp
   io/units.cpp

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "core/contact/contact_types.h"
+#include "core/contact/tangential.h"
 #include "core/model/material.h"
 
 namespace caldem {
@@ -29,9 +30,6 @@ struct HertzMindlinParams {
   double rolling_friction = 0.0;
 };
 
-struct HertzMindlinHistory {
-  Vec3 tangential_spring;  // elastic tangential force on i, ge2022 eqs. 10-11
-};
 
 HertzMindlinParams derive_hertz_mindlin(const Material& a, const Material& b,
                                         const HertzMindlinInput& input);
@@ -41,7 +39,7 @@ HertzMindlinParams derive_hertz_mindlin(const Material& a, const Material& b,
 // limit (ge2022 eq. 15), and constant-torque rolling friction (ge2022 eq. 16,
 // taken on the relative rotation of the pair so that it is frame invariant).
 inline ContactForce evaluate(const ContactKinematics& c, const HertzMindlinParams& p,
-                             HertzMindlinHistory& h) {
+                             ContactHistory& h) {
   ContactForce out{};
   const double sqrt_Rd = std::sqrt(c.R_star * c.overlap);
   // Hertz: F = 4/3 E* sqrt(R*) delta^(3/2), tangent stiffness k_n = 2 E* sqrt(R* delta).
@@ -53,44 +51,10 @@ inline ContactForce evaluate(const ContactKinematics& c, const HertzMindlinParam
 
   // Mindlin: k_t = 8 G* sqrt(R* delta), ge2022 eq. 12 with zeta_tm = 1.
   const double k_t = 8.0 * p.G_star * sqrt_Rd;
-  const Vec3 v_t = c.velocity - v_n * c.normal;
-  // Keep the stored spring in the current tangent plane, with its magnitude.
-  Vec3 spring = h.tangential_spring;
-  const double s_before = norm2(spring);
-  spring -= dot(spring, c.normal) * c.normal;
-  const double s_after = norm2(spring);
-  if (s_after > 0.0) spring *= std::sqrt(s_before / s_after);
-  spring += (k_t * c.dt) * v_t;  // the surface of j drags i along v_t
-
-  // Coulomb limit on the whole tangential force (spring + dashpot). When
-  // sliding, the force is mu F_n along the trial force and the spring keeps
-  // the part that the dashpot does not carry (as LAMMPS's granular styles do),
-  // so a contact that slides throughout transmits exactly mu times the normal impulse.
-  const Vec3 f_damp = (p.eta_t * std::sqrt(c.m_star * k_t)) * v_t;
-  Vec3 f_t = spring + f_damp;
-  const double f_limit = p.friction * f_n;
-  const double f_t2 = norm2(f_t);
-  if (f_t2 > f_limit * f_limit) {
-    f_t *= f_limit / std::sqrt(f_t2);
-    spring = f_t - f_damp;
-  }
-  h.tangential_spring = spring;
-
   out.normal_force = f_n;
-  out.force_on_i = f_t - f_n * c.normal;
-  // i's contact point is at +arm_i n, j's at -arm_j n; j feels -f_t.
-  out.torque_on_i = cross(c.arm_i * c.normal, f_t);
-  out.torque_on_j = cross(c.arm_j * c.normal, f_t);
-
-  if (p.rolling_friction > 0.0) {
-    const double w = norm(c.spin);
-    if (w > 0.0) {
-      const Vec3 w_hat = c.spin * (1.0 / w);
-      const double m_roll = p.rolling_friction * f_elastic;
-      out.torque_on_i -= (m_roll * c.arm_i) * w_hat;
-      out.torque_on_j += (m_roll * c.arm_j) * w_hat;
-    }
-  }
+  out.force_on_i = -f_n * c.normal;
+  add_tangential_and_rolling(c, v_n, k_t, p.eta_t * std::sqrt(c.m_star * k_t), p.friction * f_n,
+                             p.rolling_friction * f_elastic, h, out);
   return out;
 }
 

@@ -39,6 +39,10 @@ struct ContactModelDesc {
 const std::vector<ContactModelDesc>& contact_models();
 const ContactModelDesc* find_contact_model(const std::string& name);
 
+// Bond laws, described the same way (bond/parallel_bond.h).
+const std::vector<ContactModelDesc>& bond_models();
+const ContactModelDesc* find_bond_model(const std::string& name);
+
 // Fills every parameter the model has and the map lacks with its default.
 std::map<std::string, double> with_defaults(const ContactModelDesc& model,
                                             std::map<std::string, double> params);

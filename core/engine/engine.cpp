@@ -5,6 +5,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/engine/parallel.h"
 #include "core/engine/time_step.h"
 #include "core/geometry/wall.h"
 
@@ -20,7 +21,7 @@ template <class F>
 double block_sum(size_t n, std::vector<double>& scratch, F&& f) {
   const size_t blocks = (n + kBlock - 1) / kBlock;
   scratch.resize(blocks);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(n >= kParallelMinimum)
   for (size_t b = 0; b < blocks; ++b) {
     double s = 0.0;
     const size_t end = std::min(n, (b + 1) * kBlock);
@@ -32,12 +33,47 @@ double block_sum(size_t n, std::vector<double>& scratch, F&& f) {
   return total;
 }
 
+double param(const std::map<std::string, double>& p, const char* name) { return p.at(name); }
+
 HertzMindlinInput hertz_mindlin_input(const ContactSpec& spec) {
-  HertzMindlinInput in;
-  in.restitution = spec.params.at("restitution");
-  in.friction = spec.params.at("friction");
-  in.rolling_friction = spec.params.at("rolling_friction");
+  return {param(spec.params, "restitution"), param(spec.params, "friction"),
+          param(spec.params, "rolling_friction")};
+}
+
+EepaInput eepa_input(const ContactSpec& spec) {
+  const auto& p = spec.params;
+  EepaInput in;
+  in.restitution = param(p, "restitution");
+  in.friction = param(p, "friction");
+  in.rolling_friction = param(p, "rolling_friction");
+  in.exponent = param(p, "exponent");
+  in.plasticity_ratio = param(p, "plasticity_ratio");
+  in.pull_off_force = param(p, "pull_off_force");
+  in.surface_energy = param(p, "surface_energy");
+  in.tensile_exponent = param(p, "tensile_exponent");
+  in.tangential_stiffness_multiplier = param(p, "tangential_stiffness_multiplier");
+  in.adhesive_stiffness = param(p, "adhesive_stiffness");
   return in;
+}
+
+BondParams bond_params(const ContactSpec& spec) {
+  const auto& p = spec.bond_params;
+  BondParams b;
+  b.normal_stiffness = param(p, "normal_stiffness");
+  b.shear_stiffness = param(p, "shear_stiffness");
+  b.tensile_strength = param(p, "tensile_strength");
+  b.shear_strength = param(p, "shear_strength");
+  b.damping = param(p, "damping");
+  b.conductivity = param(p, "conductivity");
+  return b;
+}
+
+// Contact conductance of two spheres touching over a circle of radius a,
+// Batchelor and O'Brien 1977: H = 2 k a, with k the harmonic mean of the
+// two conductivities (the thermal paper of 2024 gives no formula of its own).
+inline double contact_conductance(double k_i, double k_j, double contact_radius) {
+  if (k_i <= 0.0 || k_j <= 0.0) return 0.0;
+  return 2.0 * (2.0 * k_i * k_j / (k_i + k_j)) * contact_radius;
 }
 
 }  // namespace
@@ -47,10 +83,14 @@ Engine::Engine(Scenario scenario) : scenario_(std::move(scenario)) {
   dt_ = resolve_time_step(scenario_);
   derive_contact_tables();
   initialise_particles();
+  initialise_bonds();
+  initialise_heat();
+  check_stiff_time_step();
   double d_min = INFINITY;
   for (double r : state_.particles.radius) d_min = std::min(d_min, 2.0 * r);
   neighbors_.set_skin(scenario_.neighbor_skin > 0.0 ? scenario_.neighbor_skin : 0.25 * d_min);
   neighbors_.rebuild(state_, scenario_.box_x, scenario_.box_y);
+  refresh_bonds();
   compute_forces();
 }
 
@@ -61,14 +101,33 @@ int64_t Engine::total_steps() const {
 
 void Engine::derive_contact_tables() {
   n_materials_ = scenario_.materials.size();
-  pair_params_.assign(n_materials_ * n_materials_, HertzMindlinParams{});
+  const size_t cells = n_materials_ * n_materials_;
+  law_kind_.assign(cells, LawKind::hertz_mindlin);
+  hertz_mindlin_.assign(cells, HertzMindlinParams{});
+  eepa_.assign(cells, EepaParams{});
+  bond_laws_.assign(cells, BondParams{});
+  bond_law_defined_.assign(cells, 0);
+  bool any_eepa = false, any_hertz = false;
   for (const ContactSpec& c : scenario_.contacts) {
-    const HertzMindlinParams p = derive_hertz_mindlin(scenario_.materials[c.material_a],
-                                                      scenario_.materials[c.material_b],
-                                                      hertz_mindlin_input(c));
-    pair_params_[c.material_a * n_materials_ + c.material_b] = p;
-    pair_params_[c.material_b * n_materials_ + c.material_a] = p;
+    const Material& a = scenario_.materials[c.material_a];
+    const Material& b = scenario_.materials[c.material_b];
+    for (const size_t k : {law_index(c.material_a, c.material_b), law_index(c.material_b, c.material_a)}) {
+      if (c.model == "eepa") {
+        law_kind_[k] = LawKind::eepa;
+        eepa_[k] = derive_eepa(a, b, eepa_input(c));
+        any_eepa = true;
+      } else {
+        law_kind_[k] = LawKind::hertz_mindlin;
+        hertz_mindlin_[k] = derive_hertz_mindlin(a, b, hertz_mindlin_input(c));
+        any_hertz = true;
+      }
+      if (!c.bond_model.empty()) {
+        bond_laws_[k] = bond_params(c);
+        bond_law_defined_[k] = 1;
+      }
+    }
   }
+  single_law_ = !(any_eepa && any_hertz);
 }
 
 void Engine::set_contact(const ContactSpec& spec) {
@@ -117,8 +176,120 @@ void Engine::initialise_particles() {
   state_.walls.resize(scenario_.walls.size());
   for (size_t w = 0; w < scenario_.walls.size(); ++w) {
     state_.walls[w].z = scenario_.walls[w].z;
-    state_.walls[w].history.assign(n, HertzMindlinHistory{});
+    state_.walls[w].history.assign(n, ContactHistory{});
     state_.walls[w].force_on_particle.assign(n, Vec3{});
+  }
+}
+
+// Bonds start load-free at the separation they have, across the nearest
+// periodic image.
+void Engine::initialise_bonds() {
+  BondArrays& b = state_.bonds;
+  const size_t m = scenario_.bonds.size();
+  const size_t n = scenario_.particles.size();
+  b.id_a.resize(m);
+  b.id_b.resize(m);
+  b.i.resize(m);
+  b.j.resize(m);
+  b.image_shift.resize(m);
+  b.shift.resize(m);
+  b.radius.resize(m);
+  b.law.resize(m);
+  b.intact.assign(m, 1);
+  b.load.assign(m, BondLoad{});
+  b.force_on_i.assign(m, Vec3{});
+  b.torque_on_i.assign(m, Vec3{});
+  b.torque_on_j.assign(m, Vec3{});
+  for (size_t k = 0; k < m; ++k) {
+    const BondInit& init = scenario_.bonds[k];
+    if (init.a >= n || init.b >= n || init.a == init.b)
+      throw SimulationError("bond " + std::to_string(k) + " joins particles " + std::to_string(init.a) + " and " +
+                            std::to_string(init.b) + ", which do not exist or are the same");
+    const uint32_t a = std::min(init.a, init.b), c = std::max(init.a, init.b);
+    b.id_a[k] = a;
+    b.id_b[k] = c;
+    const Vec3 d = scenario_.particles[c].position - scenario_.particles[a].position;
+    b.image_shift[k] = {static_cast<int32_t>(-std::round(d.x / scenario_.box_x)),
+                        static_cast<int32_t>(-std::round(d.y / scenario_.box_y))};
+    b.radius[k] = init.radius;
+    const int ma = scenario_.particles[a].material, mb = scenario_.particles[c].material;
+    b.law[k] = static_cast<uint16_t>(law_index(ma, mb));
+    if (!bond_law_defined_[b.law[k]])
+      throw SimulationError("bonds join " + scenario_.materials[ma].name + " and " + scenario_.materials[mb].name +
+                            " but their contact entry has no 'bond' law");
+  }
+}
+
+void Engine::initialise_heat() {
+  heat_ = scenario_.thermal.enabled;
+  state_.pairs.with_heat = heat_;
+  if (!heat_) return;
+  ParticleArrays& p = state_.particles;
+  for (size_t k = 0; k < p.size(); ++k) {
+    const Material& mat = scenario_.materials[p.material[k]];
+    if (!(mat.heat_capacity > 0.0))
+      throw SimulationError("heat conduction needs heat_capacity for material " + mat.name);
+    p.temperature[k] = scenario_.thermal.initial_temperature;
+    p.temperature_held[k] = 0;
+    for (size_t f = 0; f < scenario_.thermal.fixed.size(); ++f) {
+      const ThermalSpec::Fixed& fx = scenario_.thermal.fixed[f];
+      const Vec3& x = p.position[k];
+      if (x.x >= fx.x_min && x.x <= fx.x_max && x.z >= fx.z_min && x.z <= fx.z_max) {
+        p.temperature_held[k] = static_cast<uint8_t>(f + 1);
+        p.temperature[k] = fx.temperature;
+      }
+    }
+  }
+  state_.bonds.heat_flow.assign(state_.bonds.size(), 0.0);
+  for (WallState& w : state_.walls) w.heat_on_particle.assign(p.size(), 0.0);
+}
+
+// The Rayleigh step covers Hertz contacts; stiff bonds and conductive bonds
+// have their own limits. Velocity Verlet needs omega dt < 2; caldem asks for
+// omega dt <= 0.5 (12 steps per period) so that the oscillation is resolved.
+// Explicit heat conduction needs dt <= C_i / sum H_i at every particle.
+void Engine::check_stiff_time_step() const {
+  const BondArrays& b = state_.bonds;
+  const ParticleArrays& p = state_.particles;
+  double omega_max = 0.0;
+  size_t worst = 0;
+  std::vector<double> conductance(heat_ ? p.size() : 0, 0.0);
+  for (size_t k = 0; k < b.size(); ++k) {
+    // Bonds are stored in scenario order before the first rebuild: index = id.
+    const uint32_t i = b.id_a[k], j = b.id_b[k];
+    const BondParams& law = bond_laws_[b.law[k]];
+    const double r = b.radius[k];
+    const double area = std::numbers::pi * r * r, inertia = 0.25 * std::numbers::pi * r * r * r * r;
+    const double m_star = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
+    const double i_star = 1.0 / (p.inv_inertia[i] + p.inv_inertia[j]);
+    const double k_lin = std::max(law.normal_stiffness, law.shear_stiffness) * area;
+    const double k_rot = std::max(law.normal_stiffness * inertia, law.shear_stiffness * 2.0 * inertia);
+    const double omega = std::sqrt(std::max(k_lin / m_star, k_rot / i_star));
+    if (omega > omega_max) {
+      omega_max = omega;
+      worst = k;
+    }
+    if (heat_) {
+      conductance[i] += 2.0 * law.conductivity * r;
+      conductance[j] += 2.0 * law.conductivity * r;
+    }
+  }
+  if (omega_max * dt_ > 0.5) {
+    std::ostringstream s;
+    s << "unstable time step " << dt_ << " s for the bonds: bond " << worst << " (particles " << b.id_a[worst]
+      << " and " << b.id_b[worst] << ") oscillates with omega = " << omega_max << " rad/s; use a time step of at most "
+      << 0.5 / omega_max << " s (time_step or a smaller rayleigh_fraction)";
+    throw SimulationError(s.str());
+  }
+  for (size_t k = 0; k < conductance.size(); ++k) {
+    if (conductance[k] <= 0.0) continue;
+    const double capacity = scenario_.materials[p.material[k]].heat_capacity / p.inv_mass[k];
+    if (dt_ > capacity / conductance[k]) {
+      std::ostringstream s;
+      s << "unstable time step " << dt_ << " s for heat conduction: particle " << p.id[k] << " has a thermal time "
+        << capacity / conductance[k] << " s through its bonds (raise heat_capacity or lower the time step)";
+      throw SimulationError(s.str());
+    }
   }
 }
 
@@ -127,6 +298,7 @@ void Engine::step() {
   move_walls();
   update_neighbors();
   compute_forces();
+  if (heat_) heat_conduction();
   half_kick();
   state_.time += dt_;
   ++state_.step;
@@ -135,6 +307,7 @@ void Engine::step() {
 
 void Engine::compute_forces() {
   pair_forces();
+  bond_forces();
   gather_forces();
   wall_forces();
 }
@@ -143,7 +316,7 @@ void Engine::half_kick_and_drift() {
   ParticleArrays& p = state_.particles;
   const size_t n = p.size();
   const double h = 0.5 * dt_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(n >= kParallelMinimum)
   for (size_t k = 0; k < n; ++k) {
     p.velocity[k] += (h * p.inv_mass[k]) * p.force[k];
     p.angular_velocity[k] += (h * p.inv_inertia[k]) * p.torque[k];
@@ -155,7 +328,7 @@ void Engine::half_kick() {
   ParticleArrays& p = state_.particles;
   const size_t n = p.size();
   const double h = 0.5 * dt_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(n >= kParallelMinimum)
   for (size_t k = 0; k < n; ++k) {
     p.velocity[k] += (h * p.inv_mass[k]) * p.force[k];
     p.angular_velocity[k] += (h * p.inv_inertia[k]) * p.torque[k];
@@ -168,17 +341,49 @@ void Engine::move_walls() {
 }
 
 void Engine::update_neighbors() {
-  if (neighbors_.needs_rebuild(state_.particles)) neighbors_.rebuild(state_, scenario_.box_x, scenario_.box_y);
+  if (!neighbors_.needs_rebuild(state_.particles)) return;
+  neighbors_.rebuild(state_, scenario_.box_x, scenario_.box_y);
+  refresh_bonds();
 }
 
-// Hertz-Mindlin over the Verlet pairs (contact/hertz_mindlin.h).
-void Engine::pair_forces() {
+// After the particles were re-sorted: the bonds' current indices, their
+// wrapped image shift (w = s - image_a + image_b, neighbor_list.h) and the
+// per-particle bond incidence for the gather.
+void Engine::refresh_bonds() {
+  BondArrays& b = state_.bonds;
+  const ParticleArrays& p = state_.particles;
+  const size_t n = p.size(), m = b.size();
+  if (m == 0) return;
+  index_of_id_.resize(n);
+  for (size_t k = 0; k < n; ++k) index_of_id_[p.id[k]] = static_cast<uint32_t>(k);
+  bond_start_.assign(n + 1, 0);
+  for (size_t k = 0; k < m; ++k) {
+    b.i[k] = index_of_id_[b.id_a[k]];
+    b.j[k] = index_of_id_[b.id_b[k]];
+    b.shift[k] = {static_cast<int8_t>(b.image_shift[k][0] - p.image[b.i[k]][0] + p.image[b.j[k]][0]),
+                  static_cast<int8_t>(b.image_shift[k][1] - p.image[b.i[k]][1] + p.image[b.j[k]][1])};
+    ++bond_start_[b.i[k] + 1];
+    ++bond_start_[b.j[k] + 1];
+  }
+  for (size_t k = 0; k < n; ++k) bond_start_[k + 1] += bond_start_[k];
+  bond_incidence_.resize(bond_start_[n]);
+  bond_fill_.assign(bond_start_.begin(), bond_start_.end() - 1);
+  for (size_t k = 0; k < m; ++k) {
+    bond_incidence_[bond_fill_[b.i[k]]++] = static_cast<uint32_t>(k) << 1;
+    bond_incidence_[bond_fill_[b.j[k]]++] = (static_cast<uint32_t>(k) << 1) | 1u;
+  }
+}
+
+// The loop over the Verlet pairs; `evaluate_law(kinematics, law index,
+// history)` applies the law (contact/hertz_mindlin.h, contact/eepa.h).
+template <class Evaluate>
+void Engine::pair_loop(Evaluate&& evaluate_law) {
   const ParticleArrays& p = state_.particles;
   PairArrays& pairs = state_.pairs;
   const size_t m = pairs.size();
   const double lx = scenario_.box_x, ly = scenario_.box_y;
   double max_ratio = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : max_ratio)
+#pragma omp parallel for schedule(static) if(m >= kParallelMinimum) reduction(max : max_ratio)
   for (size_t k = 0; k < m; ++k) {
     const uint32_t i = pairs.i[k], j = pairs.j[k];
     const Vec3 d{p.position[j].x + pairs.shift[k][0] * lx - p.position[i].x,
@@ -188,7 +393,7 @@ void Engine::pair_forces() {
     const double r_sum = ri + rj;
     const double dist2 = norm2(d);
     if (dist2 >= r_sum * r_sum) {
-      pairs.history[k] = HertzMindlinHistory{};
+      pairs.history[k] = ContactHistory{};
       pairs.force_on_i[k] = Vec3{};
       pairs.torque_on_i[k] = Vec3{};
       pairs.torque_on_j[k] = Vec3{};
@@ -209,7 +414,7 @@ void Engine::pair_forces() {
     c.R_star = ri * rj / r_sum;
     c.m_star = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
     c.dt = dt_;
-    const ContactForce f = evaluate(c, params(p.material[i], p.material[j]), pairs.history[k]);
+    const ContactForce f = evaluate_law(c, law_index(p.material[i], p.material[j]), pairs.history[k]);
     pairs.force_on_i[k] = f.force_on_i;
     pairs.torque_on_i[k] = f.torque_on_i;
     pairs.torque_on_j[k] = f.torque_on_j;
@@ -220,13 +425,90 @@ void Engine::pair_forces() {
   max_overlap_ratio_ = max_ratio;
 }
 
+void Engine::pair_forces() {
+  if (single_law_ && law_kind_[0] == LawKind::eepa) {
+    pair_loop([this](const ContactKinematics& c, size_t law, ContactHistory& h) { return evaluate(c, eepa_[law], h); });
+  } else if (single_law_) {
+    pair_loop([this](const ContactKinematics& c, size_t law, ContactHistory& h) {
+      return evaluate(c, hertz_mindlin_[law], h);
+    });
+  } else {
+    pair_loop([this](const ContactKinematics& c, size_t law, ContactHistory& h) {
+      return law_kind_[law] == LawKind::eepa ? evaluate(c, eepa_[law], h) : evaluate(c, hertz_mindlin_[law], h);
+    });
+  }
+}
+
+// Bonds (bond/parallel_bond.h): forces per bond in parallel; breakage is
+// recorded afterwards in bond order, so the record is deterministic.
+void Engine::bond_forces() {
+  BondArrays& b = state_.bonds;
+  const ParticleArrays& p = state_.particles;
+  const size_t m = b.size();
+  if (m == 0) return;
+  const double lx = scenario_.box_x, ly = scenario_.box_y;
+  int any_broke = 0;
+#pragma omp parallel for schedule(static) if(m >= kParallelMinimum) reduction(| : any_broke)
+  for (size_t k = 0; k < m; ++k) {
+    if (!b.intact[k]) continue;
+    const uint32_t i = b.i[k], j = b.j[k];
+    const Vec3 d{p.position[j].x + b.shift[k][0] * lx - p.position[i].x,
+                 p.position[j].y + b.shift[k][1] * ly - p.position[i].y, p.position[j].z - p.position[i].z};
+    const double dist = norm(d);
+    BondKinematics kin;
+    kin.normal = d * (1.0 / dist);
+    kin.arm_i = dist * p.radius[i] / (p.radius[i] + p.radius[j]);
+    kin.arm_j = dist - kin.arm_i;
+    const Vec3 v_i = p.velocity[i] + cross(p.angular_velocity[i], kin.arm_i * kin.normal);
+    const Vec3 v_j = p.velocity[j] - cross(p.angular_velocity[j], kin.arm_j * kin.normal);
+    kin.velocity = v_j - v_i;
+    kin.relative_spin = p.angular_velocity[j] - p.angular_velocity[i];
+    kin.radius = b.radius[k];
+    kin.dt = dt_;
+    const BondResult r = evaluate_bond(kin, bond_laws_[b.law[k]], b.load[k]);
+    b.force_on_i[k] = r.force_on_i;
+    b.torque_on_i[k] = r.torque_on_i;
+    b.torque_on_j[k] = r.torque_on_j;
+    if (r.broke != BondBreak::none) {
+      // Keep the stresses in the (now useless) load slots for the record.
+      b.load[k].normal_force = r.sigma_n;
+      b.load[k].twist_moment = r.sigma_t;
+      b.intact[k] = 2 + static_cast<uint8_t>(r.broke);  // marked; recorded below
+      any_broke = 1;
+    }
+  }
+  if (!any_broke) return;
+  for (size_t k = 0; k < m; ++k) {
+    if (b.intact[k] < 2) continue;
+    BrokenBond rec;
+    rec.time = state_.time;
+    rec.step = state_.step;
+    rec.mode = static_cast<BondBreak>(b.intact[k] - 2);
+    rec.id_a = b.id_a[k];
+    rec.id_b = b.id_b[k];
+    rec.sigma_n = b.load[k].normal_force;
+    rec.sigma_t = b.load[k].twist_moment;
+    const Vec3 xa = p.unwrapped_position(b.i[k], lx, ly), xb = p.unwrapped_position(b.j[k], lx, ly);
+    const Vec3 xb_near = xb + Vec3{b.image_shift[k][0] * lx, b.image_shift[k][1] * ly, 0.0};
+    rec.position = 0.5 * (xa + xb_near);
+    state_.broken_bonds.push_back(rec);
+    b.intact[k] = 0;
+    b.load[k] = BondLoad{};
+    b.force_on_i[k] = Vec3{};
+    b.torque_on_i[k] = Vec3{};
+    b.torque_on_j[k] = Vec3{};
+  }
+}
+
 void Engine::gather_forces() {
   ParticleArrays& p = state_.particles;
   const PairArrays& pairs = state_.pairs;
+  const BondArrays& bonds = state_.bonds;
   const std::vector<uint32_t>& start = neighbors_.incidence_start();
   const std::vector<uint32_t>& entries = neighbors_.incidence();
+  const bool with_bonds = bonds.size() > 0;
   const size_t n = p.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(n >= kParallelMinimum)
   for (size_t k = 0; k < n; ++k) {
     Vec3 f, t;
     for (uint32_t e = start[k]; e < start[k + 1]; ++e) {
@@ -239,6 +521,17 @@ void Engine::gather_forces() {
         t += pairs.torque_on_j[pair];
       }
     }
+    if (with_bonds)
+      for (uint32_t e = bond_start_[k]; e < bond_start_[k + 1]; ++e) {
+        const uint32_t bond = bond_incidence_[e] >> 1;
+        if ((bond_incidence_[e] & 1u) == 0) {
+          f += bonds.force_on_i[bond];
+          t += bonds.torque_on_i[bond];
+        } else {
+          f -= bonds.force_on_i[bond];
+          t += bonds.torque_on_j[bond];
+        }
+      }
     p.force[k] = f;
     p.torque[k] = t;
   }
@@ -246,54 +539,120 @@ void Engine::gather_forces() {
 
 // Plane walls meet particles through the same law as a sphere of infinite
 // radius and mass: R* = r, m* = m.
-void Engine::wall_forces() {
+template <class Evaluate>
+void Engine::wall_loop(size_t w, Evaluate&& evaluate_law) {
   ParticleArrays& p = state_.particles;
   const size_t n = p.size();
+  const WallSpec& spec = scenario_.walls[w];
+  WallState& wall = state_.walls[w];
+  const double s = spec.normal_sign;
+  const Vec3 normal{0.0, 0.0, -s};
+  const Vec3 wall_velocity{0.0, 0.0, wall.velocity};
   double max_ratio = max_overlap_ratio_;
+#pragma omp parallel for schedule(static) if(n >= kParallelMinimum) reduction(max : max_ratio)
+  for (size_t k = 0; k < n; ++k) {
+    const double r = p.radius[k];
+    const double overlap = r - s * (p.position[k].z - wall.z);
+    if (overlap <= 0.0) {
+      wall.history[k] = ContactHistory{};
+      wall.force_on_particle[k] = Vec3{};
+      continue;
+    }
+    ContactKinematics c;
+    c.normal = normal;
+    c.overlap = overlap;
+    c.arm_i = r - 0.5 * overlap;
+    c.arm_j = 0.0;
+    c.velocity = wall_velocity - (p.velocity[k] + cross(p.angular_velocity[k], c.arm_i * normal));
+    c.spin = p.angular_velocity[k];
+    c.R_star = r;
+    c.m_star = 1.0 / p.inv_mass[k];
+    c.dt = dt_;
+    const ContactForce f = evaluate_law(c, law_index(p.material[k], spec.material), wall.history[k]);
+    p.force[k] += f.force_on_i;
+    p.torque[k] += f.torque_on_i;
+    wall.force_on_particle[k] = f.force_on_i;
+    max_ratio = std::max(max_ratio, overlap / r);
+  }
+  max_overlap_ratio_ = max_ratio;
+  const auto& fp = wall.force_on_particle;
+  wall.force = {-block_sum(n, block_scratch_, [&](size_t k) { return fp[k].x; }),
+                -block_sum(n, block_scratch_, [&](size_t k) { return fp[k].y; }),
+                -block_sum(n, block_scratch_, [&](size_t k) { return fp[k].z; })};
+}
+
+void Engine::wall_forces() {
+  for (size_t w = 0; w < scenario_.walls.size(); ++w)
+    wall_loop(w, [this](const ContactKinematics& c, size_t law, ContactHistory& h) {
+      return law_kind_[law] == LawKind::eepa ? evaluate(c, eepa_[law], h) : evaluate(c, hertz_mindlin_[law], h);
+    });
+}
+
+// Heat conduction through contacts, bonds and walls: explicit in time,
+// m c_p dT_i/dt = sum_j H_ij (T_j - T_i), with H from contact_conductance()
+// for a Hertz contact radius a = sqrt(R* delta), and for a bond of radius r_b
+// (its cross-section as the contact disc). Particles in a held set and walls
+// with a temperature stay at theirs.
+void Engine::heat_conduction() {
+  ParticleArrays& p = state_.particles;
+  PairArrays& pairs = state_.pairs;
+  BondArrays& bonds = state_.bonds;
+  const auto& mats = scenario_.materials;
+  const size_t m = pairs.size(), nb = bonds.size(), n = p.size();
+#pragma omp parallel for schedule(static) if(m >= kParallelMinimum)
+  for (size_t k = 0; k < m; ++k) {
+    if (pairs.overlap[k] <= 0.0) {
+      pairs.heat_flow[k] = 0.0;
+      continue;
+    }
+    const uint32_t i = pairs.i[k], j = pairs.j[k];
+    const double R_star = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
+    const double H = contact_conductance(mats[p.material[i]].conductivity, mats[p.material[j]].conductivity,
+                                         std::sqrt(R_star * pairs.overlap[k]));
+    pairs.heat_flow[k] = H * (p.temperature[j] - p.temperature[i]);
+  }
+  for (size_t k = 0; k < nb; ++k) {
+    const double kb = bond_laws_[bonds.law[k]].conductivity;
+    bonds.heat_flow[k] = bonds.intact[k] && kb > 0.0
+                             ? 2.0 * kb * bonds.radius[k] * (p.temperature[bonds.j[k]] - p.temperature[bonds.i[k]])
+                             : 0.0;
+  }
   for (size_t w = 0; w < scenario_.walls.size(); ++w) {
     const WallSpec& spec = scenario_.walls[w];
     WallState& wall = state_.walls[w];
-    const double s = spec.normal_sign;
-    const Vec3 normal{0.0, 0.0, -s};
-    const Vec3 wall_velocity{0.0, 0.0, wall.velocity};
-#pragma omp parallel for schedule(static) reduction(max : max_ratio)
     for (size_t k = 0; k < n; ++k) {
-      const double r = p.radius[k];
-      const double overlap = r - s * (p.position[k].z - wall.z);
-      if (overlap <= 0.0) {
-        wall.history[k] = HertzMindlinHistory{};
-        wall.force_on_particle[k] = Vec3{};
-        continue;
-      }
-      ContactKinematics c;
-      c.normal = normal;
-      c.overlap = overlap;
-      c.arm_i = r - 0.5 * overlap;
-      c.arm_j = 0.0;
-      c.velocity = wall_velocity - (p.velocity[k] + cross(p.angular_velocity[k], c.arm_i * normal));
-      c.spin = p.angular_velocity[k];
-      c.R_star = r;
-      c.m_star = 1.0 / p.inv_mass[k];
-      c.dt = dt_;
-      const ContactForce f = evaluate(c, params(p.material[k], spec.material), wall.history[k]);
-      p.force[k] += f.force_on_i;
-      p.torque[k] += f.torque_on_i;
-      wall.force_on_particle[k] = f.force_on_i;
-      max_ratio = std::max(max_ratio, overlap / r);
+      const double overlap = p.radius[k] - spec.normal_sign * (p.position[k].z - wall.z);
+      double q = 0.0;
+      if (spec.temperature >= 0.0 && overlap > 0.0)
+        q = contact_conductance(mats[p.material[k]].conductivity, mats[spec.material].conductivity,
+                                std::sqrt(p.radius[k] * overlap)) *
+            (spec.temperature - p.temperature[k]);
+      wall.heat_on_particle[k] = q;
     }
-    const auto& fp = wall.force_on_particle;
-    wall.force = {-block_sum(n, block_scratch_, [&](size_t k) { return fp[k].x; }),
-                  -block_sum(n, block_scratch_, [&](size_t k) { return fp[k].y; }),
-                  -block_sum(n, block_scratch_, [&](size_t k) { return fp[k].z; })};
+    wall.heat_flow = -block_sum(n, block_scratch_, [&](size_t k) { return wall.heat_on_particle[k]; });
   }
-  max_overlap_ratio_ = max_ratio;
+  const std::vector<uint32_t>& start = neighbors_.incidence_start();
+  const std::vector<uint32_t>& entries = neighbors_.incidence();
+#pragma omp parallel for schedule(static) if(n >= kParallelMinimum)
+  for (size_t k = 0; k < n; ++k) {
+    if (p.temperature_held[k]) continue;
+    double q = 0.0;
+    for (uint32_t e = start[k]; e < start[k + 1]; ++e)
+      q += (entries[e] & 1u) ? -pairs.heat_flow[entries[e] >> 1] : pairs.heat_flow[entries[e] >> 1];
+    if (nb)
+      for (uint32_t e = bond_start_[k]; e < bond_start_[k + 1]; ++e)
+        q += (bond_incidence_[e] & 1u) ? -bonds.heat_flow[bond_incidence_[e] >> 1]
+                                       : bonds.heat_flow[bond_incidence_[e] >> 1];
+    for (const WallState& wall : state_.walls) q += wall.heat_on_particle[k];
+    p.temperature[k] += dt_ * q * p.inv_mass[k] / mats[p.material[k]].heat_capacity;
+  }
 }
 
 void Engine::check_state() const {
   const ParticleArrays& p = state_.particles;
   const size_t n = p.size();
   bool finite = true;
-#pragma omp parallel for schedule(static) reduction(&& : finite)
+#pragma omp parallel for schedule(static) if(n >= kParallelMinimum) reduction(&& : finite)
   for (size_t k = 0; k < n; ++k) {
     const Vec3& x = p.position[k];
     const Vec3& v = p.velocity[k];
@@ -323,11 +682,12 @@ Diagnostics Engine::diagnostics() const {
   d.kinetic_energy = block_sum(p.size(), scratch, [&](size_t k) {
     return 0.5 * norm2(p.velocity[k]) / p.inv_mass[k] + 0.5 * norm2(p.angular_velocity[k]) / p.inv_inertia[k];
   });
+  // Elastic energy of the Hertz springs (for EEPA contacts it is not defined).
   d.elastic_energy = block_sum(pairs.size(), scratch, [&](size_t k) {
-    if (pairs.overlap[k] <= 0.0) return 0.0;
+    const size_t law = law_index(p.material[pairs.i[k]], p.material[pairs.j[k]]);
+    if (pairs.overlap[k] <= 0.0 || law_kind_[law] != LawKind::hertz_mindlin) return 0.0;
     const double ri = p.radius[pairs.i[k]], rj = p.radius[pairs.j[k]];
-    return hertz_elastic_energy(params(p.material[pairs.i[k]], p.material[pairs.j[k]]).E_star,
-                                ri * rj / (ri + rj), pairs.overlap[k]);
+    return hertz_elastic_energy(hertz_mindlin_[law].E_star, ri * rj / (ri + rj), pairs.overlap[k]);
   });
   for (size_t k = 0; k < pairs.size(); ++k) {
     if (pairs.overlap[k] <= 0.0) continue;
@@ -344,8 +704,34 @@ Diagnostics Engine::diagnostics() const {
       ++d.wall_contact_count;
       d.max_overlap = std::max(d.max_overlap, overlap);
       d.max_normal_force = std::max(d.max_normal_force, std::abs(wall.force_on_particle[k].z));
-      d.elastic_energy += hertz_elastic_energy(params(p.material[k], spec.material).E_star, p.radius[k], overlap);
+      const size_t law = law_index(p.material[k], spec.material);
+      if (law_kind_[law] == LawKind::hertz_mindlin)
+        d.elastic_energy += hertz_elastic_energy(hertz_mindlin_[law].E_star, p.radius[k], overlap);
     }
+  }
+  // Elastic energy held by the bonds: F^2 / 2k per degree of freedom.
+  const BondArrays& bonds = state_.bonds;
+  for (size_t k = 0; k < bonds.size(); ++k) {
+    if (!bonds.intact[k]) continue;
+    const BondParams& law = bond_laws_[bonds.law[k]];
+    const double r = bonds.radius[k];
+    const double area = std::numbers::pi * r * r, inertia = 0.25 * std::numbers::pi * r * r * r * r;
+    const BondLoad& l = bonds.load[k];
+    d.elastic_energy += 0.5 * l.normal_force * l.normal_force / (law.normal_stiffness * area) +
+                        0.5 * norm2(l.shear_force) / (law.shear_stiffness * area) +
+                        0.5 * l.twist_moment * l.twist_moment / (law.shear_stiffness * 2.0 * inertia) +
+                        0.5 * norm2(l.bending_moment) / (law.normal_stiffness * inertia);
+  }
+  d.bonds_intact = static_cast<int64_t>(state_.bonds.intact_count());
+  d.bonds_broken = static_cast<int64_t>(state_.broken_bonds.size());
+  if (heat_ && p.size() > 0) {
+    const double n = static_cast<double>(p.size());
+    d.temperature_mean = block_sum(p.size(), scratch, [&](size_t k) { return p.temperature[k]; }) / n;
+    const double var = block_sum(p.size(), scratch, [&](size_t k) {
+                         const double t = p.temperature[k] - d.temperature_mean;
+                         return t * t;
+                       }) / n;
+    d.temperature_std = std::sqrt(var);
   }
   return d;
 }

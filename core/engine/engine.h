@@ -1,7 +1,11 @@
 // The engine: one step is a fixed sequence of named stages under a thin
 // orchestrator (step()):
 //   half kick and drift -> walls move -> neighbour update -> pair forces ->
-//   wall forces -> gather -> half kick -> between-step checks.
+//   bond forces -> gather -> wall forces -> heat conduction -> half kick ->
+//   between-step checks.
+// The contact law of each pair of materials is chosen at set-up; when one law
+// serves every pair the pair loop is instantiated for it alone, otherwise it
+// switches on a per-material-pair kind (no virtual call per contact).
 // Velocity Verlet for translation and rotation (spheres: I = 2/5 m r^2).
 // Forces are computed once per pair and gathered per particle in a fixed
 // order, so results are bit-identical for any number of OpenMP threads, and
@@ -12,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "core/bond/parallel_bond.h"
+#include "core/contact/eepa.h"
 #include "core/contact/hertz_mindlin.h"
 #include "core/io/scenario.h"
 #include "core/model/state.h"
@@ -31,6 +37,8 @@ struct Diagnostics {
   int64_t wall_contact_count = 0;
   double max_overlap = 0.0;         // m, pairs and walls
   double max_normal_force = 0.0;    // N, pairs and walls
+  int64_t bonds_intact = 0, bonds_broken = 0;
+  double temperature_mean = 0.0, temperature_std = 0.0;  // K, heat conduction only
 };
 
 class Engine {
@@ -63,20 +71,41 @@ class Engine {
   NeighborList neighbors_;
   double dt_ = 0.0;
   size_t n_materials_ = 0;
-  std::vector<HertzMindlinParams> pair_params_;  // [a * n_materials + b]
+  // Contact laws per pair of materials, [a * n_materials + b].
+  enum class LawKind : uint8_t { hertz_mindlin, eepa };
+  std::vector<LawKind> law_kind_;
+  std::vector<HertzMindlinParams> hertz_mindlin_;
+  std::vector<EepaParams> eepa_;
+  bool single_law_ = true;
+  std::vector<BondParams> bond_laws_;       // [a * n_materials + b]
+  std::vector<uint8_t> bond_law_defined_;
   std::vector<double> block_scratch_;
+  std::vector<uint32_t> index_of_id_;
+  std::vector<uint32_t> bond_start_, bond_incidence_, bond_fill_;
   double max_overlap_ratio_ = 0.0;  // largest overlap / smaller radius of the last force pass
+  bool heat_ = false;
 
-  const HertzMindlinParams& params(int a, int b) const { return pair_params_[a * n_materials_ + b]; }
+  size_t law_index(int a, int b) const { return static_cast<size_t>(a) * n_materials_ + b; }
   void derive_contact_tables();
   void initialise_particles();
+  void initialise_bonds();
+  void initialise_heat();
+  void check_stiff_time_step() const;
+
+  template <class Evaluate>
+  void pair_loop(Evaluate&& evaluate_law);
+  template <class Evaluate>
+  void wall_loop(size_t w, Evaluate&& evaluate_law);
 
   void half_kick_and_drift();
   void move_walls();
   void update_neighbors();
+  void refresh_bonds();
   void pair_forces();
+  void bond_forces();
   void wall_forces();
   void gather_forces();
+  void heat_conduction();
   void half_kick();
   void check_state() const;
   void compute_forces();

@@ -14,9 +14,7 @@ double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) *
 }  // namespace
 
 std::vector<ParticleInit> insert_randomly(const InsertionSpec& spec, double box_x, double box_y, uint64_t seed) {
-  std::mt19937_64 rng(seed);
   // Exact composition: floor of each class, the rest to the largest fraction.
-  std::vector<double> radii;
   std::vector<int64_t> counts(spec.diameters.size());
   int64_t assigned = 0;
   for (size_t c = 0; c < counts.size(); ++c) {
@@ -25,31 +23,47 @@ std::vector<ParticleInit> insert_randomly(const InsertionSpec& spec, double box_
   }
   counts[std::max_element(spec.number_fractions.begin(), spec.number_fractions.end()) -
          spec.number_fractions.begin()] += spec.count - assigned;
+  std::vector<ParticleInit> spheres;
   for (size_t c = 0; c < counts.size(); ++c)
-    for (int64_t k = 0; k < counts[c]; ++k) radii.push_back(0.5 * spec.diameters[c]);
-  // Largest first: they are the hardest to place.
-  std::sort(radii.begin(), radii.end(), std::greater<>());
+    for (int64_t k = 0; k < counts[c]; ++k) {
+      ParticleInit p;
+      p.radius = 0.5 * spec.diameters[c];
+      p.material = spec.material;
+      spheres.push_back(p);
+    }
+  return place_spheres(std::move(spheres), spec.z_min, spec.z_max, spec.min_gap, spec.max_attempts, box_x, box_y,
+                       seed);
+}
 
-  const double r_max = radii.empty() ? 0.0 : radii.front();
-  const double cell = 2.0 * r_max + spec.min_gap;
+std::vector<ParticleInit> place_spheres(std::vector<ParticleInit> spheres, double z_min, double z_max,
+                                        double min_gap, int max_attempts, double box_x, double box_y,
+                                        uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  // Largest first: they are the hardest to place.
+  std::stable_sort(spheres.begin(), spheres.end(),
+                   [](const ParticleInit& a, const ParticleInit& b) { return a.radius > b.radius; });
+
+  const double r_max = spheres.empty() ? 0.0 : spheres.front().radius;
+  const double cell = 2.0 * r_max + min_gap;
   const int nx = std::max(1, static_cast<int>(box_x / cell));
   const int ny = std::max(1, static_cast<int>(box_y / cell));
-  const int nz = std::max(1, static_cast<int>((spec.z_max - spec.z_min) / cell) + 1);
+  const int nz = std::max(1, static_cast<int>((z_max - z_min) / cell) + 1);
   const double hx = box_x / nx, hy = box_y / ny;
   std::vector<std::vector<uint32_t>> grid(static_cast<size_t>(nx) * ny * nz);
   auto cell_of = [&](const Vec3& x, int& cx, int& cy, int& cz) {
     cx = std::min(nx - 1, static_cast<int>(x.x / hx));
     cy = std::min(ny - 1, static_cast<int>(x.y / hy));
-    cz = std::clamp(static_cast<int>((x.z - spec.z_min) / cell), 0, nz - 1);
+    cz = std::clamp(static_cast<int>((x.z - z_min) / cell), 0, nz - 1);
   };
 
   std::vector<ParticleInit> out;
-  out.reserve(radii.size());
-  for (double r : radii) {
-    const double lo = spec.z_min + r + spec.min_gap, hi = spec.z_max - r - spec.min_gap;
+  out.reserve(spheres.size());
+  for (const ParticleInit& sphere : spheres) {
+    const double r = sphere.radius;
+    const double lo = z_min + r + min_gap, hi = z_max - r - min_gap;
     if (hi < lo) throw std::runtime_error("a sphere of radius " + std::to_string(r) + " m does not fit in the slab height");
     bool placed = false;
-    for (int attempt = 0; attempt < spec.max_attempts && !placed; ++attempt) {
+    for (int attempt = 0; attempt < max_attempts && !placed; ++attempt) {
       const Vec3 x{uniform(rng) * box_x, uniform(rng) * box_y, lo + uniform(rng) * (hi - lo)};
       int cx, cy, cz;
       cell_of(x, cx, cy, cz);
@@ -64,23 +78,21 @@ std::vector<ParticleInit> insert_randomly(const InsertionSpec& spec, double box_
               Vec3 d = out[other].position - x;
               d.x -= box_x * std::round(d.x / box_x);
               d.y -= box_y * std::round(d.y / box_y);
-              const double reach = r + out[other].radius + spec.min_gap;
+              const double reach = r + out[other].radius + min_gap;
               if (norm2(d) < reach * reach) { free = false; break; }
             }
           }
       }
       if (!free) continue;
-      ParticleInit p;
+      ParticleInit p = sphere;
       p.position = x;
-      p.radius = r;
-      p.material = spec.material;
       grid[(static_cast<size_t>(cz) * ny + cy) * nx + cx].push_back(static_cast<uint32_t>(out.size()));
       out.push_back(p);
       placed = true;
     }
     if (!placed)
       throw std::runtime_error("random insertion: no free place for particle " + std::to_string(out.size() + 1) + " of " +
-                               std::to_string(radii.size()) + " after " + std::to_string(spec.max_attempts) +
+                               std::to_string(spheres.size()) + " after " + std::to_string(max_attempts) +
                                " attempts; the slab is too full (lower the count or raise the height)");
   }
   return out;

@@ -23,4 +23,11 @@ struct InsertionSpec {
 // Throws std::runtime_error when the spheres do not fit (the slab is too full).
 std::vector<ParticleInit> insert_randomly(const InsertionSpec& spec, double box_x, double box_y, uint64_t seed);
 
+// Places the given spheres (radius and material set, position ignored), largest
+// first, at random without contact in the slab; the same spheres and seed give
+// the same places. Throws std::runtime_error when they do not fit.
+std::vector<ParticleInit> place_spheres(std::vector<ParticleInit> spheres, double z_min, double z_max,
+                                        double min_gap, int max_attempts, double box_x, double box_y,
+                                        uint64_t seed);
+
 }  // namespace caldem

@@ -96,6 +96,47 @@ std::vector<ParticleRecord> read_particle_csv(const std::string& file, double le
   return out;
 }
 
+std::vector<BondRecord> read_bond_csv(const std::string& file, double length_unit) {
+  std::ifstream in(file);
+  if (!in) throw ScenarioError(file, 0, 0, "", "cannot open the bond file");
+  std::string line;
+  int line_no = 0;
+  std::vector<std::string> header;
+  while (header.empty() && std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line[0] != '#') header = split_csv(line);
+  }
+  int ca = -1, cb = -1, cr = -1;
+  for (size_t k = 0; k < header.size(); ++k) {
+    std::string h = lower(header[k]);
+    h = h.substr(0, h.find(' '));
+    const int col = static_cast<int>(k);
+    if (h == "id_a" || h == "a" || h == "i") ca = col;
+    else if (h == "id_b" || h == "b" || h == "j") cb = col;
+    else if (h == "radius" || h == "bond_radius") cr = col;
+  }
+  if (ca < 0 || cb < 0 || cr < 0)
+    throw ScenarioError(file, line_no, 0, "header", "needs columns id_a, id_b and radius");
+  std::vector<BondRecord> out;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty() || line[0] == '#') continue;
+    const std::vector<std::string> cells = split_csv(line);
+    const int need = std::max({ca, cb, cr});
+    if (static_cast<int>(cells.size()) <= need) throw ScenarioError(file, line_no, 0, "row", "missing values");
+    BondRecord r;
+    const double a = to_number(cells[ca], file, line_no, "id_a"), b = to_number(cells[cb], file, line_no, "id_b");
+    if (a < 0 || b < 0 || a != std::floor(a) || b != std::floor(b))
+      throw ScenarioError(file, line_no, 0, "id_a", "ids must be whole numbers >= 0");
+    r.a = static_cast<uint32_t>(a);
+    r.b = static_cast<uint32_t>(b);
+    r.radius = to_number(cells[cr], file, line_no, "radius") * length_unit;
+    if (!(r.radius > 0.0)) throw ScenarioError(file, line_no, 0, "radius", "must be > 0");
+    out.push_back(r);
+  }
+  return out;
+}
+
 LammpsData read_lammps_data(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw ScenarioError(file, 0, 0, "", "cannot open the LAMMPS data file");

@@ -3,6 +3,7 @@
 // such as the peer benchmark's packings. Errors name the file and line.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -27,5 +28,14 @@ struct LammpsData {
 };
 
 LammpsData read_lammps_data(const std::string& file);
+
+struct BondRecord {
+  uint32_t a = 0, b = 0;  // particle rows, from 0
+  double radius = 0.0;    // m
+};
+
+// CSV with a header row naming the ends (id_a/id_b, a/b or i/j) and the bond
+// radius (radius or bond_radius, with an optional " [m]" unit suffix).
+std::vector<BondRecord> read_bond_csv(const std::string& file, double length_unit);
 
 }  // namespace caldem

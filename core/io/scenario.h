@@ -5,10 +5,13 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/generate/recipe.h"
 #include "core/math/vec3.h"
+#include "core/io/render_spec.h"
 #include "core/model/material.h"
 
 namespace caldem {
@@ -42,6 +45,7 @@ struct WallSpec {
   int material = 0;
   int normal_sign = +1;  // +1: particles live above the wall, -1: below
   std::vector<WallStage> stages;
+  double temperature = -1.0;  // K, held fixed for heat conduction; < 0: adiabatic
 };
 
 // Parameters of one contact law for one pair of materials, by name, in SI.
@@ -51,6 +55,27 @@ struct ContactSpec {
   int material_b = 0;
   std::string model;
   std::map<std::string, double> params;
+  std::string bond_model;  // empty: bonds of this pair carry no load
+  std::map<std::string, double> bond_params;
+};
+
+// A solid bond between two particles (by index in Scenario::particles) with
+// its radius; created load-free at the start (bond/parallel_bond.h).
+struct BondInit {
+  uint32_t a = 0, b = 0;
+  double radius = 0.0;  // m
+};
+
+// Heat conduction through contacts and bonds (engine/heat.h).
+struct ThermalSpec {
+  bool enabled = false;
+  double initial_temperature = 300.0;  // K
+  struct Fixed {
+    double temperature = 0.0;                  // K
+    double x_min = -1e300, x_max = 1e300;      // the region whose particles are held, m
+    double z_min = -1e300, z_max = 1e300;
+  };
+  std::vector<Fixed> fixed;
 };
 
 struct TimeStepSpec {
@@ -80,13 +105,17 @@ struct Scenario {
   std::vector<Material> materials;
   double box_x = 0.0, box_y = 0.0;  // periodic lengths, m
   std::vector<ParticleInit> particles;
+  std::vector<BondInit> bonds;
+  ThermalSpec thermal;
   std::vector<WallSpec> walls;
   std::vector<ContactSpec> contacts;
   TimeStepSpec time_step;
   RunSpec run;
   OutputSpec output;
   CheckSpec checks;
+  RenderSpec render;  // snapshots, plots and ParaView files (render_spec.h)
   double neighbor_skin = 0.0;  // m; 0 means a quarter of the smallest diameter
+  std::optional<ElectrodeRecipe> electrode;  // a virtual electrode to generate (generate/recipe.h)
 
   int material_index(const std::string& name) const;  // -1 when unknown
   const ContactSpec* contact_for(int material_a, int material_b) const;

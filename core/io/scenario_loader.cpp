@@ -8,7 +8,9 @@
 #include "core/contact/registry.h"
 #include "core/generate/random_insertion.h"
 #include "core/engine/time_step.h"
+#include "core/io/electrode_loader.h"
 #include "core/io/particle_files.h"
+#include "core/io/render_spec.h"
 #include "core/io/yaml_reader.h"
 
 namespace caldem {
@@ -43,7 +45,7 @@ int material_of(const Scenario& s, const YamlField& f) {
 
 void read_materials(const YamlField& root, Scenario& s) {
   for (const auto& [name, f] : root.at("materials").entries()) {
-    f.allow_only({"density", "youngs_modulus", "poisson_ratio"});
+    f.allow_only({"density", "youngs_modulus", "poisson_ratio", "heat_capacity", "conductivity"});
     Material m;
     m.name = name;
     m.density = f.at("density").quantity(dim::density, 0.0);
@@ -51,6 +53,8 @@ void read_materials(const YamlField& root, Scenario& s) {
     const YamlField nu = f.at("poisson_ratio");
     m.poisson_ratio = nu.quantity(dim::none);
     if (!(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5)) nu.fail("must be in (-1, 0.5)");
+    if (auto c = f.find("heat_capacity")) m.heat_capacity = c->quantity(dim::specific_heat, 0.0);
+    if (auto k = f.find("conductivity")) m.conductivity = k->quantity(dim::conductivity, 0.0);
     s.materials.push_back(m);
   }
   if (s.materials.empty()) root.at("materials").fail("define at least one material");
@@ -192,7 +196,7 @@ void read_walls(const YamlField& root, Scenario& s) {
   auto walls = root.find("walls");
   if (!walls) return;
   for (const YamlField& w : walls->items()) {
-    w.allow_only({"name", "z", "material", "facing", "motion"});
+    w.allow_only({"name", "z", "material", "facing", "motion", "temperature"});
     WallSpec spec;
     spec.name = w.at("name").text();
     spec.z = w.at("z").quantity(dim::length);
@@ -202,10 +206,35 @@ void read_walls(const YamlField& root, Scenario& s) {
     if (dir == "up") spec.normal_sign = +1;
     else if (dir == "down") spec.normal_sign = -1;
     else facing.fail("must be 'up' (particles above, like the collector) or 'down' (a plate)");
+    if (auto t = w.find("temperature")) spec.temperature = t->quantity(dim::temperature, 0.0);
     if (auto motion = w.find("motion"))
       for (const YamlField& st : motion->items()) spec.stages.push_back(read_stage(st));
     s.walls.push_back(spec);
   }
+}
+
+// A model's parameters from a map, checked against its registry entry; the
+// keys in `skip` belong to the caller. Missing parameters take their defaults.
+std::map<std::string, double> read_model_params(const YamlField& f, const ContactModelDesc& desc,
+                                                std::initializer_list<const char*> skip) {
+  std::map<std::string, double> params;
+  for (const auto& [key, value] : f.entries()) {
+    bool skipped = false;
+    for (const char* k : skip) skipped = skipped || key == k;
+    if (skipped) continue;
+    const ParamDesc* p = nullptr;
+    for (const ParamDesc& d : desc.params)
+      if (d.name == key) p = &d;
+    if (!p) {
+      std::string known;
+      for (const ParamDesc& d : desc.params) known += (known.empty() ? "" : ", ") + d.name;
+      value.fail("unknown parameter '" + key + "' of model " + desc.name + " (known: " + known + ")");
+    }
+    const double v = value.quantity(p->dimension);
+    if (const std::string why = p->check(v); !why.empty()) value.fail(why);
+    params[key] = v;
+  }
+  return with_defaults(desc, params);
 }
 
 void read_contacts(const YamlField& root, Scenario& s) {
@@ -225,20 +254,18 @@ void read_contacts(const YamlField& root, Scenario& s) {
     }
     ContactSpec spec;
     spec.model = model;
-    for (const auto& [key, value] : c.entries()) {
-      if (key == "between" || key == "model") continue;
-      const ParamDesc* p = nullptr;
-      for (const ParamDesc& d : desc->params) if (d.name == key) p = &d;
-      if (!p) {
+    spec.params = read_model_params(c, *desc, {"between", "model", "bond"});
+    if (auto bond = c.find("bond")) {
+      const YamlField bond_model = bond->at("model");
+      const ContactModelDesc* bdesc = find_bond_model(bond_model.text());
+      if (!bdesc) {
         std::string known;
-        for (const ParamDesc& d : desc->params) known += (known.empty() ? "" : ", ") + d.name;
-        value.fail("unknown parameter '" + key + "' of model " + model + " (known: " + known + ")");
+        for (const ContactModelDesc& m : bond_models()) known += (known.empty() ? "" : ", ") + m.name;
+        bond_model.fail("unknown bond model '" + bond_model.text() + "' (known: " + known + ")");
       }
-      const double v = value.quantity(p->dimension);
-      if (const std::string why = p->check(v); !why.empty()) value.fail(why);
-      spec.params[key] = v;
+      spec.bond_model = bdesc->name;
+      spec.bond_params = read_model_params(*bond, *bdesc, {"model"});
     }
-    spec.params = with_defaults(*desc, spec.params);
     const bool any = pair[0].text() == "*" || pair[1].text() == "*";
     if (any) {
       if (pair[0].text() != "*" || pair[1].text() != "*") between.fail("use [\"*\", \"*\"] for a default");
@@ -316,6 +343,46 @@ void read_time_and_run(const YamlField& root, Scenario& s) {
   }
 }
 
+// Bonds between particles: a CSV with the two ends (ids = row numbers of the
+// particle list, from 0) and the bond radius, as `caldem generate` writes it.
+void read_bonds(const YamlField& root, const LoadContext& ctx, Scenario& s) {
+  auto f = root.find("bonds");
+  if (!f) return;
+  f->allow_only({"csv", "length_unit"});
+  const YamlField csv = f->at("csv");
+  const std::string file = ctx.resolve(csv.text());
+  if (!fs::exists(file)) csv.fail("bond file not found: " + file);
+  const double unit = f->quantity_or("length_unit", dim::length, 1.0);
+  for (const BondRecord& r : read_bond_csv(file, unit)) {
+    if (r.a >= s.particles.size() || r.b >= s.particles.size())
+      csv.fail("bond file " + file + " joins particle " + std::to_string(std::max(r.a, r.b)) + ", but there are only " +
+               std::to_string(s.particles.size()));
+    s.bonds.push_back({r.a, r.b, r.radius});
+  }
+}
+
+void read_thermal(const YamlField& root, Scenario& s) {
+  auto f = root.find("thermal");
+  if (!f) return;
+  f->allow_only({"initial_temperature", "fixed"});
+  s.thermal.enabled = true;
+  s.thermal.initial_temperature = f->quantity_or("initial_temperature", dim::temperature, 300.0);
+  if (auto fixed = f->find("fixed"))
+    for (const YamlField& item : fixed->items()) {
+      item.allow_only({"temperature", "x_min", "x_max", "z_min", "z_max"});
+      ThermalSpec::Fixed fx;
+      fx.temperature = item.at("temperature").quantity(dim::temperature, 0.0);
+      fx.x_min = item.quantity_or("x_min", dim::length, fx.x_min);
+      fx.x_max = item.quantity_or("x_max", dim::length, fx.x_max);
+      fx.z_min = item.quantity_or("z_min", dim::length, fx.z_min);
+      fx.z_max = item.quantity_or("z_max", dim::length, fx.z_max);
+      s.thermal.fixed.push_back(fx);
+    }
+  for (const ParticleInit& p : s.particles)
+    if (!(s.materials[p.material].heat_capacity > 0.0 && s.materials[p.material].conductivity > 0.0))
+      f->fail("heat conduction needs heat_capacity and conductivity for material " + s.materials[p.material].name);
+}
+
 void check_time_step(const YamlField& root, const Scenario& s) {
   if (s.time_step.fixed <= 0.0 || s.particles.empty()) return;
   const double t_r = smallest_rayleigh_time(s);
@@ -329,7 +396,7 @@ void check_time_step(const YamlField& root, const Scenario& s) {
 
 Scenario load(const YamlField& root, const LoadContext& ctx) {
   root.allow_only({"caldem", "name", "seed", "materials", "box", "particles", "walls", "contacts",
-                   "time_step", "run", "output", "neighbor", "checks"});
+                   "time_step", "run", "output", "neighbor", "checks", "bonds", "thermal", "render", "electrode"});
   Scenario s;
   s.source_file = root.file();
   const YamlField version = root.at("caldem");
@@ -345,14 +412,18 @@ Scenario load(const YamlField& root, const LoadContext& ctx) {
     s.box_x = box->at("x").quantity(dim::length, 0.0);
     s.box_y = box->at("y").quantity(dim::length, 0.0);
   }
+  if (auto e = root.find("electrode")) s.electrode = read_electrode(*e, s, ctx.base_dir);
   bool box_from_file = false;
-  read_particles(root, ctx, s, box_from_file);
+  if (!s.electrode || root.has("particles")) read_particles(root, ctx, s, box_from_file);
   if (s.box_x <= 0.0) root.fail("missing required key 'box' (x and y of the periodic cell)");
   read_walls(root, s);
   read_contacts(root, s);
   check_contacts_cover(root, s);
+  read_bonds(root, ctx, s);
+  read_thermal(root, s);
   read_time_and_run(root, s);
   check_time_step(root, s);
+  if (auto r = root.find("render")) s.render = read_render_spec(*r, s.output.every);
   return s;
 }
 

@@ -1,3 +1,4 @@
+#include "core/engine/parallel.h"
 #include "core/model/state.h"
 
 namespace caldem {
@@ -15,15 +16,18 @@ void ParticleArrays::resize(size_t n) {
   force.resize(n);
   torque.resize(n);
   start_position.resize(n);
+  temperature.resize(n);
+  temperature_held.resize(n);
 }
 
 namespace {
 // new[k] = old[order[k]], through a scratch vector that keeps its capacity.
 template <class T>
 void apply_order(std::vector<T>& v, const std::vector<uint32_t>& order, std::vector<T>& scratch) {
+  if (v.empty()) return;  // an optional array that is off
   scratch.resize(v.size());
   const size_t n = order.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(n >= kParallelMinimum)
   for (size_t k = 0; k < n; ++k) scratch[k] = v[order[k]];
   v.swap(scratch);
 }
@@ -42,12 +46,21 @@ void ParticleArrays::permute(const std::vector<uint32_t>& order) {
   apply_order(force, order, scratch_vec3_);
   apply_order(torque, order, scratch_vec3_);
   apply_order(start_position, order, scratch_vec3_);
+  apply_order(temperature, order, scratch_double_);
+  apply_order(temperature_held, order, scratch_u8_);
+}
+
+size_t BondArrays::intact_count() const {
+  size_t n = 0;
+  for (uint8_t v : intact) n += v;
+  return n;
 }
 
 void State::permute_particles(const std::vector<uint32_t>& order) {
   particles.permute(order);
   for (WallState& w : walls) {
     apply_order(w.history, order, scratch_history_);
+    apply_order(w.heat_on_particle, order, scratch_double_);
     // force_on_particle is rewritten every step; only its size matters.
   }
 }
@@ -62,6 +75,7 @@ void PairArrays::resize(size_t n) {
   torque_on_j.resize(n);
   overlap.resize(n);
   normal_force.resize(n);
+  heat_flow.resize(with_heat ? n : 0);
 }
 
 }  // namespace caldem

@@ -12,7 +12,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/contact/hertz_mindlin.h"
+#include "core/bond/parallel_bond.h"
+#include "core/contact/contact_types.h"
 #include "core/math/vec3.h"
 
 namespace caldem {
@@ -26,6 +27,8 @@ struct ParticleArrays {
   std::vector<Vec3> velocity, angular_velocity;
   std::vector<Vec3> force, torque;
   std::vector<Vec3> start_position;    // unwrapped position at t = 0, for displacements
+  std::vector<double> temperature;     // K (heat conduction; 0 when off)
+  std::vector<uint8_t> temperature_held;  // 1 + index of the ThermalSpec::fixed entry, or 0
 
   size_t size() const { return id.size(); }
   void resize(size_t n);
@@ -42,19 +45,49 @@ struct ParticleArrays {
   std::vector<double> scratch_double_;
   std::vector<Vec3> scratch_vec3_;
   std::vector<std::array<int32_t, 2>> scratch_image_;
+  std::vector<uint8_t> scratch_u8_;
 };
 
 // The Verlet pair list with per-contact history and per-pair results.
 struct PairArrays {
   std::vector<uint32_t> i, j;            // particle indices, id[i] < id[j]
   std::vector<std::array<int8_t, 2>> shift;  // image of j relative to i, in box lengths
-  std::vector<HertzMindlinHistory> history;
+  std::vector<ContactHistory> history;
   // Results of the last force evaluation, gathered per particle afterwards.
   std::vector<Vec3> force_on_i, torque_on_i, torque_on_j;
   std::vector<double> overlap, normal_force;
+  std::vector<double> heat_flow;  // W into i (out of j); sized only with_heat
+  bool with_heat = false;
 
   size_t size() const { return i.size(); }
   void resize(size_t n);
+};
+
+// Solid bonds (bond/parallel_bond.h). Ends are stored by id; the indices and
+// the wrapped image shift are refreshed at every neighbour rebuild.
+struct BondArrays {
+  std::vector<uint32_t> id_a, id_b;
+  std::vector<uint32_t> i, j;                      // current indices of id_a, id_b
+  std::vector<std::array<int32_t, 2>> image_shift; // image of b relative to a, unwrapped (constant)
+  std::vector<std::array<int8_t, 2>> shift;        // the same in wrapped coordinates, now
+  std::vector<double> radius;
+  std::vector<uint16_t> law;                        // index into the engine's bond laws
+  std::vector<uint8_t> intact;
+  std::vector<BondLoad> load;
+  std::vector<Vec3> force_on_i, torque_on_i, torque_on_j;
+  std::vector<double> heat_flow;
+
+  size_t size() const { return id_a.size(); }
+  size_t intact_count() const;
+};
+
+struct BrokenBond {
+  double time = 0.0;
+  int64_t step = 0;
+  Vec3 position;  // middle of the bond, unwrapped, m
+  BondBreak mode = BondBreak::none;
+  uint32_t id_a = 0, id_b = 0;
+  double sigma_n = 0.0, sigma_t = 0.0;
 };
 
 struct WallState {
@@ -64,13 +97,17 @@ struct WallState {
   int64_t stage_start_step = 0;
   double stage_start_time = 0.0;
   Vec3 force;  // force of the particles on the wall, N
-  std::vector<HertzMindlinHistory> history;  // one per particle (by index)
+  std::vector<ContactHistory> history;  // one per particle (by index)
   std::vector<Vec3> force_on_particle;       // per particle, for the deterministic sum
+  std::vector<double> heat_on_particle;      // W, per particle (heat conduction)
+  double heat_flow = 0.0;                    // W from the particles into the wall
 };
 
 struct State {
   ParticleArrays particles;
   PairArrays pairs;
+  BondArrays bonds;
+  std::vector<BrokenBond> broken_bonds;
   std::vector<WallState> walls;
   double time = 0.0;
   int64_t step = 0;
@@ -79,7 +116,8 @@ struct State {
   void permute_particles(const std::vector<uint32_t>& order);
 
  private:
-  std::vector<HertzMindlinHistory> scratch_history_;
+  std::vector<ContactHistory> scratch_history_;
+  std::vector<double> scratch_double_;
 };
 
 }  // namespace caldem

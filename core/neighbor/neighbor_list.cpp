@@ -1,3 +1,4 @@
+#include "core/engine/parallel.h"
 #include "core/neighbor/neighbor_list.h"
 
 #include <algorithm>
@@ -11,7 +12,7 @@ bool NeighborList::needs_rebuild(const ParticleArrays& p) const {
   const size_t n = p.size();
   if (reference_position_.size() != n) return true;
   double max_d2 = 0.0, max_growth = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : max_d2, max_growth)
+#pragma omp parallel for schedule(static) if(n >= kParallelMinimum) reduction(max : max_d2, max_growth)
   for (size_t k = 0; k < n; ++k) {
     max_d2 = std::max(max_d2, norm2(p.position[k] - reference_position_[k]));
     max_growth = std::max(max_growth, p.radius[k] - reference_radius_[k]);
@@ -26,7 +27,7 @@ void NeighborList::save_contacts(const State& state) {
   old_index_.clear();
   old_history_.clear();
   for (size_t k = 0; k < pairs.size(); ++k) {
-    const HertzMindlinHistory& h = pairs.history[k];
+    const ContactHistory& h = pairs.history[k];
     if (h.tangential_spring.x == 0.0 && h.tangential_spring.y == 0.0 && h.tangential_spring.z == 0.0 &&
         pairs.overlap[k] <= 0.0)
       continue;
@@ -95,7 +96,7 @@ void NeighborList::find_pairs(State& state, double box_x, double box_y) {
   if (static_cast<int>(thread_pairs_.size()) < threads) thread_pairs_.resize(threads);
   for (auto& buffer : thread_pairs_) buffer.clear();
 
-#pragma omp parallel
+#pragma omp parallel if(n >= kParallelMinimum)
   {
     std::vector<Candidate>& out = thread_pairs_[omp_get_thread_num()];
 #pragma omp for schedule(static)
@@ -165,9 +166,9 @@ void NeighborList::restore_contacts(State& state) {
   PairArrays& pairs = state.pairs;
   const ParticleArrays& p = state.particles;
   const size_t m = pairs.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(m >= kParallelMinimum)
   for (size_t k = 0; k < m; ++k) {
-    pairs.history[k] = HertzMindlinHistory{};
+    pairs.history[k] = ContactHistory{};
     pairs.overlap[k] = 0.0;
     if (old_index_.empty()) continue;
     const uint32_t i = pairs.i[k], j = pairs.j[k];

@@ -73,7 +73,7 @@ class NeighborList {
   // History carried over.
   std::vector<ContactKey> old_keys_;
   std::vector<uint32_t> old_index_;
-  std::vector<HertzMindlinHistory> old_history_;
+  std::vector<ContactHistory> old_history_;
   std::vector<uint32_t> new_index_of_id_;
 
   std::vector<uint32_t> incidence_start_, incidence_, incidence_fill_;

@@ -22,6 +22,16 @@ TimeSeries::TimeSeries(const Scenario& s) {
     columns_.push_back(w.name + "_z [m]");
     columns_.push_back(w.name + "_force_z [N]");
   }
+  with_bonds_ = !s.bonds.empty();
+  with_heat_ = s.thermal.enabled;
+  if (with_bonds_) {
+    columns_.push_back("bonds_intact");
+    columns_.push_back("bonds_broken");
+  }
+  if (with_heat_) {
+    columns_.push_back("temperature_mean [K]");
+    columns_.push_back("temperature_std [K]");
+  }
 }
 
 void TimeSeries::record(const Engine& engine) {
@@ -37,6 +47,14 @@ void TimeSeries::record(const Engine& engine) {
   for (const WallState& w : st.walls) {
     row.push_back(w.z);
     row.push_back(w.force.z);
+  }
+  if (with_bonds_) {
+    row.push_back(static_cast<double>(d.bonds_intact));
+    row.push_back(static_cast<double>(d.bonds_broken));
+  }
+  if (with_heat_) {
+    row.push_back(d.temperature_mean);
+    row.push_back(d.temperature_std);
   }
   rows_.push_back(std::move(row));
 }
@@ -59,14 +77,29 @@ std::string particles_csv(const Engine& engine) {
   std::vector<size_t> by_id(p.size());
   for (size_t k = 0; k < p.size(); ++k) by_id[p.id[k]] = k;
   std::ostringstream out;
-  out << "id,phase,x [m],y [m],z [m],radius [m],vx [m/s],vy [m/s],vz [m/s],wx [rad/s],wy [rad/s],wz [rad/s]\n";
+  const bool heat = s.thermal.enabled;
+  out << "id,phase,x [m],y [m],z [m],radius [m],vx [m/s],vy [m/s],vz [m/s],wx [rad/s],wy [rad/s],wz [rad/s]"
+      << (heat ? ",temperature [K]\n" : "\n");
   for (size_t k : by_id) {
     out << p.id[k] << ',' << s.materials[p.material[k]].name << ',' << number(p.position[k].x) << ','
         << number(p.position[k].y) << ',' << number(p.position[k].z) << ',' << number(p.radius[k]) << ','
         << number(p.velocity[k].x) << ',' << number(p.velocity[k].y) << ',' << number(p.velocity[k].z) << ','
         << number(p.angular_velocity[k].x) << ',' << number(p.angular_velocity[k].y) << ','
-        << number(p.angular_velocity[k].z) << '\n';
+        << number(p.angular_velocity[k].z);
+    if (heat) out << ',' << number(p.temperature[k]);
+    out << '\n';
   }
+  return out.str();
+}
+
+std::string broken_bonds_csv(const Engine& engine) {
+  std::ostringstream out;
+  out << "time [s],step,id_a,id_b,mode,x [m],y [m],z [m],sigma_n [Pa],sigma_t [Pa]\n";
+  for (const BrokenBond& b : engine.state().broken_bonds)
+    out << number(b.time) << ',' << b.step << ',' << b.id_a << ',' << b.id_b << ','
+        << (b.mode == BondBreak::tensile ? "tensile" : "shear") << ',' << number(b.position.x) << ','
+        << number(b.position.y) << ',' << number(b.position.z) << ',' << number(b.sigma_n) << ','
+        << number(b.sigma_t) << '\n';
   return out.str();
 }
 
@@ -97,6 +130,14 @@ std::string summary_json(const Engine& engine, const RunStats& stats) {
   fin["max_overlap_m"] = d.max_overlap;
   fin["max_normal_force_N"] = d.max_normal_force;
   fin["mean_coordination"] = st.particles.size() ? 2.0 * d.contact_count / st.particles.size() : 0.0;
+  if (!s.bonds.empty()) {
+    fin["bonds_intact"] = d.bonds_intact;
+    fin["bonds_broken"] = d.bonds_broken;
+  }
+  if (s.thermal.enabled) {
+    fin["temperature_mean_K"] = d.temperature_mean;
+    fin["temperature_std_K"] = d.temperature_std;
+  }
   for (size_t w = 0; w < s.walls.size(); ++w) {
     fin["walls"][s.walls[w].name] = {{"z_m", st.walls[w].z}, {"force_z_N", st.walls[w].force.z}};
   }

@@ -21,9 +21,12 @@ class TimeSeries {
  private:
   std::vector<std::string> columns_;
   std::vector<std::vector<double>> rows_;
+  bool with_bonds_ = false, with_heat_ = false;
 };
 
 std::string particles_csv(const Engine& engine);
+// Every bond that broke: time, step, ends, tensile or shear, where, stresses.
+std::string broken_bonds_csv(const Engine& engine);
 
 struct RunStats {
   int64_t steps = 0;

@@ -28,6 +28,10 @@ void write_outputs(const Engine& engine, const TimeSeries& series, const RunStat
   write_file_atomically((fs::path(dir) / "particles_final.csv").string(), particles_csv(engine));
   write_file_atomically((fs::path(dir) / "summary.json").string(), summary_json(engine, stats));
   files = {"timeseries.csv", "particles_final.csv", "summary.json"};
+  if (!engine.scenario().bonds.empty()) {
+    write_file_atomically((fs::path(dir) / "bonds_broken.csv").string(), broken_bonds_csv(engine));
+    files.push_back("bonds_broken.csv");
+  }
 }
 
 }  // namespace

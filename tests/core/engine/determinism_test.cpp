@@ -7,14 +7,31 @@
 #include <omp.h>
 
 #include "core/engine/engine.h"
+#include "core/engine/parallel.h"
 #include "core/io/scenario_loader.h"
 
 namespace caldem {
 namespace {
 
+// The default recipe on a footprint large enough (6000 particles) that every
+// loop runs in parallel (engine/parallel.h).
+Scenario large_bed() {
+  std::string text = default_scenario_text();
+  auto replace = [&text](const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace("count: 1800", "count: 6000");
+  replace("box: {x: 160 um, y: 160 um}", "box: {x: 292 um, y: 292 um}");
+  return load_scenario_text(text, "large-bed", ".");
+}
+
 std::vector<double> final_state(int threads, int steps) {
   omp_set_num_threads(threads);
-  Engine engine(load_default_scenario());
+  Engine engine(large_bed());
+  EXPECT_GE(engine.state().particles.size(), kParallelMinimum);
+  EXPECT_EQ(omp_get_max_threads(), threads);
   engine.run(steps);
   const ParticleArrays& p = engine.state().particles;
   std::vector<double> out(p.size() * 9 + 2);

@@ -1,0 +1,247 @@
+// caldem generate: a virtual electrode from the scenario's recipe (or an
+// imported particle list), with its bonds and measurements.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <omp.h>
+#include <yaml-cpp/yaml.h>
+
+#include "app/commands.h"
+#include "core/generate/electrode_builder.h"
+#include "core/io/atomic_file.h"
+#include "core/io/scenario_loader.h"
+#include "core/io/yaml_reader.h"
+
+namespace caldem::app {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+const char* kGenerateHelp = R"(caldem generate SCENARIO [--out DIR] [--threads N]
+
+Builds the virtual electrode of SCENARIO's 'electrode:' section: counts the
+particles per size class (printed first), packs them by growth (gimenez2018
+§3.2) or imports a measured list, truncates to the coating thickness, makes the
+binder bonds (calibrated to the binder volume) and measures the structure.
+Writes into DIR (default: caldem-out/<scenario name>-electrode):
+  particles.csv   id, x, y, z, radius (m), phase
+  bonds.csv       a, b (particle ids), radius, rest_length (m)
+  structure.json  counts, porosity (exact, grid, Monte Carlo, profile over z),
+                  thickness (max and schreiner2023 buckets), coordination,
+                  size classes against the recipe, bonds, times
+  scenario.yaml   the scenario with the generated packing as its particles,
+                  so `caldem run DIR/scenario.yaml` starts from it
+  --threads N   OpenMP threads of the packing engine
+)";
+
+double um(double metres) { return metres * 1e6; }
+
+std::string particles_csv(const ElectrodeStructure& e, const Scenario& s) {
+  std::ostringstream out;
+  out.precision(10);
+  out << "# caldem generate: " << s.name << "; lengths in m\n";
+  out << "id,x,y,z,radius,phase\n";
+  for (size_t k = 0; k < e.particles.size(); ++k) {
+    const ParticleInit& p = e.particles[k];
+    out << k << ',' << p.position.x << ',' << p.position.y << ',' << p.position.z << ',' << p.radius << ','
+        << s.materials[p.material].name << '\n';
+  }
+  return out.str();
+}
+
+std::string bonds_csv(const ElectrodeStructure& e) {
+  std::ostringstream out;
+  out.precision(10);
+  out << "# binder bonds: particle ids (rows of particles.csv) of both ends; lengths in m\n";
+  out << "a,b,radius,rest_length\n";
+  for (const Bond& b : e.bonds) out << b.a << ',' << b.b << ',' << b.radius << ',' << b.rest_length << '\n';
+  return out.str();
+}
+
+ordered_json plan_json(const CountPlan& plan, const ElectrodeRecipe& r, const Scenario& s) {
+  ordered_json j;
+  j["packing_height_um"] = um(plan.height);
+  j["particle_volume_um3"] = plan.particle_volume * 1e18;
+  j["counted_volume_um3"] = plan.counted_volume() * 1e18;
+  j["total"] = plan.total();
+  ordered_json classes = ordered_json::array();
+  for (const ClassCount& c : plan.classes)
+    classes.push_back({{"phase", r.phases[c.phase].name}, {"material", s.materials[c.material].name},
+                       {"diameter_um", um(c.diameter)}, {"volume_fraction", c.volume_fraction},
+                       {"exact_count", c.exact_count}, {"count", c.count}});
+  j["classes"] = classes;
+  return j;
+}
+
+ordered_json structure_json(const ElectrodeStructure& e, const Scenario& s, double seconds, int threads) {
+  const ElectrodeRecipe& r = *s.electrode;
+  const StructureMeasurements& m = e.measurements;
+  ordered_json j;
+  j["scenario"] = s.name;
+  j["seed"] = s.seed;
+  j["source"] = e.imported ? "import" : "growth";
+  j["box_um"] = {um(r.box_x), um(r.box_y)};
+  j["target"] = {{"thickness_um", um(r.thickness)}, {"porosity", r.porosity}};
+  if (!e.imported) j["plan"] = plan_json(e.plan, r, s);
+  j["particles"] = {{"count", e.particles.size()}, {"removed_by_cutoff", e.removed_by_cutoff},
+                    {"removed_by_crop", e.removed_by_crop}, {"volume_um3", m.particle_volume * 1e18},
+                    {"mass_kg", m.particle_mass}};
+  ordered_json profile = ordered_json::array();
+  for (const PorositySlice& p : m.profile)
+    profile.push_back({{"z_min_um", um(p.z_min)}, {"z_max_um", um(p.z_max)}, {"exact", p.exact}, {"grid", p.grid},
+                       {"monte_carlo", p.monte_carlo}});
+  j["porosity"] = {{"region_um", {0.0, um(m.slab.z_max)}},
+                   {"exact", m.exact.porosity},
+                   {"exact_lens_volume_um3", m.exact.lens_volume * 1e18},
+                   {"exact_triple_overlap_bound", m.exact.triple_bound},
+                   {"grid", m.grid.porosity},
+                   {"grid_points", m.grid.points},
+                   {"grid_spacing_um", um(m.grid.spacing)},
+                   {"monte_carlo", m.monte_carlo.porosity},
+                   {"monte_carlo_points", m.monte_carlo.points},
+                   {"monte_carlo_standard_error", m.monte_carlo.standard_error},
+                   {"profile", profile}};
+  j["thickness"] = {{"max_top_um", um(m.thickness_max_top)},
+                    {"buckets_um", um(m.thickness_buckets.thickness)},
+                    {"bucket_count", m.buckets}};
+  j["coordination"] = {{"touching", m.contacts.mean}, {"touching_rattlers", m.contacts.rattlers},
+                       {"within_1_percent", m.near_contacts.mean},
+                       {"within_1_percent_rattlers", m.near_contacts.rattlers}};
+  ordered_json classes = ordered_json::array();
+  for (const RealisedClass& c : m.classes)
+    classes.push_back({{"phase", r.phases[c.phase].name}, {"diameter_um", um(c.diameter)},
+                       {"target_volume_fraction", c.target_volume_fraction}, {"planned", c.planned},
+                       {"count", c.count}, {"volume_fraction", c.volume_fraction}});
+  j["size_classes"] = classes;
+  ordered_json quantiles = ordered_json::array();
+  for (const RealisedQuantiles& q : m.quantiles) {
+    ordered_json row = {{"phase", r.phases[q.phase].name}, {"x10_um", um(q.x10)}, {"x50_um", um(q.x50)},
+                        {"x90_um", um(q.x90)}};
+    if (const auto& t = r.phases[q.phase].quantiles)
+      row["target"] = {{"x10_um", um(t->x10)}, {"x50_um", um(t->x50)}, {"x90_um", um(t->x90)}};
+    quantiles.push_back(row);
+  }
+  j["size_quantiles"] = quantiles;
+  if (r.bonds) {
+    const double volume = r.box_x * r.box_y * r.thickness;
+    ordered_json b = {{"criterion", r.bonds->criterion == BondCriterion::gimenez2018 ? "gimenez2018" : "ge2022"},
+                      {"factor", e.bond_factor},
+                      {"probability", e.bond_probability},
+                      {"calibrated", !e.calibration ? "none" : (e.calibration->of_probability ? "probability" : "factor")},
+                      {"count", e.bond_stats.bonds},
+                      {"bonds_per_particle", e.bond_stats.bonds_per_particle},
+                      {"unbonded_particles", e.bond_stats.unbonded},
+                      {"bond_volume_um3", e.bond_volume * 1e18},
+                      {"bond_volume_fraction", e.bond_volume / volume},
+                      {"binder_target_volume_um3", e.binder_target_volume * 1e18},
+                      {"binder_target_volume_fraction", e.binder_target_volume / volume}};
+    if (e.calibration) b["calibration"] = {{"iterations", e.calibration->iterations}, {"reached", e.calibration->reached}};
+    j["bonds"] = b;
+  }
+  if (e.growth) {
+    const GrowthResult& g = *e.growth;
+    j["growth"] = {{"time_step_s", g.time_step},           {"growth_steps", g.growth_steps},
+                   {"paused_steps", g.paused_steps},       {"relax_steps", g.relax_steps},
+                   {"max_overlap_during", g.max_overlap_during}, {"final_max_overlap", g.final_max_overlap},
+                   {"neighbor_rebuilds", g.neighbor_rebuilds}};
+  }
+  j["seconds"] = {{"total", seconds}, {"packing", e.seconds_packing}, {"bonds", e.seconds_bonds},
+                  {"measurements", e.seconds_measurements}, {"threads", threads}};
+  return j;
+}
+
+// The input scenario with the recipe replaced by the generated particles.
+std::string generated_scenario(const std::string& file, const Scenario& s) {
+  YAML::Node root = YAML::LoadFile(file);
+  root.remove("electrode");
+  root["name"] = s.name + "-generated";
+  YAML::Node box;
+  box["x"] = std::to_string(um(s.box_x)) + " um";
+  box["y"] = std::to_string(um(s.box_y)) + " um";
+  root["box"] = box;
+  YAML::Node particles;
+  particles["csv"] = "particles.csv";
+  root["particles"] = particles;
+  YAML::Emitter out;
+  out << root;
+  return "# Generated by caldem generate from " + fs::path(file).filename().string() +
+         ": the packing is particles.csv, the binder bonds bonds.csv\n" + std::string(out.c_str()) + "\n";
+}
+
+void print_plan(const CountPlan& plan, const Scenario& s) {
+  const ElectrodeRecipe& r = *s.electrode;
+  std::printf("particle counts for %.1f x %.1f x %.2f um at porosity %.4f:\n", um(r.box_x), um(r.box_y),
+              um(plan.height), r.porosity);
+  for (const ClassCount& c : plan.classes)
+    std::printf("  %-12s d = %7.3f um  volume fraction %.3f  count %lld\n", r.phases[c.phase].name.c_str(),
+                um(c.diameter), c.volume_fraction, static_cast<long long>(c.count));
+  std::printf("  total %lld particles\n", static_cast<long long>(plan.total()));
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int command_generate(const Args& args) {
+  if (wants_help(args) || args.empty()) {
+    std::fputs(kGenerateHelp, stdout);
+    return args.empty() ? 2 : 0;
+  }
+  std::string file, out;
+  int threads = 0;
+  for (size_t k = 0; k < args.size(); ++k) {
+    if (args[k] == "--out" && k + 1 < args.size()) out = args[++k];
+    else if (args[k] == "--threads" && k + 1 < args.size()) threads = std::stoi(args[++k]);
+    else if (!args[k].empty() && args[k][0] == '-') {
+      std::fprintf(stderr, "caldem generate: unknown option '%s' (see caldem generate --help)\n", args[k].c_str());
+      return 2;
+    } else if (file.empty()) file = args[k];
+    else {
+      std::fprintf(stderr, "caldem generate: one scenario at a time\n");
+      return 2;
+    }
+  }
+  try {
+    const Scenario s = load_scenario_file(file);
+    if (!s.electrode) {
+      std::fprintf(stderr, "caldem generate: %s has no 'electrode:' section\n", file.c_str());
+      return 1;
+    }
+    if (threads > 0) omp_set_num_threads(threads);
+    const std::string dir = out.empty() ? (fs::path("caldem-out") / (s.name + "-electrode")).string() : out;
+    if (!s.electrode->import) print_plan(plan_electrode(s), s);
+    const auto t0 = std::chrono::steady_clock::now();
+    const ElectrodeStructure e = build_electrode(s, &std::cerr);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ensure_directory(dir);
+    write_file_atomically((fs::path(dir) / "particles.csv").string(), particles_csv(e, s));
+    write_file_atomically((fs::path(dir) / "bonds.csv").string(), bonds_csv(e));
+    write_file_atomically((fs::path(dir) / "structure.json").string(),
+                          structure_json(e, s, seconds, omp_get_max_threads()).dump(2) + "\n");
+    write_file_atomically((fs::path(dir) / "scenario.yaml").string(), generated_scenario(file, s));
+    const StructureMeasurements& m = e.measurements;
+    std::printf("%zu particles, %zu bonds in %.1f s (%d threads) -> %s\n", e.particles.size(), e.bonds.size(),
+                seconds, omp_get_max_threads(), fs::absolute(dir).c_str());
+    std::printf("porosity: exact %.4f, grid %.4f, Monte Carlo %.4f (target %.4f)\n", m.exact.porosity,
+                m.grid.porosity, m.monte_carlo.porosity, s.electrode->porosity);
+    std::printf("thickness: max top %.3f um, buckets %.3f um (target %.3f um)\n", um(m.thickness_max_top),
+                um(m.thickness_buckets.thickness), um(s.electrode->thickness));
+    if (s.electrode->bonds)
+      std::printf("bonds: factor %.4f, probability %.4f, %.3f per particle, %lld unbonded, volume %.4g um3 (binder %.4g um3)\n",
+                  e.bond_factor, e.bond_probability, e.bond_stats.bonds_per_particle, static_cast<long long>(e.bond_stats.unbonded),
+                  e.bond_volume * 1e18, e.binder_target_volume * 1e18);
+    return 0;
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "caldem generate: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "caldem generate: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace caldem::app

@@ -1,0 +1,250 @@
+// caldem render: a picture of a run's final state, offscreen.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "app/offscreen.h"
+#include "core/engine/engine.h"
+#include "core/io/scenario_loader.h"
+#include "scenes/scene.h"
+#include "scenes/snapshot.h"
+
+namespace caldem::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kRenderHelp = R"(caldem render STATE [--scenario FILE] [--view NAME] [--color-by QUANTITY]
+              [--color-map MAP] [--range MIN,MAX] [--layers LIST] [--particles STYLE]
+              [--threshold T] [--size WxH] --out FILE.png
+
+Renders a state offscreen (no display needed) into a PNG. STATE is, for now,
+a run directory of `caldem run` (summary.json and particles_final.csv) or a
+particles_final.csv in such a directory; saved binary states come with
+checkpoints (a later version). The scenario is the one summary.json names,
+or --scenario FILE; the walls are put where the run ended. The contacts and
+their forces are recomputed from the positions and velocities; the start
+positions are not in the CSV, so displacements are zero.
+
+  --view NAME         iso, front, side, top, or a view of the scenario's
+                      render: section (default: its first view, else iso)
+  --color-by Q        phase, radius, displacement, velocity, contact_force,
+                      coordination, stress, temperature
+  --color-map MAP     viridis, plasma, coolwarm, grey
+  --range MIN,MAX     colour range in the colour bar's unit (default: data range)
+  --layers LIST       comma list of particles, force_chains, bonds, tools, box,
+                      annotation, color_bar (replaces the view's layers)
+  --particles STYLE   spheres (print quality) or splats (fast)
+  --threshold T       force chains above T times the mean contact force (0: all)
+  --size WxH          picture size in pixels (default 1600x1000)
+)";
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, sep))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+// particles_final.csv of `caldem run`: id, phase, x [m], y [m], z [m],
+// radius [m], vx [m/s], vy [m/s], vz [m/s], ... in SI, one header row.
+std::vector<ParticleInit> read_final_particles(const std::string& file, const Scenario& s) {
+  std::ifstream in(file);
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(file + ": empty file");
+  std::map<std::string, size_t> column;
+  {
+    const std::vector<std::string> header = split(line, ',');
+    for (size_t c = 0; c < header.size(); ++c) column[header[c].substr(0, header[c].find(" ["))] = c;
+  }
+  for (const char* need : {"phase", "x", "y", "z", "radius"})
+    if (!column.count(need)) throw std::runtime_error(file + ":1: no column '" + need + "'");
+  std::vector<ParticleInit> out;
+  int line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = split(line, ',');
+    auto number = [&](const char* name) {
+      const auto it = column.find(name);
+      if (it == column.end()) return 0.0;
+      if (it->second >= cells.size()) throw std::runtime_error(file + ":" + std::to_string(line_no) + ": too few values");
+      return std::stod(cells[it->second]);
+    };
+    ParticleInit p;
+    p.position = {number("x"), number("y"), number("z")};
+    p.radius = number("radius");
+    p.velocity = {number("vx"), number("vy"), number("vz")};
+    p.angular_velocity = {number("wx"), number("wy"), number("wz")};
+    const std::string phase = cells[column["phase"]];
+    p.material = s.material_index(phase);
+    if (p.material < 0)
+      throw std::runtime_error(file + ":" + std::to_string(line_no) + ": phase '" + phase + "' is not a material of " +
+                               s.name);
+    out.push_back(p);
+  }
+  return out;
+}
+
+struct RunState {
+  Scenario scenario;
+  nlohmann::json summary;
+};
+
+RunState load_run_state(const std::string& state, const std::string& scenario_file) {
+  fs::path dir = state, csv = fs::path(state) / "particles_final.csv";
+  if (fs::is_regular_file(state)) {
+    csv = state;
+    dir = fs::path(state).parent_path();
+  }
+  if (!fs::exists(csv)) throw std::runtime_error("no particles_final.csv in " + state);
+  RunState rs;
+  const fs::path summary_path = dir / "summary.json";
+  if (fs::exists(summary_path)) {
+    std::ifstream in(summary_path);
+    rs.summary = nlohmann::json::parse(in, nullptr, false);
+    if (rs.summary.is_discarded()) throw std::runtime_error("cannot parse " + summary_path.string());
+  }
+  std::string source = scenario_file;
+  if (source.empty()) {
+    if (!rs.summary.contains("source_file"))
+      throw std::runtime_error("no summary.json beside " + csv.string() + ": give --scenario FILE");
+    source = rs.summary["source_file"].get<std::string>();
+  }
+  rs.scenario = source == "<built-in default>" || source.empty() ? load_default_scenario() : load_scenario_file(source);
+  rs.scenario.particles = read_final_particles(csv.string(), rs.scenario);
+  return rs;
+}
+
+// Walls where the run ended; the time, step and strain of the run.
+scenes::SceneSnapshot snapshot_of(const RunState& rs) {
+  Scenario s = rs.scenario;
+  const auto& walls = rs.summary.contains("final") ? rs.summary["final"]["walls"] : nlohmann::json();
+  for (WallSpec& w : s.walls) {
+    if (walls.is_object() && walls.contains(w.name)) w.z = walls[w.name]["z_m"].get<double>();
+    w.stages.clear();
+  }
+  Engine engine(s);
+  scenes::SceneSnapshot snap = scenes::make_snapshot(engine);
+  snap.time = rs.summary.value("simulated_time_s", 0.0);
+  snap.step = rs.summary.value("steps", int64_t{0});
+  for (size_t w = 0; w < snap.walls.size(); ++w)
+    if (walls.is_object() && walls.contains(s.walls[w].name))
+      snap.walls[w].force_z = walls[s.walls[w].name]["force_z_N"].get<double>();
+  if (rs.scenario.walls.size() >= 2) {
+    const double h0 = std::abs(rs.scenario.walls[1].z - rs.scenario.walls[0].z);
+    const double h = std::abs(s.walls[1].z - s.walls[0].z);
+    snap.strain = h0 > 0 ? (h0 - h) / h0 : 0.0;
+  }
+  return snap;
+}
+
+}  // namespace
+
+int command_render(const Args& args) {
+  if (wants_help(args) || args.empty()) {
+    std::fputs(kRenderHelp, stdout);
+    return args.empty() ? 2 : 0;
+  }
+  std::string state, scenario_file, view_name, out, color_by, color_map, range, layers, style, threshold;
+  int width = 1600, height = 1000;
+  for (size_t k = 0; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    auto value = [&](std::string& into) {
+      if (k + 1 >= args.size()) throw std::invalid_argument(a + " needs a value");
+      into = args[++k];
+    };
+    try {
+      if (a == "--scenario") value(scenario_file);
+      else if (a == "--view") value(view_name);
+      else if (a == "--out") value(out);
+      else if (a == "--color-by") value(color_by);
+      else if (a == "--color-map") value(color_map);
+      else if (a == "--range") value(range);
+      else if (a == "--layers") value(layers);
+      else if (a == "--particles") value(style);
+      else if (a == "--threshold") value(threshold);
+      else if (a == "--size") {
+        std::string size;
+        value(size);
+        if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 16 || height < 16 || width > 8192 ||
+            height > 8192)
+          throw std::invalid_argument("--size wants WxH in pixels, e.g. 1600x1000");
+      } else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option '" + a + "'");
+      else if (state.empty()) state = a;
+      else throw std::invalid_argument("one state at a time");
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "caldem render: %s (see caldem render --help)\n", e.what());
+      return 2;
+    }
+  }
+  if (out.empty()) {
+    std::fprintf(stderr, "caldem render: give --out FILE.png\n");
+    return 2;
+  }
+  try {
+    const RunState rs = load_run_state(state, scenario_file);
+    RenderView view = rs.scenario.render.views.empty() ? RenderView{} : rs.scenario.render.views.front();
+    if (!view_name.empty()) {
+      bool found = false;
+      for (const RenderView& v : rs.scenario.render.views)
+        if (v.name == view_name) view = v, found = true;
+      if (!found) {
+        const auto preset = camera_from_string(view_name);
+        if (!preset || *preset == CameraPreset::custom)
+          throw std::invalid_argument("unknown view '" + view_name + "' (iso, front, side, top or a scenario view)");
+        view.camera = *preset;
+      }
+    }
+    if (!color_by.empty()) {
+      const auto by = color_by_from_string(color_by);
+      if (!by) throw std::invalid_argument("unknown --color-by '" + color_by + "'");
+      view.color_by = *by;
+    }
+    if (!color_map.empty()) {
+      const auto& maps = color_map_names();
+      if (std::find(maps.begin(), maps.end(), color_map) == maps.end())
+        throw std::invalid_argument("unknown --color-map '" + color_map + "'");
+      view.color_map = color_map;
+    }
+    if (!range.empty()) {
+      double lo = 0, hi = 0;
+      if (std::sscanf(range.c_str(), "%lf,%lf", &lo, &hi) != 2 || !(hi > lo))
+        throw std::invalid_argument("--range wants MIN,MAX with MAX > MIN");
+      view.range = std::array<double, 2>{lo, hi};
+    }
+    if (!layers.empty()) {
+      if (const std::string bad = set_layers_from_list(view.layers, split(layers, ',')); !bad.empty())
+        throw std::invalid_argument("unknown layer '" + bad + "'");
+    }
+    if (!style.empty()) {
+      const auto s = particle_style_from_string(style);
+      if (!s) throw std::invalid_argument("--particles wants spheres or splats");
+      view.particle_style = *s;
+    }
+    if (!threshold.empty()) view.chain_threshold = std::stod(threshold);
+
+    const scenes::SceneSnapshot snap = snapshot_of(rs);
+    OffscreenWindow offscreen(width, height);
+    scenes::Scene scene;
+    scenes::render_png(scene, offscreen.window(), snap, view, width, height, out);
+    std::printf("%s: %zu particles, %zu contacts, %s view, %s -> %s\n", rs.scenario.name.c_str(), snap.size(),
+                snap.contacts.size(), to_string(view.camera), to_string(view.color_by), out.c_str());
+    return 0;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "caldem render: %s (see caldem render --help)\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "caldem render: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace caldem::app

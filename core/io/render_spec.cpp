@@ -1,0 +1,220 @@
+#include "core/io/render_spec.h"
+
+#include <algorithm>
+
+#include "core/io/yaml_reader.h"
+
+namespace caldem {
+namespace {
+
+template <typename E, size_t N>
+std::optional<E> from_table(const std::array<std::pair<E, const char*>, N>& table, const std::string& s) {
+  for (const auto& [value, name] : table)
+    if (s == name) return value;
+  return std::nullopt;
+}
+
+template <typename E, size_t N>
+const char* name_in_table(const std::array<std::pair<E, const char*>, N>& table, E e) {
+  for (const auto& [value, name] : table)
+    if (value == e) return name;
+  return "?";
+}
+
+template <typename E, size_t N>
+std::string known_names(const std::array<std::pair<E, const char*>, N>& table) {
+  std::string out;
+  for (const auto& entry : table) out += (out.empty() ? "" : ", ") + std::string(entry.second);
+  return out;
+}
+
+constexpr std::array<std::pair<ColorBy, const char*>, 8> kColorBy{{
+    {ColorBy::phase, "phase"},
+    {ColorBy::radius, "radius"},
+    {ColorBy::displacement, "displacement"},
+    {ColorBy::velocity, "velocity"},
+    {ColorBy::contact_force, "contact_force"},
+    {ColorBy::coordination, "coordination"},
+    {ColorBy::stress, "stress"},
+    {ColorBy::temperature, "temperature"},
+}};
+constexpr std::array<std::pair<CameraPreset, const char*>, 5> kCamera{{
+    {CameraPreset::iso, "iso"},
+    {CameraPreset::front, "front"},
+    {CameraPreset::side, "side"},
+    {CameraPreset::top, "top"},
+    {CameraPreset::custom, "custom"},
+}};
+constexpr std::array<std::pair<ParticleStyle, const char*>, 2> kStyle{{
+    {ParticleStyle::spheres, "spheres"},
+    {ParticleStyle::splats, "splats"},
+}};
+
+std::array<double, 3> read_point(const YamlField& f) {
+  const std::vector<YamlField> items = f.items();
+  if (items.size() != 3) f.fail("expected a list of 3 values [x, y, z]");
+  return {items[0].quantity(dim::length), items[1].quantity(dim::length), items[2].quantity(dim::length)};
+}
+
+CameraSpec read_camera(const YamlField& f) {
+  f.allow_only({"position", "focal_point", "view_up", "view_angle"});
+  CameraSpec c;
+  c.position = read_point(f.at("position"));
+  c.focal_point = read_point(f.at("focal_point"));
+  if (auto up = f.find("view_up")) {
+    const std::vector<YamlField> items = up->items();
+    if (items.size() != 3) up->fail("expected a list of 3 values [x, y, z]");
+    c.view_up = {items[0].quantity(dim::none), items[1].quantity(dim::none), items[2].quantity(dim::none)};
+  }
+  if (auto a = f.find("view_angle")) {
+    c.view_angle = a->quantity(dim::none, 0.0);
+    if (c.view_angle >= 180.0) a->fail("must be below 180 degrees");
+  }
+  if (c.position == c.focal_point) f.fail("position and focal_point must differ");
+  return c;
+}
+
+RenderView read_view(const YamlField& f) {
+  f.allow_only({"name", "camera", "color_by", "color_map", "range", "particles", "opacity", "layers",
+                "chain_threshold", "chain_radius", "clip"});
+  RenderView v;
+  if (auto cam = f.find("camera")) {
+    if (cam->is_map()) {
+      v.camera = CameraPreset::custom;
+      v.custom_camera = read_camera(*cam);
+    } else {
+      const auto preset = camera_from_string(cam->text());
+      if (!preset || *preset == CameraPreset::custom)
+        cam->fail("unknown camera '" + cam->text() + "' (iso, front, side, top, or a map with position and focal_point)");
+      v.camera = *preset;
+    }
+  }
+  v.name = f.text_or("name", to_string(v.camera));
+  if (auto c = f.find("color_by")) {
+    const auto by = color_by_from_string(c->text());
+    if (!by) c->fail("unknown color_by '" + c->text() + "' (known: " + known_names(kColorBy) + ")");
+    v.color_by = *by;
+  }
+  if (auto m = f.find("color_map")) {
+    const auto& maps = color_map_names();
+    if (std::find(maps.begin(), maps.end(), m->text()) == maps.end()) m->fail("unknown color_map '" + m->text() + "'");
+    v.color_map = m->text();
+  }
+  if (auto r = f.find("range")) {
+    const std::vector<YamlField> items = r->items();
+    if (items.size() != 2) r->fail("expected [min, max]");
+    // The quantity of a range depends on color_by; bare SI numbers are expected.
+    const double lo = items[0].quantity(dim::none), hi = items[1].quantity(dim::none);
+    if (!(hi > lo)) r->fail("max must be above min");
+    v.range = std::array<double, 2>{lo, hi};
+  }
+  if (auto p = f.find("particles")) {
+    const auto style = particle_style_from_string(p->text());
+    if (!style) p->fail("unknown particle style '" + p->text() + "' (spheres, splats)");
+    v.particle_style = *style;
+  }
+  if (auto o = f.find("opacity")) {
+    v.particle_opacity = o->quantity(dim::none, 0.0);
+    if (v.particle_opacity > 1.0) o->fail("must be in (0, 1]");
+  }
+  if (auto l = f.find("layers")) {
+    std::vector<std::string> names;
+    for (const YamlField& item : l->items()) names.push_back(item.text());
+    if (const std::string bad = set_layers_from_list(v.layers, names); !bad.empty()) {
+      std::string known;
+      for (const std::string& n : layer_names()) known += (known.empty() ? "" : ", ") + n;
+      l->fail("unknown layer '" + bad + "' (known: " + known + ")");
+    }
+  }
+  if (auto t = f.find("chain_threshold")) {
+    v.chain_threshold = t->quantity(dim::none);
+    if (v.chain_threshold < 0.0) t->fail("must be >= 0 (a multiple of the mean contact force)");
+  }
+  v.chain_max_radius = f.quantity_or("chain_radius", dim::length, 0.0);
+  if (auto c = f.find("clip")) {
+    c->allow_only({"axis", "min", "max"});
+    const YamlField axis = c->at("axis");
+    const std::string a = axis.text();
+    if (a != "x" && a != "y" && a != "z") axis.fail("must be x, y or z");
+    v.clip.enabled = true;
+    v.clip.axis = a[0] - 'x';
+    v.clip.min = c->at("min").quantity(dim::length);
+    v.clip.max = c->at("max").quantity(dim::length);
+    if (!(v.clip.max > v.clip.min)) c->fail("max must be above min");
+  }
+  return v;
+}
+
+}  // namespace
+
+const char* to_string(ColorBy c) { return name_in_table(kColorBy, c); }
+const char* to_string(CameraPreset c) { return name_in_table(kCamera, c); }
+const char* to_string(ParticleStyle s) { return name_in_table(kStyle, s); }
+std::optional<ColorBy> color_by_from_string(const std::string& s) { return from_table(kColorBy, s); }
+std::optional<CameraPreset> camera_from_string(const std::string& s) { return from_table(kCamera, s); }
+std::optional<ParticleStyle> particle_style_from_string(const std::string& s) { return from_table(kStyle, s); }
+
+const std::vector<std::string>& layer_names() {
+  static const std::vector<std::string> names{"particles", "force_chains", "bonds", "tools",
+                                              "box", "annotation", "color_bar"};
+  return names;
+}
+
+const std::vector<std::string>& color_map_names() {
+  static const std::vector<std::string> names{"viridis", "plasma", "coolwarm", "grey"};
+  return names;
+}
+
+std::string set_layers_from_list(LayerSet& layers, const std::vector<std::string>& names) {
+  LayerSet out;
+  out = LayerSet{false, false, false, false, false, false, false};
+  for (const std::string& n : names) {
+    if (n == "particles") out.particles = true;
+    else if (n == "force_chains") out.force_chains = true;
+    else if (n == "bonds") out.bonds = true;
+    else if (n == "tools") out.tools = true;
+    else if (n == "box") out.cell_box = true;
+    else if (n == "annotation") out.annotation = true;
+    else if (n == "color_bar") out.color_bar = true;
+    else return n;
+  }
+  layers = out;
+  return "";
+}
+
+RenderSpec read_render_spec(const YamlField& f, int64_t output_every) {
+  f.allow_only({"snapshot_every", "size", "views", "plots", "paraview_every"});
+  RenderSpec spec;
+  auto read_every = [&](const char* key) -> int64_t {
+    auto e = f.find(key);
+    if (!e) return 0;
+    const int64_t n = e->integer();
+    if (n < 0) e->fail("must be >= 0 (0: never)");
+    if (n > 0 && n % output_every != 0)
+      e->fail("must be a multiple of output.every (" + std::to_string(output_every) +
+              "): pictures are taken at output rows");
+    return n;
+  };
+  spec.snapshot_every = read_every("snapshot_every");
+  spec.paraview_every = read_every("paraview_every");
+  if (auto size = f.find("size")) {
+    const std::vector<YamlField> items = size->items();
+    if (items.size() != 2) size->fail("expected [width, height] in pixels");
+    spec.width = static_cast<int>(items[0].integer());
+    spec.height = static_cast<int>(items[1].integer());
+    if (spec.width < 16 || spec.height < 16 || spec.width > 8192 || spec.height > 8192)
+      size->fail("width and height must be in [16, 8192] pixels");
+  }
+  if (auto p = f.find("plots")) spec.plots = p->boolean();
+  if (auto views = f.find("views")) {
+    for (const YamlField& v : views->items()) spec.views.push_back(read_view(v));
+    for (size_t a = 0; a < spec.views.size(); ++a)
+      for (size_t b = 0; b < a; ++b)
+        if (spec.views[a].name == spec.views[b].name)
+          views->items()[a].fail("two views are named '" + spec.views[a].name + "' (give each a name)");
+  }
+  if (spec.views.empty()) spec.views.push_back(RenderView{});
+  return spec;
+}
+
+}  // namespace caldem

@@ -1,0 +1,21 @@
+# caldem_scenes: VTK pictures of a core state (layers, colour maps, cameras),
+# plots and ParaView files. No OpenGL context of its own: the program gives
+# the render window (OSMesa in `caldem`, Qt in `caldem-gui`).
+add_library(caldem_scenes STATIC
+  snapshot.cpp
+  periodic_segment.cpp
+  color_map.cpp
+  particles_layer.cpp
+  force_chains.cpp
+  bonds_layer.cpp
+  tools_layer.cpp
+  camera.cpp
+  scene.cpp
+  plots.cpp
+  vtk_export.cpp
+  run_pictures.cpp
+)
+target_link_libraries(caldem_scenes PUBLIC caldem_core ${VTK_LIBRARIES})
+# Without the module initialisation VTK silently draws nothing: every target
+# that includes VTK headers needs it.
+vtk_module_autoinit(TARGETS caldem_scenes MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,54 @@
+// Force chains: a tube between the centres of each pair in contact, its radius
+// and colour scaled by the normalised contact force F_i / max(F_1..F_Nc)
+// (ge2022 eqs. 34-35), above a threshold (a multiple of the mean force: 1
+// keeps the strong network). Pairs across a periodic boundary are split.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <vtkSmartPointer.h>
+
+#include "core/io/render_spec.h"
+#include "scenes/periodic_segment.h"
+#include "scenes/snapshot.h"
+
+#include <vtkActor.h>
+
+namespace caldem::scenes {
+
+struct ChainPiece {
+  Segment segment;          // m, inside the cell
+  double normalised_force;  // F / F_max, ge2022 eq. 35
+};
+
+struct ForceChains {
+  std::vector<ChainPiece> pieces;
+  double max_force = 0.0, mean_force = 0.0;  // N, over all contacts
+  size_t contacts_drawn = 0;
+};
+
+// Contacts with F > threshold * mean F (every contact with F > 0 when 0),
+// restricted to the view's slab by the contact midpoint.
+ForceChains force_chains(const SceneSnapshot& s, double threshold, const ClipSpec& clip);
+
+class ForceChainsLayer {
+ public:
+  ForceChainsLayer();
+  vtkActor* actor() const { return actor_; }
+  void update(const SceneSnapshot& s, const RenderView& v);
+  size_t contacts_drawn() const { return drawn_; }
+
+ private:
+  struct Key {
+    uint64_t version = 0;
+    double threshold = 0.0, max_radius = 0.0;
+    ClipSpec clip;
+    bool operator==(const Key&) const = default;
+  };
+  std::optional<Key> key_;
+  vtkSmartPointer<vtkActor> actor_;
+  size_t drawn_ = 0;
+};
+
+}  // namespace caldem::scenes

@@ -1,0 +1,43 @@
+// Curves as PNG plots, drawn offscreen with VTK's chart classes: axes with
+// quantities and units, a legend. A run plots each column of its time series
+// against time; a batch overlays the same column of every scenario.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+class vtkRenderWindow;
+
+namespace caldem::scenes {
+
+struct Curve {
+  std::string label;
+  std::vector<double> x, y;
+};
+
+struct Plot {
+  std::string title, x_title, y_title;
+  std::vector<Curve> curves;
+};
+
+// A CSV with one header row of "quantity [unit]" names and numeric rows.
+struct CsvTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  int column(const std::string& name) const;  // -1 when absent
+};
+CsvTable read_csv_table(const std::string& path);  // throws naming the file and line
+
+// One plot per column of a time series against time (in us), keyed by a file
+// stem from the column name ("kinetic_energy [J]" -> "kinetic_energy");
+// the time and step columns are axes, not curves.
+std::vector<std::pair<std::string, Plot>> timeseries_plots(const CsvTable& t, const std::string& label);
+
+// "plate_force_z [N]" -> "plate force z [N]"; stem: "plate_force_z".
+std::string axis_title(const std::string& column);
+std::string column_stem(const std::string& column);
+
+void render_plot_png(const Plot& plot, vtkRenderWindow* window, int width, int height, const std::string& path);
+
+}  // namespace caldem::scenes

@@ -1,0 +1,73 @@
+#include "scenes/run_pictures.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "scenes/plots.h"
+#include "scenes/snapshot.h"
+
+namespace caldem::scenes {
+namespace {
+namespace fs = std::filesystem;
+
+std::string indexed(const std::string& stem, int index, const char* ext) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "_%04d.%s", index, ext);
+  return stem + buf;
+}
+}  // namespace
+
+RunPictures::RunPictures(const Scenario& s, std::string out_dir, vtkRenderWindow* window)
+    : spec_(s.render),
+      name_(s.name),
+      out_dir_(std::move(out_dir)),
+      window_(window),
+      particles_pvd_((fs::path(out_dir_) / "paraview" / "particles.pvd").string()),
+      contacts_pvd_((fs::path(out_dir_) / "paraview" / "contacts.pvd").string()) {
+  for (size_t k = 0; k < spec_.views.size(); ++k) scenes_.push_back(std::make_unique<Scene>());
+}
+
+void RunPictures::on_output(const Engine& engine) {
+  if (total_steps_ < 0) total_steps_ = engine.total_steps();
+  const int64_t step = engine.state().step;
+  auto due = [&](int64_t every) { return every > 0 && (step % every == 0 || step == total_steps_); };
+  const bool snapshot = due(spec_.snapshot_every), paraview = due(spec_.paraview_every);
+  if (!snapshot && !paraview) return;
+  const SceneSnapshot s = make_snapshot(engine);
+  if (snapshot) {
+    for (size_t v = 0; v < spec_.views.size(); ++v) {
+      const std::string file = (fs::path("snapshots") / indexed(spec_.views[v].name, snapshot_index_, "png")).string();
+      render_png(*scenes_[v], window_, s, spec_.views[v], spec_.width, spec_.height,
+                 (fs::path(out_dir_) / file).string());
+      files_.push_back(file);
+    }
+    ++snapshot_index_;
+  }
+  if (paraview) {
+    const std::string particles = indexed("particles", paraview_index_, "vtp");
+    const std::string contacts = indexed("contacts", paraview_index_, "vtp");
+    write_particles_vtp(s, (fs::path(out_dir_) / "paraview" / particles).string());
+    write_contacts_vtp(s, (fs::path(out_dir_) / "paraview" / contacts).string());
+    particles_pvd_.add(s.time, particles);
+    contacts_pvd_.add(s.time, contacts);
+    if (paraview_index_ == 0) {
+      files_.push_back("paraview/particles.pvd");
+      files_.push_back("paraview/contacts.pvd");
+    }
+    ++paraview_index_;
+  }
+}
+
+void RunPictures::finish() {
+  if (!spec_.plots) return;
+  const fs::path series = fs::path(out_dir_) / "timeseries.csv";
+  if (!fs::exists(series)) return;
+  const CsvTable table = read_csv_table(series.string());
+  for (const auto& [stem, plot] : timeseries_plots(table, name_)) {
+    const std::string file = (fs::path("plots") / (stem + ".png")).string();
+    render_plot_png(plot, window_, 1200, 800, (fs::path(out_dir_) / file).string());
+    files_.push_back(file);
+  }
+}
+
+}  // namespace caldem::scenes

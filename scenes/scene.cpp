@@ -1,0 +1,160 @@
+#include "scenes/scene.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include <vtkActor.h>
+#include <vtkPropCollection.h>
+#include <vtkRendererCollection.h>
+#include <vtkLookupTable.h>
+#include <vtkPNGWriter.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkWindowToImageFilter.h>
+
+#include "scenes/camera.h"
+
+namespace caldem::scenes {
+
+Scene::Scene()
+    : renderer_(vtkSmartPointer<vtkRenderer>::New()),
+      annotation_(vtkSmartPointer<vtkTextActor>::New()),
+      color_bar_(vtkSmartPointer<vtkScalarBarActor>::New()) {
+  renderer_->SetBackground(1.0, 1.0, 1.0);  // white, like the figures of the papers
+  renderer_->UseFXAAOn();
+  renderer_->AddActor(particles_.actor());
+  renderer_->AddActor(chains_.actor());
+  renderer_->AddActor(bonds_.intact_actor());
+  renderer_->AddActor(bonds_.broken_actor());
+  renderer_->AddActor(tools_.cell_box());
+  renderer_->AddViewProp(annotation_);
+  renderer_->AddViewProp(color_bar_);
+
+  vtkTextProperty* text = annotation_->GetTextProperty();
+  text->SetColor(0.1, 0.1, 0.1);
+  text->SetFontFamilyToArial();
+  text->SetJustificationToLeft();
+  text->SetVerticalJustificationToTop();
+  annotation_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  annotation_->GetPositionCoordinate()->SetValue(0.015, 0.975);
+
+  color_bar_->SetOrientationToVertical();
+  color_bar_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  color_bar_->GetPositionCoordinate()->SetValue(0.86, 0.12);
+  color_bar_->SetWidth(0.07);
+  color_bar_->SetHeight(0.76);
+  color_bar_->SetNumberOfLabels(5);
+  color_bar_->SetLabelFormat("%-#6.3g");
+  color_bar_->UnconstrainedFontSizeOn();
+  color_bar_->SetTextPositionToPrecedeScalarBar();  // labels left of the bar, inside the picture
+  color_bar_->AnnotationTextScalingOff();
+  for (vtkTextProperty* p : {color_bar_->GetTitleTextProperty(), color_bar_->GetLabelTextProperty(),
+                             color_bar_->GetAnnotationTextProperty()}) {
+    p->SetColor(0.1, 0.1, 0.1);
+    p->SetFontFamilyToArial();
+    p->ShadowOff();
+    p->BoldOff();
+    p->ItalicOff();
+  }
+}
+
+std::string Scene::annotation_text(const SceneSnapshot& s) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%s\nt = %.4g us   step %lld   %zu particles", s.scenario_name.c_str(), s.time * 1e6,
+                static_cast<long long>(s.step), s.size());
+  std::string text = buf;
+  for (const WallPlane& w : s.walls) {
+    if (w.normal_sign > 0) continue;
+    const double area = s.box_x * s.box_y;
+    std::snprintf(buf, sizeof buf, "\n%s: F = %.3g N   p = %.3g MPa   strain %.3f", w.name.c_str(),
+                  std::abs(w.force_z), area > 0 ? std::abs(w.force_z) / area * 1e-6 : 0.0, s.strain);
+    text += buf;
+  }
+  return text;
+}
+
+void Scene::update(const SceneSnapshot& s, const RenderView& v) {
+  const LayerSet& on = v.layers;
+  particles_.actor()->SetVisibility(on.particles);
+  if (on.particles) particles_.update(s, v);
+  chains_.actor()->SetVisibility(on.force_chains);
+  if (on.force_chains) chains_.update(s, v);
+  bonds_.intact_actor()->SetVisibility(on.bonds);
+  bonds_.broken_actor()->SetVisibility(on.bonds);
+  if (on.bonds) bonds_.update(s, v);
+
+  tools_.update(s);
+  tools_.cell_box()->SetVisibility(on.cell_box);
+  // Wall actors are rebuilt per snapshot; swap them in the renderer.
+  vtkPropCollection* props = renderer_->GetViewProps();
+  for (auto& kept : wall_actors_) props->RemoveItem(kept);
+  wall_actors_.clear();
+  if (on.tools)
+    for (const auto& w : tools_.walls()) {
+      renderer_->AddActor(w);
+      wall_actors_.push_back(w);
+    }
+
+  annotation_->SetVisibility(on.annotation);
+  annotation_->SetInput(annotation_text(s).c_str());
+  const bool bar = on.color_bar && on.particles && particles_.lookup_table();
+  color_bar_->SetVisibility(bar);
+  if (bar) {
+    color_bar_->SetLookupTable(particles_.lookup_table());
+    color_bar_->SetTitle(particles_.scalar_title().c_str());
+    color_bar_->SetDrawAnnotations(v.color_by == ColorBy::phase);
+    color_bar_->SetNumberOfLabels(v.color_by == ColorBy::phase ? 0 : 5);
+  }
+}
+
+void Scene::set_font_size(int pixels) {
+  annotation_->GetTextProperty()->SetFontSize(pixels);
+  color_bar_->GetTitleTextProperty()->SetFontSize(pixels);
+  color_bar_->GetLabelTextProperty()->SetFontSize(pixels * 9 / 10);
+  color_bar_->GetAnnotationTextProperty()->SetFontSize(pixels * 9 / 10);
+}
+
+void Scene::reset_camera(const SceneSnapshot& s, const RenderView& v) {
+  apply_camera(renderer_, v, scene_bounds(s));
+}
+
+void write_window_png(vtkRenderWindow* window, const std::string& path) {
+  namespace fs = std::filesystem;
+  if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path());
+  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  const std::string tmp = path + ".tmp.png";
+  auto png = vtkSmartPointer<vtkPNGWriter>::New();
+  png->SetFileName(tmp.c_str());
+  png->SetInputConnection(grab->GetOutputPort());
+  png->Write();
+  if (png->GetErrorCode() != 0 || !fs::exists(tmp)) throw std::runtime_error("cannot write " + path);
+  fs::rename(tmp, path);
+}
+
+void render_png(Scene& scene, vtkRenderWindow* window, const SceneSnapshot& s, const RenderView& v, int width,
+                int height, const std::string& path) {
+  window->SetSize(width, height);
+  if (!window->HasRenderer(scene.renderer())) {
+    vtkRendererCollection* all = window->GetRenderers();
+    while (all->GetNumberOfItems() > 0) window->RemoveRenderer(all->GetFirstRenderer());
+    window->AddRenderer(scene.renderer());
+  }
+  scene.update(s, v);
+  scene.reset_camera(s, v);
+  // Text sizes follow the picture, so a 4k figure reads like a 1k one.
+  const int font = std::max(12, height / 42);
+  scene.set_font_size(font);
+  window->Render();
+  write_window_png(window, path);
+}
+
+}  // namespace caldem::scenes

@@ -1,0 +1,83 @@
+#include "scenes/snapshot.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+#include "core/engine/engine.h"
+
+namespace caldem::scenes {
+
+uint64_t next_snapshot_version() {
+  static std::atomic<uint64_t> counter{0};
+  return ++counter;
+}
+
+namespace {
+double wrap(double x, double length) {
+  const double w = x - length * std::floor(x / length);
+  return w >= length ? 0.0 : w;
+}
+}  // namespace
+
+void derive_particle_contact_fields(SceneSnapshot& s) {
+  s.contact_force.assign(s.size(), 0.0);
+  s.coordination.assign(s.size(), 0);
+  for (const ContactLine& c : s.contacts) {
+    s.contact_force[c.i] += c.force;
+    s.contact_force[c.j] += c.force;
+    ++s.coordination[c.i];
+    ++s.coordination[c.j];
+  }
+}
+
+SceneSnapshot make_snapshot(const Engine& engine) {
+  const Scenario& sc = engine.scenario();
+  const State& st = engine.state();
+  const ParticleArrays& p = st.particles;
+  SceneSnapshot s;
+  s.version = next_snapshot_version();
+  s.scenario_name = sc.name;
+  s.time = st.time;
+  s.step = st.step;
+  s.box_x = sc.box_x;
+  s.box_y = sc.box_y;
+  for (const Material& m : sc.materials) s.material_names.push_back(m.name);
+
+  const size_t n = p.size();
+  s.id = p.id;
+  s.material = p.material;
+  s.radius = p.radius;
+  s.position.resize(n);
+  s.displacement.resize(n);
+  s.velocity = p.velocity;
+  for (size_t k = 0; k < n; ++k) {
+    s.position[k] = {wrap(p.position[k].x, sc.box_x), wrap(p.position[k].y, sc.box_y), p.position[k].z};
+    s.displacement[k] = p.unwrapped_position(k, sc.box_x, sc.box_y) - p.start_position[k];
+  }
+
+  const PairArrays& pairs = st.pairs;
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    if (pairs.overlap[k] <= 0.0) continue;
+    // The shift was taken for the stored (possibly unwrapped-by-a-bit)
+    // positions; wrapping both ends above can change j's image by one cell.
+    ContactLine c{pairs.i[k], pairs.j[k], pairs.shift[k], norm(pairs.force_on_i[k])};
+    const Vec3 d_stored = p.position[c.j] + Vec3{c.shift[0] * sc.box_x, c.shift[1] * sc.box_y, 0.0} - p.position[c.i];
+    const Vec3 d_wrapped = s.position[c.j] - s.position[c.i];
+    c.shift[0] = static_cast<int8_t>(std::lround((d_stored.x - d_wrapped.x) / sc.box_x));
+    c.shift[1] = static_cast<int8_t>(std::lround((d_stored.y - d_wrapped.y) / sc.box_y));
+    s.contacts.push_back(c);
+  }
+  derive_particle_contact_fields(s);
+
+  for (size_t w = 0; w < sc.walls.size() && w < st.walls.size(); ++w)
+    s.walls.push_back({sc.walls[w].name, st.walls[w].z, sc.walls[w].normal_sign, st.walls[w].force.z});
+  if (sc.walls.size() >= 2) {
+    const double h0 = std::abs(sc.walls[1].z - sc.walls[0].z);
+    const double h = std::abs(st.walls[1].z - st.walls[0].z);
+    s.strain = h0 > 0.0 ? (h0 - h) / h0 : 0.0;
+  }
+  return s;
+}
+
+}  // namespace caldem::scenes

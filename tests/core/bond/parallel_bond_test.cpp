@@ -1,0 +1,218 @@
+// The bond kernel (bond/parallel_bond.h) against beam theory, and bonded pairs
+// in the engine: axial oscillation, breakage, damping, energy.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/bond/parallel_bond.h"
+#include "core/engine/engine.h"
+#include "tests/core/test_scenarios.h"
+
+namespace caldem {
+namespace {
+
+constexpr double kRb = 2e-6;
+const double kArea = std::numbers::pi * kRb * kRb;
+const double kI = 0.25 * std::numbers::pi * std::pow(kRb, 4);
+const double kJ = 2.0 * kI;
+
+BondParams law(double alpha = 1.0) {
+  BondParams p;
+  p.normal_stiffness = 1e14;
+  p.shear_stiffness = 4e13;
+  p.tensile_strength = 1e8;
+  p.shear_strength = 5e7;
+  p.damping = alpha;
+  return p;
+}
+
+BondKinematics at_rest(double dt) {
+  BondKinematics b{};
+  b.normal = {1, 0, 0};
+  b.arm_i = b.arm_j = 5e-6;
+  b.radius = kRb;
+  b.dt = dt;
+  return b;
+}
+
+TEST(ParallelBond, PulledApartCarriesSnATimesElongation) {
+  BondLoad load;
+  BondKinematics b = at_rest(1e-9);
+  b.velocity = {0.01, 0, 0};  // separating at 1 cm/s
+  BondResult r;
+  for (int k = 0; k < 50; ++k) r = evaluate_bond(b, law(), load);
+  const double elongation = 50 * 1e-9 * 0.01;
+  EXPECT_NEAR(r.force_on_i.x / (1e14 * kArea * elongation), 1.0, 1e-12);  // pulls i towards j
+  EXPECT_EQ(r.broke, BondBreak::none);
+}
+
+TEST(ParallelBond, BreaksInTensionAtTheStrength) {
+  BondLoad load;
+  BondKinematics b = at_rest(1e-9);
+  b.velocity = {1.0, 0, 0};
+  int step = 0;
+  BondResult r;
+  do r = evaluate_bond(b, law(), load); while (r.broke == BondBreak::none && ++step < 100000);
+  // sigma = S_n * elongation reaches 1e8 Pa at elongation 1e-6 m: step 1000 of 1e-9 m.
+  EXPECT_EQ(r.broke, BondBreak::tensile);
+  EXPECT_NEAR(step, 1000, 1);
+}
+
+TEST(ParallelBond, ShearAndTwistStiffnessAndShearBreakage) {
+  BondLoad load;
+  BondKinematics b = at_rest(1e-9);
+  b.velocity = {0, 0.01, 0};
+  BondResult r = evaluate_bond(b, law(), load);
+  EXPECT_NEAR(r.force_on_i.y / (4e13 * kArea * 1e-11), 1.0, 1e-12);
+  // The shear force at the bond middle turns both particles the same way.
+  EXPECT_GT(r.torque_on_i.z, 0.0);
+  EXPECT_GT(r.torque_on_j.z, 0.0);
+  load = BondLoad{};
+  b.velocity = {};
+  b.relative_spin = {100.0, 0, 0};  // twist about the axis
+  r = evaluate_bond(b, law(), load);
+  EXPECT_NEAR(r.torque_on_i.x / (4e13 * kJ * 100.0 * 1e-9), 1.0, 1e-12);
+  EXPECT_NEAR(r.torque_on_j.x, -r.torque_on_i.x, 1e-30);
+  // Shear stress |F_t|/A = S_t * displacement reaches 5e7 Pa at 1.25e-6 m.
+  load = BondLoad{};
+  b.relative_spin = {};
+  b.velocity = {0, 1.0, 0};
+  int step = 0;
+  do r = evaluate_bond(b, law(), load); while (r.broke == BondBreak::none && ++step < 100000);
+  EXPECT_EQ(r.broke, BondBreak::shear);
+  EXPECT_NEAR(step, 1250, 1);
+}
+
+TEST(ParallelBond, BendingGivesTheBeamMoment) {
+  // Beam theory: a relative rotation theta about a tangent axis gives
+  // M = E I theta / L = S_n I theta, and the stress |M| r_b / I.
+  BondLoad load;
+  BondKinematics b = at_rest(1e-9);
+  b.relative_spin = {0, 0, 50.0};
+  BondResult r;
+  for (int k = 0; k < 20; ++k) r = evaluate_bond(b, law(), load);
+  const double theta = 20 * 1e-9 * 50.0;
+  EXPECT_NEAR(r.torque_on_i.z / (1e14 * kI * theta), 1.0, 1e-12);
+  EXPECT_NEAR(r.sigma_n / (1e14 * kI * theta * kRb / kI), 1.0, 1e-12);
+}
+
+// Two bonded 5 um spheres with a gap, pulled apart and released. The axial
+// period is ~130 ns; dt = 0.005 Rayleigh times (0.2 ns) resolves it with 650
+// steps, so step quantisation and Verlet's energy wobble stay below 1e-3.
+Scenario bonded_pair(double alpha, double v) {
+  Scenario s = test::bare(1.0, 0.0);
+  s.time_step.rayleigh_fraction = 0.005;
+  s.particles = {test::sphere({100e-6, 100e-6, 100e-6}, 5e-6, {-0.5 * v, 0, 0}),
+                 test::sphere({111e-6, 100e-6, 100e-6}, 5e-6, {0.5 * v, 0, 0})};
+  s.contacts[0].bond_model = "parallel_bond";
+  s.contacts[0].bond_params = {{"normal_stiffness", 1e14}, {"shear_stiffness", 1e14}, {"tensile_strength", 1e12},
+                               {"shear_strength", 1e12},  {"damping", alpha},       {"conductivity", 0.0}};
+  s.bonds = {{0, 1, kRb}};
+  return s;
+}
+
+TEST(BondedPair, AxialOscillationHasTheBeamPeriod) {
+  Engine engine(bonded_pair(1.0, 0.01));
+  const double m = 2200.0 * 4.0 / 3.0 * std::numbers::pi * std::pow(5e-6, 3);
+  const double period = 2 * std::numbers::pi * std::sqrt(0.5 * m / (1e14 * kArea));
+  // The gap grows first; it closes again after half a period.
+  const double start = engine.state().particles.position[1].x - engine.state().particles.position[0].x;
+  double t_back = 0.0;
+  for (int k = 0; k < 100000; ++k) {
+    engine.step();
+    const auto& p = engine.state().particles;
+    const double gap = std::abs(p.position[1].x - p.position[0].x);
+    if (k > 10 && gap <= start) {
+      t_back = engine.state().time;
+      break;
+    }
+  }
+  EXPECT_NEAR(t_back / (0.5 * period), 1.0, 0.01);
+}
+
+TEST(BondedPair, UndampedBondConservesEnergy) {
+  Scenario s = bonded_pair(1.0, 0.01);
+  s.particles[0].angular_velocity = {300, -200, 100};
+  s.particles[1].velocity.y = 0.003;
+  Engine engine(s);
+  const Diagnostics d0 = engine.diagnostics();
+  const double e0 = d0.kinetic_energy + d0.elastic_energy;
+  double worst = 0.0;
+  for (int k = 0; k < 100000; ++k) {
+    engine.step();
+    if (k % 50 == 0) {
+      const Diagnostics d = engine.diagnostics();
+      worst = std::max(worst, std::abs(d.kinetic_energy + d.elastic_energy - e0) / e0);
+    }
+  }
+  EXPECT_LT(worst, 1e-3);
+}
+
+TEST(BondedPair, DampingDecaysEnergyAtTheExpectedRate) {
+  // phi = alpha phi' + dphi makes the bond a Maxwell element with relaxation
+  // time tau = dt / (1 - alpha); for omega tau >> 1 the energy of a free
+  // oscillation decays as exp(-t / tau).
+  const double alpha = 0.999;
+  Engine engine(bonded_pair(alpha, 0.01));
+  const double tau = engine.time_step() / (1 - alpha);
+  const double e0 = engine.diagnostics().kinetic_energy;
+  const int64_t steps = static_cast<int64_t>(2.0 * tau / engine.time_step());
+  // Average the energy over the last period so the phase does not matter.
+  double sum = 0.0;
+  int count = 0;
+  for (int64_t k = 0; k < steps + 200; ++k) {
+    engine.step();
+    if (k >= steps - 200) {
+      const Diagnostics d = engine.diagnostics();
+      sum += d.kinetic_energy + d.elastic_energy;
+      ++count;
+    }
+  }
+  EXPECT_NEAR((sum / count) / e0, std::exp(-2.0), 0.03);
+  // alpha = 1 keeps it.
+  Engine undamped(bonded_pair(1.0, 0.01));
+  undamped.run(steps);
+  const Diagnostics d = undamped.diagnostics();
+  EXPECT_NEAR((d.kinetic_energy + d.elastic_energy) / e0, 1.0, 1e-3);
+}
+
+TEST(BondedPair, BreakageIsRecordedAndThePairFallsBackToItsContact) {
+  // 2 m/s stretches the bond by up to v / omega = 43 nm, 4.3 MPa: it breaks at 1 MPa.
+  Scenario s = bonded_pair(1.0, 2.0);
+  s.time_step.rayleigh_fraction = 0.002;  // 1.6% of the strength per step at 2 m/s
+  s.contacts[0].bond_params["tensile_strength"] = 1e6;
+  Engine engine(s);
+  engine.run(20000);
+  ASSERT_EQ(engine.state().broken_bonds.size(), 1u);
+  const BrokenBond& b = engine.state().broken_bonds[0];
+  EXPECT_EQ(b.mode, BondBreak::tensile);
+  EXPECT_NEAR(b.sigma_n / 1e6, 1.0, 0.02);
+  EXPECT_NEAR(b.position.x, 105.5e-6, 1e-6);
+  EXPECT_EQ(engine.diagnostics().bonds_intact, 0);
+  // Free again: the particles fly apart at constant speed.
+  const double v = engine.state().particles.velocity[0].x;
+  engine.run(100);
+  EXPECT_EQ(engine.state().particles.velocity[0].x, v);
+}
+
+}  // namespace
+}  // namespace caldem
+
+namespace caldem {
+namespace {
+
+TEST(BondedPair, TooStiffABondForTheTimeStepIsAnError) {
+  Scenario s = bonded_pair(1.0, 0.01);
+  s.time_step.rayleigh_fraction = 0.2;
+  s.contacts[0].bond_params["normal_stiffness"] = 1e17;
+  try {
+    Engine engine(s);
+    FAIL() << "no error";
+  } catch (const SimulationError& e) {
+    EXPECT_NE(std::string(e.what()).find("unstable time step"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace caldem

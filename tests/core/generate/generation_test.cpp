@@ -1,0 +1,149 @@
+// Growth packing and the whole recipe-to-structure path on a small electrode.
+#include <fstream>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "core/generate/electrode_builder.h"
+#include "core/io/scenario_loader.h"
+#include "core/io/yaml_reader.h"
+
+namespace caldem {
+namespace {
+
+constexpr double um = 1e-6;
+
+const char* kRecipe = R"(
+caldem: 1
+name: small-electrode
+seed: 5
+materials:
+  graphite: {density: 2.2 g/cm3, youngs_modulus: 0.45 GPa, poisson_ratio: 0.3}
+electrode:
+  box: {x: 40 um, y: 40 um}
+  thickness: 30 um
+  porosity: 0.55
+  phases:
+    - name: graphite
+      material: graphite
+      mass_fraction: 0.96
+      size: {diameters: [5 um, 8 um], volume_fractions: [0.4, 0.6]}
+    - name: binder
+      mass_fraction: 0.04
+      density: 1.2 g/cm3
+      implicit: true
+  growth: {steps: 1500}
+  bonds: {criterion: gimenez2018}
+  measure: {monte_carlo_points: 200000, slices: 4, grid_spacing: 0.5 um}
+contacts:
+  - {between: [graphite, graphite], model: hertz_mindlin, restitution: 0.25}
+run: {steps: 10}
+)";
+
+Scenario small() { return load_scenario_text(kRecipe, "small.yaml", "."); }
+
+TEST(ElectrodeRecipe, LoadsWithoutParticles) {
+  const Scenario s = small();
+  ASSERT_TRUE(s.electrode.has_value());
+  EXPECT_TRUE(s.particles.empty());
+  EXPECT_DOUBLE_EQ(s.box_x, 40 * um);
+  EXPECT_EQ(s.electrode->phases.size(), 2u);
+  EXPECT_TRUE(s.electrode->phases[1].implicit_in_bonds);
+}
+
+TEST(ElectrodeRecipe, BadFractionNamesTheKey) {
+  std::string text = kRecipe;
+  text.replace(text.find("mass_fraction: 0.96"), 19, "mass_fraction: 0.90");
+  try {
+    load_scenario_text(text, "small.yaml", ".");
+    FAIL() << "expected an error";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("electrode.phases"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("sum to 1"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ElectrodeGeneration, HitsPorosityAndThicknessAndIsDeterministic) {
+  const Scenario s = small();
+  const ElectrodeStructure a = build_electrode(s);
+  const StructureMeasurements& m = a.measurements;
+  EXPECT_NEAR(m.exact.porosity, 0.55, 0.005);
+  EXPECT_NEAR(m.grid.porosity, m.exact.porosity, 0.01);
+  EXPECT_NEAR(m.monte_carlo.porosity, m.exact.porosity, 4.0 * m.monte_carlo.standard_error + 1e-3);
+  EXPECT_LE(m.thickness_max_top, 30 * um * 1.001);
+  EXPECT_GT(m.thickness_max_top, 29 * um);
+  ASSERT_TRUE(a.calibration.has_value());
+  EXPECT_TRUE(a.calibration->reached);
+  EXPECT_LT(a.growth->final_max_overlap, 0.01);
+
+  const ElectrodeStructure b = build_electrode(s);
+  ASSERT_EQ(a.particles.size(), b.particles.size());
+  for (size_t k = 0; k < a.particles.size(); ++k) {
+    EXPECT_EQ(a.particles[k].position.x, b.particles[k].position.x);
+    EXPECT_EQ(a.particles[k].position.z, b.particles[k].position.z);
+  }
+  EXPECT_EQ(a.bonds.size(), b.bonds.size());
+}
+
+TEST(ElectrodeGeneration, CutoffRemovesParticlesAboveTheThickness) {
+  std::string text = kRecipe;
+  text.replace(text.find("  growth:"), 0, "  finish: cutoff\n");
+  const Scenario s = load_scenario_text(text, "small.yaml", ".");
+  const ElectrodeStructure e = build_electrode(s);
+  EXPECT_GT(e.removed_by_cutoff, 0);
+  for (const ParticleInit& p : e.particles) EXPECT_LT(p.position.z + 0.5 * p.radius, 30 * um);
+}
+
+}  // namespace
+}  // namespace caldem
+
+namespace caldem {
+namespace {
+
+TEST(ElectrodeImport, CropsToTheBoxAndMeasures) {
+  const std::string dir = ::testing::TempDir();
+  {
+    std::ofstream csv(dir + "/measured.csv");
+    csv << "x,y,z,diameter,phase\n";
+    // A simple cubic lattice of 10 um spheres from (5, 5, 5) with pitch 10 um,
+    // shifted by the origin (100, 200, 0) um; one row outside the crop box.
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+        for (int k = 0; k < 4; ++k) csv << 105 + 10 * i << ',' << 205 + 10 * j << ',' << 5 + 10 * k << ",10,nmc\n";
+    csv << "500,500,5,10,nmc\n";
+  }
+  const std::string text = std::string(R"(
+caldem: 1
+materials:
+  nmc: {density: 4.7 g/cm3, youngs_modulus: 10 GPa, poisson_ratio: 0.3}
+electrode:
+  box: {x: 40 um, y: 40 um}
+  thickness: 40 um
+  phases:
+    - {name: nmc, material: nmc, mass_fraction: 0.9}
+    - {name: binder, mass_fraction: 0.1, density: 1.7 g/cm3, implicit: true}
+  import: {csv: measured.csv, length_unit: 1 um, origin: [100 um, 200 um, 0 um]}
+  bonds: {criterion: gimenez2018, factor: 0.05}
+  measure: {monte_carlo_points: 100000, slices: 4, grid_spacing: 0.5 um}
+contacts:
+  - {between: [nmc, nmc], model: hertz_mindlin}
+run: {steps: 1}
+)");
+  const Scenario s = load_scenario_text(text, dir + "/import.yaml", dir);
+  const ElectrodeStructure e = build_electrode(s);
+  EXPECT_TRUE(e.imported);
+  EXPECT_EQ(e.particles.size(), 64u);
+  EXPECT_EQ(e.removed_by_crop, 1);
+  EXPECT_NEAR(e.measurements.exact.porosity, 1.0 - std::numbers::pi / 6.0, 1e-9);
+  EXPECT_NEAR(e.measurements.thickness_max_top, 40 * um, 1e-12);
+  // Touching neighbours (centre distance = radius sum) are within f_b = 0.05:
+  // all 3 x 4^3 periodic lattice bonds. Their surface gap is zero, so their
+  // volume is too and no probability below 1 can approach the binder volume.
+  ASSERT_TRUE(e.calibration.has_value());
+  EXPECT_FALSE(e.calibration->reached);
+  EXPECT_DOUBLE_EQ(e.bond_probability, 1.0);
+  EXPECT_EQ(e.bonds.size(), 192u);
+}
+
+}  // namespace
+}  // namespace caldem

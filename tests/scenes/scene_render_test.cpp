@@ -1,0 +1,166 @@
+// Renders the lattice scene offscreen (no DISPLAY) and checks the pictures
+// by their pixels: size, not blank, the colour map's colours, the force-chain
+// colour, the camera presets, splats, bonds, and the layer caches.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include <vtkActor.h>
+
+#include "app/offscreen.h"
+#include "scene_fixture.h"
+#include "scenes/scene.h"
+
+namespace caldem::scenes {
+namespace {
+
+using testing::count_pixels;
+using testing::Image;
+using testing::lattice_snapshot;
+using testing::read_png;
+using testing::temp_path;
+
+vtkRenderWindow* window() {
+  static app::OffscreenWindow offscreen(320, 240);
+  return offscreen.window();
+}
+
+Image render(const SceneSnapshot& s, const RenderView& v, const std::string& name, int w = 400, int h = 300) {
+  Scene scene;
+  const std::string path = temp_path(name);
+  render_png(scene, window(), s, v, w, h, path);
+  return read_png(path);
+}
+
+bool is_background(unsigned char r, unsigned char g, unsigned char b) { return r > 245 && g > 245 && b > 245; }
+// Viridis' ends, darkened by shading: dark purple (68, 1, 84) and yellow (253, 231, 37).
+bool is_viridis_low(unsigned char r, unsigned char g, unsigned char b) { return b > g + 30 && r > g + 20 && g < 60; }
+bool is_viridis_high(unsigned char r, unsigned char g, unsigned char b) { return r > 140 && g > 130 && b < r / 3; }
+// The chain map: light orange to dark red.
+bool is_chain(unsigned char r, unsigned char g, unsigned char b) { return r > 110 && r > g + 50 && r > b + 50; }
+
+TEST(SceneRender, RunsWithoutDisplay) { EXPECT_EQ(std::getenv("DISPLAY"), nullptr); }
+
+TEST(SceneRender, PngHasRequestedSizeAndIsNotBlank) {
+  const Image im = render(lattice_snapshot(), RenderView{}, "size.png", 400, 300);
+  EXPECT_EQ(im.width, 400);
+  EXPECT_EQ(im.height, 300);
+  const int drawn = im.width * im.height - count_pixels(im, is_background);
+  EXPECT_GT(drawn, im.width * im.height / 10) << "the scene covers too little of the picture";
+}
+
+TEST(SceneRender, ColorMapColoursAppearForRadius) {
+  RenderView v;
+  v.color_by = ColorBy::radius;
+  v.color_map = "viridis";
+  v.layers.tools = false;
+  const Image viridis = render(lattice_snapshot(), v, "radius_viridis.png");
+  EXPECT_GT(count_pixels(viridis, is_viridis_low), 200) << "the smallest particles are not purple";
+  EXPECT_GT(count_pixels(viridis, is_viridis_high), 200) << "the largest particles are not yellow";
+  v.color_map = "grey";
+  const Image grey = render(lattice_snapshot(), v, "radius_grey.png");
+  EXPECT_LT(count_pixels(grey, is_viridis_high), 20) << "the colour map is ignored";
+}
+
+TEST(SceneRender, ForceChainLayerAddsPixelsOfItsColour) {
+  RenderView v;
+  v.layers.particles = false;
+  v.layers.tools = false;
+  v.chain_threshold = 0.0;
+  const Image without = render(lattice_snapshot(), v, "chains_off.png");
+  v.layers.force_chains = true;
+  const Image with = render(lattice_snapshot(), v, "chains_on.png");
+  EXPECT_LT(count_pixels(without, is_chain), 10);
+  EXPECT_GT(count_pixels(with, is_chain), 500);
+}
+
+TEST(SceneRender, ChainThresholdDropsWeakContacts) {
+  RenderView v;
+  v.layers.particles = false;
+  v.layers.tools = false;
+  v.layers.force_chains = true;
+  v.chain_threshold = 0.0;
+  const Image all = render(lattice_snapshot(), v, "chains_all.png");
+  v.chain_threshold = 1.0;
+  const Image strong = render(lattice_snapshot(), v, "chains_strong.png");
+  EXPECT_LT(count_pixels(strong, is_chain), 0.8 * count_pixels(all, is_chain));
+  EXPECT_GT(count_pixels(strong, is_chain), 100);
+}
+
+TEST(SceneRender, CameraPresetChangesThePicture) {
+  RenderView v;
+  v.camera = CameraPreset::top;
+  const Image top = render(lattice_snapshot(), v, "top.png");
+  v.camera = CameraPreset::front;
+  const Image front = render(lattice_snapshot(), v, "front.png");
+  int differing = 0;
+  for (size_t k = 0; k < top.rgb.size(); k += 3)
+    if (std::abs(top.rgb[k] - front.rgb[k]) + std::abs(top.rgb[k + 1] - front.rgb[k + 1]) > 60) ++differing;
+  EXPECT_GT(differing, top.width * top.height / 10);
+}
+
+TEST(SceneRender, SplatsDrawTheColourMapToo) {
+  RenderView v;
+  v.particle_style = ParticleStyle::splats;
+  v.color_by = ColorBy::radius;
+  v.layers.tools = false;
+  const Image im = render(lattice_snapshot(), v, "splats.png");
+  EXPECT_GT(count_pixels(im, is_viridis_low), 200);
+  EXPECT_GT(count_pixels(im, is_viridis_high), 200);
+}
+
+TEST(SceneRender, BondsLayerDrawsIntactAndBrokenBonds) {
+  SceneSnapshot s = lattice_snapshot();
+  for (uint32_t k = 0; k + 1 < 6; ++k) s.bonds.push_back({k, k + 1, {0, 0}, 1.5e-6, true, {}});
+  s.bonds.push_back({6, 7, {0, 0}, 1.5e-6, false, {15e-6, 15e-6, 6e-6}});
+  RenderView v;
+  v.layers.particles = false;
+  v.layers.tools = false;
+  v.layers.bonds = true;
+  Scene scene;
+  render_png(scene, window(), s, v, 400, 300, temp_path("bonds.png"));
+  EXPECT_EQ(scene.bonds().intact_drawn(), 5u);
+  EXPECT_EQ(scene.bonds().broken_drawn(), 1u);
+  const Image im = read_png(temp_path("bonds.png"));
+  auto magenta = [](unsigned char r, unsigned char g, unsigned char b) { return r > 120 && b > 60 && g < 60; };
+  auto beige = [](unsigned char r, unsigned char g, unsigned char b) { return r > 90 && g > 80 && b < g && r - b > 25; };
+  EXPECT_GT(count_pixels(im, magenta), 20) << "the broken bond is not marked";
+  EXPECT_GT(count_pixels(im, beige), 100) << "intact bonds are not drawn";
+}
+
+TEST(SceneCache, ChainThresholdChangeKeepsTheParticleMapper) {
+  const SceneSnapshot s = lattice_snapshot();
+  RenderView v;
+  v.layers.force_chains = true;
+  Scene scene;
+  scene.update(s, v);
+  vtkMapper* particles = scene.particles().actor()->GetMapper();
+  vtkMapper* chains = scene.force_chains().actor()->GetMapper();
+  v.chain_threshold = 0.5;
+  scene.update(s, v);
+  EXPECT_EQ(scene.particles().actor()->GetMapper(), particles);
+  EXPECT_NE(scene.force_chains().actor()->GetMapper(), chains);
+  SceneSnapshot next = s;
+  next.version = next_snapshot_version();
+  scene.update(next, v);
+  EXPECT_NE(scene.particles().actor()->GetMapper(), particles);
+}
+
+TEST(SceneRender, ClipSlabKeepsOnlyParticlesInside) {
+  RenderView v;
+  v.clip = {true, 0, 0.0, 20e-6};
+  Scene scene;
+  scene.update(lattice_snapshot(), v);
+  EXPECT_EQ(scene.particles().drawn(), 2u * 6 * 2);  // columns x = 5 and 15 um, 6 rows, 2 layers
+}
+
+TEST(SceneRender, AnnotationNamesScenarioTimeForceAndStrain) {
+  const std::string text = Scene::annotation_text(lattice_snapshot());
+  EXPECT_NE(text.find("lattice"), std::string::npos);
+  EXPECT_NE(text.find("t = 1.5 us"), std::string::npos);
+  EXPECT_NE(text.find("plate: F = 0.2 N"), std::string::npos);
+  EXPECT_NE(text.find("strain 0.100"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace caldem::scenes
