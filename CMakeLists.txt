@@ -35,6 +35,11 @@ find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(scenes)
+# Qt 6 for the GUI (widgets/, caldem-gui); without it only the headless program is built.
+find_package(Qt6 6.2 COMPONENTS Widgets OpenGLWidgets Charts Test)
+if(Qt6_FOUND)
+  add_subdirectory(widgets)
+endif()
 add_subdirectory(app)
 
 if(CALDEM_BUILD_TESTS)

@@ -24,3 +24,11 @@ endfunction()
 
 caldem_link_offscreen(caldem)
 target_link_libraries(caldem PRIVATE caldem_core)
+
+# caldem-gui: the Qt 6 main window (widgets/), linked for the desktop's OpenGL
+# through Qt, without the OSMesa link order above.
+if(TARGET caldem_widgets)
+  add_executable(caldem-gui caldem_gui_main.cpp)
+  target_link_libraries(caldem-gui PRIVATE caldem_widgets)
+  vtk_module_autoinit(TARGETS caldem-gui MODULES ${VTK_LIBRARIES})
+endif()

@@ -20,6 +20,7 @@ add_library(caldem_core STATIC
   io/atomic_file.cpp
   io/electrode_loader.cpp
   io/particle_files.cpp
+  io/process_loader.cpp
   io/render_spec.cpp
   io/scenario.cpp
   io/scenario_loader.cpp
@@ -27,6 +28,8 @@ add_library(caldem_core STATIC
   io/yaml_reader.cpp
   model/state.cpp
   neighbor/neighbor_list.cpp
+  process/analysis.cpp
+  process/process.cpp
   run/runner.cpp
   run/outputs.cpp
 )

@@ -1,5 +1,6 @@
 #include "scenes/camera.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <vtkCamera.h>
@@ -45,7 +46,15 @@ void apply_camera(vtkRenderer* renderer, const RenderView& v, const std::array<d
   // the papers' figures; the iso view keeps it for depth.
   cam->SetParallelProjection(v.camera != CameraPreset::iso);
   renderer->ResetCamera(b);
-  cam->Zoom(v.camera == CameraPreset::iso ? 1.25 : 1.35);
+  if (v.camera == CameraPreset::iso) {
+    cam->Zoom(1.12);
+  } else {
+    // Fit the cell's projection, leaving a margin and room for the colour bar.
+    const int u = v.camera == CameraPreset::side ? 2 : 0, w = v.camera == CameraPreset::top ? 2 : 4;
+    const double across = b[u + 1] - b[u], up_extent = b[w + 1] - b[w];
+    const double aspect = std::max(0.1, renderer->GetTiledAspectRatio());
+    cam->SetParallelScale(0.62 * std::max(up_extent, 1.45 * across / aspect));
+  }
   renderer->ResetCameraClippingRange(b);
 }
 

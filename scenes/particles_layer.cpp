@@ -66,7 +66,12 @@ void ParticlesLayer::update(const SceneSnapshot& s, const RenderView& v) {
   poly->GetPointData()->AddArray(value);
 
   if (v.color_by == ColorBy::phase) {
-    lut_ = phase_lookup_table(s.material_names);
+    // Only the materials of particles (not of walls) appear in the colour bar.
+    uint16_t highest = 0;
+    for (uint16_t m : s.material) highest = std::max(highest, m);
+    std::vector<std::string> names(s.material_names.begin(),
+                                   s.material_names.begin() + std::min<size_t>(highest + 1, s.material_names.size()));
+    lut_ = phase_lookup_table(names);
   } else {
     if (v.range) {
       lo = (*v.range)[0];

@@ -16,6 +16,7 @@ add_executable(core_tests
   core/engine/neighbor_test.cpp
   core/engine/wall_motion_test.cpp
   core/io/units_test.cpp
+  core/process/process_test.cpp
   core/io/scenario_errors_test.cpp
   core/analysis/porosity_test.cpp
   core/analysis/thickness_test.cpp
@@ -50,6 +51,7 @@ add_executable(scenes_tests
   scenes/offscreen_shim_test.cpp
   scenes/scene_render_test.cpp
   scenes/plots_export_test.cpp
+  scenes/render_spec_test.cpp
 )
 caldem_link_offscreen(scenes_tests)
 target_link_libraries(scenes_tests PRIVATE GTest::gtest)
@@ -64,3 +66,22 @@ set_tests_properties(e2e.run_snapshots PROPERTIES LABELS "e2e;slow" ENVIRONMENT 
 add_executable(scenes_render_benchmark EXCLUDE_FROM_ALL scenes/render_benchmark.cpp scenes/scene_fixture.cpp)
 caldem_link_offscreen(scenes_render_benchmark)
 target_include_directories(scenes_render_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
+
+# GUI: the Qt 6 main window under an Xvfb server that the test command starts
+# itself (widgets/xvfb_run.sh), so the tests run without a display.
+if(TARGET caldem_widgets)
+  add_executable(widgets_tests widgets/gui_test.cpp)
+  set_target_properties(widgets_tests PROPERTIES AUTOMOC ON)
+  target_link_libraries(widgets_tests PRIVATE caldem_widgets Qt6::Test)
+  vtk_module_autoinit(TARGETS widgets_tests MODULES ${VTK_LIBRARIES})
+  foreach(gui_case
+      ContactEditSavesExactlyThatKey OpenedAndSavedUnchangedIsTheSameScenario BadValueShowsItsValidationMessage
+      RunPauseAndStepCountStepsAndPlot ViewRendersANonBlankFrame MalformedFileShowsTheLoaderMessageAndChangesNothing
+      ParameterChangedWhileRunningReachesTheEngineAndIsMarked RunToTheEndWritesTheFilesOfCaldemRun
+      RecipeImpliesAParticleCountAsTheUserTypes ProcessEditorIsBuiltFromStageDescriptions)
+    add_test(NAME gui.${gui_case}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/widgets/xvfb_run.sh $<TARGET_FILE:widgets_tests> ${gui_case})
+    set_tests_properties(gui.${gui_case} PROPERTIES LABELS "gui" TIMEOUT 180
+      ENVIRONMENT "${CALDEM_TEST_ENV};QT_QPA_PLATFORM=xcb")
+  endforeach()
+endif()

@@ -179,6 +179,13 @@ void Engine::initialise_particles() {
     state_.walls[w].history.assign(n, ContactHistory{});
     state_.walls[w].force_on_particle.assign(n, Vec3{});
   }
+  state_.tools.resize(scenario_.tools.size());
+  for (size_t t = 0; t < scenario_.tools.size(); ++t) {
+    const ToolSpec& tool = scenario_.tools[t];
+    state_.tools[t].z = tool.kind == ToolSpec::Kind::roll ? tool.axis_x : tool.z;
+    state_.tools[t].history.assign(n, ContactHistory{});
+    state_.tools[t].force_on_particle.assign(n, Vec3{});
+  }
 }
 
 // Bonds start load-free at the separation they have, across the nearest
@@ -338,6 +345,8 @@ void Engine::half_kick() {
 void Engine::move_walls() {
   for (size_t w = 0; w < scenario_.walls.size(); ++w)
     advance_wall(scenario_.walls[w], state_.walls[w], state_.step, state_.time, dt_);
+  for (size_t t = 0; t < scenario_.tools.size(); ++t)
+    advance_wall(scenario_.tool_stages[t], state_.tools[t], state_.step, state_.time, dt_);
 }
 
 void Engine::update_neighbors() {
@@ -582,10 +591,73 @@ void Engine::wall_loop(size_t w, Evaluate&& evaluate_law) {
 }
 
 void Engine::wall_forces() {
-  for (size_t w = 0; w < scenario_.walls.size(); ++w)
-    wall_loop(w, [this](const ContactKinematics& c, size_t law, ContactHistory& h) {
-      return law_kind_[law] == LawKind::eepa ? evaluate(c, eepa_[law], h) : evaluate(c, hertz_mindlin_[law], h);
-    });
+  auto law = [this](const ContactKinematics& c, size_t index, ContactHistory& h) {
+    return law_kind_[index] == LawKind::eepa ? evaluate(c, eepa_[index], h) : evaluate(c, hertz_mindlin_[index], h);
+  };
+  for (size_t w = 0; w < scenario_.walls.size(); ++w) wall_loop(w, law);
+  for (size_t t = 0; t < scenario_.tools.size(); ++t) tool_loop(t, law);
+}
+
+// The punch and the roll (geometry/tools.h): closest-point contacts, the
+// tool's surface velocity at the contact point, R* = r (the tool is much
+// larger than a particle; at the punch's rim this is an approximation).
+template <class Evaluate>
+void Engine::tool_loop(size_t t, Evaluate&& evaluate_law) {
+  ParticleArrays& p = state_.particles;
+  const size_t n = p.size();
+  const ToolSpec& spec = scenario_.tools[t];
+  WallState& motion = state_.tools[t];
+  const bool roll = spec.kind == ToolSpec::Kind::roll;
+  ToolState tool;
+  tool.x = roll ? motion.z : spec.axis_x;
+  tool.z = roll ? spec.z : motion.z;
+  const double lx = scenario_.box_x, ly = scenario_.box_y;
+  double max_ratio = max_overlap_ratio_;
+#pragma omp parallel for schedule(static) if(n >= kParallelMinimum) reduction(max : max_ratio)
+  for (size_t k = 0; k < n; ++k) {
+    const Vec3& x = p.position[k];
+    const double r = p.radius[k];
+    double dx = x.x - tool.x;
+    dx -= lx * std::round(dx / lx);
+    ToolContact tc;
+    if (roll) {
+      tc = roll_contact(spec, tool, x, r, dx);
+    } else {
+      double dy = x.y - spec.axis_y;
+      dy -= ly * std::round(dy / ly);
+      tc = punch_contact(spec, tool, x, r, dx, dy);
+    }
+    if (tc.overlap <= 0.0) {
+      motion.history[k] = ContactHistory{};
+      motion.force_on_particle[k] = Vec3{};
+      continue;
+    }
+    Vec3 surface_velocity{0.0, 0.0, motion.velocity};
+    if (roll) {
+      const Vec3 arm{dx + (tc.point.x - x.x), 0.0, tc.point.z - (tool.z + spec.radius)};
+      surface_velocity = Vec3{motion.velocity, 0.0, 0.0} + cross(Vec3{0.0, spec.angular_velocity, 0.0}, arm);
+    }
+    ContactKinematics c;
+    c.normal = tc.normal;
+    c.overlap = tc.overlap;
+    c.arm_i = r - 0.5 * tc.overlap;
+    c.arm_j = 0.0;
+    c.velocity = surface_velocity - (p.velocity[k] + cross(p.angular_velocity[k], c.arm_i * c.normal));
+    c.spin = p.angular_velocity[k];
+    c.R_star = r;
+    c.m_star = 1.0 / p.inv_mass[k];
+    c.dt = dt_;
+    const ContactForce f = evaluate_law(c, law_index(p.material[k], spec.material), motion.history[k]);
+    p.force[k] += f.force_on_i;
+    p.torque[k] += f.torque_on_i;
+    motion.force_on_particle[k] = f.force_on_i;
+    max_ratio = std::max(max_ratio, tc.overlap / r);
+  }
+  max_overlap_ratio_ = max_ratio;
+  const auto& fp = motion.force_on_particle;
+  motion.force = {-block_sum(n, block_scratch_, [&](size_t k) { return fp[k].x; }),
+                  -block_sum(n, block_scratch_, [&](size_t k) { return fp[k].y; }),
+                  -block_sum(n, block_scratch_, [&](size_t k) { return fp[k].z; })};
 }
 
 // Heat conduction through contacts, bonds and walls: explicit in time,

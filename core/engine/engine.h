@@ -96,6 +96,8 @@ class Engine {
   void pair_loop(Evaluate&& evaluate_law);
   template <class Evaluate>
   void wall_loop(size_t w, Evaluate&& evaluate_law);
+  template <class Evaluate>
+  void tool_loop(size_t t, Evaluate&& evaluate_law);
 
   void half_kick_and_drift();
   void move_walls();

@@ -7,29 +7,34 @@ namespace caldem {
 namespace {
 bool stage_over(const WallStage& st, const WallState& w, int64_t step, double time, double dt) {
   if (st.kind == WallStage::Kind::move_to) return w.z == st.target;
+  if (st.kind == WallStage::Kind::until_force) return std::abs(w.force.z) >= st.target_force;
+  if (st.kind == WallStage::Kind::until_free)
+    return step > w.stage_start_step && w.force.x == 0.0 && w.force.y == 0.0 && w.force.z == 0.0;
   if (st.steps >= 0) return step - w.stage_start_step >= st.steps;
   // A time-bounded stage ends at the first step boundary at or past its duration.
   return time - w.stage_start_time >= st.duration - 0.5 * dt;
 }
 }  // namespace
 
-bool wall_motion_done(const WallSpec& spec, const WallState& wall) {
-  return wall.stage >= spec.stages.size();
+bool wall_motion_done(const std::vector<WallStage>& stages, const WallState& wall) {
+  return wall.stage >= stages.size();
 }
 
-void advance_wall(const WallSpec& spec, WallState& wall, int64_t step, double time, double dt) {
-  while (wall.stage < spec.stages.size() && stage_over(spec.stages[wall.stage], wall, step, time, dt)) {
+void advance_wall(const std::vector<WallStage>& stages, WallState& wall, int64_t step, double time, double dt) {
+  while (wall.stage < stages.size() && stage_over(stages[wall.stage], wall, step, time, dt)) {
     ++wall.stage;
     wall.stage_start_step = step;
     wall.stage_start_time = time;
   }
-  if (wall.stage >= spec.stages.size()) {
+  if (wall.stage >= stages.size()) {
     wall.velocity = 0.0;
     return;
   }
-  const WallStage& st = spec.stages[wall.stage];
+  const WallStage& st = stages[wall.stage];
   switch (st.kind) {
     case WallStage::Kind::velocity:
+    case WallStage::Kind::until_force:
+    case WallStage::Kind::until_free:
       wall.velocity = st.velocity;
       wall.z += st.velocity * dt;
       break;

@@ -207,13 +207,14 @@ RenderSpec read_render_spec(const YamlField& f, int64_t output_every) {
   }
   if (auto p = f.find("plots")) spec.plots = p->boolean();
   if (auto views = f.find("views")) {
+    spec.views.clear();
     for (const YamlField& v : views->items()) spec.views.push_back(read_view(v));
     for (size_t a = 0; a < spec.views.size(); ++a)
       for (size_t b = 0; b < a; ++b)
         if (spec.views[a].name == spec.views[b].name)
           views->items()[a].fail("two views are named '" + spec.views[a].name + "' (give each a name)");
   }
-  if (spec.views.empty()) spec.views.push_back(RenderView{});
+  if (spec.views.empty()) f.at("views").fail("give at least one view, or leave 'views' out for the iso view");
   return spec;
 }
 

@@ -70,7 +70,7 @@ struct RenderView {
 struct RenderSpec {
   int64_t snapshot_every = 0;  // steps between snapshots; 0: none
   int width = 1600, height = 1000;
-  std::vector<RenderView> views;  // default: one iso view
+  std::vector<RenderView> views{RenderView{}};  // default: one iso view
   bool plots = true;              // plots/<curve>.png of timeseries.csv at the end
   int64_t paraview_every = 0;     // steps between paraview/*.vtp states; 0: none
 };

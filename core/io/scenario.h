@@ -12,7 +12,9 @@
 #include "core/generate/recipe.h"
 #include "core/math/vec3.h"
 #include "core/io/render_spec.h"
+#include "core/geometry/tools.h"
 #include "core/model/material.h"
+#include "core/process/process_spec.h"
 
 namespace caldem {
 
@@ -28,10 +30,14 @@ struct ParticleInit {
 
 // One stage of a wall's motion. A stage lasts a number of steps or a simulated
 // time, or, for move_to, until the target is reached.
+// until_force moves at `velocity` until the particles push on the wall with at
+// least `target_force` (a pressure stage of a compaction); until_free moves at
+// `velocity` until no particle touches it any more (the release).
 struct WallStage {
-  enum class Kind { velocity, move_to, hold };
+  enum class Kind { velocity, move_to, hold, until_force, until_free };
   Kind kind = Kind::hold;
-  double velocity = 0.0;   // m/s along z, for Kind::velocity
+  double velocity = 0.0;   // m/s along the motion axis, for velocity, until_force, until_free
+  double target_force = 0.0;  // N, for until_force
   double target = 0.0;     // m, for Kind::move_to
   double speed = 0.0;      // m/s (> 0), for Kind::move_to
   int64_t steps = -1;      // duration in steps, or -1
@@ -108,7 +114,10 @@ struct Scenario {
   std::vector<BondInit> bonds;
   ThermalSpec thermal;
   std::vector<WallSpec> walls;
+  std::vector<ToolSpec> tools;             // punch, roll (geometry/tools.h)
+  std::vector<std::vector<WallStage>> tool_stages;  // motion of each tool along its axis
   std::vector<ContactSpec> contacts;
+  ProcessSpec process;  // compaction, indentation or roll (process/process.h)
   TimeStepSpec time_step;
   RunSpec run;
   OutputSpec output;

@@ -10,6 +10,7 @@
 #include "core/engine/time_step.h"
 #include "core/io/electrode_loader.h"
 #include "core/io/particle_files.h"
+#include "core/io/process_loader.h"
 #include "core/io/render_spec.h"
 #include "core/io/yaml_reader.h"
 
@@ -396,7 +397,7 @@ void check_time_step(const YamlField& root, const Scenario& s) {
 
 Scenario load(const YamlField& root, const LoadContext& ctx) {
   root.allow_only({"caldem", "name", "seed", "materials", "box", "particles", "walls", "contacts",
-                   "time_step", "run", "output", "neighbor", "checks", "bonds", "thermal", "render", "electrode"});
+                   "time_step", "run", "output", "neighbor", "checks", "bonds", "thermal", "process", "render", "electrode"});
   Scenario s;
   s.source_file = root.file();
   const YamlField version = root.at("caldem");
@@ -421,6 +422,7 @@ Scenario load(const YamlField& root, const LoadContext& ctx) {
   check_contacts_cover(root, s);
   read_bonds(root, ctx, s);
   read_thermal(root, s);
+  read_process(root, s);
   read_time_and_run(root, s);
   check_time_step(root, s);
   if (auto r = root.find("render")) s.render = read_render_spec(*r, s.output.every);

@@ -58,7 +58,8 @@ size_t BondArrays::intact_count() const {
 
 void State::permute_particles(const std::vector<uint32_t>& order) {
   particles.permute(order);
-  for (WallState& w : walls) {
+  for (std::vector<WallState>* group : {&walls, &tools})
+  for (WallState& w : *group) {
     apply_order(w.history, order, scratch_history_);
     apply_order(w.heat_on_particle, order, scratch_double_);
     // force_on_particle is rewritten every step; only its size matters.

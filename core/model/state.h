@@ -109,6 +109,9 @@ struct State {
   BondArrays bonds;
   std::vector<BrokenBond> broken_bonds;
   std::vector<WallState> walls;
+  // Tools (punch, roll) move like walls along their axis: z is then the
+  // punch face height or the roll's x position (geometry/tools.h).
+  std::vector<WallState> tools;
   double time = 0.0;
   int64_t step = 0;
 

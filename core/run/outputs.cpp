@@ -142,6 +142,8 @@ std::string summary_json(const Engine& engine, const RunStats& stats) {
     fin["walls"][s.walls[w].name] = {{"z_m", st.walls[w].z}, {"force_z_N", st.walls[w].force.z}};
   }
   j["final"] = fin;
+  if (!stats.process_json.empty()) j["process"] = nlohmann::ordered_json::parse(stats.process_json);
+  if (!stats.warnings.empty()) j["warnings"] = stats.warnings;
   return j.dump(2) + "\n";
 }
 

@@ -33,6 +33,8 @@ struct RunStats {
   double wall_seconds = 0.0;
   int threads = 1;
   std::string error;  // empty when the run finished
+  std::string process_json;  // the process's numbers (process/process.h), a JSON object
+  std::vector<std::string> warnings;
 };
 
 std::string summary_json(const Engine& engine, const RunStats& stats);

@@ -3,10 +3,12 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <omp.h>
 #include <ostream>
 
 #include "core/io/atomic_file.h"
+#include "core/process/process.h"
 
 namespace caldem {
 
@@ -21,13 +23,17 @@ std::string clock_text(double seconds) {
   return buf;
 }
 
-void write_outputs(const Engine& engine, const TimeSeries& series, const RunStats& stats,
+void write_outputs(const Engine& engine, const TimeSeries& series, RunStats stats, const ProcessRecorder* process,
                    const std::string& dir, std::vector<std::string>& files) {
   namespace fs = std::filesystem;
+  files = {"timeseries.csv", "particles_final.csv", "summary.json"};
+  if (process) {
+    for (const std::string& f : process->write(dir, stats.process_json)) files.push_back(f);
+    stats.warnings = process->warnings();
+  }
   write_file_atomically((fs::path(dir) / "timeseries.csv").string(), series.csv());
   write_file_atomically((fs::path(dir) / "particles_final.csv").string(), particles_csv(engine));
   write_file_atomically((fs::path(dir) / "summary.json").string(), summary_json(engine, stats));
-  files = {"timeseries.csv", "particles_final.csv", "summary.json"};
   if (!engine.scenario().bonds.empty()) {
     write_file_atomically((fs::path(dir) / "bonds_broken.csv").string(), broken_bonds_csv(engine));
     files.push_back("bonds_broken.csv");
@@ -47,8 +53,13 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   TimeSeries series(engine.scenario());
   const int64_t total = engine.total_steps();
   const int64_t every = std::max<int64_t>(1, scenario.output.every);
-  series.record(engine);
-  if (options.on_output) options.on_output(engine);
+  std::unique_ptr<ProcessRecorder> process = make_recorder(scenario.process, engine);
+  auto record = [&]() {
+    series.record(engine);
+    if (process) process->sample(engine);
+    if (options.on_output) options.on_output(engine);
+  };
+  record();
 
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
@@ -57,11 +68,9 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   try {
     for (int64_t k = 0; k < total; ++k) {
       engine.step();
-      const bool last = k + 1 == total;
-      if ((k + 1) % every == 0 || last) {
-        series.record(engine);
-        if (options.on_output) options.on_output(engine);
-      }
+      // A process ends the run when its motion is complete; run.steps caps it.
+      const bool last = k + 1 == total || (process && process_done(scenario.process, engine));
+      if ((k + 1) % every == 0 || last) record();
       const auto now = clock::now();
       if (options.progress && (std::chrono::duration<double>(now - last_progress).count() > 0.5 || last)) {
         last_progress = now;
@@ -73,20 +82,26 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
                       engine.state().time, rate, rate * n, clock_text((total - k - 1) / rate).c_str());
         *options.progress << line << std::flush;
       }
+      if (last) break;
     }
   } catch (const SimulationError& e) {
     result.stats.steps = engine.state().step;
     result.stats.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
     result.stats.error = e.what();
-    series.record(engine);
-    write_outputs(engine, series, result.stats, options.out_dir, result.files);
+    record();
+    write_outputs(engine, series, result.stats, process.get(), options.out_dir, result.files);
     if (options.progress) *options.progress << '\n';
     throw;
   }
   if (options.progress) *options.progress << '\n';
   result.stats.steps = engine.state().step;
   result.stats.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
-  write_outputs(engine, series, result.stats, options.out_dir, result.files);
+  write_outputs(engine, series, result.stats, process.get(), options.out_dir, result.files);
+  if (process) {
+    result.stats.warnings = process->warnings();
+    if (options.progress)
+      for (const std::string& w : result.stats.warnings) *options.progress << "warning: " << w << '\n';
+  }
   return result;
 }
 

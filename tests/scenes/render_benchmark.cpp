@@ -78,9 +78,6 @@ int main(int argc, char** argv) {
   SceneSnapshot s = lattice(n);
   app::OffscreenWindow offscreen(width, height);
   Scene scene;
-  if (std::getenv("NOFXAA")) scene.renderer()->UseFXAAOff();
-  if (std::getenv("NOTOOLS")) v.layers.tools = false;
-  if (std::getenv("NOTEXT")) v.layers.annotation = v.layers.color_bar = false;
   double total = 0.0, first = 0.0;
   for (int f = 0; f < frames + 1; ++f) {
     s.version = next_snapshot_version();

@@ -137,12 +137,12 @@ run: {steps: 1}
   EXPECT_NEAR(e.measurements.exact.porosity, 1.0 - std::numbers::pi / 6.0, 1e-9);
   EXPECT_NEAR(e.measurements.thickness_max_top, 40 * um, 1e-12);
   // Touching neighbours (centre distance = radius sum) are within f_b = 0.05:
-  // all 3 x 4^3 periodic lattice bonds. Their surface gap is zero, so their
-  // volume is too and no probability below 1 can approach the binder volume.
+  // 64 bonds along x and 64 along y (periodic), 48 along z (bounded). Their
+  // surface gap is zero, so is their volume: no probability reaches the binder.
   ASSERT_TRUE(e.calibration.has_value());
   EXPECT_FALSE(e.calibration->reached);
   EXPECT_DOUBLE_EQ(e.bond_probability, 1.0);
-  EXPECT_EQ(e.bonds.size(), 192u);
+  EXPECT_EQ(e.bonds.size(), 176u);
 }
 
 }  // namespace

@@ -1,0 +1,118 @@
+// caldem-gui [SCENARIO]: the desktop program (widgets/main_window.h). Options
+// for scripted use (pictures for the docs, the GUI benchmark of
+// docs/performance.md):
+//   --run               start running once the window is up
+//   --size WxH          window size (default 1600x1000)
+//   --screenshot FILE   after --after seconds, write the whole window as PNG and quit
+//   --after SECONDS     (default 5)
+//   --measure SECONDS   run for SECONDS, print view frames/s and engine speed, quit
+//   --chains            show the force chains
+//   --color-by NAME     phase, radius, displacement, velocity, contact_force, ...
+#include <cstdio>
+#include <cstdlib>
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QSurfaceFormat>
+#include <QTimer>
+
+#include <vtkGenericOpenGLRenderWindow.h>
+
+#include "widgets/main_window.h"
+#include "widgets/vtk_view.h"
+
+int main(int argc, char** argv) {
+  // The engine's OpenMP threads share the cores with the renderer (software
+  // OpenGL on a machine without a GPU): waiting threads must sleep, not spin.
+  setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
+  // VTK's OpenGL2 backend needs a 3.2 core context with depth and stencil.
+  QSurfaceFormat format;
+  format.setRenderableType(QSurfaceFormat::OpenGL);
+  format.setVersion(3, 2);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  format.setStencilBufferSize(8);
+  format.setSamples(0);
+  QSurfaceFormat::setDefaultFormat(format);
+
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("caldem");
+  QApplication::setApplicationName("caldem-gui");
+  QApplication::setApplicationVersion(CALDEM_VERSION);
+
+  QString scenario, screenshot, color_by;
+  bool start = false, chains = false;
+  double after = 5.0, measure = 0.0;
+  int width = 1600, height = 1000;
+  const QStringList args = QApplication::arguments();
+  for (int k = 1; k < args.size(); ++k) {
+    const QString& a = args[k];
+    auto next = [&]() { return k + 1 < args.size() ? args[++k] : QString(); };
+    if (a == "--run") start = true;
+    else if (a == "--chains") chains = true;
+    else if (a == "--screenshot") screenshot = next();
+    else if (a == "--after") after = next().toDouble();
+    else if (a == "--measure") measure = next().toDouble();
+    else if (a == "--color-by") color_by = next();
+    else if (a == "--size") {
+      const QStringList wh = next().split('x');
+      if (wh.size() == 2) width = wh[0].toInt(), height = wh[1].toInt();
+    } else if (a == "-h" || a == "--help") {
+      std::puts("caldem-gui [SCENARIO] [--run] [--size WxH] [--screenshot FILE --after S] [--measure S]\n"
+                "           [--chains] [--color-by NAME]");
+      return 0;
+    } else if (a.startsWith("-")) {
+      std::fprintf(stderr, "caldem-gui: unknown option %s\n", qPrintable(a));
+      return 2;
+    } else scenario = a;
+  }
+
+  caldem::widgets::MainWindow window;
+  window.resize(width, height);
+  window.show();
+  if (!scenario.isEmpty() && !window.open_file(scenario) && (!screenshot.isEmpty() || measure > 0)) return 1;
+  for (QCheckBox* c : window.findChildren<QCheckBox*>())
+    if (chains && c->text() == "force chains") c->setChecked(true);
+  if (!color_by.isEmpty())
+    for (QComboBox* c : window.findChildren<QComboBox*>())
+      if (c->findText(color_by) >= 0 && c->findText("phase") >= 0) c->setCurrentText(color_by);
+  if (start) QTimer::singleShot(300, &window, [&window] { window.run(); });
+
+  if (!screenshot.isEmpty()) {
+    window.set_ask_on_close(false);
+    QTimer::singleShot(static_cast<int>(after * 1000), &window, [&window, screenshot] {
+      window.pause();
+      QTimer::singleShot(400, &window, [&window, screenshot] {
+        window.grab().save(screenshot, "PNG");
+        std::printf("caldem-gui: window saved to %s (%s)\n", qPrintable(screenshot),
+                    qPrintable(window.status_text()));
+        QApplication::quit();
+      });
+    });
+  }
+  if (measure > 0) {
+    window.set_ask_on_close(false);
+    auto* clock = new QElapsedTimer();
+    auto frames0 = std::make_shared<int64_t>(0);
+    auto step0 = std::make_shared<int64_t>(0);
+    QTimer::singleShot(1500, &window, [&window, clock, frames0, step0] {  // skip the start-up
+      clock->start();
+      *frames0 = window.view()->frames();
+      *step0 = window.current_step();
+    });
+    QTimer::singleShot(static_cast<int>((1.5 + measure) * 1000), &window, [&window, clock, frames0, step0] {
+      const double s = clock->elapsed() * 1e-3;
+      const int64_t frames = window.view()->frames() - *frames0;
+      const int64_t steps = window.current_step() - *step0;
+      const size_t n = window.scenario() ? window.scenario()->particles.size() : 0;
+      std::printf("caldem-gui measure: %zu particles, %.1f s: view %.1f frames/s (mean paint %.1f ms), "
+                  "engine %.1f steps/s = %.3g particle-steps/s\n",
+                  n, s, frames / s, window.view()->mean_paint_ms(), steps / s, steps / s * n);
+      window.pause();
+      QApplication::quit();
+    });
+  }
+  return QApplication::exec();
+}

@@ -1,0 +1,12 @@
+// The scenario's `process:` section (docs/scenario.md), turned into motion
+// stages by set_up_process (process/process.h).
+#pragma once
+
+#include "core/io/scenario.h"
+#include "core/io/yaml_reader.h"
+
+namespace caldem {
+
+void read_process(const YamlField& root, Scenario& s);
+
+}  // namespace caldem

@@ -1,0 +1,49 @@
+// What a scenario's `process:` section says (process/process.h runs it).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace caldem {
+
+struct CompactionStage {
+  enum class Kind { pressure, gap, strain, hold };
+  Kind kind = Kind::pressure;
+  double value = 0.0;     // Pa, m, - ; for hold: the duration in s
+};
+
+struct CompactionSpec {
+  std::string plate = "plate";  // the wall that compacts
+  double speed = 0.01;          // m/s, loading and release
+  std::vector<CompactionStage> stages;
+  double release_speed = 0.0;   // m/s; 0: the loading speed
+};
+
+struct IndentationSpec {
+  double diameter = 100e-6;     // m (gimenez2018: a 100 um flat punch)
+  double max_depth = 0.0;       // m; or depth_fraction of the initial thickness
+  double depth_fraction = 0.0;
+  double speed = 0.01;          // m/s
+  std::string material;         // the punch's material
+};
+
+struct RollSpec {
+  double radius = 0.4;          // m (schreiner2023: 400 mm)
+  double gap = 0.0;             // m above the collector
+  double line_speed = 0.1;      // m/s along +x
+  double angular_velocity = -1.0;  // rad/s about +y; < 0: v / R (rolling without slip)
+  double travel = 0.0;          // m the roll moves; 0: 0.8 of the box length
+  std::string material;
+  int buckets = 50;             // thickness profile bins along x (bucket method)
+};
+
+struct ProcessSpec {
+  enum class Kind { none, compaction, indentation, roll };
+  Kind kind = Kind::none;
+  CompactionSpec compaction;
+  IndentationSpec indentation;
+  RollSpec roll;
+  double quasi_static_limit = 1e-3;  // inertial number (GDR MiDi 2004)
+};
+
+}  // namespace caldem

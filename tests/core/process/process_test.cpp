@@ -1,0 +1,207 @@
+// Processes (process/) against cases with known answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "core/engine/engine.h"
+#include "core/geometry/tools.h"
+#include "core/io/scenario_loader.h"
+#include "core/io/yaml_reader.h"
+#include "core/process/analysis.h"
+#include "core/process/process.h"
+#include "core/run/runner.h"
+#include "tests/core/test_scenarios.h"
+
+namespace caldem {
+namespace {
+
+constexpr double kR = 5e-6;
+const double kEStar = 1e9 / (2.0 * (1.0 - 0.09));  // grain on grain walls
+
+double hertz_force(double R_star, double overlap) {
+  return 4.0 / 3.0 * kEStar * std::sqrt(R_star) * std::pow(overlap, 1.5);
+}
+
+TEST(Compaction, PlateOnOneSphereMatchesHertz) {
+  // A sphere between the collector and a plate brought to a gap g and held:
+  // in equilibrium both wall contacts carry the same force, so each overlaps
+  // by (2r - g) / 2 and F = 4/3 E* sqrt(r) ((2r - g)/2)^(3/2).
+  Scenario s = test::bare(0.3, 0.0);
+  s.walls = {test::floor_wall(), {"plate", 2 * kR + 0.01e-6, 0, -1, {}}};
+  s.particles = {test::sphere({200e-6, 200e-6, kR + 0.005e-6}, kR)};
+  const double gap = 2 * kR - 0.2e-6;
+  s.process.kind = ProcessSpec::Kind::compaction;
+  s.process.compaction.speed = 0.02;
+  // Hold long enough (about 50 contact times) for the bounce to die out.
+  s.process.compaction.stages = {{CompactionStage::Kind::gap, gap}, {CompactionStage::Kind::hold, 20e-6}};
+  set_up_process(s.process, s);
+  Engine engine(s);
+  // The forces at the end of the hold, before the release lifts the plate.
+  double plate = 0.0, collector = 0.0;
+  while (engine.state().walls[1].stage < 2) {
+    plate = engine.state().walls[1].force.z;
+    collector = engine.state().walls[0].force.z;
+    engine.step();
+  }
+  EXPECT_NEAR(plate / hertz_force(kR, 0.5 * (2 * kR - gap)), 1.0, 0.01);
+  EXPECT_NEAR(collector / plate, -1.0, 1e-6);
+}
+
+TEST(Indentation, PunchOnALatticeCarriesTheContactsUnderIt) {
+  // A monolayer square lattice (pitch 10.5 um) of 5 um spheres on the
+  // collector under a 36 um punch pressed 0.3 um into it. Each sphere under
+  // the face is squeezed between punch and collector (two equal Hertz
+  // contacts), so F = N_under * 4/3 E* sqrt(r) (0.15 um)^(3/2).
+  Scenario s = test::bare(0.3, 0.0, 105e-6);
+  s.walls = {test::floor_wall()};
+  s.time_step.rayleigh_fraction = 0.1;
+  int under = 0;
+  for (int ix = 0; ix < 10; ++ix)
+    for (int iy = 0; iy < 10; ++iy) {
+      const double x = (ix + 0.5) * 10.5e-6, y = (iy + 0.5) * 10.5e-6;
+      s.particles.push_back(test::sphere({x, y, kR}, kR));
+      // Centres within the punch radius meet the face; the others must clear the rim.
+      const double rho = std::hypot(x - 52.5e-6, y - 52.5e-6);
+      if (rho > 18e-6) ASSERT_GT(std::hypot(rho - 18e-6, kR - 0.3e-6), kR + 1e-6) << "a sphere touches the rim";
+      under += rho < 18e-6;
+    }
+  s.process.kind = ProcessSpec::Kind::indentation;
+  s.process.indentation = {36e-6, 0.3e-6, 0.0, 0.01, "grain"};
+  set_up_process(s.process, s);
+  Engine engine(s);
+  // Down to the depth, then let the lattice settle under the punch held there.
+  while (engine.state().tools[0].stage < 1) engine.step();
+  s.tool_stages[0] = {};
+  for (int k = 0; k < 20000; ++k) {
+    engine.step();
+    if (engine.state().tools[0].stage >= 1 && engine.state().tools[0].velocity > 0) break;
+  }
+  EXPECT_EQ(under, 12);
+  const double expected = under * hertz_force(kR, 0.15e-6);
+  // The punch rises at the end of its stage; compare while it still presses.
+  EXPECT_GT(engine.state().tools[0].force.z, 0.0);
+  EXPECT_NEAR(engine.state().tools[0].force.z / expected, 1.0, 0.05);
+}
+
+TEST(Indentation, WorkFromASyntheticCurve) {
+  // Loading F = k h^2 to h_max = 1, unloading linear to h_f = 0.6:
+  // W_tot = k/3, W_el = F_max (h_max - h_f) / 2 = 0.2 k.
+  std::vector<double> h, f;
+  const double k = 2.0;
+  for (int i = 0; i <= 1000; ++i) {
+    h.push_back(i / 1000.0);
+    f.push_back(k * h.back() * h.back());
+  }
+  for (int i = 1; i <= 500; ++i) {
+    h.push_back(1.0 - 0.5 * i / 500.0);
+    f.push_back(std::max(k * (h.back() - 0.6) / 0.4, -0.1));
+  }
+  const IndentationWork w = indentation_work(h, f);
+  EXPECT_NEAR(w.f_max, 2.0, 1e-12);
+  EXPECT_NEAR(w.h_f, 0.6, 1e-9);
+  EXPECT_NEAR(w.w_tot, k / 3.0, 1e-6);
+  EXPECT_NEAR(w.w_el, 0.2 * k, 1e-9);
+  EXPECT_NEAR(w.w_pl, k / 3.0 - 0.2 * k, 1e-6);
+  EXPECT_NEAR(w.el_ratio, 0.6, 1e-5);
+}
+
+TEST(Kawakita, RecoversTheParametersOfSyntheticData) {
+  const double a = 0.42, b = 35e6;
+  std::vector<double> P, C;
+  for (int i = 1; i <= 40; ++i) {
+    P.push_back(i * 5e6);
+    C.push_back(a * P.back() / (b + P.back()) * (1.0 + 0.002 * std::sin(i)));  // 0.2% noise
+  }
+  const KawakitaFit fit = fit_kawakita(P, C);
+  ASSERT_TRUE(fit.ok);
+  EXPECT_NEAR(fit.a / a, 1.0, 0.01);
+  EXPECT_NEAR(fit.b / b, 1.0, 0.03);
+  EXPECT_GT(fit.r_squared, 0.999);
+}
+
+TEST(InertialNumber, OfAKnownState) {
+  // I = (v/h) d sqrt(rho/P) = (1 / 1e-4) 1e-5 sqrt(2000 / 1e5).
+  EXPECT_NEAR(inertial_number(1.0, 1e-4, 1e-5, 2000.0, 1e5), 0.1 * std::sqrt(0.02), 1e-15);
+  EXPECT_EQ(inertial_number(1.0, 1e-4, 1e-5, 2000.0, 0.0), 0.0);
+}
+
+TEST(Roll, ContactGeometryOfTheCylinder) {
+  ToolSpec roll;
+  roll.kind = ToolSpec::Kind::roll;
+  roll.radius = 0.4;
+  ToolState st;
+  st.z = 8e-6;  // the gap
+  // A sphere right under the axis, top at 10 um: overlap 2 um, normal up.
+  ToolContact c = roll_contact(roll, st, {0, 0, 5e-6}, 5e-6, 0.0);
+  EXPECT_NEAR(c.overlap, 2e-6, 1e-15);
+  EXPECT_NEAR(c.normal.z, 1.0, 1e-12);
+  // 1 mm ahead of the axis: r minus the distance from the centre to the
+  // cylinder surface along the line to the axis.
+  c = roll_contact(roll, st, {0, 0, 5e-6}, 5e-6, 1e-3);
+  const double axis_z = 8e-6 + 0.4;
+  EXPECT_NEAR(c.overlap, 5e-6 - (std::hypot(1e-3, axis_z - 5e-6) - 0.4), 1e-15);
+  EXPECT_LT(c.overlap, 2e-6 - (0.4 - std::sqrt(0.16 - 1e-6)) + 1e-8);
+}
+
+TEST(Roll, RigidMonolayerSqueezedToTheGap) {
+  // Stiff spheres in a row under a roll with a gap 0.1 um below their tops:
+  // each sphere under the roll sits between two equal contacts, so its
+  // largest overlap is close to half the interference, 0.05 um.
+  Scenario s = test::bare(0.3, 0.0, 100e-6);
+  s.materials[0].youngs_modulus = 1e10;
+  s.time_step.rayleigh_fraction = 0.2;
+  s.walls = {test::floor_wall()};
+  for (int ix = 0; ix < 9; ++ix) s.particles.push_back(test::sphere({(ix + 0.5) * 11e-6, 50e-6, kR}, kR));
+  s.process.kind = ProcessSpec::Kind::roll;
+  s.process.roll.radius = 1e-3;
+  s.process.roll.gap = 2 * kR - 0.1e-6;
+  s.process.roll.line_speed = 0.2;
+  s.process.roll.material = "grain";
+  set_up_process(s.process, s);
+  Engine engine(s);
+  double max_overlap = 0.0, max_force = 0.0;
+  while (!process_done(s.process, engine)) {
+    engine.step();
+    max_overlap = std::max(max_overlap, engine.diagnostics().max_overlap);
+    max_force = std::max(max_force, engine.state().tools[0].force.z);
+  }
+  EXPECT_NEAR(max_overlap / 0.05e-6, 1.0, 0.1);
+  EXPECT_GT(max_force, 0.0);
+}
+
+TEST(ProcessFiles, CompactionRunWritesItsCurveAndFit) {
+  namespace fs = std::filesystem;
+  std::string text = default_scenario_text();
+  // The default bed, compacted by the process instead of the plate's stages.
+  text += R"(
+process:
+  compaction:
+    plate: plate
+    speed: 1 m/s
+    stages: [{pressure: 2 bar}, {hold: 1 us}]
+)";
+  text.replace(text.find("run: {steps: 6000}"), 18, "run: {steps: 40000}");
+  // A quarter of the default footprint keeps this test quick.
+  text.replace(text.find("count: 1800"), 11, "count: 450");
+  text.replace(text.find("box: {x: 160 um, y: 160 um}"), 27, "box: {x: 80 um, y: 80 um}");
+  const Scenario s = load_scenario_text(text, "compaction-test", ".");
+  RunOptions options;
+  options.out_dir = (fs::temp_directory_path() / ("caldem_proc_" + std::to_string(::getpid()))).string();
+  const RunResult r = run_scenario(s, options);
+  EXPECT_LT(r.stats.steps, 40000);  // the process ended the run
+  std::ifstream in(fs::path(options.out_dir) / "compaction.csv");
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "time [s],plate_z [m],pressure [Pa],thickness [m],compression [%],porosity,inertial_number,loading");
+  std::ifstream summary(fs::path(options.out_dir) / "summary.json");
+  const std::string json((std::istreambuf_iterator<char>(summary)), {});
+  EXPECT_NE(json.find("\"kawakita\""), std::string::npos);
+  EXPECT_NE(json.find("\"springback_percent\""), std::string::npos);
+  fs::remove_all(options.out_dir);
+}
+
+}  // namespace
+}  // namespace caldem

@@ -1,0 +1,18 @@
+# caldem_widgets: the Qt 6 editors, live 3-D view, live plots and the main
+# window of caldem-gui, on top of core and scenes. Linked for the desktop's
+# OpenGL through Qt: never with the OSMesa link order of the headless programs.
+set(CMAKE_AUTOMOC ON)
+add_library(caldem_widgets STATIC
+  scenario_document.cpp
+  param_form.cpp
+  contact_editor.cpp
+  process_descriptors.cpp
+  process_editor.cpp
+  recipe_editor.cpp
+  vtk_view.cpp
+  live_plots.cpp
+  engine_worker.cpp
+  main_window.cpp
+)
+target_link_libraries(caldem_widgets PUBLIC caldem_scenes caldem_core Qt6::Widgets Qt6::OpenGLWidgets Qt6::Charts)
+vtk_module_autoinit(TARGETS caldem_widgets MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,130 @@
+#include "widgets/contact_editor.h"
+
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QVBoxLayout>
+
+namespace caldem::widgets {
+
+ContactEditor::ContactEditor(QWidget* parent) : QWidget(parent), layout_(new QVBoxLayout(this)) {}
+
+namespace {
+
+std::vector<std::pair<int, int>> entry_pairs(const YAML::Node& contacts, size_t entry, const Scenario& s) {
+  auto names = [&](size_t k) {
+    const YAML::Node b = contacts[k]["between"];
+    return std::pair<std::string, std::string>(b[0].as<std::string>(), b[1].as<std::string>());
+  };
+  const auto [a, b] = names(entry);
+  if (a != "*") return {{s.material_index(a), s.material_index(b)}};
+  // The default covers the pairs that no explicit entry names.
+  std::vector<std::pair<int, int>> explicit_pairs, out;
+  for (size_t k = 0; k < contacts.size(); ++k) {
+    const auto [x, y] = names(k);
+    if (x != "*") explicit_pairs.push_back({s.material_index(x), s.material_index(y)});
+  }
+  const int n = static_cast<int>(s.materials.size());
+  for (int i = 0; i < n; ++i)
+    for (int j = i; j < n; ++j) {
+      bool given = false;
+      for (auto [x, y] : explicit_pairs) given |= (x == i && y == j) || (x == j && y == i);
+      if (!given) out.push_back({i, j});
+    }
+  return out;
+}
+
+}  // namespace
+
+void ContactEditor::build(const ScenarioDocument& doc, const Scenario& scenario) {
+  while (QLayoutItem* item = layout_->takeAt(0)) {
+    if (item->widget()) item->widget()->deleteLater();
+    delete item;
+  }
+  boxes_.clear();
+  const YAML::Node contacts = doc.root()["contacts"];
+  if (!contacts || !contacts.IsSequence()) return;
+  for (size_t k = 0; k < contacts.size(); ++k) {
+    Box box;
+    box.pairs = entry_pairs(contacts, k, scenario);
+    const YAML::Node between = contacts[k]["between"];
+    const std::string a = between[0].as<std::string>(), b = between[1].as<std::string>();
+    const QString title = a == "*" ? QString("every other pair (default)")
+                                   : QString::fromStdString(a + "  \u2013  " + b);
+    auto* group = new QGroupBox(title, this);
+    group->setObjectName(QString("contact_%1").arg(k));
+    auto* v = new QVBoxLayout(group);
+    auto* head = new QFormLayout();
+    box.model = new QComboBox(group);
+    box.model->setObjectName(QString("contact_model_%1").arg(k));
+    for (const ContactModelDesc& m : contact_models()) {
+      box.model->addItem(QString::fromStdString(m.name));
+      box.model->setItemData(box.model->count() - 1,
+                             QString::fromStdString(m.help + "\n" + m.citation), Qt::ToolTipRole);
+    }
+    const ContactSpec* spec = box.pairs.empty() ? nullptr : scenario.contact_for(box.pairs[0].first, box.pairs[0].second);
+    const std::string model = contacts[k]["model"].as<std::string>();
+    box.model->setCurrentText(QString::fromStdString(model));
+    head->addRow("model", box.model);
+    v->addLayout(head);
+    box.params = new ParamForm(group);
+    if (const ContactModelDesc* d = find_contact_model(model))
+      box.params->build(d->params, spec ? spec->params : std::map<std::string, double>{});
+    v->addWidget(box.params);
+
+    auto* bond_head = new QFormLayout();
+    box.bond = new QComboBox(group);
+    box.bond->setObjectName(QString("bond_model_%1").arg(k));
+    box.bond->addItem("none");
+    for (const ContactModelDesc& m : bond_models()) {
+      box.bond->addItem(QString::fromStdString(m.name));
+      box.bond->setItemData(box.bond->count() - 1, QString::fromStdString(m.help + "\n" + m.citation),
+                            Qt::ToolTipRole);
+    }
+    const std::string bond_model = spec ? spec->bond_model : "";
+    box.bond->setCurrentText(bond_model.empty() ? "none" : QString::fromStdString(bond_model));
+    bond_head->addRow("bond", box.bond);
+    v->addLayout(bond_head);
+    box.bond_params = new ParamForm(group);
+    if (const ContactModelDesc* d = find_bond_model(bond_model)) box.bond_params->build(d->params, spec->bond_params);
+    v->addWidget(box.bond_params);
+
+    const int entry = static_cast<int>(k);
+    connect(box.params, &ParamForm::edited, this,
+            [this, entry](const QString& name, double, const QString& text) { emit param_edited(entry, name, text); });
+    connect(box.bond_params, &ParamForm::edited, this, [this, entry](const QString& name, double, const QString& text) {
+      emit bond_param_edited(entry, name, text);
+    });
+    ParamForm* params = box.params;
+    ParamForm* bond_params = box.bond_params;
+    connect(box.model, &QComboBox::currentTextChanged, this, [this, entry, params](const QString& m) {
+      if (const ContactModelDesc* d = find_contact_model(m.toStdString())) params->build(d->params, {});
+      emit model_changed(entry, m);
+    });
+    connect(box.bond, &QComboBox::currentTextChanged, this, [this, entry, bond_params](const QString& m) {
+      const ContactModelDesc* d = find_bond_model(m.toStdString());
+      bond_params->build(d ? d->params : std::vector<ParamDesc>{}, {});
+      emit bond_model_changed(entry, d ? m : QString());
+    });
+    box.frame = group;
+    layout_->addWidget(group);
+    boxes_.push_back(box);
+  }
+  layout_->addStretch(1);
+}
+
+ContactSpec ContactEditor::spec(size_t entry, int a, int b) const {
+  const Box& box = boxes_.at(entry);
+  ContactSpec s;
+  s.material_a = a;
+  s.material_b = b;
+  s.model = box.model->currentText().toStdString();
+  s.params = box.params->values();
+  if (box.bond->currentText() != "none") {
+    s.bond_model = box.bond->currentText().toStdString();
+    s.bond_params = box.bond_params->values();
+  }
+  return s;
+}
+
+}  // namespace caldem::widgets

@@ -1,0 +1,228 @@
+#include "widgets/engine_worker.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <omp.h>
+
+#include "core/io/atomic_file.h"
+
+namespace caldem::widgets {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+EngineWorker::EngineWorker(QObject* parent) : QObject(parent) {}
+EngineWorker::~EngineWorker() = default;
+
+void EngineWorker::queue_contact(const ContactSpec& spec) {
+  std::lock_guard lock(edits_mutex_);
+  // A newer edit of the same pair replaces an older one not yet applied.
+  for (ContactSpec& e : edits_)
+    if (e.material_a == spec.material_a && e.material_b == spec.material_b) {
+      e = spec;
+      return;
+    }
+  edits_.push_back(spec);
+}
+
+Publication EngineWorker::take() {
+  std::lock_guard lock(mailbox_mutex_);
+  Publication p = std::move(mailbox_);
+  mailbox_ = Publication{};
+  mailbox_.status = p.status;
+  mailbox_.snapshot = p.snapshot;  // keep the latest for the next take
+  mailbox_full_ = false;
+  return p;
+}
+
+WorkerStatus EngineWorker::status(bool running, double rate) const {
+  WorkerStatus s;
+  s.ready = engine_ != nullptr;
+  s.running = running;
+  s.edits_applied = edits_applied_;
+  s.epoch = epoch_;
+  s.steps_per_second = rate;
+  if (!engine_) return s;
+  s.step = engine_->state().step;
+  s.total_steps = engine_->total_steps();
+  s.time = engine_->state().time;
+  s.particles = engine_->state().particles.size();
+  s.particle_steps_per_second =
+      stepping_seconds_ > 0 ? static_cast<double>(stepped_since_reset_) * s.particles / stepping_seconds_ : 0.0;
+  return s;
+}
+
+void EngineWorker::publish(bool running, double rate) {
+  if (!engine_) return;
+  auto snapshot = std::make_shared<const scenes::SceneSnapshot>(scenes::make_snapshot(*engine_));
+  const Diagnostics d = engine_->diagnostics();
+  LiveSample sample;
+  sample.time = engine_->state().time;
+  sample.step = engine_->state().step;
+  sample.kinetic_energy = d.kinetic_energy;
+  sample.contacts = static_cast<double>(d.contact_count);
+  sample.bonds_intact = static_cast<double>(d.bonds_intact);
+  sample.bonds_broken = static_cast<double>(d.bonds_broken);
+  sample.max_overlap = d.max_overlap;
+  for (const scenes::WallPlane& w : snapshot->walls)
+    if (w.normal_sign < 0) {
+      sample.has_plate = true;
+      sample.plate_z = w.z;
+      sample.plate_force = std::abs(w.force_z);
+      break;
+    }
+  bool notify = false;
+  {
+    std::lock_guard lock(mailbox_mutex_);
+    mailbox_.snapshot = std::move(snapshot);
+    mailbox_.samples.push_back(sample);
+    mailbox_.status = status(running, rate);
+    notify = !mailbox_full_;
+    mailbox_full_ = true;
+  }
+  if (notify) emit published();
+}
+
+void EngineWorker::apply_edits() {
+  std::vector<ContactSpec> edits;
+  {
+    std::lock_guard lock(edits_mutex_);
+    edits.swap(edits_);
+  }
+  for (const ContactSpec& e : edits) {
+    try {
+      engine_->set_contact(e);
+      ++edits_applied_;
+    } catch (const std::exception& ex) {
+      emit failed(QString("parameter change not applied: %1").arg(ex.what()));
+    }
+  }
+}
+
+void EngineWorker::reset(const Scenario& scenario, const std::string& out_dir, uint64_t epoch) {
+  epoch_ = epoch;
+  {
+    std::lock_guard lock(mailbox_mutex_);
+    mailbox_ = Publication{};
+  }
+  process_.reset();
+  engine_.reset();
+  series_.reset();
+  out_dir_ = out_dir;
+  finished_ = false;
+  stepping_seconds_ = 0.0;
+  stepped_since_reset_ = 0;
+  edits_applied_ = 0;
+  {
+    std::lock_guard lock(edits_mutex_);
+    edits_.clear();
+  }
+  try {
+    engine_ = std::make_unique<Engine>(scenario);
+    series_ = std::make_unique<TimeSeries>(engine_->scenario());
+    process_ = make_recorder(engine_->scenario().process, *engine_);
+    record();  // the initial row, as the runner writes it
+  } catch (const std::exception& e) {
+    engine_.reset();
+    emit failed(QString("cannot start the engine: %1").arg(e.what()));
+    return;
+  }
+  publish(false, 0.0);
+}
+
+void EngineWorker::run(int64_t steps) {
+  pause_requested_ = false;
+  if (!engine_) {
+    emit stopped();
+    return;
+  }
+  const int64_t every = std::max<int64_t>(1, engine_->scenario().output.every);
+  const auto start = Clock::now();
+  auto last_publish = start;
+  auto rate_start = start;
+  int64_t rate_steps = 0;
+  double rate = 0.0;
+  int64_t done = 0;
+  std::string error;
+  publish(true, 0.0);
+  try {
+    while (!pause_requested_ && !at_end() && (steps < 0 || done < steps)) {
+      apply_edits();
+      const auto t0 = Clock::now();
+      engine_->step();
+      stepping_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+      ++stepped_since_reset_;
+      ++done;
+      ++rate_steps;
+      const int64_t step = engine_->state().step;
+      if (step % every == 0 || at_end()) record();
+      const auto now = Clock::now();
+      const double since = std::chrono::duration<double, std::milli>(now - rate_start).count();
+      if (since >= 1000.0) {
+        rate = rate_steps * 1000.0 / since;
+        rate_start = now;
+        rate_steps = 0;
+      } else if (rate == 0.0 && since > 100.0) {
+        rate = rate_steps * 1000.0 / since;
+      }
+      if (std::chrono::duration<double, std::milli>(now - last_publish).count() >= publish_interval_ms_) {
+        last_publish = now;
+        publish(true, rate);
+      }
+    }
+  } catch (const SimulationError& e) {
+    error = e.what();
+    record();
+    write_outputs(error);
+    emit failed(QString("the run stopped: %1 (outputs of the last state written to %2)")
+                    .arg(e.what(), QString::fromStdString(out_dir_)));
+  }
+  publish(false, rate);
+  if (error.empty() && at_end() && !finished_) {
+    finished_ = true;
+    write_outputs("");
+  }
+  emit stopped();
+}
+
+void EngineWorker::record() {
+  series_->record(*engine_);
+  if (process_) process_->sample(*engine_);
+}
+
+bool EngineWorker::at_end() const {
+  return engine_->state().step >= engine_->total_steps() ||
+         (process_ && process_done(engine_->scenario().process, *engine_));
+}
+
+void EngineWorker::write_outputs(const std::string& error) {
+  RunStats stats;
+  stats.steps = engine_->state().step;
+  stats.wall_seconds = stepping_seconds_;
+  stats.threads = omp_get_max_threads();
+  stats.error = error;
+  QStringList files;
+  try {
+    ensure_directory(out_dir_);
+    auto put = [&](const std::string& name, const std::string& text) {
+      write_file_atomically((fs::path(out_dir_) / name).string(), text);
+      files << QString::fromStdString(name);
+    };
+    if (process_) {
+      for (const std::string& f : process_->write(out_dir_, stats.process_json)) files << QString::fromStdString(f);
+      stats.warnings = process_->warnings();
+    }
+    put("timeseries.csv", series_->csv());
+    put("particles_final.csv", particles_csv(*engine_));
+    put("summary.json", summary_json(*engine_, stats));
+    if (!engine_->scenario().bonds.empty()) put("bonds_broken.csv", broken_bonds_csv(*engine_));
+  } catch (const std::exception& e) {
+    emit failed(QString("cannot write the outputs: %1").arg(e.what()));
+    return;
+  }
+  if (error.empty()) emit run_finished(QString::fromStdString(out_dir_), files);
+  for (const std::string& w : stats.warnings) emit failed(QString("warning: %1").arg(QString::fromStdString(w)));
+}
+
+}  // namespace caldem::widgets

@@ -1,0 +1,141 @@
+// The caldem-gui main window: the editors (recipe, contacts, process, output)
+// on the left, the live 3-D view with its display controls in the middle, the
+// live plots on the right, run controls in the tool bar and the run's state in
+// the status bar. It holds the scenario document and the resolved scenario;
+// the engine lives in an EngineWorker on its own thread.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include <QMainWindow>
+#include <QThread>
+
+#include "core/io/scenario.h"
+#include "widgets/scenario_document.h"
+
+class QAction;
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QMenu;
+class QMessageBox;
+class QSpinBox;
+class QTabWidget;
+class QTimer;
+
+namespace caldem::widgets {
+
+class ContactEditor;
+class EngineWorker;
+class LivePlots;
+class ProcessEditor;
+class RecipeEditor;
+class VtkView;
+class ParamForm;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Files. open_file shows the loader's message in a dialog and changes
+  // nothing when the file is bad; returns whether it opened.
+  bool open_file(const QString& path);
+  bool save_to(const QString& path);
+  void new_scenario();
+  const ScenarioDocument& document() const { return doc_; }
+  const std::optional<Scenario>& scenario() const { return scenario_; }
+
+  // Run controls.
+  void run();
+  void pause();
+  void step_n(int64_t n);
+  void reset();
+  bool running() const { return running_; }
+  int64_t current_step() const { return current_step_; }
+  void set_output_dir(const QString& dir);
+
+  ContactEditor* contact_editor() const { return contacts_; }
+  RecipeEditor* recipe_editor() const { return recipe_; }
+  ProcessEditor* process_editor() const { return process_; }
+  LivePlots* plots() const { return plots_; }
+  VtkView* view() const { return view_; }
+  QMessageBox* error_dialog() const { return error_dialog_; }
+  void set_ask_on_close(bool ask) { ask_on_close_ = ask; }
+  QString status_text() const;
+
+  static QStringList example_files();
+
+ signals:
+  void run_stopped();
+  void outputs_written(const QString& dir);
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+
+ private:
+  ScenarioDocument doc_;
+  std::optional<Scenario> scenario_;          // the document, resolved
+  std::optional<Scenario> generated_;         // with a structure from Generate
+  QThread worker_thread_;
+  EngineWorker* worker_ = nullptr;
+  bool running_ = false;
+  int64_t current_step_ = 0;
+  int64_t edits_seen_ = 0;
+  uint64_t epoch_ = 0;  // of the engine the GUI shows
+  QString last_edit_;
+  QString out_dir_;
+  bool out_dir_custom_ = false;
+  bool ask_on_close_ = true;
+  bool generating_ = false;
+  bool generation_cancelled_ = false;
+
+  QTabWidget* tabs_ = nullptr;
+  RecipeEditor* recipe_ = nullptr;
+  ContactEditor* contacts_ = nullptr;
+  ProcessEditor* process_ = nullptr;
+  ParamForm* output_form_ = nullptr;
+  QLineEdit* out_dir_edit_ = nullptr;
+  VtkView* view_ = nullptr;
+  LivePlots* plots_ = nullptr;
+  QMessageBox* error_dialog_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QAction *run_action_, *pause_action_, *step_action_, *reset_action_;
+  QSpinBox* step_count_ = nullptr;
+  QComboBox *color_by_, *color_map_, *style_;
+  QCheckBox *chains_, *bonds_, *tools_, *box_, *clip_;
+  QDoubleSpinBox *threshold_, *clip_lo_, *clip_hi_;
+  QComboBox* clip_axis_;
+  QLabel *time_label_, *step_label_, *rate_label_, *inertial_label_, *message_label_;
+
+  void build_menus();
+  void build_toolbar();
+  QWidget* build_editors();
+  QWidget* build_view_panel();
+  QWidget* build_output_tab();
+  void build_status_bar();
+  void load_document(ScenarioDocument doc);
+  void rebuild_editors();
+  void refresh_title();
+  void add_recent(const QString& path);
+  void refresh_recent_menu();
+  bool maybe_save();
+  bool save_as_dialog();
+  void show_error(const QString& title, const QString& text);
+  void show_message(const QString& text, bool error = false);
+  void apply_view_controls();
+  void on_published();
+  void on_stopped();
+  void start_engine(const Scenario& s);
+  void update_run_actions();
+  // Edits from the editors.
+  void edit_scalar(const YamlPath& path, const QString& text, bool resolve_now);
+  void contact_changed(int entry, const QString& what);
+  void generate();
+};
+
+}  // namespace caldem::widgets

@@ -1,0 +1,156 @@
+#include "widgets/param_form.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <QGridLayout>
+
+#include "core/io/units.h"
+
+namespace caldem::widgets {
+
+double unit_scale(const ParamDesc& p) {
+  if (p.unit.empty() || p.unit == "-") return 1.0;
+  try {
+    return parse_value("1 " + p.unit, p.dimension);
+  } catch (const std::exception&) {
+    return 1.0;
+  }
+}
+
+namespace {
+std::string number_text(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+}  // namespace
+
+std::string file_text(const ParamDesc& p, double si_value) {
+  const double scale = unit_scale(p);
+  if (scale == 1.0) return number_text(si_value);
+  return number_text(si_value / scale) + " " + p.unit;
+}
+
+QString display_text(const ParamDesc& p, double si_value) {
+  return QString::fromStdString(number_text(si_value / unit_scale(p)));
+}
+
+ParamField::ParamField(const ParamDesc& desc, QGridLayout* grid, int row, QWidget* parent)
+    : QObject(parent),
+      desc_(desc),
+      name_(new QLabel(QString::fromStdString(desc.name), parent)),
+      edit_(new QLineEdit(parent)),
+      unit_(new QLabel(QString::fromStdString(desc.unit == "-" ? "" : desc.unit), parent)),
+      message_(new QLabel(parent)) {
+  std::string range = std::isfinite(desc.min) || std::isfinite(desc.max)
+                          ? std::string(desc.min_inclusive ? "[" : "(") + file_text(desc, desc.min) + ", " +
+                                file_text(desc, desc.max) + (desc.max_inclusive ? "]" : ")")
+                          : "any value";
+  const QString help =
+      QString::fromStdString(desc.help + "\ndefault " + file_text(desc, desc.default_value) + ", range " + range);
+  name_->setToolTip(help);
+  edit_->setToolTip(help);
+  edit_->setObjectName(QString::fromStdString("param_" + desc.name));
+  edit_->setMinimumWidth(90);
+  message_->setObjectName(QString::fromStdString("message_" + desc.name));
+  message_->setStyleSheet("color: #b00020;");
+  message_->setWordWrap(true);
+  grid->addWidget(name_, row, 0);
+  grid->addWidget(edit_, row, 1);
+  grid->addWidget(unit_, row, 2);
+  grid->addWidget(message_, row + 1, 0, 1, 3);
+  message_->hide();
+  connect(edit_, &QLineEdit::editingFinished, this, &ParamField::commit);
+  set_value(desc.default_value);
+}
+
+void ParamField::set_value(double si_value) {
+  value_ = si_value;
+  error_.clear();
+  edit_->setText(display_text(desc_, si_value));
+  edit_->setStyleSheet("");
+  message_->hide();
+}
+
+void ParamField::commit() {
+  const QString text = edit_->text().trimmed();
+  bool ok = false;
+  const double shown = text.toDouble(&ok);
+  std::string problem;
+  double si = 0.0;
+  if (!ok) {
+    // A value with its own unit ("0.2 GPa") is accepted too.
+    try {
+      si = parse_value(text.toStdString(), desc_.dimension);
+      ok = true;
+    } catch (const std::exception& e) {
+      problem = "not a number: " + std::string(e.what());
+    }
+  } else {
+    si = shown * unit_scale(desc_);
+  }
+  if (ok) problem = desc_.check(si);
+  if (!problem.empty()) {
+    error_ = QString::fromStdString(desc_.name + ": " + problem);
+    message_->setText(error_);
+    message_->show();
+    edit_->setStyleSheet("background: #fde7ea;");
+    return;
+  }
+  error_.clear();
+  message_->hide();
+  edit_->setStyleSheet("");
+  if (si == value_) return;
+  value_ = si;
+  emit edited(QString::fromStdString(desc_.name), si, QString::fromStdString(file_text(desc_, si)));
+}
+
+void ParamField::set_live(bool live) {
+  if (live) connect(edit_, &QLineEdit::textEdited, this, &ParamField::commit, Qt::UniqueConnection);
+  else disconnect(edit_, &QLineEdit::textEdited, this, &ParamField::commit);
+}
+
+void ParamField::remove_from(QGridLayout* grid) {
+  for (QWidget* w : {static_cast<QWidget*>(name_), static_cast<QWidget*>(edit_), static_cast<QWidget*>(unit_),
+                     static_cast<QWidget*>(message_)}) {
+    grid->removeWidget(w);
+    w->deleteLater();
+  }
+}
+
+ParamForm::ParamForm(QWidget* parent) : QWidget(parent), grid_(new QGridLayout(this)) {
+  grid_->setContentsMargins(0, 0, 0, 0);
+  grid_->setColumnStretch(1, 1);
+}
+
+void ParamForm::build(const std::vector<ParamDesc>& params, const std::map<std::string, double>& values) {
+  for (ParamField* f : fields_) {
+    f->remove_from(grid_);
+    f->deleteLater();
+  }
+  fields_.clear();
+  int row = 0;
+  for (const ParamDesc& p : params) {
+    auto* f = new ParamField(p, grid_, row, this);
+    auto it = values.find(p.name);
+    f->set_value(it != values.end() ? it->second : p.default_value);
+    connect(f, &ParamField::edited, this, &ParamForm::edited);
+    fields_.push_back(f);
+    row += 2;
+  }
+}
+
+ParamField* ParamForm::field(const std::string& name) const {
+  for (ParamField* f : fields_)
+    if (f->desc().name == name) return f;
+  return nullptr;
+}
+
+std::map<std::string, double> ParamForm::values() const {
+  std::map<std::string, double> v;
+  for (ParamField* f : fields_) v[f->desc().name] = f->value();
+  return v;
+}
+
+}  // namespace caldem::widgets

@@ -1,0 +1,75 @@
+// Typed fields built from parameter descriptions (contact/registry.h): one row
+// per parameter with its name, a value field in the description's unit, the
+// unit, and a validation message next to the field. The form owns no engine
+// data: it shows values it is given and reports what the user typed.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <QLabel>
+#include <QLineEdit>
+#include <QWidget>
+
+#include "core/contact/registry.h"
+
+class QGridLayout;
+
+namespace caldem::widgets {
+
+// Factor from the display unit to SI (1 for "-" and units the parser does not know).
+double unit_scale(const ParamDesc& p);
+// A value in SI as the text a scenario file would carry: "0.4", "1.5e+14 N/m3".
+std::string file_text(const ParamDesc& p, double si_value);
+QString display_text(const ParamDesc& p, double si_value);
+
+class ParamField : public QObject {
+  Q_OBJECT
+ public:
+  ParamField(const ParamDesc& desc, QGridLayout* grid, int row, QWidget* parent);
+  const ParamDesc& desc() const { return desc_; }
+  void set_value(double si_value);  // shows it without reporting an edit
+  double value() const { return value_; }
+  bool valid() const { return error_.isEmpty(); }
+  QString error() const { return error_; }
+  QLineEdit* edit() const { return edit_; }
+  QLabel* message() const { return message_; }
+  void remove_from(QGridLayout* grid);
+  // Reports every valid value as it is typed, not only when the field is left.
+  void set_live(bool live);
+
+ signals:
+  // A valid value the user entered (SI), with the text to write in the file.
+  void edited(const QString& name, double si_value, const QString& file_text);
+
+ private:
+  ParamDesc desc_;
+  QLabel* name_;
+  QLineEdit* edit_;
+  QLabel* unit_;
+  QLabel* message_;
+  double value_ = 0.0;
+  QString error_;
+  void commit();
+};
+
+// A group of fields for one model's parameter list.
+class ParamForm : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ParamForm(QWidget* parent = nullptr);
+  void build(const std::vector<ParamDesc>& params, const std::map<std::string, double>& values);
+  ParamField* field(const std::string& name) const;
+  const std::vector<ParamField*>& fields() const { return fields_; }
+  std::map<std::string, double> values() const;
+
+ signals:
+  void edited(const QString& name, double si_value, const QString& file_text);
+
+ private:
+  QGridLayout* grid_;
+  std::vector<ParamField*> fields_;
+};
+
+}  // namespace caldem::widgets

@@ -1,0 +1,282 @@
+#include "widgets/recipe_editor.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QChart>
+#include <QChartView>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineSeries>
+#include <QLogValueAxis>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QValueAxis>
+#include <QVBoxLayout>
+
+#include "core/generate/electrode_builder.h"
+
+namespace caldem::widgets {
+
+namespace {
+constexpr double inf = std::numeric_limits<double>::infinity();
+const YamlPath kRecipe{std::string("electrode")};
+
+YamlPath under(const YamlPath& base, std::initializer_list<YamlKey> keys) {
+  YamlPath p = base;
+  p.insert(p.end(), keys);
+  return p;
+}
+}  // namespace
+
+RecipeEditor::RecipeEditor(QWidget* parent) : QWidget(parent), layout_(new QVBoxLayout(this)) {}
+
+void RecipeEditor::build(const ScenarioDocument& doc, const Scenario& scenario) {
+  doc_ = &doc;
+  if (body_) {
+    layout_->removeWidget(body_);
+    body_->deleteLater();
+  }
+  body_ = new QWidget(this);
+  layout_->addWidget(body_);
+  auto* v = new QVBoxLayout(body_);
+  v->setContentsMargins(0, 0, 0, 0);
+  if (!scenario.electrode) {
+    auto* none = new QLabel(
+        "This scenario gives its particles directly (no 'electrode:' recipe). Open an electrode example, "
+        "e.g. gimenez2018_c1.yaml, to build a structure from a recipe.",
+        body_);
+    none->setWordWrap(true);
+    v->addWidget(none);
+    v->addStretch(1);
+    count_ = nullptr;
+    return;
+  }
+  const ElectrodeRecipe& r = *scenario.electrode;
+  phases_resolved_ = r.phases;
+  auto* geometry = new QGroupBox("Coating", body_);
+  auto* gv = new QVBoxLayout(geometry);
+  auto* form = new ParamForm(geometry);
+  const bool solids = doc.has(under(kRecipe, {std::string("solids_fraction")}));
+  std::vector<ParamDesc> params = {
+      {"box x", dim::length, "um", 100e-6, 0, inf, false, true, "periodic length in x"},
+      {"box y", dim::length, "um", 100e-6, 0, inf, false, true, "periodic length in y"},
+      {"thickness", dim::length, "um", 50e-6, 0, inf, false, true, "coating thickness"},
+      solids ? ParamDesc{"solids_fraction", dim::none, "-", 0.6, 0, 1, false, false,
+                         "volume fraction of the particles (1 - porosity)"}
+             : ParamDesc{"porosity", dim::none, "-", 0.4, 0, 1, false, false, "target porosity of the packing"},
+      {"seed", dim::none, "-", 1, 0, 1.8e19, true, true, "random seed: same seed, same structure"}};
+  form->build(params, {{"box x", r.box_x},
+                       {"box y", r.box_y},
+                       {"thickness", r.thickness},
+                       {solids ? "solids_fraction" : "porosity", solids ? 1.0 - r.porosity : r.porosity},
+                       {"seed", static_cast<double>(scenario.seed)}});
+  for (ParamField* f : form->fields()) f->set_live(true);
+  connect(form, &ParamForm::edited, this, [this](const QString& name, double, const QString& text) {
+    const std::string n = name.toStdString();
+    if (n == "box x") emit scalar_edited(under(kRecipe, {std::string("box"), std::string("x")}), text);
+    else if (n == "box y") emit scalar_edited(under(kRecipe, {std::string("box"), std::string("y")}), text);
+    else if (n == "seed") emit scalar_edited({std::string("seed")}, text);
+    else emit scalar_edited(under(kRecipe, {n}), text);
+  });
+  gv->addWidget(form);
+  v->addWidget(geometry);
+
+  auto* phases = new QGroupBox("Phases", body_);
+  auto* pv = new QVBoxLayout(phases);
+  phases_ = new QTableWidget(static_cast<int>(r.phases.size()), 4, phases);
+  phases_->setObjectName("phases_table");
+  phases_->setHorizontalHeaderLabels({"phase", "material / kind", "mass fraction", "density [g/cm3]"});
+  phases_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  phases_->verticalHeader()->hide();
+  phases_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  phases_->setSelectionMode(QAbstractItemView::SingleSelection);
+  for (size_t i = 0; i < r.phases.size(); ++i) {
+    const PhaseRecipe& p = r.phases[i];
+    const int row = static_cast<int>(i);
+    auto item = [&](const QString& t, bool editable) {
+      auto* it = new QTableWidgetItem(t);
+      if (!editable) it->setFlags(it->flags() & ~Qt::ItemIsEditable);
+      return it;
+    };
+    const double density = p.implicit_in_bonds ? p.density : scenario.materials[p.material].density;
+    phases_->setItem(row, 0, item(QString::fromStdString(p.name), false));
+    phases_->setItem(row, 1,
+                     item(p.implicit_in_bonds ? QString("implicit (bond volume)")
+                                              : QString::fromStdString(scenario.materials[p.material].name),
+                          false));
+    phases_->setItem(row, 2, item(QString::number(p.mass_fraction), true));
+    phases_->setItem(row, 3, item(QString::number(density * 1e-3), p.implicit_in_bonds));
+  }
+  phases_->setMaximumHeight(40 + 30 * std::max<int>(2, static_cast<int>(r.phases.size())));
+  connect(phases_, &QTableWidget::cellChanged, this, [this](int row, int column) {
+    const QString text = phases_->item(row, column)->text();
+    if (column == 2)
+      emit scalar_edited(under(kRecipe, {std::string("phases"), row, std::string("mass_fraction")}), text);
+    if (column == 3)
+      emit scalar_edited(under(kRecipe, {std::string("phases"), row, std::string("density")}), text + " g/cm3");
+  });
+  connect(phases_, &QTableWidget::currentCellChanged, this, [this](int row, int, int, int) {
+    if (row >= 0) show_phase(row);
+  });
+  pv->addWidget(phases_);
+  v->addWidget(phases);
+
+  psd_box_ = new QGroupBox("Size distribution", body_);
+  auto* sv = new QHBoxLayout(psd_box_);
+  psd_form_ = new ParamForm(psd_box_);
+  psd_form_->setMinimumWidth(220);
+  sv->addWidget(psd_form_, 1);
+  auto* chart = new QChart();
+  chart->legend()->hide();
+  chart->setMargins(QMargins(2, 2, 2, 2));
+  chart->setTitle("cumulative volume");
+  psd_plot_ = new QChartView(chart, psd_box_);
+  psd_plot_->setRenderHint(QPainter::Antialiasing);
+  psd_plot_->setMinimumSize(240, 170);
+  sv->addWidget(psd_plot_, 1);
+  connect(psd_form_, &ParamForm::edited, this, [this](const QString& name, double, const QString& text) {
+    emit scalar_edited(under(kRecipe, {std::string("phases"), selected_phase_, std::string("size"), name.toStdString()}),
+                       text);
+  });
+  v->addWidget(psd_box_);
+
+  auto* gen = new QGroupBox("Structure", body_);
+  auto* genv = new QVBoxLayout(gen);
+  count_ = new QLabel(gen);
+  count_->setObjectName("implied_count");
+  count_->setWordWrap(true);
+  problem_ = new QLabel(gen);
+  problem_->setStyleSheet("color: #b00020;");
+  problem_->setWordWrap(true);
+  problem_->hide();
+  auto* row = new QHBoxLayout();
+  generate_ = new QPushButton("Generate", gen);
+  generate_->setToolTip("Pack the particles by growth, bring them to the thickness and make the bonds");
+  cancel_ = new QPushButton("Cancel", gen);
+  cancel_->setEnabled(false);
+  progress_ = new QProgressBar(gen);
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
+  progress_->setTextVisible(true);
+  row->addWidget(generate_);
+  row->addWidget(cancel_);
+  row->addWidget(progress_, 1);
+  genv->addWidget(count_);
+  genv->addWidget(problem_);
+  genv->addLayout(row);
+  v->addWidget(gen);
+  v->addStretch(1);
+  connect(generate_, &QPushButton::clicked, this, &RecipeEditor::generate_requested);
+  connect(cancel_, &QPushButton::clicked, this, &RecipeEditor::cancel_requested);
+
+  int first = 0;
+  for (size_t i = 0; i < r.phases.size(); ++i)
+    if (!r.phases[i].implicit_in_bonds) {
+      first = static_cast<int>(i);
+      break;
+    }
+  phases_->selectRow(first);
+  show_phase(first);
+  refresh(&scenario, {});
+}
+
+void RecipeEditor::show_phase(int phase) {
+  if (!doc_ || phase < 0 || phase >= static_cast<int>(phases_resolved_.size())) return;
+  selected_phase_ = phase;
+  const PhaseRecipe& p = phases_resolved_[phase];
+  psd_box_->setTitle(QString::fromStdString("Size distribution of " + p.name));
+  std::vector<ParamDesc> params;
+  std::map<std::string, double> values;
+  if (p.quantiles) {
+    params = {{"x10", dim::length, "um", 5e-6, 0, inf, false, true, "x10,3: 10% of the volume is in smaller particles"},
+              {"x50", dim::length, "um", 10e-6, 0, inf, false, true, "x50,3: the volume median diameter"},
+              {"x90", dim::length, "um", 20e-6, 0, inf, false, true, "x90,3: 90% of the volume is in smaller particles"},
+              {"classes", dim::none, "-", 5, 1, 50, true, true, "number of size classes (five in gimenez2018 §3.2)"}};
+    values = {{"x10", p.quantiles->x10}, {"x50", p.quantiles->x50}, {"x90", p.quantiles->x90},
+              {"classes", static_cast<double>(p.quantiles->classes)}};
+  }
+  psd_form_->build(params, values);
+  for (ParamField* f : psd_form_->fields()) f->set_live(true);
+  plot_phase(phase);
+}
+
+void RecipeEditor::plot_phase(int phase) {
+  QChart* chart = psd_plot_->chart();
+  chart->removeAllSeries();
+  for (QAbstractAxis* a : chart->axes()) chart->removeAxis(a);
+  if (phase < 0 || phase >= static_cast<int>(phases_resolved_.size())) return;
+  const PhaseRecipe& p = phases_resolved_[phase];
+  if (p.classes.empty()) {
+    chart->setTitle(p.implicit_in_bonds ? "implicit: bond volume, no particles" : "no size classes");
+    return;
+  }
+  chart->setTitle("cumulative volume of the classes");
+  auto* series = new QLineSeries();
+  std::vector<SizeClass> classes = p.classes;
+  std::sort(classes.begin(), classes.end(), [](auto& a, auto& b) { return a.diameter < b.diameter; });
+  double cum = 0.0;
+  series->append(classes.front().diameter * 1e6 * 0.9, 0.0);
+  for (const SizeClass& c : classes) {
+    series->append(c.diameter * 1e6, cum);
+    cum += c.volume_fraction;
+    series->append(c.diameter * 1e6, cum);
+  }
+  series->setPen(QPen(QColor(30, 100, 180), 2));
+  chart->addSeries(series);
+  auto* x = new QValueAxis();
+  x->setTitleText("d [um]");
+  x->setRange(0, classes.back().diameter * 1e6 * 1.1);
+  x->setLabelFormat("%.3g");
+  auto* y = new QValueAxis();
+  y->setRange(0, 1);
+  y->setTickCount(3);
+  chart->addAxis(x, Qt::AlignBottom);
+  chart->addAxis(y, Qt::AlignLeft);
+  series->attachAxis(x);
+  series->attachAxis(y);
+}
+
+void RecipeEditor::refresh(const Scenario* scenario, const QString& problem) {
+  if (!count_) return;
+  if (!problem.isEmpty() || !scenario || !scenario->electrode) {
+    problem_->setText(problem);
+    problem_->setVisible(!problem.isEmpty());
+    count_->setText("particle count: (recipe not valid)");
+    return;
+  }
+  problem_->hide();
+  phases_resolved_ = scenario->electrode->phases;
+  plot_phase(selected_phase_);
+  if (scenario->electrode->import) {
+    count_->setText("particles from the measured list " + QString::fromStdString(scenario->electrode->import->csv));
+    return;
+  }
+  try {
+    const CountPlan plan = plan_electrode(*scenario);
+    QString text = QString("implied particle count: <b>%1</b>").arg(plan.total());
+    for (size_t i = 0; i < scenario->electrode->phases.size(); ++i) {
+      int64_t n = 0;
+      for (const ClassCount& c : plan.classes)
+        if (c.phase == static_cast<int>(i)) n += c.count;
+      if (n > 0) text += QString("  (%1: %2)").arg(QString::fromStdString(scenario->electrode->phases[i].name)).arg(n);
+    }
+    count_->setText(text);
+  } catch (const std::exception& e) {
+    count_->setText(QString("particle count: %1").arg(e.what()));
+  }
+}
+
+void RecipeEditor::set_generating(bool on, const QString& text) {
+  if (!generate_) return;
+  generate_->setEnabled(!on);
+  cancel_->setEnabled(on);
+  progress_->setRange(0, on ? 0 : 1);  // busy indicator while building
+  progress_->setValue(on ? 0 : 1);
+  progress_->setFormat(text.isEmpty() ? (on ? "building..." : "%p%") : text);
+}
+
+}  // namespace caldem::widgets

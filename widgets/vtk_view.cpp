@@ -1,0 +1,197 @@
+#include "widgets/vtk_view.h"
+
+#include <QDateTime>
+#include <QElapsedTimer>
+#include <QImage>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QWheelEvent>
+
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCommand.h>
+#include <vtkRenderer.h>
+
+#include "scenes/camera.h"
+#include "scenes/tools_layer.h"
+
+namespace caldem::widgets {
+
+namespace {
+
+// Splats above this many particles while the engine runs (spheres cost about
+// eight times more on the software renderer).
+constexpr size_t kSplatsWhileRunningAbove = 1000;
+
+void on_make_current(vtkObject*, unsigned long, void* client, void*) {
+  auto* w = static_cast<VtkView*>(client);
+  if (QOpenGLContext::currentContext() != w->context()) w->makeCurrent();
+}
+
+void on_is_current(vtkObject*, unsigned long, void* client, void* call) {
+  auto* w = static_cast<VtkView*>(client);
+  *static_cast<bool*>(call) = QOpenGLContext::currentContext() == w->context() && w->context() != nullptr;
+}
+
+void on_supports_gl(vtkObject*, unsigned long, void*, void* call) { *static_cast<int*>(call) = 1; }
+void on_is_direct(vtkObject*, unsigned long, void*, void* call) { *static_cast<int*>(call) = 1; }
+
+}  // namespace
+
+VtkView::VtkView(QWidget* parent)
+    : QOpenGLWidget(parent), window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()),
+      scene_(std::make_unique<scenes::Scene>()) {
+  setMinimumSize(320, 240);
+  setFocusPolicy(Qt::StrongFocus);
+  window_->SetOwnContext(false);
+  window_->SetForceMaximumHardwareLineWidth(1);
+  window_->SetReadyForRendering(false);
+  window_->SetFrameBlitModeToBlitToCurrent();
+  window_->SetMultiSamples(0);
+  auto observe = [this](unsigned long event, void (*fn)(vtkObject*, unsigned long, void*, void*)) {
+    auto cb = vtkSmartPointer<vtkCallbackCommand>::New();
+    cb->SetClientData(this);
+    cb->SetCallback(fn);
+    window_->AddObserver(event, cb);
+  };
+  observe(vtkCommand::WindowMakeCurrentEvent, on_make_current);
+  observe(vtkCommand::WindowIsCurrentEvent, on_is_current);
+  observe(vtkCommand::WindowSupportsOpenGLEvent, on_supports_gl);
+  observe(vtkCommand::WindowIsDirectEvent, on_is_direct);
+  window_->AddRenderer(scene_->renderer());
+  scene_->set_font_size(15);
+}
+
+VtkView::~VtkView() {
+  makeCurrent();
+  window_->Finalize();
+  doneCurrent();
+}
+
+void VtkView::initializeGL() {
+  window_->SetSize(width() * devicePixelRatio(), height() * devicePixelRatio());
+  window_->OpenGLInitContext();
+}
+
+void VtkView::resizeGL(int w, int h) {
+  window_->SetSize(w * devicePixelRatio(), h * devicePixelRatio());
+}
+
+RenderView VtkView::effective_view() const {
+  RenderView v = view_;
+  if (running_ && snapshot_ && snapshot_->size() > kSplatsWhileRunningAbove) v.particle_style = ParticleStyle::splats;
+  return v;
+}
+
+void VtkView::paintGL() {
+  QElapsedTimer clock;
+  clock.start();
+  if (snapshot_ && scene_dirty_) {
+    const RenderView v = effective_view();
+    scene_->update(*snapshot_, v);
+    if (!camera_set_) {
+      scene_->reset_camera(*snapshot_, v);
+      camera_set_ = true;
+    }
+    scene_dirty_ = false;
+  }
+  scene_->renderer()->ResetCameraClippingRange();
+  window_->SetReadyForRendering(true);
+  window_->Render();
+  window_->SetReadyForRendering(false);
+  ++frames_;
+  paint_ms_total_ += clock.nsecsElapsed() * 1e-6;
+  const qint64 now = QDateTime::currentMSecsSinceEpoch();
+  if (fps_window_start_ == 0) fps_window_start_ = now;
+  ++fps_window_frames_;
+  if (now - fps_window_start_ >= 1000) {
+    fps_ = fps_window_frames_ * 1000.0 / (now - fps_window_start_);
+    fps_window_start_ = now;
+    fps_window_frames_ = 0;
+  }
+}
+
+void VtkView::show_snapshot(std::shared_ptr<const scenes::SceneSnapshot> s) {
+  snapshot_ = std::move(s);
+  scene_dirty_ = true;
+  update();
+}
+
+void VtkView::set_view(const RenderView& v) {
+  const bool camera_changed = v.camera != view_.camera;
+  view_ = v;
+  if (camera_changed) camera_set_ = false;
+  scene_dirty_ = true;
+  update();
+}
+
+void VtkView::set_running(bool running) {
+  if (running == running_) return;
+  running_ = running;
+  scene_dirty_ = true;
+  update();
+}
+
+void VtkView::apply_camera_preset(CameraPreset preset) {
+  view_.camera = preset;
+  if (snapshot_) scenes::apply_camera(scene_->renderer(), view_, scenes::scene_bounds(*snapshot_));
+  camera_set_ = true;
+  update();
+}
+
+bool VtkView::save_png(const QString& path) {
+  const QImage frame = grabFramebuffer();
+  return !frame.isNull() && frame.save(path, "PNG");
+}
+
+void VtkView::mousePressEvent(QMouseEvent* e) {
+  last_mouse_ = e->position().toPoint();
+  dragging_ = e->button();
+  pan_ = e->button() == Qt::MiddleButton || (e->button() == Qt::LeftButton && (e->modifiers() & Qt::ShiftModifier));
+}
+
+void VtkView::mouseReleaseEvent(QMouseEvent*) { dragging_ = Qt::NoButton; }
+
+void VtkView::mouseMoveEvent(QMouseEvent* e) {
+  if (dragging_ == Qt::NoButton) return;
+  const QPoint p = e->position().toPoint();
+  const QPoint d = p - last_mouse_;
+  last_mouse_ = p;
+  vtkCamera* cam = scene_->renderer()->GetActiveCamera();
+  if (pan_) {
+    // Move focal point and position together in the view plane, by the
+    // distance the cursor moved at the focal depth.
+    double fp[3], pos[3], up[3];
+    cam->GetFocalPoint(fp);
+    cam->GetPosition(pos);
+    cam->GetViewUp(up);
+    const double dist = cam->GetDistance();
+    const double per_pixel = 2.0 * dist * std::tan(cam->GetViewAngle() * M_PI / 360.0) / std::max(1, height());
+    double dir[3] = {fp[0] - pos[0], fp[1] - pos[1], fp[2] - pos[2]};
+    double right[3] = {dir[1] * up[2] - dir[2] * up[1], dir[2] * up[0] - dir[0] * up[2], dir[0] * up[1] - dir[1] * up[0]};
+    const double rn = std::sqrt(right[0] * right[0] + right[1] * right[1] + right[2] * right[2]);
+    for (double& c : right) c /= rn > 0 ? rn : 1;
+    for (int k = 0; k < 3; ++k) {
+      const double shift = (-d.x() * right[k] + d.y() * up[k]) * per_pixel;
+      fp[k] += shift;
+      pos[k] += shift;
+    }
+    cam->SetFocalPoint(fp);
+    cam->SetPosition(pos);
+  } else if (dragging_ == Qt::LeftButton) {
+    cam->Azimuth(-0.4 * d.x());
+    cam->Elevation(0.4 * d.y());
+    cam->OrthogonalizeViewUp();
+  } else if (dragging_ == Qt::RightButton) {
+    cam->Dolly(std::pow(1.01, -d.y()));
+  }
+  view_.camera = CameraPreset::custom;
+  update();
+}
+
+void VtkView::wheelEvent(QWheelEvent* e) {
+  scene_->renderer()->GetActiveCamera()->Dolly(std::pow(1.1, e->angleDelta().y() / 120.0));
+  update();
+}
+
+}  // namespace caldem::widgets

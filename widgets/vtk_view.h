@@ -1,0 +1,72 @@
+// The live 3-D view: a QOpenGLWidget hosting VTK's generic OpenGL render
+// window (Debian's VTK 9.1 has Qt 5 bindings only). It draws a scenes::Scene
+// from the latest snapshot it was given; the mouse turns (left), pans (middle
+// or shift+left) and zooms (wheel, right) the camera. Two pitfalls it avoids:
+// Qt's context is made current only when it is not (an unconditional
+// makeCurrent() rebinds Qt's framebuffer behind VTK's state cache and the view
+// stays blank), and the hardware line width is forced to 1, which is all a
+// forward-compatible core context accepts.
+#pragma once
+
+#include <memory>
+
+#include <QOpenGLWidget>
+#include <QPoint>
+
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkSmartPointer.h>
+
+#include "core/io/render_spec.h"
+#include "scenes/scene.h"
+#include "scenes/snapshot.h"
+
+namespace caldem::widgets {
+
+class VtkView : public QOpenGLWidget {
+  Q_OBJECT
+ public:
+  explicit VtkView(QWidget* parent = nullptr);
+  ~VtkView() override;
+
+  void show_snapshot(std::shared_ptr<const scenes::SceneSnapshot> s);
+  const scenes::SceneSnapshot* snapshot() const { return snapshot_.get(); }
+  // Display parameters (colour-by, layers, threshold, clip...).
+  void set_view(const RenderView& v);
+  const RenderView& view() const { return view_; }
+  // While running, large scenes draw as splats; paused, as the view asks.
+  void set_running(bool running);
+  void apply_camera_preset(CameraPreset preset);
+  bool save_png(const QString& path);  // the current frame
+  double frames_per_second() const { return fps_; }
+  int64_t frames() const { return frames_; }
+  double mean_paint_ms() const { return frames_ > 0 ? paint_ms_total_ / frames_ : 0.0; }
+
+ protected:
+  void initializeGL() override;
+  void resizeGL(int w, int h) override;
+  void paintGL() override;
+  void mousePressEvent(QMouseEvent* e) override;
+  void mouseMoveEvent(QMouseEvent* e) override;
+  void mouseReleaseEvent(QMouseEvent* e) override;
+  void wheelEvent(QWheelEvent* e) override;
+
+ private:
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
+  std::unique_ptr<scenes::Scene> scene_;
+  std::shared_ptr<const scenes::SceneSnapshot> snapshot_;
+  RenderView view_;
+  bool running_ = false;
+  bool camera_set_ = false;
+  bool scene_dirty_ = true;
+  QPoint last_mouse_;
+  Qt::MouseButton dragging_ = Qt::NoButton;
+  bool pan_ = false;
+  double fps_ = 0.0;
+  int64_t frames_ = 0;
+  double paint_ms_total_ = 0.0;
+  qint64 fps_window_start_ = 0;
+  int fps_window_frames_ = 0;
+  RenderView effective_view() const;
+};
+
+}  // namespace caldem::widgets
