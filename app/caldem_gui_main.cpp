@@ -6,6 +6,8 @@
 //   --screenshot FILE   after --after seconds, write the whole window as PNG and quit
 //   --after SECONDS     (default 5)
 //   --measure SECONDS   run for SECONDS, print view frames/s and engine speed, quit
+//   --quit-when-done    quit once a run has written its outputs; prints the view's frames/s
+//   --view-budget SHARE share of the time the view may draw while running (0.1 .. 1)
 //   --chains            show the force chains
 //   --color-by NAME     phase, radius, displacement, velocity, contact_force, ...
 #include <cstdio>
@@ -43,8 +45,8 @@ int main(int argc, char** argv) {
   QApplication::setApplicationVersion(CALDEM_VERSION);
 
   QString scenario, screenshot, color_by;
-  bool start = false, chains = false;
-  double after = 5.0, measure = 0.0;
+  bool start = false, chains = false, quit_when_done = false;
+  double after = 5.0, measure = 0.0, view_budget = -1.0;
   int width = 1600, height = 1000;
   const QStringList args = QApplication::arguments();
   for (int k = 1; k < args.size(); ++k) {
@@ -52,6 +54,8 @@ int main(int argc, char** argv) {
     auto next = [&]() { return k + 1 < args.size() ? args[++k] : QString(); };
     if (a == "--run") start = true;
     else if (a == "--chains") chains = true;
+    else if (a == "--quit-when-done") quit_when_done = true;
+    else if (a == "--view-budget") view_budget = next().toDouble();
     else if (a == "--screenshot") screenshot = next();
     else if (a == "--after") after = next().toDouble();
     else if (a == "--measure") measure = next().toDouble();
@@ -78,7 +82,25 @@ int main(int argc, char** argv) {
   if (!color_by.isEmpty())
     for (QComboBox* c : window.findChildren<QComboBox*>())
       if (c->findText(color_by) >= 0 && c->findText("phase") >= 0) c->setCurrentText(color_by);
-  if (start) QTimer::singleShot(300, &window, [&window] { window.run(); });
+  if (view_budget > 0) window.view()->set_frame_budget(view_budget);
+  QElapsedTimer run_clock;
+  if (start)
+    QTimer::singleShot(300, &window, [&window, &run_clock] {
+      run_clock.start();
+      window.run();
+    });
+  if (quit_when_done) {
+    window.set_ask_on_close(false);
+    QObject::connect(&window, &caldem::widgets::MainWindow::outputs_written, &window,
+                     [&window, &run_clock](const QString& dir) {
+                       const double s = run_clock.elapsed() * 1e-3;
+                       std::printf("caldem-gui: outputs in %s; view %lld frames in %.1f s = %.1f frames/s "
+                                   "(mean paint %.1f ms)\n",
+                                   qPrintable(dir), static_cast<long long>(window.view()->frames()), s,
+                                   window.view()->frames() / s, window.view()->mean_paint_ms());
+                       QApplication::quit();
+                     });
+  }
 
   if (!screenshot.isEmpty()) {
     window.set_ask_on_close(false);

@@ -1,6 +1,8 @@
 // caldem: the headless command line.
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <unistd.h>
 #include <string>
 
 #include "app/commands.h"
@@ -31,7 +33,20 @@ A bad file is reported with its file, line, column and key, and nothing is writt
 
 }  // namespace
 
+// OpenMP threads wait at every barrier of a step. GNU OpenMP spins for a long
+// time by default, which is fastest on an idle machine but many times slower
+// when the cores are shared (a GUI, another run, a compiler). Unless the user
+// chose a policy, caldem re-executes itself with a short spin before sleeping;
+// `caldem bench` keeps the default so that it measures the peak.
+void bound_openmp_spinning(int argc, char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
+  if (argc > 1 && !std::strcmp(argv[1], "bench")) return;
+  setenv("GOMP_SPINCOUNT", "20000", 1);
+  execv("/proc/self/exe", argv);  // only returns on failure: then run as we are
+}
+
 int main(int argc, char** argv) {
+  bound_openmp_spinning(argc, argv);
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
     std::fputs(kUsage, stdout);
     return argc < 2 ? 2 : 0;

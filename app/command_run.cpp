@@ -7,6 +7,7 @@
 #include "core/engine/engine.h"
 #include "core/io/scenario_loader.h"
 #include "core/io/yaml_reader.h"
+#include "core/run/prepare.h"
 #include "core/run/runner.h"
 
 namespace caldem::app {
@@ -61,7 +62,10 @@ int command_run(const Args& args) {
     }
   }
   try {
-    const Scenario scenario = file.empty() ? load_default_scenario() : load_scenario_file(file);
+    Scenario scenario = file.empty() ? load_default_scenario() : load_scenario_file(file);
+    if (prepare_scenario(scenario, &std::cerr))
+      std::fprintf(stderr, "caldem run: generated the electrode: %zu particles, %zu bonds\n", scenario.particles.size(),
+                   scenario.bonds.size());
     RunOptions options;
     options.out_dir = out.empty() ? (std::filesystem::path("caldem-out") / scenario.name).string() : out;
     options.threads = threads;

@@ -6,7 +6,14 @@ add_library(caldem_core STATIC
   contact/hertz_mindlin.cpp
   engine/engine.cpp
   engine/time_step.cpp
+  analysis/binder_phase.cpp
+  analysis/contact_network.cpp
   analysis/coordination.cpp
+  analysis/fabric.cpp
+  analysis/fits.cpp
+  analysis/force_chains.cpp
+  analysis/stress.cpp
+  analysis/tortuosity.cpp
   analysis/porosity.cpp
   analysis/sphere_pairs.cpp
   analysis/thickness.cpp
@@ -30,6 +37,7 @@ add_library(caldem_core STATIC
   neighbor/neighbor_list.cpp
   process/analysis.cpp
   process/process.cpp
+  run/prepare.cpp
   run/runner.cpp
   run/outputs.cpp
 )

@@ -70,6 +70,26 @@ SceneSnapshot make_snapshot(const Engine& engine) {
   }
   derive_particle_contact_fields(s);
 
+  // Bonds: intact ones between their ends, broken ones at the place they broke
+  // (bonds_broken.csv), a crack map.
+  const BondArrays& bonds = st.bonds;
+  for (size_t k = 0; k < bonds.size(); ++k) {
+    if (!bonds.intact[k]) continue;
+    BondLine b{bonds.i[k], bonds.j[k], bonds.shift[k], bonds.radius[k], true, Vec3{}};
+    const Vec3 d_stored = p.position[b.j] + Vec3{b.shift[0] * sc.box_x, b.shift[1] * sc.box_y, 0.0} - p.position[b.i];
+    const Vec3 d_wrapped = s.position[b.j] - s.position[b.i];
+    b.shift[0] = static_cast<int8_t>(std::lround((d_stored.x - d_wrapped.x) / sc.box_x));
+    b.shift[1] = static_cast<int8_t>(std::lround((d_stored.y - d_wrapped.y) / sc.box_y));
+    s.bonds.push_back(b);
+  }
+  for (const BrokenBond& broken : st.broken_bonds) {
+    BondLine b;
+    b.intact = false;
+    b.break_point = {wrap(broken.position.x, sc.box_x), wrap(broken.position.y, sc.box_y), broken.position.z};
+    s.bonds.push_back(b);
+  }
+  if (sc.thermal.enabled) s.temperature = p.temperature;
+
   for (size_t w = 0; w < sc.walls.size() && w < st.walls.size(); ++w)
     s.walls.push_back({sc.walls[w].name, st.walls[w].z, sc.walls[w].normal_sign, st.walls[w].force.z});
   if (sc.walls.size() >= 2) {

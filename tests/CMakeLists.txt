@@ -20,6 +20,8 @@ add_executable(core_tests
   core/io/scenario_errors_test.cpp
   core/analysis/porosity_test.cpp
   core/analysis/thickness_test.cpp
+  core/analysis/microstructure_test.cpp
+  core/analysis/tortuosity_test.cpp
   core/generate/bonds_test.cpp
   core/generate/generation_test.cpp
   core/generate/size_distribution_test.cpp

@@ -41,6 +41,7 @@ WorkerStatus EngineWorker::status(bool running, double rate) const {
   s.ready = engine_ != nullptr;
   s.running = running;
   s.edits_applied = edits_applied_;
+  s.publish_ms = last_publish_ms_;
   s.epoch = epoch_;
   s.steps_per_second = rate;
   if (!engine_) return s;
@@ -55,6 +56,7 @@ WorkerStatus EngineWorker::status(bool running, double rate) const {
 
 void EngineWorker::publish(bool running, double rate) {
   if (!engine_) return;
+  const auto t0 = Clock::now();
   auto snapshot = std::make_shared<const scenes::SceneSnapshot>(scenes::make_snapshot(*engine_));
   const Diagnostics d = engine_->diagnostics();
   LiveSample sample;
@@ -72,6 +74,7 @@ void EngineWorker::publish(bool running, double rate) {
       sample.plate_force = std::abs(w.force_z);
       break;
     }
+  last_publish_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   bool notify = false;
   {
     std::lock_guard lock(mailbox_mutex_);
@@ -149,9 +152,7 @@ void EngineWorker::run(int64_t steps) {
   try {
     while (!pause_requested_ && !at_end() && (steps < 0 || done < steps)) {
       apply_edits();
-      const auto t0 = Clock::now();
       engine_->step();
-      stepping_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
       ++stepped_since_reset_;
       ++done;
       ++rate_steps;
@@ -166,9 +167,12 @@ void EngineWorker::run(int64_t steps) {
       } else if (rate == 0.0 && since > 100.0) {
         rate = rate_steps * 1000.0 / since;
       }
-      if (std::chrono::duration<double, std::milli>(now - last_publish).count() >= publish_interval_ms_) {
-        last_publish = now;
+      // The next snapshot waits at least nine times as long as the last one
+      // took, so copying out never costs the engine more than a tenth.
+      const double wait_ms = std::max(publish_interval_ms_, 9.0 * last_publish_ms_);
+      if (std::chrono::duration<double, std::milli>(now - last_publish).count() >= wait_ms) {
         publish(true, rate);
+        last_publish = Clock::now();
       }
     }
   } catch (const SimulationError& e) {
@@ -178,6 +182,9 @@ void EngineWorker::run(int64_t steps) {
     emit failed(QString("the run stopped: %1 (outputs of the last state written to %2)")
                     .arg(e.what(), QString::fromStdString(out_dir_)));
   }
+  // The wall time of the run loops, with the snapshots taken in them: what
+  // the runner's wall time measures, plus the GUI's cost.
+  stepping_seconds_ += std::chrono::duration<double>(Clock::now() - start).count();
   publish(false, rate);
   if (error.empty() && at_end() && !finished_) {
     finished_ = true;

@@ -1,7 +1,8 @@
 // The engine on its own thread. The worker owns the Engine and steps it; the
 // GUI never touches it. Between steps it applies the queued parameter edits
 // (Engine::set_contact), records the time series at the scenario's output
-// interval, and at a steady rate (15 Hz) leaves the newest snapshot, sample
+// interval, and at a steady rate (15 Hz, or slower when a snapshot is costly:
+// snapshots take at most a tenth of the worker's time) leaves the newest snapshot, sample
 // and status in a mailbox that the GUI empties when it is ready: a slow frame
 // never queues work or slows the engine beyond the cost of the copy.
 // A run that reaches the end of the scenario writes the files `caldem run`
@@ -35,8 +36,9 @@ struct WorkerStatus {
   double time = 0.0;
   size_t particles = 0;
   double steps_per_second = 0.0;           // while running, over the last second
-  double particle_steps_per_second = 0.0;  // of the whole stepping time since Reset
+  double particle_steps_per_second = 0.0;  // over the run loops' wall time since Reset
   int64_t edits_applied = 0;
+  double publish_ms = 0.0;        // cost of the last snapshot, ms
   uint64_t epoch = 0;             // of the Reset that made the engine
   double inertial_number = -1.0;  // < 0: not computed yet (issue 7 feeds it)
   std::string message;            // the last error or note
@@ -84,6 +86,7 @@ class EngineWorker : public QObject {
   double stepping_seconds_ = 0.0;
   int64_t stepped_since_reset_ = 0;
   double publish_interval_ms_ = 1000.0 / 15.0;
+  double last_publish_ms_ = 0.0;
   bool finished_ = false;
   uint64_t epoch_ = 0;
 

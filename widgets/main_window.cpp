@@ -371,8 +371,21 @@ QWidget* MainWindow::build_view_panel() {
     connect(b, &QToolButton::clicked, this, [this, c] { view_->apply_camera_preset(c); });
     row2->addWidget(b);
   }
+  row2->addSpacing(16);
+  auto* budget = new QComboBox(controls2);
+  budget->setObjectName("view_budget");
+  budget->addItem("view: engine first (10%)", 0.10);
+  budget->addItem("view: balanced (25%)", 0.25);
+  budget->addItem("view: smooth (50%)", 0.50);
+  budget->addItem("view: every snapshot", 1.0);
+  budget->setCurrentIndex(1);
+  budget->setToolTip("Share of the time the live view may spend drawing while the engine runs. On a software "
+                     "OpenGL renderer drawing takes cores from the engine; on a GPU any choice is cheap.");
+  row2->addWidget(budget);
   row2->addStretch(1);
   view_ = new VtkView(panel);
+  connect(budget, &QComboBox::currentIndexChanged, this,
+          [this, budget](int) { view_->set_frame_budget(budget->currentData().toDouble()); });
   view_->setObjectName("view3d");
   v->addWidget(controls);
   v->addWidget(controls2);

@@ -4,6 +4,7 @@
 #include <QElapsedTimer>
 #include <QImage>
 #include <QMouseEvent>
+#include <QTimer>
 #include <QOpenGLContext>
 #include <QWheelEvent>
 
@@ -100,8 +101,10 @@ void VtkView::paintGL() {
   window_->Render();
   window_->SetReadyForRendering(false);
   ++frames_;
-  paint_ms_total_ += clock.nsecsElapsed() * 1e-6;
+  last_paint_ms_ = clock.nsecsElapsed() * 1e-6;
+  paint_ms_total_ += last_paint_ms_;
   const qint64 now = QDateTime::currentMSecsSinceEpoch();
+  last_paint_end_ = now;
   if (fps_window_start_ == 0) fps_window_start_ = now;
   ++fps_window_frames_;
   if (now - fps_window_start_ >= 1000) {
@@ -114,7 +117,22 @@ void VtkView::paintGL() {
 void VtkView::show_snapshot(std::shared_ptr<const scenes::SceneSnapshot> s) {
   snapshot_ = std::move(s);
   scene_dirty_ = true;
-  update();
+  if (!running_ || frame_budget_ >= 1.0) {
+    update();
+    return;
+  }
+  // Draw when the pause since the last frame makes the drawing share fit.
+  const qint64 gap = static_cast<qint64>(last_paint_ms_ * (1.0 / frame_budget_ - 1.0));
+  const qint64 wait = last_paint_end_ + gap - QDateTime::currentMSecsSinceEpoch();
+  if (wait <= 0) {
+    update();
+  } else if (!paint_scheduled_) {
+    paint_scheduled_ = true;
+    QTimer::singleShot(static_cast<int>(wait), this, [this] {
+      paint_scheduled_ = false;
+      update();
+    });
+  }
 }
 
 void VtkView::set_view(const RenderView& v) {

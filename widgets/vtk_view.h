@@ -8,6 +8,7 @@
 // forward-compatible core context accepts.
 #pragma once
 
+#include <algorithm>
 #include <memory>
 
 #include <QOpenGLWidget>
@@ -37,6 +38,12 @@ class VtkView : public QOpenGLWidget {
   void set_running(bool running);
   void apply_camera_preset(CameraPreset preset);
   bool save_png(const QString& path);  // the current frame
+  // The share of the time the view may spend drawing new snapshots while the
+  // engine runs (1: draw every snapshot). On a software renderer drawing
+  // competes with the engine for the cores; a new snapshot waits until the
+  // share is respected. Mouse interaction always draws at once.
+  void set_frame_budget(double share) { frame_budget_ = std::clamp(share, 0.01, 1.0); }
+  double frame_budget() const { return frame_budget_; }
   double frames_per_second() const { return fps_; }
   int64_t frames() const { return frames_; }
   double mean_paint_ms() const { return frames_ > 0 ? paint_ms_total_ / frames_ : 0.0; }
@@ -64,6 +71,10 @@ class VtkView : public QOpenGLWidget {
   double fps_ = 0.0;
   int64_t frames_ = 0;
   double paint_ms_total_ = 0.0;
+  double last_paint_ms_ = 0.0;
+  double frame_budget_ = 0.25;
+  qint64 last_paint_end_ = 0;
+  bool paint_scheduled_ = false;
   qint64 fps_window_start_ = 0;
   int fps_window_frames_ = 0;
   RenderView effective_view() const;

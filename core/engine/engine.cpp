@@ -128,6 +128,25 @@ void Engine::derive_contact_tables() {
     }
   }
   single_law_ = !(any_eepa && any_hertz);
+  // Every pair of materials that can meet needs a law (the loader says which
+  // key; a scenario built in code gets this message).
+  std::vector<uint8_t> defined(cells, 0);
+  for (const ContactSpec& c : scenario_.contacts)
+    defined[law_index(c.material_a, c.material_b)] = defined[law_index(c.material_b, c.material_a)] = 1;
+  std::vector<uint8_t> used(n_materials_, 0);
+  for (const ParticleInit& p : scenario_.particles) used[p.material] = 1;
+  auto require = [&](int a, int b) {
+    if (!defined[law_index(a, b)])
+      throw SimulationError("no contact law for the pair [" + scenario_.materials[a].name + ", " +
+                            scenario_.materials[b].name + "]");
+  };
+  for (size_t a = 0; a < n_materials_; ++a) {
+    if (!used[a]) continue;
+    for (size_t b = 0; b < n_materials_; ++b)
+      if (used[b]) require(static_cast<int>(a), static_cast<int>(b));
+    for (const WallSpec& w : scenario_.walls) require(static_cast<int>(a), w.material);
+    for (const ToolSpec& t : scenario_.tools) require(static_cast<int>(a), t.material);
+  }
 }
 
 void Engine::set_contact(const ContactSpec& spec) {

@@ -87,6 +87,8 @@ void read_process(const YamlField& root, Scenario& s) {
     ++given;
   }
   if (given != 1) f->fail("give exactly one of compaction, indentation or roll");
+  // A recipe-only scenario gets its process once its structure is built (run/prepare.h).
+  if (s.particles.empty() && s.electrode) return;
   try {
     set_up_process(s.process, s);
   } catch (const std::invalid_argument& e) {

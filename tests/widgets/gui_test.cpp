@@ -206,10 +206,11 @@ class GuiTest : public QObject {
   }
 
   void ParameterChangedWhileRunningReachesTheEngineAndIsMarked() {
+    QTemporaryDir dir;
     MainWindow w;
     w.set_ask_on_close(false);
     w.show();
-    QVERIFY(w.open_file(example("compaction_snapshots.yaml")));
+    QVERIFY(w.open_file(small_scenario(dir, 1000000)));
     w.run();
     QTRY_VERIFY_WITH_TIMEOUT(w.current_step() >= 50, 60000);
     type_into(w.contact_editor()->params(0)->field("friction")->edit(), "0.1");

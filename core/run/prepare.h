@@ -1,0 +1,17 @@
+// Makes a loaded scenario ready to run: a scenario that describes an
+// electrode (`electrode:`) but lists no particles gets its structure built
+// here (generate/electrode_builder.h), with its binder bonds, and then its
+// process set up on that structure (process/process.h). `caldem run` and the
+// GUI both call it, so a recipe-only scenario runs the same in both.
+#pragma once
+
+#include <iosfwd>
+
+#include "core/io/scenario.h"
+
+namespace caldem {
+
+// Returns true when it generated the structure.
+bool prepare_scenario(Scenario& s, std::ostream* progress = nullptr);
+
+}  // namespace caldem
