@@ -5,6 +5,7 @@ add_executable(caldem
   command_generate.cpp
   command_render.cpp
   command_batch.cpp
+  command_analyze.cpp
 )
 
 # The OSMesa renderer and its GL shim (app/offscreen.h), for headless programs

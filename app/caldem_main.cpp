@@ -20,6 +20,9 @@ Usage:
                                                     'electrode:' recipe (packing, bonds, measures)
   caldem render STATE [--view V] [--color-by Q] [--layers LIST] [--size WxH] --out FILE.png
                                                     a picture of a run's final state, offscreen
+  caldem analyze STATE_OR_RUN_DIR [--what LIST] [--voxel 0.5um] --out DIR
+                                                    coordination, stress, fabric, force chains,
+                                                    porosity and tortuosity of a run or a series
   caldem batch SCENARIO... [--jobs N] --out DIR     run several scenarios, a summary table and
                                                     overview plots
   caldem bench [--n N] [--threads LIST] [--data FILE] [--reps R]
@@ -63,6 +66,7 @@ int main(int argc, char** argv) {
   if (command == "render") return caldem::app::command_render(args);
   if (command == "batch") return caldem::app::command_batch(args);
   if (command == "generate") return caldem::app::command_generate(args);
+  if (command == "analyze") return caldem::app::command_analyze(args);
   std::fprintf(stderr, "caldem: unknown command '%s' (see caldem --help)\n", command.c_str());
   return 2;
 }

@@ -14,6 +14,7 @@ int command_bench(const Args& args);
 int command_render(const Args& args);
 int command_batch(const Args& args);
 int command_generate(const Args& args);
+int command_analyze(const Args& args);
 
 // True when args holds -h or --help.
 bool wants_help(const Args& args);

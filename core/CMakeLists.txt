@@ -25,6 +25,7 @@ add_library(caldem_core STATIC
   generate/size_distribution.cpp
   geometry/wall.cpp
   io/atomic_file.cpp
+  io/csv.cpp
   io/electrode_loader.cpp
   io/particle_files.cpp
   io/process_loader.cpp

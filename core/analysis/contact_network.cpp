@@ -99,7 +99,7 @@ ContactNetwork contact_network(const Engine& engine) {
     if (s.walls[w].normal_sign > 0) wall_bottom = std::min(wall_bottom, st.walls[w].z);
     else wall_top = std::max(wall_top, st.walls[w].z);
   }
-  net.z_min = std::isfinite(wall_bottom) ? std::min(wall_bottom, bottom) : bottom;
+  net.z_min = std::isfinite(wall_bottom) ? wall_bottom : bottom;
   net.z_max = std::isfinite(wall_top) ? wall_top : top;
   return net;
 }

@@ -22,12 +22,6 @@ void add_dyad(Tensor3& t, const Vec3& f, const Vec3& l, double scale) {
     for (int j = 0; j < 3; ++j) t[i][j] += scale * fv[i] * lv[j];
 }
 
-// Height of the contact point of an interaction.
-double contact_height(const ContactNetwork& net, const Interaction& c) {
-  const double za = net.particles[c.a].position.z;
-  return c.kind == Interaction::Kind::boundary ? za - c.branch.z : za - 0.5 * c.branch.z;
-}
-
 }  // namespace
 
 // ge2022 eq. 38 (Love-Weber form, see stress.h).
@@ -50,12 +44,19 @@ std::vector<StressSlice> stress_profile(const ContactNetwork& network, int slice
     out[s].z_max = out[s].z_min + h;
   }
   if (!(v > 0.0)) return out;
+  auto slice_of = [&](double z) {
+    return static_cast<size_t>(
+        std::clamp(static_cast<long>(std::floor((z - network.z_min) / h)), 0L, static_cast<long>(out.size()) - 1));
+  };
   for (const Interaction& c : network.interactions) {
     if (!wanted(c, parts)) continue;
-    const double z = contact_height(network, c);
-    const long s = std::clamp(static_cast<long>(std::floor((z - network.z_min) / h)), 0L,
-                              static_cast<long>(out.size()) - 1);
-    add_dyad(out[s].sigma, c.force, c.branch, 1.0 / v);
+    const double za = network.particles[c.a].position.z;
+    if (c.kind == Interaction::Kind::boundary) {
+      add_dyad(out[slice_of(za)].sigma, c.force, c.branch, 1.0 / v);
+    } else {
+      add_dyad(out[slice_of(za)].sigma, c.force, c.branch, 0.5 / v);
+      add_dyad(out[slice_of(za - c.branch.z)].sigma, c.force, c.branch, 0.5 / v);
+    }
   }
   return out;
 }

@@ -29,9 +29,10 @@ struct StressSlice {
   double z_min = 0.0, z_max = 0.0;
   Tensor3 sigma{};
 };
-// The volume cut into `slices` equal horizontal slices; each interaction is
-// counted in the slice holding its contact point (the middle of the branch of
-// a pair, the contact point of a wall), over the slice's volume.
+// The volume cut into `slices` equal horizontal slices, through the particle
+// stresses sum_c f^c (x_p - x^c): a pair gives half its dyad to the slice of
+// each particle's centre, a wall or tool contact all of it to its particle's
+// slice; over the slice's volume. The slices sum to the whole.
 std::vector<StressSlice> stress_profile(const ContactNetwork& network, int slices, StressParts parts = {});
 
 }  // namespace caldem

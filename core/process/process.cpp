@@ -11,17 +11,14 @@
 #include "core/engine/engine.h"
 #include "core/geometry/wall.h"
 #include "core/io/atomic_file.h"
+#include "core/io/csv.h"
 #include "core/process/analysis.h"
 
 namespace caldem {
 
 namespace {
 
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v + 0.0);
-  return buf;
-}
+const auto& number = csv_number;
 
 double initial_bed_top(const Scenario& s) {
   double top = 0.0;
@@ -172,17 +169,6 @@ double loaded_max(const std::vector<std::vector<double>>& rows, size_t load, siz
   return out;
 }
 
-std::string csv_of(const std::vector<std::string>& columns, const std::vector<std::vector<double>>& rows) {
-  std::ostringstream out;
-  for (size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c];
-  out << '\n';
-  for (const auto& row : rows) {
-    for (size_t c = 0; c < row.size(); ++c) out << (c ? "," : "") << number(row[c]);
-    out << '\n';
-  }
-  return out.str();
-}
-
 // Compaction: plate pressure against plate position, thickness, compression
 // and porosity; springback; Kawakita fit of the loading branch.
 class CompactionRecorder : public ProcessRecorder {
@@ -215,7 +201,7 @@ class CompactionRecorder : public ProcessRecorder {
   std::vector<std::string> write(const std::string& dir, std::string& summary) const override {
     namespace fs = std::filesystem;
     write_file_atomically((fs::path(dir) / "compaction.csv").string(),
-                          csv_of({"time [s]", "plate_z [m]", "pressure [Pa]", "thickness [m]", "compression [%]",
+                          csv_table({"time [s]", "plate_z [m]", "pressure [Pa]", "thickness [m]", "compression [%]",
                                   "porosity", "inertial_number", "loading"},
                                  rows_));
     std::vector<double> P, C;
@@ -275,7 +261,7 @@ class IndentationRecorder : public ProcessRecorder {
   std::vector<std::string> write(const std::string& dir, std::string& summary) const override {
     namespace fs = std::filesystem;
     write_file_atomically((fs::path(dir) / "indentation.csv").string(),
-                          csv_of({"time [s]", "depth [m]", "force [N]", "inertial_number", "loading"}, rows_));
+                          csv_table({"time [s]", "depth [m]", "force [N]", "inertial_number", "loading"}, rows_));
     // The curve from first contact: depths before it carry no force.
     std::vector<double> h, f;
     bool touched = false;
@@ -328,7 +314,7 @@ class RollRecorder : public ProcessRecorder {
   std::vector<std::string> write(const std::string& dir, std::string& summary) const override {
     namespace fs = std::filesystem;
     write_file_atomically((fs::path(dir) / "calendering.csv").string(),
-                          csv_of({"time [s]", "roll_x [m]", "force_x [N]", "force_z [N]", "line_load [N/m]"}, rows_));
+                          csv_table({"time [s]", "roll_x [m]", "force_x [N]", "force_z [N]", "line_load [N/m]"}, rows_));
     std::vector<std::vector<double>> profile;
     double mean = 0.0;
     int used = 0;
@@ -362,7 +348,7 @@ class RollRecorder : public ProcessRecorder {
       }
     }
     write_file_atomically((fs::path(dir) / "thickness_profile.csv").string(),
-                          csv_of({"x [m]", "thickness [m]", "in_window"}, profile));
+                          csv_table({"x [m]", "thickness [m]", "in_window"}, profile));
     nlohmann::ordered_json j;
     j["initial_thickness_m"] = h0_;
     j["roll_gap_m"] = spec_.gap;

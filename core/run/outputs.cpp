@@ -5,14 +5,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/csv.h"
+
 namespace caldem {
 
 namespace {
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v + 0.0);  // + 0.0 prints -0 as 0
-  return buf;
-}
+const auto& number = csv_number;
 }  // namespace
 
 TimeSeries::TimeSeries(const Scenario& s) {
@@ -59,16 +57,7 @@ void TimeSeries::record(const Engine& engine) {
   rows_.push_back(std::move(row));
 }
 
-std::string TimeSeries::csv() const {
-  std::ostringstream out;
-  for (size_t c = 0; c < columns_.size(); ++c) out << (c ? "," : "") << columns_[c];
-  out << '\n';
-  for (const auto& row : rows_) {
-    for (size_t c = 0; c < row.size(); ++c) out << (c ? "," : "") << number(row[c]);
-    out << '\n';
-  }
-  return out.str();
-}
+std::string TimeSeries::csv() const { return csv_table(columns_, rows_); }
 
 std::string particles_csv(const Engine& engine) {
   const Scenario& s = engine.scenario();

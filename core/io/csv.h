@@ -1,0 +1,13 @@
+// CSV text for the outputs: one header row with units in the names, numbers
+// with 10 significant digits (-0 printed as 0).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace caldem {
+
+std::string csv_number(double v);
+std::string csv_table(const std::vector<std::string>& columns, const std::vector<std::vector<double>>& rows);
+
+}  // namespace caldem
