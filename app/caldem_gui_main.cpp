@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
     QTimer::singleShot(static_cast<int>(after * 1000), &window, [&window, screenshot] {
       window.pause();
       QTimer::singleShot(400, &window, [&window, screenshot] {
-        window.grab().save(screenshot, "PNG");
+        window.grab_window().save(screenshot, "PNG");
         std::printf("caldem-gui: window saved to %s (%s)\n", qPrintable(screenshot),
                     qPrintable(window.status_text()));
         QApplication::quit();

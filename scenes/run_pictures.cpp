@@ -1,5 +1,7 @@
 #include "scenes/run_pictures.h"
 
+#include <cmath>
+
 #include <cstdio>
 #include <filesystem>
 
@@ -31,7 +33,28 @@ void RunPictures::on_output(const Engine& engine) {
   if (total_steps_ < 0) total_steps_ = engine.total_steps();
   const int64_t step = engine.state().step;
   auto due = [&](int64_t every) { return every > 0 && (step % every == 0 || step == total_steps_); };
-  const bool snapshot = due(spec_.snapshot_every), paraview = due(spec_.paraview_every);
+  const bool paraview = due(spec_.paraview_every);
+  bool snapshot = due(spec_.snapshot_every);
+  // Snapshots by progress of the process: the strain of the gap between the
+  // first two walls, or the travel of the first tool (punch depth, roll path).
+  const State& st = engine.state();
+  const Scenario& sc = engine.scenario();
+  if (spec_.snapshot_strain > 0.0 && sc.walls.size() >= 2) {
+    const double h0 = std::abs(sc.walls[1].z - sc.walls[0].z), h = std::abs(st.walls[1].z - st.walls[0].z);
+    const double strain = h0 > 0.0 ? (h0 - h) / h0 : 0.0;
+    if (strain >= next_strain_) {
+      snapshot = true;
+      while (next_strain_ <= strain) next_strain_ += spec_.snapshot_strain;
+    }
+  }
+  if (spec_.snapshot_travel > 0.0 && !st.tools.empty()) {
+    if (std::isnan(tool_start_)) tool_start_ = st.tools[0].z;
+    const double travel = std::abs(st.tools[0].z - tool_start_);
+    if (travel >= next_travel_) {
+      snapshot = true;
+      while (next_travel_ <= travel) next_travel_ += spec_.snapshot_travel;
+    }
+  }
   if (!snapshot && !paraview) return;
   const SceneSnapshot s = make_snapshot(engine);
   if (snapshot) {

@@ -5,6 +5,8 @@
 // RunOptions::on_output, which the runner calls at every output row.
 #pragma once
 
+#include <cmath>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,6 +39,8 @@ class RunPictures {
   int snapshot_index_ = 0, paraview_index_ = 0;
   PvdSeries particles_pvd_, contacts_pvd_;
   std::vector<std::string> files_;
+  double next_strain_ = 0.0, next_travel_ = 0.0;  // the next snapshot by progress
+  double tool_start_ = std::nan("");
 };
 
 }  // namespace caldem::scenes

@@ -18,6 +18,7 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPainter>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
@@ -440,6 +441,15 @@ void MainWindow::build_status_bar() {
   statusBar()->addPermanentWidget(step_label_);
   statusBar()->addPermanentWidget(rate_label_);
   statusBar()->addPermanentWidget(inertial_label_);
+}
+
+QImage MainWindow::grab_window() {
+  QImage out = grab().toImage();
+  QPainter painter(&out);
+  const QImage frame = view_->grabFramebuffer();
+  const QPoint at = view_->mapTo(this, QPoint(0, 0)) * out.devicePixelRatio();
+  painter.drawImage(QRect(at, view_->size() * out.devicePixelRatio()), frame);
+  return out;
 }
 
 QString MainWindow::status_text() const {

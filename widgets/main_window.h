@@ -67,6 +67,9 @@ class MainWindow : public QMainWindow {
   QMessageBox* error_dialog() const { return error_dialog_; }
   void set_ask_on_close(bool ask) { ask_on_close_ = ask; }
   QString status_text() const;
+  // The whole window as the user sees it, with the 3-D view (a native GL
+  // window that QWidget::grab leaves out) drawn in.
+  QImage grab_window();
 
   static QStringList example_files();
 

@@ -6,6 +6,7 @@
 #include <QMouseEvent>
 #include <QTimer>
 #include <QOpenGLContext>
+#include <QVBoxLayout>
 #include <QWheelEvent>
 
 #include <vtkCallbackCommand.h>
@@ -25,12 +26,12 @@ namespace {
 constexpr size_t kSplatsWhileRunningAbove = 1000;
 
 void on_make_current(vtkObject*, unsigned long, void* client, void*) {
-  auto* w = static_cast<VtkView*>(client);
+  auto* w = static_cast<VtkWindow*>(client);
   if (QOpenGLContext::currentContext() != w->context()) w->makeCurrent();
 }
 
 void on_is_current(vtkObject*, unsigned long, void* client, void* call) {
-  auto* w = static_cast<VtkView*>(client);
+  auto* w = static_cast<VtkWindow*>(client);
   *static_cast<bool*>(call) = QOpenGLContext::currentContext() == w->context() && w->context() != nullptr;
 }
 
@@ -39,11 +40,18 @@ void on_is_direct(vtkObject*, unsigned long, void*, void* call) { *static_cast<i
 
 }  // namespace
 
-VtkView::VtkView(QWidget* parent)
-    : QOpenGLWidget(parent), window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()),
+VtkView::VtkView(QWidget* parent) : QWidget(parent), window_(new VtkWindow()) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  QWidget* container = QWidget::createWindowContainer(window_, this);
+  container->setMinimumSize(320, 240);
+  container->setFocusPolicy(Qt::StrongFocus);
+  layout->addWidget(container);
+}
+
+VtkWindow::VtkWindow()
+    : QOpenGLWindow(QOpenGLWindow::NoPartialUpdate), window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()),
       scene_(std::make_unique<scenes::Scene>()) {
-  setMinimumSize(320, 240);
-  setFocusPolicy(Qt::StrongFocus);
   window_->SetOwnContext(false);
   window_->SetForceMaximumHardwareLineWidth(1);
   window_->SetReadyForRendering(false);
@@ -63,28 +71,28 @@ VtkView::VtkView(QWidget* parent)
   scene_->set_font_size(15);
 }
 
-VtkView::~VtkView() {
+VtkWindow::~VtkWindow() {
   makeCurrent();
   window_->Finalize();
   doneCurrent();
 }
 
-void VtkView::initializeGL() {
+void VtkWindow::initializeGL() {
   window_->SetSize(width() * devicePixelRatio(), height() * devicePixelRatio());
   window_->OpenGLInitContext();
 }
 
-void VtkView::resizeGL(int w, int h) {
+void VtkWindow::resizeGL(int w, int h) {
   window_->SetSize(w * devicePixelRatio(), h * devicePixelRatio());
 }
 
-RenderView VtkView::effective_view() const {
+RenderView VtkWindow::effective_view() const {
   RenderView v = view_;
   if (running_ && snapshot_ && snapshot_->size() > kSplatsWhileRunningAbove) v.particle_style = ParticleStyle::splats;
   return v;
 }
 
-void VtkView::paintGL() {
+void VtkWindow::paintGL() {
   QElapsedTimer clock;
   clock.start();
   if (snapshot_ && scene_dirty_) {
@@ -114,7 +122,7 @@ void VtkView::paintGL() {
   }
 }
 
-void VtkView::show_snapshot(std::shared_ptr<const scenes::SceneSnapshot> s) {
+void VtkWindow::show_snapshot(std::shared_ptr<const scenes::SceneSnapshot> s) {
   snapshot_ = std::move(s);
   scene_dirty_ = true;
   if (!running_ || frame_budget_ >= 1.0) {
@@ -135,7 +143,7 @@ void VtkView::show_snapshot(std::shared_ptr<const scenes::SceneSnapshot> s) {
   }
 }
 
-void VtkView::set_view(const RenderView& v) {
+void VtkWindow::set_view(const RenderView& v) {
   const bool camera_changed = v.camera != view_.camera;
   view_ = v;
   if (camera_changed) camera_set_ = false;
@@ -143,34 +151,34 @@ void VtkView::set_view(const RenderView& v) {
   update();
 }
 
-void VtkView::set_running(bool running) {
+void VtkWindow::set_running(bool running) {
   if (running == running_) return;
   running_ = running;
   scene_dirty_ = true;
   update();
 }
 
-void VtkView::apply_camera_preset(CameraPreset preset) {
+void VtkWindow::apply_camera_preset(CameraPreset preset) {
   view_.camera = preset;
   if (snapshot_) scenes::apply_camera(scene_->renderer(), view_, scenes::scene_bounds(*snapshot_));
   camera_set_ = true;
   update();
 }
 
-bool VtkView::save_png(const QString& path) {
+bool VtkWindow::save_png(const QString& path) {
   const QImage frame = grabFramebuffer();
   return !frame.isNull() && frame.save(path, "PNG");
 }
 
-void VtkView::mousePressEvent(QMouseEvent* e) {
+void VtkWindow::mousePressEvent(QMouseEvent* e) {
   last_mouse_ = e->position().toPoint();
   dragging_ = e->button();
   pan_ = e->button() == Qt::MiddleButton || (e->button() == Qt::LeftButton && (e->modifiers() & Qt::ShiftModifier));
 }
 
-void VtkView::mouseReleaseEvent(QMouseEvent*) { dragging_ = Qt::NoButton; }
+void VtkWindow::mouseReleaseEvent(QMouseEvent*) { dragging_ = Qt::NoButton; }
 
-void VtkView::mouseMoveEvent(QMouseEvent* e) {
+void VtkWindow::mouseMoveEvent(QMouseEvent* e) {
   if (dragging_ == Qt::NoButton) return;
   const QPoint p = e->position().toPoint();
   const QPoint d = p - last_mouse_;
@@ -207,7 +215,7 @@ void VtkView::mouseMoveEvent(QMouseEvent* e) {
   update();
 }
 
-void VtkView::wheelEvent(QWheelEvent* e) {
+void VtkWindow::wheelEvent(QWheelEvent* e) {
   scene_->renderer()->GetActiveCamera()->Dolly(std::pow(1.1, e->angleDelta().y() / 120.0));
   update();
 }

@@ -1,5 +1,9 @@
-// The live 3-D view: a QOpenGLWidget hosting VTK's generic OpenGL render
-// window (Debian's VTK 9.1 has Qt 5 bindings only). It draws a scenes::Scene
+// The live 3-D view: a QOpenGLWindow hosting VTK's generic OpenGL render
+// window (Debian's VTK 9.1 has Qt 5 bindings only), put into the widget tree
+// by a window container. A native GL window rather than a QOpenGLWidget: with
+// a QOpenGLWidget Qt composites the whole main window through OpenGL at every
+// repaint of any widget (a status label, a plot), which on a software
+// renderer cost the engine thread most of a core. It draws a scenes::Scene
 // from the latest snapshot it was given; the mouse turns (left), pans (middle
 // or shift+left) and zooms (wheel, right) the camera. Two pitfalls it avoids:
 // Qt's context is made current only when it is not (an unconditional
@@ -11,8 +15,9 @@
 #include <algorithm>
 #include <memory>
 
-#include <QOpenGLWidget>
+#include <QOpenGLWindow>
 #include <QPoint>
+#include <QWidget>
 
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkSmartPointer.h>
@@ -23,11 +28,11 @@
 
 namespace caldem::widgets {
 
-class VtkView : public QOpenGLWidget {
+class VtkWindow : public QOpenGLWindow {
   Q_OBJECT
  public:
-  explicit VtkView(QWidget* parent = nullptr);
-  ~VtkView() override;
+  VtkWindow();
+  ~VtkWindow() override;
 
   void show_snapshot(std::shared_ptr<const scenes::SceneSnapshot> s);
   const scenes::SceneSnapshot* snapshot() const { return snapshot_.get(); }
@@ -78,6 +83,29 @@ class VtkView : public QOpenGLWidget {
   qint64 fps_window_start_ = 0;
   int fps_window_frames_ = 0;
   RenderView effective_view() const;
+};
+
+// The widget the main window lays out: the container of a VtkWindow.
+class VtkView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit VtkView(QWidget* parent = nullptr);
+  VtkWindow* gl_window() const { return window_; }
+  void show_snapshot(std::shared_ptr<const scenes::SceneSnapshot> s) { window_->show_snapshot(std::move(s)); }
+  const scenes::SceneSnapshot* snapshot() const { return window_->snapshot(); }
+  void set_view(const RenderView& v) { window_->set_view(v); }
+  const RenderView& view() const { return window_->view(); }
+  void set_running(bool running) { window_->set_running(running); }
+  void apply_camera_preset(CameraPreset preset) { window_->apply_camera_preset(preset); }
+  bool save_png(const QString& path) { return window_->save_png(path); }
+  QImage grabFramebuffer() { return window_->grabFramebuffer(); }
+  void set_frame_budget(double share) { window_->set_frame_budget(share); }
+  double frames_per_second() const { return window_->frames_per_second(); }
+  int64_t frames() const { return window_->frames(); }
+  double mean_paint_ms() const { return window_->mean_paint_ms(); }
+
+ private:
+  VtkWindow* window_;
 };
 
 }  // namespace caldem::widgets

@@ -183,7 +183,7 @@ std::string set_layers_from_list(LayerSet& layers, const std::vector<std::string
 }
 
 RenderSpec read_render_spec(const YamlField& f, int64_t output_every) {
-  f.allow_only({"snapshot_every", "size", "views", "plots", "paraview_every"});
+  f.allow_only({"snapshot_every", "snapshot_strain", "snapshot_travel", "size", "views", "plots", "paraview_every"});
   RenderSpec spec;
   auto read_every = [&](const char* key) -> int64_t {
     auto e = f.find(key);
@@ -196,6 +196,9 @@ RenderSpec read_render_spec(const YamlField& f, int64_t output_every) {
     return n;
   };
   spec.snapshot_every = read_every("snapshot_every");
+  // Or by progress, checked at the output rows: a strain or a tool travel.
+  if (auto e = f.find("snapshot_strain")) spec.snapshot_strain = e->quantity(dim::none, 0.0);
+  if (auto e = f.find("snapshot_travel")) spec.snapshot_travel = e->quantity(dim::length, 0.0);
   spec.paraview_every = read_every("paraview_every");
   if (auto size = f.find("size")) {
     const std::vector<YamlField> items = size->items();

@@ -69,6 +69,8 @@ struct RenderView {
 
 struct RenderSpec {
   int64_t snapshot_every = 0;  // steps between snapshots; 0: none
+  double snapshot_strain = 0.0;  // strain of the wall gap between snapshots; 0: none
+  double snapshot_travel = 0.0;  // m of tool travel (punch depth, roll path) between snapshots; 0: none
   int width = 1600, height = 1000;
   std::vector<RenderView> views{RenderView{}};  // default: one iso view
   bool plots = true;              // plots/<curve>.png of timeseries.csv at the end
