@@ -8,10 +8,12 @@
 //   --measure SECONDS   run for SECONDS, print view frames/s and engine speed, quit
 //   --quit-when-done    quit once a run has written its outputs; prints the view's frames/s
 //   --view-budget SHARE share of the time the view may draw while running (0.1 .. 1)
+//   --publish-hz HZ     snapshots per second from the engine while running (default 15)
 //   --chains            show the force chains
 //   --color-by NAME     phase, radius, displacement, velocity, contact_force, ...
 #include <cstdio>
 #include <cstdlib>
+#include <unistd.h>
 
 #include <QApplication>
 #include <QCheckBox>
@@ -26,9 +28,15 @@
 #include "widgets/vtk_view.h"
 
 int main(int argc, char** argv) {
-  // The engine's OpenMP threads share the cores with the renderer (software
-  // OpenGL on a machine without a GPU): waiting threads must sleep, not spin.
-  setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
+  // The engine's OpenMP threads share the cores with the GUI and the renderer
+  // (software OpenGL on a machine without a GPU): waiting threads must sleep,
+  // not spin, or a spinning thread takes the core its partner needs (measured:
+  // 80% of the engine's time in libgomp's barrier). libgomp reads the policy
+  // when it loads, before main, so the program restarts itself with it set.
+  if (!std::getenv("OMP_WAIT_POLICY")) {
+    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+    execv("/proc/self/exe", argv);  // returns only on failure: go on as we are
+  }
   // VTK's OpenGL2 backend needs a 3.2 core context with depth and stencil.
   QSurfaceFormat format;
   format.setRenderableType(QSurfaceFormat::OpenGL);
@@ -46,7 +54,7 @@ int main(int argc, char** argv) {
 
   QString scenario, screenshot, color_by;
   bool start = false, chains = false, quit_when_done = false;
-  double after = 5.0, measure = 0.0, view_budget = -1.0;
+  double after = 5.0, measure = 0.0, view_budget = -1.0, publish_hz = -1.0;
   int width = 1600, height = 1000;
   const QStringList args = QApplication::arguments();
   for (int k = 1; k < args.size(); ++k) {
@@ -56,6 +64,7 @@ int main(int argc, char** argv) {
     else if (a == "--chains") chains = true;
     else if (a == "--quit-when-done") quit_when_done = true;
     else if (a == "--view-budget") view_budget = next().toDouble();
+    else if (a == "--publish-hz") publish_hz = next().toDouble();
     else if (a == "--screenshot") screenshot = next();
     else if (a == "--after") after = next().toDouble();
     else if (a == "--measure") measure = next().toDouble();
@@ -83,6 +92,7 @@ int main(int argc, char** argv) {
     for (QComboBox* c : window.findChildren<QComboBox*>())
       if (c->findText(color_by) >= 0 && c->findText("phase") >= 0) c->setCurrentText(color_by);
   if (view_budget > 0) window.view()->set_frame_budget(view_budget);
+  if (publish_hz > 0) window.set_publish_hz(publish_hz);
   QElapsedTimer run_clock;
   if (start)
     QTimer::singleShot(300, &window, [&window, &run_clock] {

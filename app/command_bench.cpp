@@ -65,7 +65,7 @@ Scenario peer_scenario(const std::string& data_file, int64_t dense_steps) {
   dense.steps = dense_steps;
   top.stages = {compact, dense};
   s.walls = {bottom, top};
-  s.contacts.push_back({0, 0, "hertz_mindlin", {{"restitution", 0.5}, {"friction", 0.4}, {"rolling_friction", 0.0}}});
+  s.contacts.push_back({0, 0, "hertz_mindlin", {{"restitution", 0.5}, {"friction", 0.4}, {"rolling_friction", 0.0}}, "", {}});
   s.time_step.rayleigh_fraction = 0.2;
   s.neighbor_skin = 2e-6;
   s.run.steps = 3000 + dense_steps;

@@ -32,6 +32,7 @@ add_library(caldem_core STATIC
   io/render_spec.cpp
   io/scenario.cpp
   io/scenario_loader.cpp
+  io/state_file.cpp
   io/units.cpp
   io/yaml_reader.cpp
   model/state.cpp

@@ -22,6 +22,7 @@ add_executable(core_tests
   core/analysis/thickness_test.cpp
   core/analysis/microstructure_test.cpp
   core/analysis/tortuosity_test.cpp
+  core/io/state_file_test.cpp
   core/generate/bonds_test.cpp
   core/generate/generation_test.cpp
   core/generate/size_distribution_test.cpp
@@ -38,6 +39,11 @@ add_test(NAME e2e.run_default COMMAND ${CMAKE_COMMAND}
   -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_default
   -P ${CMAKE_CURRENT_SOURCE_DIR}/app/run_default.cmake)
 set_tests_properties(e2e.run_default PROPERTIES LABELS "e2e;slow" ENVIRONMENT "${CALDEM_TEST_ENV}")
+# caldem analyze on a run and on a directory of runs (docs/analysis.md).
+add_test(NAME e2e.analyze_run COMMAND ${CMAKE_COMMAND}
+  -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_analyze
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/analyze_run.cmake)
+set_tests_properties(e2e.analyze_run PROPERTIES LABELS "e2e;slow" ENVIRONMENT "${CALDEM_TEST_ENV}")
 # The gimenez2018 C1 electrode from its recipe (docs/validation.md, "Electrode generation").
 add_test(NAME e2e.generate_gimenez2018_c1 COMMAND caldem generate
   ${CMAKE_SOURCE_DIR}/resources/scenarios/gimenez2018_c1.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/e2e_generate_c1)

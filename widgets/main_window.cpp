@@ -52,6 +52,7 @@ QScrollArea* scrolled(QWidget* w) {
   area->setWidget(w);
   area->setWidgetResizable(true);
   area->setFrameShape(QFrame::NoFrame);
+  area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   return area;
 }
 
@@ -73,7 +74,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(&worker_thread_, &QThread::finished, worker_, &QObject::deleteLater);
   connect(worker_, &EngineWorker::published, this, &MainWindow::on_published, Qt::QueuedConnection);
   connect(worker_, &EngineWorker::stopped, this, &MainWindow::on_stopped, Qt::QueuedConnection);
-  connect(worker_, &EngineWorker::failed, this, [this](const QString& m) { show_message(m, true); },
+  connect(worker_, &EngineWorker::failed, this,
+          [this](const QString& m) {
+            if (m.startsWith("cannot start the engine") && scenario_ && scenario_->electrode &&
+                scenario_->particles.empty() && !generated_)
+              show_message("This scenario is a recipe: press Generate (Recipe tab) to build its structure, then Run");
+            else
+              show_message(m, true);
+          },
           Qt::QueuedConnection);
   connect(worker_, &EngineWorker::run_finished, this,
           [this](const QString& dir, const QStringList& files) {
@@ -379,7 +387,7 @@ QWidget* MainWindow::build_view_panel() {
   budget->addItem("view: balanced (25%)", 0.25);
   budget->addItem("view: smooth (50%)", 0.50);
   budget->addItem("view: every snapshot", 1.0);
-  budget->setCurrentIndex(1);
+  budget->setCurrentIndex(2);
   budget->setToolTip("Share of the time the live view may spend drawing while the engine runs. On a software "
                      "OpenGL renderer drawing takes cores from the engine; on a GPU any choice is cheap.");
   row2->addWidget(budget);
@@ -703,6 +711,8 @@ void MainWindow::set_output_dir(const QString& dir) {
   out_dir_edit_->setText(dir);
   QMetaObject::invokeMethod(worker_, [w = worker_, d = dir.toStdString()] { w->set_output_dir(d); });
 }
+
+void MainWindow::set_publish_hz(double hz) { worker_->set_publish_hz(hz); }
 
 void MainWindow::update_run_actions() {
   run_action_->setEnabled(!running_);

@@ -58,6 +58,7 @@ class MainWindow : public QMainWindow {
   bool running() const { return running_; }
   int64_t current_step() const { return current_step_; }
   void set_output_dir(const QString& dir);
+  void set_publish_hz(double hz);  // snapshots per second while running (default 15)
 
   ContactEditor* contact_editor() const { return contacts_; }
   RecipeEditor* recipe_editor() const { return recipe_; }

@@ -128,7 +128,7 @@ void RecipeEditor::build(const ScenarioDocument& doc, const Scenario& scenario) 
   psd_box_ = new QGroupBox("Size distribution", body_);
   auto* sv = new QHBoxLayout(psd_box_);
   psd_form_ = new ParamForm(psd_box_);
-  psd_form_->setMinimumWidth(220);
+  psd_form_->setMinimumWidth(150);
   sv->addWidget(psd_form_, 1);
   auto* chart = new QChart();
   chart->legend()->hide();
@@ -136,7 +136,7 @@ void RecipeEditor::build(const ScenarioDocument& doc, const Scenario& scenario) 
   chart->setTitle("cumulative volume");
   psd_plot_ = new QChartView(chart, psd_box_);
   psd_plot_->setRenderHint(QPainter::Antialiasing);
-  psd_plot_->setMinimumSize(240, 170);
+  psd_plot_->setMinimumSize(170, 170);
   sv->addWidget(psd_plot_, 1);
   connect(psd_form_, &ParamForm::edited, this, [this](const QString& name, double, const QString& text) {
     emit scalar_edited(under(kRecipe, {std::string("phases"), selected_phase_, std::string("size"), name.toStdString()}),

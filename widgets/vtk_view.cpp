@@ -12,7 +12,11 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
+#include <vtkImageData.h>
 #include <vtkRenderer.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <cstring>
 
 #include "scenes/camera.h"
 #include "scenes/tools_layer.h"
@@ -95,16 +99,7 @@ RenderView VtkWindow::effective_view() const {
 void VtkWindow::paintGL() {
   QElapsedTimer clock;
   clock.start();
-  if (snapshot_ && scene_dirty_) {
-    const RenderView v = effective_view();
-    scene_->update(*snapshot_, v);
-    if (!camera_set_) {
-      scene_->reset_camera(*snapshot_, v);
-      camera_set_ = true;
-    }
-    scene_dirty_ = false;
-  }
-  scene_->renderer()->ResetCameraClippingRange();
+  prepare_scene();
   window_->SetReadyForRendering(true);
   window_->Render();
   window_->SetReadyForRendering(false);
@@ -165,8 +160,42 @@ void VtkWindow::apply_camera_preset(CameraPreset preset) {
   update();
 }
 
+void VtkWindow::prepare_scene() {
+  if (snapshot_ && scene_dirty_) {
+    const RenderView v = effective_view();
+    scene_->update(*snapshot_, v);
+    if (!camera_set_) {
+      scene_->reset_camera(*snapshot_, v);
+      camera_set_ = true;
+    }
+    scene_dirty_ = false;
+  }
+  scene_->renderer()->ResetCameraClippingRange();
+}
+
+QImage VtkWindow::grab_frame() {
+  if (!isExposed() || !context()) return {};
+  makeCurrent();
+  prepare_scene();
+  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
+  grab->SetInput(window_);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  window_->SetReadyForRendering(true);
+  grab->Update();
+  window_->SetReadyForRendering(false);
+  vtkImageData* image = grab->GetOutput();
+  int dims[3];
+  image->GetDimensions(dims);
+  QImage out(dims[0], dims[1], QImage::Format_RGB888);
+  const auto* pixels = static_cast<const unsigned char*>(image->GetScalarPointer());
+  for (int y = 0; y < dims[1]; ++y)  // VTK's rows go bottom-up
+    std::memcpy(out.scanLine(dims[1] - 1 - y), pixels + static_cast<size_t>(y) * dims[0] * 3, dims[0] * 3);
+  return out;
+}
+
 bool VtkWindow::save_png(const QString& path) {
-  const QImage frame = grabFramebuffer();
+  const QImage frame = grab_frame();
   return !frame.isNull() && frame.save(path, "PNG");
 }
 

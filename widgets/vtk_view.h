@@ -43,6 +43,9 @@ class VtkWindow : public QOpenGLWindow {
   void set_running(bool running);
   void apply_camera_preset(CameraPreset preset);
   bool save_png(const QString& path);  // the current frame
+  // The current frame, read from VTK's own framebuffer (the window's back
+  // buffer is undefined after a swap, so QOpenGLWindow::grabFramebuffer is not).
+  QImage grab_frame();
   // The share of the time the view may spend drawing new snapshots while the
   // engine runs (1: draw every snapshot). On a software renderer drawing
   // competes with the engine for the cores; a new snapshot waits until the
@@ -77,12 +80,13 @@ class VtkWindow : public QOpenGLWindow {
   int64_t frames_ = 0;
   double paint_ms_total_ = 0.0;
   double last_paint_ms_ = 0.0;
-  double frame_budget_ = 0.25;
+  double frame_budget_ = 0.5;
   qint64 last_paint_end_ = 0;
   bool paint_scheduled_ = false;
   qint64 fps_window_start_ = 0;
   int fps_window_frames_ = 0;
   RenderView effective_view() const;
+  void prepare_scene();  // applies a new snapshot or view to the scene
 };
 
 // The widget the main window lays out: the container of a VtkWindow.
@@ -98,7 +102,7 @@ class VtkView : public QWidget {
   void set_running(bool running) { window_->set_running(running); }
   void apply_camera_preset(CameraPreset preset) { window_->apply_camera_preset(preset); }
   bool save_png(const QString& path) { return window_->save_png(path); }
-  QImage grabFramebuffer() { return window_->grabFramebuffer(); }
+  QImage grabFramebuffer() { return window_->grab_frame(); }
   void set_frame_budget(double share) { window_->set_frame_budget(share); }
   double frames_per_second() const { return window_->frames_per_second(); }
   int64_t frames() const { return window_->frames(); }

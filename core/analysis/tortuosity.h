@@ -46,7 +46,7 @@ struct TortuosityOptions {
   bool periodic_xy = true;     // lateral x/y faces periodic; false: no-flux
   bool binder_is_pore = true;  // binder voxels conduct (tau_pore+binder) or not (tau_pore)
   bool incomplete_cholesky = false;
-  double tolerance = 1e-8;     // relative residual
+  double tolerance = 1e-6;     // relative residual (tau changes by < 1e-4 below it, docs/validation.md)
   int max_iterations = 20000;
 };
 

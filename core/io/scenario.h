@@ -97,6 +97,7 @@ struct RunSpec {
 struct OutputSpec {
   int64_t every = 1000;  // steps between rows of timeseries.csv
   bool progress = true;
+  int64_t state_every = 0;  // steps between saved states in states/ (core/io/state_file.h); 0: none
 };
 
 struct CheckSpec {

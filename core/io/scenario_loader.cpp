@@ -327,12 +327,16 @@ void read_time_and_run(const YamlField& root, Scenario& s) {
     s.run.time = run.at("time").quantity(dim::time, 0.0);
   }
   if (auto out = root.find("output")) {
-    out->allow_only({"every", "progress"});
+    out->allow_only({"every", "progress", "state_every"});
     if (auto e = out->find("every")) {
       s.output.every = e->integer();
       if (s.output.every <= 0) e->fail("must be > 0");
     }
     if (auto p = out->find("progress")) s.output.progress = p->boolean();
+    if (auto e = out->find("state_every")) {
+      s.output.state_every = e->integer();
+      if (s.output.state_every < 0) e->fail("must be >= 0 (0: no saved states)");
+    }
   }
   if (auto nb = root.find("neighbor")) {
     nb->allow_only({"skin"});

@@ -8,6 +8,7 @@
 #include <ostream>
 
 #include "core/io/atomic_file.h"
+#include "core/io/state_file.h"
 #include "core/process/process.h"
 
 namespace caldem {
@@ -71,6 +72,13 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
       // A process ends the run when its motion is complete; run.steps caps it.
       const bool last = k + 1 == total || (process && process_done(scenario.process, engine));
       if ((k + 1) % every == 0 || last) record();
+      if (scenario.output.state_every > 0 && engine.state().step % scenario.output.state_every == 0) {
+        char name[48];
+        std::snprintf(name, sizeof name, "state_%09lld.cdst", static_cast<long long>(engine.state().step));
+        const std::string states = (std::filesystem::path(options.out_dir) / "states").string();
+        ensure_directory(states);
+        write_state_file((std::filesystem::path(states) / name).string(), engine.state(), scenario.box_x, scenario.box_y);
+      }
       const auto now = clock::now();
       if (options.progress && (std::chrono::duration<double>(now - last_progress).count() > 0.5 || last)) {
         last_progress = now;

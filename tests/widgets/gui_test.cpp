@@ -285,7 +285,6 @@ int main(int argc, char** argv) {
   format.setDepthBufferSize(24);
   format.setStencilBufferSize(8);
   QSurfaceFormat::setDefaultFormat(format);
-  setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
   QApplication app(argc, argv);
   GuiTest t;
   return QTest::qExec(&t, argc, argv);

@@ -65,7 +65,9 @@ TEST(Indentation, PunchOnALatticeCarriesTheContactsUnderIt) {
       s.particles.push_back(test::sphere({x, y, kR}, kR));
       // Centres within the punch radius meet the face; the others must clear the rim.
       const double rho = std::hypot(x - 52.5e-6, y - 52.5e-6);
-      if (rho > 18e-6) ASSERT_GT(std::hypot(rho - 18e-6, kR - 0.3e-6), kR + 1e-6) << "a sphere touches the rim";
+      if (rho > 18e-6) {
+        ASSERT_GT(std::hypot(rho - 18e-6, kR - 0.3e-6), kR + 1e-6) << "a sphere touches the rim";
+      }
       under += rho < 18e-6;
     }
   s.process.kind = ProcessSpec::Kind::indentation;

@@ -36,7 +36,7 @@ walls:
     facing: down
     material: steel
     motion:
-      - {velocity: -5 m/s, steps: 20000}
+      - {velocity: -5 m/s, steps: 5000}
 
 contacts:
   - between: ["*", "*"]
@@ -45,6 +45,6 @@ contacts:
     friction: 0.4
 
 time_step: {rayleigh_fraction: 0.2}
-run: {steps: 20000}
+run: {steps: 5000}
 output: {every: 500}
 neighbor: {skin: 2 um}

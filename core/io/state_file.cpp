@@ -1,0 +1,180 @@
+#include "core/io/state_file.h"
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <type_traits>
+
+#include "core/io/atomic_file.h"
+
+namespace caldem {
+
+namespace {
+
+constexpr char kMagic[8] = {'C', 'A', 'L', 'D', 'E', 'M', 'S', 'T'};
+
+struct Writer {
+  std::string out;
+  template <class T>
+  void value(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    out.append(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  template <class T>
+  void array(const std::vector<T>& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    value(static_cast<uint64_t>(v.size()));
+    value(static_cast<uint32_t>(sizeof(T)));
+    if (!v.empty()) out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+};
+
+struct Reader {
+  const std::string& in;
+  const std::string& label;
+  size_t at = 0;
+  void need(size_t n) const {
+    if (at + n > in.size()) throw std::runtime_error(label + ": truncated state file at byte " + std::to_string(at));
+  }
+  template <class T>
+  T value() {
+    need(sizeof(T));
+    T v;
+    std::memcpy(&v, in.data() + at, sizeof(T));
+    at += sizeof(T);
+    return v;
+  }
+  template <class T>
+  void array(std::vector<T>& v, const char* name) {
+    const uint64_t count = value<uint64_t>();
+    const uint32_t size = value<uint32_t>();
+    if (size != sizeof(T))
+      throw std::runtime_error(label + ": " + name + " records of " + std::to_string(size) + " bytes, expected " +
+                               std::to_string(sizeof(T)));
+    need(count * size);
+    v.resize(count);
+    if (count) std::memcpy(v.data(), in.data() + at, count * size);
+    at += count * size;
+  }
+};
+
+void write_wall(Writer& w, const WallState& s) {
+  w.value(s.z);
+  w.value(s.velocity);
+  w.value(static_cast<uint64_t>(s.stage));
+  w.value(s.stage_start_step);
+  w.value(s.stage_start_time);
+  w.value(s.force);
+  w.array(s.history);
+  w.array(s.force_on_particle);
+  w.array(s.heat_on_particle);
+  w.value(s.heat_flow);
+}
+
+WallState read_wall(Reader& r) {
+  WallState s;
+  s.z = r.value<double>();
+  s.velocity = r.value<double>();
+  s.stage = static_cast<size_t>(r.value<uint64_t>());
+  s.stage_start_step = r.value<int64_t>();
+  s.stage_start_time = r.value<double>();
+  s.force = r.value<Vec3>();
+  r.array(s.history, "wall history");
+  r.array(s.force_on_particle, "wall forces");
+  r.array(s.heat_on_particle, "wall heat");
+  s.heat_flow = r.value<double>();
+  return s;
+}
+
+}  // namespace
+
+std::string encode_state(const State& s, double box_x, double box_y) {
+  Writer w;
+  w.out.append(kMagic, sizeof kMagic);
+  w.value(kStateFileVersion);
+  w.value(uint32_t{0});
+  w.value(s.step);
+  w.value(s.time);
+  w.value(box_x);
+  w.value(box_y);
+  const ParticleArrays& p = s.particles;
+  w.array(p.id), w.array(p.material), w.array(p.radius), w.array(p.inv_mass), w.array(p.inv_inertia);
+  w.array(p.position), w.array(p.image), w.array(p.velocity), w.array(p.angular_velocity);
+  w.array(p.force), w.array(p.torque), w.array(p.start_position), w.array(p.temperature), w.array(p.temperature_held);
+  const PairArrays& c = s.pairs;
+  w.array(c.i), w.array(c.j), w.array(c.shift), w.array(c.history), w.array(c.force_on_i), w.array(c.torque_on_i);
+  w.array(c.torque_on_j), w.array(c.overlap), w.array(c.normal_force), w.array(c.heat_flow);
+  w.array(std::vector<uint8_t>{static_cast<uint8_t>(c.with_heat)});
+  const BondArrays& b = s.bonds;
+  w.array(b.id_a), w.array(b.id_b), w.array(b.i), w.array(b.j), w.array(b.image_shift), w.array(b.shift);
+  w.array(b.radius), w.array(b.law), w.array(b.intact), w.array(b.load), w.array(b.force_on_i);
+  w.array(b.torque_on_i), w.array(b.torque_on_j), w.array(b.heat_flow);
+  w.value(static_cast<uint64_t>(s.walls.size()));
+  for (const WallState& wall : s.walls) write_wall(w, wall);
+  w.value(static_cast<uint64_t>(s.tools.size()));
+  for (const WallState& tool : s.tools) write_wall(w, tool);
+  w.array(s.broken_bonds);
+  return w.out;
+}
+
+SavedState decode_state(const std::string& bytes, const std::string& label) {
+  Reader r{bytes, label};
+  r.need(sizeof kMagic);
+  if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) throw std::runtime_error(label + ": not a caldem state file");
+  r.at = sizeof kMagic;
+  const uint32_t version = r.value<uint32_t>();
+  if (version != kStateFileVersion)
+    throw std::runtime_error(label + ": state file version " + std::to_string(version) + ", this caldem reads " +
+                             std::to_string(kStateFileVersion));
+  r.value<uint32_t>();
+  SavedState out;
+  State& s = out.state;
+  s.step = r.value<int64_t>();
+  s.time = r.value<double>();
+  out.box_x = r.value<double>();
+  out.box_y = r.value<double>();
+  ParticleArrays& p = s.particles;
+  r.array(p.id, "id"), r.array(p.material, "material"), r.array(p.radius, "radius");
+  r.array(p.inv_mass, "inv_mass"), r.array(p.inv_inertia, "inv_inertia"), r.array(p.position, "position");
+  r.array(p.image, "image"), r.array(p.velocity, "velocity"), r.array(p.angular_velocity, "angular_velocity");
+  r.array(p.force, "force"), r.array(p.torque, "torque"), r.array(p.start_position, "start_position");
+  r.array(p.temperature, "temperature"), r.array(p.temperature_held, "temperature_held");
+  PairArrays& c = s.pairs;
+  r.array(c.i, "pair i"), r.array(c.j, "pair j"), r.array(c.shift, "pair shift"), r.array(c.history, "pair history");
+  r.array(c.force_on_i, "pair force"), r.array(c.torque_on_i, "pair torque i"), r.array(c.torque_on_j, "pair torque j");
+  r.array(c.overlap, "pair overlap"), r.array(c.normal_force, "pair normal force"), r.array(c.heat_flow, "pair heat");
+  std::vector<uint8_t> with_heat;
+  r.array(with_heat, "with_heat");
+  c.with_heat = !with_heat.empty() && with_heat[0];
+  BondArrays& b = s.bonds;
+  r.array(b.id_a, "bond id_a"), r.array(b.id_b, "bond id_b"), r.array(b.i, "bond i"), r.array(b.j, "bond j");
+  r.array(b.image_shift, "bond image_shift"), r.array(b.shift, "bond shift"), r.array(b.radius, "bond radius");
+  r.array(b.law, "bond law"), r.array(b.intact, "bond intact"), r.array(b.load, "bond load");
+  r.array(b.force_on_i, "bond force"), r.array(b.torque_on_i, "bond torque i"), r.array(b.torque_on_j, "bond torque j");
+  r.array(b.heat_flow, "bond heat");
+  for (auto* list : {&s.walls, &s.tools}) {
+    const uint64_t n = r.value<uint64_t>();
+    if (n > 1000) throw std::runtime_error(label + ": implausible wall count " + std::to_string(n));
+    for (uint64_t k = 0; k < n; ++k) list->push_back(read_wall(r));
+  }
+  r.array(s.broken_bonds, "broken bonds");
+  if (r.at != bytes.size()) throw std::runtime_error(label + ": " + std::to_string(bytes.size() - r.at) + " trailing bytes");
+  if (p.position.size() != p.id.size() || c.j.size() != c.i.size())
+    throw std::runtime_error(label + ": inconsistent array lengths");
+  return out;
+}
+
+void write_state_file(const std::string& path, const State& state, double box_x, double box_y) {
+  write_file_atomically(path, encode_state(state, box_x, box_y));
+}
+
+SavedState read_state_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return decode_state(buffer.str(), path);
+}
+
+}  // namespace caldem

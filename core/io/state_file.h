@@ -1,0 +1,49 @@
+// Saved states: the full mutable state of a run (particles, contact pairs with
+// their history, bonds, walls, tools, time and step) in a versioned binary
+// file, written atomically.
+//
+// Format, version 1, little-endian, no padding between fields:
+//   magic    8 bytes  "CALDEMST"
+//   version  u32      1
+//   reserved u32      0
+//   step i64, time f64, box_x f64, box_y f64
+//   then blocks, each an array: u64 element count, u32 element size in bytes,
+//   then count x size bytes of the elements as they lie in memory:
+//     particles: id u32, material u16, radius, inv_mass, inv_inertia f64,
+//       position Vec3 (3 f64), image 2 x i32, velocity, angular_velocity,
+//       force, torque, start_position Vec3, temperature f64, temperature_held u8
+//     pairs: i u32, j u32, shift 2 x i8, history (ContactHistory: tangential
+//       spring Vec3, plastic overlap f64, adhesive stiffness f64), force_on_i,
+//       torque_on_i, torque_on_j Vec3, overlap f64, normal_force f64,
+//       heat_flow f64, then with_heat u8 (an array of one)
+//     bonds: id_a, id_b, i, j u32, image_shift 2 x i32, shift 2 x i8,
+//       radius f64, law u16, intact u8, load (BondLoad: 2 f64 + 2 Vec3),
+//       force_on_i, torque_on_i, torque_on_j Vec3, heat_flow f64
+//     walls, then tools: a count (u64), then per wall: z, velocity f64,
+//       stage u64, stage_start_step i64, stage_start_time f64, force Vec3,
+//       history, force_on_particle, heat_on_particle (arrays), heat_flow f64
+//     broken bonds: one array of BrokenBond records
+// A reader checks the magic, the version and every element size, so a file of
+// another layout is refused with a message instead of misread.
+#pragma once
+
+#include <string>
+
+#include "core/model/state.h"
+
+namespace caldem {
+
+inline constexpr uint32_t kStateFileVersion = 1;
+
+struct SavedState {
+  State state;
+  double box_x = 0.0, box_y = 0.0;
+};
+
+std::string encode_state(const State& state, double box_x, double box_y);
+SavedState decode_state(const std::string& bytes, const std::string& label);
+
+void write_state_file(const std::string& path, const State& state, double box_x, double box_y);
+SavedState read_state_file(const std::string& path);
+
+}  // namespace caldem
