@@ -3,7 +3,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <unistd.h>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "app/commands.h"
 
@@ -27,6 +29,7 @@ Usage:
                                                     overview plots
   caldem bench [--n N] [--threads LIST] [--data FILE] [--reps R]
                                                     the peer benchmark (../shared/peers case)
+  caldem gui [SCENARIO]                             the desktop program (caldem-gui)
   caldem --help | COMMAND --help                    this text, or a command's help
   caldem --version
 
@@ -60,6 +63,18 @@ int main(int argc, char** argv) {
   }
   const std::string command = argv[1];
   caldem::app::Args args(argv + 2, argv + argc);
+  if (command == "gui") {
+    // The GUI is its own executable beside this one (it must not inherit the
+    // OSMesa link order of the headless program).
+    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+    const std::string gui = (std::filesystem::path(self).parent_path() / "caldem-gui").string();
+    std::vector<char*> gui_argv{const_cast<char*>(gui.c_str())};
+    for (int k = 2; k < argc; ++k) gui_argv.push_back(argv[k]);
+    gui_argv.push_back(nullptr);
+    execv(gui.c_str(), gui_argv.data());
+    std::fprintf(stderr, "caldem gui: cannot start %s\n", gui.c_str());
+    return 1;
+  }
   if (command == "run") return caldem::app::command_run(args);
   if (command == "check") return caldem::app::command_check(args);
   if (command == "bench") return caldem::app::command_bench(args);

@@ -363,6 +363,7 @@ void write_series(const std::vector<ordered_json>& results, const fs::path& out)
   csv << "state,compression,pressure [Pa],porosity,tau_x,tau_y,tau_z,coordination,coordination without rattlers,"
          "sigma_xx [Pa],sigma_yy [Pa],sigma_zz [Pa],fabric deviator xx,fabric deviator yy,fabric deviator zz\n";
   std::vector<double> eps, tau, pressure, compression;
+  std::vector<double> eps_all, tau_x, tau_y, tau_mean;
   for (const ordered_json& r : results) {
     const double e = at(r, {"porosity", "exact"});
     const double tz = at(r, {"tortuosity", "pore", "z", "tau"});
@@ -374,6 +375,13 @@ void write_series(const std::vector<ordered_json>& results, const fs::path& out)
         << num(at(r, {"stress_Pa", "zz"})) << ',' << num(at(r, {"fabric", "both", "deviator", "xx"})) << ','
         << num(at(r, {"fabric", "both", "deviator", "yy"})) << ',' << num(at(r, {"fabric", "both", "deviator", "zz"}))
         << '\n';
+    const double tx = at(r, {"tortuosity", "pore", "x", "tau"}), ty = at(r, {"tortuosity", "pore", "y", "tau"});
+    if (std::isfinite(e) && std::isfinite(tx) && std::isfinite(ty) && std::isfinite(tz)) {
+      eps_all.push_back(e);
+      tau_x.push_back(tx);
+      tau_y.push_back(ty);
+      tau_mean.push_back((tx + ty + tz) / 3.0);
+    }
     if (std::isfinite(e) && std::isfinite(tz)) {
       eps.push_back(e);
       tau.push_back(tz);
@@ -387,8 +395,13 @@ void write_series(const std::vector<ordered_json>& results, const fs::path& out)
   write_file_atomically((out / "series.csv").string(), csv.str());
   ordered_json j;
   j["states"] = results.size();
-  const BruggemanFit b = fit_bruggeman(eps, tau);
-  j["bruggeman_tau_z"] = {{"a", b.a}, {"b", b.b}, {"r_squared", b.r_squared}, {"points", b.points}, {"ok", b.ok}};
+  auto fit_json = [](const BruggemanFit& b) {
+    return ordered_json{{"a", b.a}, {"b", b.b}, {"r_squared", b.r_squared}, {"points", b.points}, {"ok", b.ok}};
+  };
+  j["bruggeman_tau_z"] = fit_json(fit_bruggeman(eps, tau));
+  j["bruggeman_tau_x"] = fit_json(fit_bruggeman(eps_all, tau_x));
+  j["bruggeman_tau_y"] = fit_json(fit_bruggeman(eps_all, tau_y));
+  j["bruggeman_tau_mean"] = fit_json(fit_bruggeman(eps_all, tau_mean));
   if (pressure.size() >= 3) {
     const KawakitaFit k = fit_kawakita(pressure, compression);
     j["kawakita"] = {{"a", k.a}, {"b_Pa", k.b}, {"r_squared", k.r_squared}, {"ok", k.ok}};

@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include "core/io/atomic_file.h"
+#include "core/process/analysis.h"
 
 namespace caldem::widgets {
 
@@ -49,9 +50,26 @@ WorkerStatus EngineWorker::status(bool running, double rate) const {
   s.total_steps = engine_->total_steps();
   s.time = engine_->state().time;
   s.particles = engine_->state().particles.size();
+  s.inertial_number = inertial_number();
+  s.quasi_static_limit = engine_->scenario().process.quasi_static_limit;
   s.particle_steps_per_second =
       stepping_seconds_ > 0 ? static_cast<double>(stepped_since_reset_) * s.particles / stepping_seconds_ : 0.0;
   return s;
+}
+
+// The first plate (a wall facing down) that moves and pushes on the bed.
+double EngineWorker::inertial_number() const {
+  const Scenario& sc = engine_->scenario();
+  const State& st = engine_->state();
+  const double area = sc.box_x * sc.box_y;
+  for (size_t w = 0; w < sc.walls.size() && w < st.walls.size(); ++w) {
+    if (sc.walls[w].normal_sign > 0) continue;
+    const double pressure = std::abs(st.walls[w].force.z) / area;
+    if (pressure <= 0.0 || st.walls[w].velocity == 0.0 || mean_diameter_ <= 0.0) return -1.0;
+    return caldem::inertial_number(std::abs(st.walls[w].velocity), st.walls[w].z, mean_diameter_, mean_density_,
+                                   pressure);
+  }
+  return -1.0;
 }
 
 void EngineWorker::publish(bool running, double rate) {
@@ -124,6 +142,14 @@ void EngineWorker::reset(const Scenario& scenario, const std::string& out_dir, u
   try {
     engine_ = std::make_unique<Engine>(scenario);
     series_ = std::make_unique<TimeSeries>(engine_->scenario());
+    double d = 0.0, rho = 0.0;
+    for (const ParticleInit& p : scenario.particles) {
+      d += 2.0 * p.radius;
+      rho += scenario.materials[p.material].density;
+    }
+    const size_t n = scenario.particles.size();
+    mean_diameter_ = n ? d / n : 0.0;
+    mean_density_ = n ? rho / n : 0.0;
     process_ = make_recorder(engine_->scenario().process, *engine_);
     record();  // the initial row, as the runner writes it
   } catch (const std::exception& e) {

@@ -40,7 +40,8 @@ struct WorkerStatus {
   int64_t edits_applied = 0;
   double publish_ms = 0.0;        // cost of the last snapshot, ms
   uint64_t epoch = 0;             // of the Reset that made the engine
-  double inertial_number = -1.0;  // < 0: not computed yet (issue 7 feeds it)
+  double inertial_number = -1.0;  // of the bed under the plate (process/analysis.h); < 0: no loaded plate
+  double quasi_static_limit = 1e-3;
   std::string message;            // the last error or note
 };
 
@@ -89,6 +90,8 @@ class EngineWorker : public QObject {
   double last_publish_ms_ = 0.0;
   bool finished_ = false;
   uint64_t epoch_ = 0;
+  double mean_diameter_ = 0.0, mean_density_ = 0.0;  // of the particles, for the inertial number
+  double inertial_number() const;
 
   std::mutex mailbox_mutex_;
   Publication mailbox_;

@@ -438,8 +438,9 @@ void MainWindow::build_status_bar() {
   step_label_ = new QLabel(this);
   rate_label_ = new QLabel(this);
   inertial_label_ = new QLabel("inertial number: n/a", this);
-  inertial_label_->setToolTip("The inertial number of the bed (quasi-static check) comes with the processes "
-                              "of issue 7; the warning shows here when it exceeds the limit");
+  inertial_label_->setToolTip("Inertial number I = (v / h) d sqrt(rho / P) of the bed under the plate "
+                              "(GDR MiDi 2004, core/process/analysis.h): quasi-static below the scenario's "
+                              "limit (1e-3 by default); n/a while no plate presses on the bed");
   message_label_ = new QLabel(this);
   message_label_->setObjectName("status_message");
   step_label_->setObjectName("status_step");
@@ -741,10 +742,16 @@ void MainWindow::on_published() {
                                         .arg(st.steps_per_second, 0, 'f', 0)
                                         .arg(st.steps_per_second * st.particles, 0, 'g', 3)
                                   : QString("%1 particles").arg(st.particles));
-  if (st.inertial_number >= 0)
+  if (st.inertial_number >= 0) {
+    const bool fast = st.inertial_number > st.quasi_static_limit;
     inertial_label_->setText(QString("inertial number %1%2")
                                  .arg(st.inertial_number, 0, 'g', 3)
-                                 .arg(st.inertial_number > 1e-3 ? "  (not quasi-static!)" : ""));
+                                 .arg(fast ? QString("  > %1: not quasi-static").arg(st.quasi_static_limit) : ""));
+    inertial_label_->setStyleSheet(fast ? "color: #b00020; font-weight: bold;" : "");
+  } else {
+    inertial_label_->setText("inertial number: n/a");
+    inertial_label_->setStyleSheet("");
+  }
 }
 
 void MainWindow::on_stopped() {

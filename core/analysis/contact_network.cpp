@@ -100,7 +100,7 @@ ContactNetwork contact_network(const Engine& engine) {
     else wall_top = std::max(wall_top, st.walls[w].z);
   }
   net.z_min = std::isfinite(wall_bottom) ? wall_bottom : bottom;
-  net.z_max = std::isfinite(wall_top) ? wall_top : top;
+  net.z_max = std::isfinite(wall_top) ? std::min(wall_top, top) : top;
   return net;
 }
 

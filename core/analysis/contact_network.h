@@ -34,8 +34,9 @@ struct ContactNetwork {
 };
 
 // Contacts are the pairs with overlap > 0, bonds the intact ones; the volume
-// spans from the lowest wall (or particle bottom) to the highest downward
-// facing wall (or the bed top when there is none).
+// spans from the collector (the lowest upward facing wall, or the lowest
+// particle bottom) to the bed top or the downward facing wall, whichever is
+// lower (a plate not yet touching the bed leaves no head space in the volume).
 ContactNetwork contact_network(const Engine& engine);
 
 // The particles of an engine as sphere records (wrapped positions).

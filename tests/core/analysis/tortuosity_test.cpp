@@ -51,6 +51,7 @@ TEST(Tortuosity, OpenBoxAndPreconditionersAgree) {
   for (int k = 0; k < g.nz; ++k)
     for (int j = 0; j < 7; ++j) g.phase[g.index(4, j, k)] = static_cast<uint8_t>(VoxelPhase::solid);
   o.periodic_xy = false;
+  o.tolerance = 1e-10;
   const double jacobi = tortuosity_factor(g, 0, o).tau;
   o.incomplete_cholesky = true;
   EXPECT_NEAR(tortuosity_factor(g, 0, o).tau, jacobi, 1e-6 * jacobi);
