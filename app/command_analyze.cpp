@@ -26,6 +26,7 @@
 #include "core/engine/engine.h"
 #include "core/io/atomic_file.h"
 #include "core/io/scenario_loader.h"
+#include "core/io/state_file.h"
 #include "core/io/units.h"
 
 namespace caldem::app {
@@ -37,9 +38,10 @@ using nlohmann::ordered_json;
 const char* kAnalyzeHelp = R"(caldem analyze STATE_OR_RUN_DIR [options] --out DIR
 
 Microstructure analyses (docs/analysis.md) of the final state of a run
-directory of `caldem run` (particles_final.csv with summary.json), or of every
-run directory inside a directory (a batch or a series of runs), which also
-writes the series against compression and pressure.
+directory of `caldem run` (particles_final.csv with summary.json), of every
+saved state of a run (states/*.cdst, `output: {state_every: N}`) and its final
+state, or of every run directory inside a directory (a batch or a series of
+runs); the last two also write the series against compression and pressure.
 Contacts are reconstructed from the overlaps of the saved positions, their
 forces from the scenario's contact laws (no tangential history); bonds are the
 scenario's explicit bonds minus those in bonds_broken.csv.
@@ -165,6 +167,47 @@ LoadedState load_run(const fs::path& dir, const std::string& scenario_file) {
       kept.push_back(b);
   s.bonds = kept;
   return st;
+}
+
+// A saved state of the run (core/io/state_file.h) in the run's scenario:
+// particles by id (so scenario bond indices stay valid), walls and tools where
+// they were, the bonds still intact.
+LoadedState load_saved(const fs::path& file, const LoadedState& run) {
+  LoadedState st = run;
+  st.name = file.stem().string();
+  st.summary = ordered_json();
+  const SavedState saved = read_state_file(file.string());
+  const ParticleArrays& p = saved.state.particles;
+  Scenario& s = st.scenario;
+  s.particles.assign(p.size(), ParticleInit{});
+  for (size_t k = 0; k < p.size(); ++k) {
+    if (p.id[k] >= p.size()) throw std::runtime_error(file.string() + ": particle id " + std::to_string(p.id[k]) + " out of range");
+    ParticleInit& q = s.particles[p.id[k]];
+    q.position = p.position[k];
+    q.velocity = p.velocity[k];
+    q.angular_velocity = p.angular_velocity[k];
+    q.radius = p.radius[k];
+    q.material = p.material[k];
+  }
+  for (size_t w = 0; w < s.walls.size() && w < saved.state.walls.size(); ++w) s.walls[w].z = saved.state.walls[w].z;
+  for (size_t t = 0; t < s.tools.size() && t < saved.state.tools.size(); ++t) {
+    if (s.tools[t].kind == ToolSpec::Kind::roll) s.tools[t].axis_x = saved.state.tools[t].z;
+    else s.tools[t].z = saved.state.tools[t].z;
+  }
+  const BondArrays& b = saved.state.bonds;
+  s.bonds.clear();
+  for (size_t k = 0; k < b.size(); ++k)
+    if (b.intact[k]) s.bonds.push_back({b.id_a[k], b.id_b[k], b.radius[k]});
+  return st;
+}
+
+std::vector<fs::path> saved_states(const fs::path& run_dir) {
+  std::vector<fs::path> out;
+  if (fs::is_directory(run_dir / "states"))
+    for (const auto& e : fs::directory_iterator(run_dir / "states"))
+      if (e.path().extension() == ".cdst") out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 std::string num(double v) {
@@ -455,6 +498,19 @@ int command_analyze(const Args& args) {
   }
   try {
     const fs::path in = input;
+    if (is_run_dir(in) && !saved_states(in).empty()) {
+      // A run with saved states: every state, then the final one, and the series.
+      const LoadedState run = load_run(in, o.scenario_file);
+      std::vector<ordered_json> results;
+      for (const fs::path& file : saved_states(in)) {
+        std::fprintf(stderr, "analysing %s\n", file.string().c_str());
+        results.push_back(analyse_state(load_saved(file, run), o, fs::path(out) / file.stem()));
+      }
+      results.push_back(analyse_state(run, o, fs::path(out) / "final"));
+      write_series(results, out);
+      std::printf("%zu states analysed into %s (series.csv, series.json)\n", results.size(), out.c_str());
+      return 0;
+    }
     if (is_run_dir(in)) {
       const ordered_json r = analyse_state(load_run(in, o.scenario_file), o, out);
       std::printf("%s: %s\n", in.string().c_str(), r.dump().c_str());

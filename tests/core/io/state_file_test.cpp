@@ -7,6 +7,7 @@
 
 #include "core/engine/engine.h"
 #include "core/io/state_file.h"
+#include "core/run/runner.h"
 #include "tests/core/test_scenarios.h"
 
 namespace caldem {
@@ -61,6 +62,25 @@ TEST(StateFile, WritesAndReadsAFile) {
   const SavedState back = read_state_file(path);
   EXPECT_EQ(encode_state(back.state, 60e-6, 60e-6), encode_state(e.state(), 60e-6, 60e-6));
   std::remove(path.c_str());
+}
+
+// output: {state_every: N} saves the state every N steps into states/.
+TEST(StateFile, RunSavesStatesAtTheChosenInterval) {
+  Scenario s = test::bare(0.5, 0.3, 60e-6);
+  for (int k = 0; k < 25; ++k) s.particles.push_back(test::sphere({(k % 5 + 0.5) * 12e-6, (k / 5 + 0.5) * 12e-6, 6e-6}, 5e-6));
+  s.walls = {test::floor_wall(0.0)};
+  s.run.steps = 250;
+  s.output.every = 50;
+  s.output.state_every = 100;
+  s.output.progress = false;
+  RunOptions o;
+  o.out_dir = ::testing::TempDir() + "caldem_state_every_test";
+  run_scenario(s, o);
+  const SavedState at200 = read_state_file(o.out_dir + "/states/state_000000200.cdst");
+  EXPECT_EQ(at200.state.step, 200);
+  EXPECT_EQ(at200.state.particles.size(), 25u);
+  EXPECT_NO_THROW(read_state_file(o.out_dir + "/states/state_000000100.cdst"));
+  EXPECT_THROW(read_state_file(o.out_dir + "/states/state_000000250.cdst"), std::runtime_error);
 }
 
 }  // namespace
