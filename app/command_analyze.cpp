@@ -75,15 +75,6 @@ struct Options {
   bool wants(const char* name) const { return what.count(name) > 0; }
 };
 
-std::vector<std::string> split(const std::string& text, char sep) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, sep))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 // A run directory loaded back: the scenario with its particles and walls where
 // the run ended, and what the run said about itself.
 struct LoadedState {

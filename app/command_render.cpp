@@ -44,15 +44,6 @@ positions are not in the CSV, so displacements are zero.
   --size WxH          picture size in pixels (default 1600x1000)
 )";
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, sep))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 // particles_final.csv of `caldem run`: id, phase, x [m], y [m], z [m],
 // radius [m], vx [m/s], vy [m/s], vz [m/s], ... in SI, one header row.
 std::vector<ParticleInit> read_final_particles(const std::string& file, const Scenario& s) {

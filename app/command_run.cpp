@@ -1,6 +1,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "app/commands.h"
 #include "app/offscreen.h"
@@ -11,6 +12,15 @@
 #include "core/run/runner.h"
 
 namespace caldem::app {
+
+std::vector<std::string> split(const std::string& text, char sep) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, sep))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
 
 bool wants_help(const Args& args) {
   for (const std::string& a : args)

@@ -19,4 +19,7 @@ int command_analyze(const Args& args);
 // True when args holds -h or --help.
 bool wants_help(const Args& args);
 
+// "a,b,,c" -> {"a", "b", "c"}: the comma lists of the options.
+std::vector<std::string> split(const std::string& text, char sep);
+
 }  // namespace caldem::app
