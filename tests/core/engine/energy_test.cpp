@@ -15,18 +15,26 @@
 namespace caldem {
 namespace {
 
+// 27 spheres of 4-6 um on a 3 x 3 x 3 lattice in a cube of side `box`, with
+// random velocities of up to 1 m/s per component.
+std::vector<ParticleInit> moving_lattice(double box, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<ParticleInit> out;
+  for (int ix = 0; ix < 3; ++ix)
+    for (int iy = 0; iy < 3; ++iy)
+      for (int iz = 0; iz < 3; ++iz)
+        out.push_back(test::sphere({(ix + 0.5) * box / 3, (iy + 0.5) * box / 3, (iz + 0.5) * box / 3},
+                                   (4.0 + (ix + iy + iz) % 3) * 1e-6, {u(rng), u(rng), u(rng)}));
+  return out;
+}
+
 TEST(EnergyConservation, ElasticFrictionlessBedOver1e5Steps) {
   constexpr double kBox = 40e-6;
   Scenario s = test::bare(1.0, 0.0, kBox);
   WallSpec top{"plate", 40e-6, 0, -1, {}};
   s.walls = {test::floor_wall(), top};
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int ix = 0; ix < 3; ++ix)
-    for (int iy = 0; iy < 3; ++iy)
-      for (int iz = 0; iz < 3; ++iz)
-        s.particles.push_back(test::sphere({(ix + 0.5) * kBox / 3, (iy + 0.5) * kBox / 3, (iz + 0.5) * kBox / 3},
-                                           (4.0 + (ix + iy + iz) % 3) * 1e-6, {u(rng), u(rng), u(rng)}));
+  s.particles = moving_lattice(kBox, 7);
   Engine engine(s);
   const Diagnostics start = engine.diagnostics();
   const double e0 = start.kinetic_energy + start.elastic_energy;
@@ -55,13 +63,7 @@ TEST(EnergyConservation, ElasticEepaBedOver1e5Steps) {
                           {"plasticity_ratio", 0.0}, {"pull_off_force", 0.0}, {"surface_energy", 0.0},
                           {"tensile_exponent", 1.5}, {"tangential_stiffness_multiplier", 1.0},
                           {"adhesive_stiffness", 0.0}};
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int ix = 0; ix < 3; ++ix)
-    for (int iy = 0; iy < 3; ++iy)
-      for (int iz = 0; iz < 3; ++iz)
-        s.particles.push_back(test::sphere({(ix + 0.5) * kBox / 3, (iy + 0.5) * kBox / 3, (iz + 0.5) * kBox / 3},
-                                           (4.0 + (ix + iy + iz) % 3) * 1e-6, {u(rng), u(rng), u(rng)}));
+  s.particles = moving_lattice(kBox, 11);
   Engine engine(s);
   EepaInput in;
   in.exponent = 1.5;
