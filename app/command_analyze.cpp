@@ -25,6 +25,7 @@
 #include "core/analysis/tortuosity.h"
 #include "core/engine/engine.h"
 #include "core/io/atomic_file.h"
+#include "core/io/particle_files.h"
 #include "core/io/scenario_loader.h"
 #include "core/io/state_file.h"
 #include "core/io/units.h"
@@ -84,36 +85,6 @@ struct LoadedState {
   double initial_height = 0.0;  // between the first two walls at the start, m
 };
 
-std::vector<ParticleInit> read_particles_final(const std::string& file, const Scenario& s) {
-  std::ifstream in(file);
-  std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(file + ": empty file");
-  std::map<std::string, size_t> column;
-  const std::vector<std::string> header = split(line, ',');
-  for (size_t c = 0; c < header.size(); ++c) column[header[c].substr(0, header[c].find(" ["))] = c;
-  for (const char* need : {"id", "phase", "x", "y", "z", "radius"})
-    if (!column.count(need)) throw std::runtime_error(file + ":1: no column '" + need + "'");
-  std::vector<std::pair<long, ParticleInit>> rows;
-  for (int line_no = 2; std::getline(in, line); ++line_no) {
-    if (line.empty()) continue;
-    const std::vector<std::string> cells = split(line, ',');
-    if (cells.size() < header.size()) throw std::runtime_error(file + ":" + std::to_string(line_no) + ": too few values");
-    auto number = [&](const char* name) { return column.count(name) ? std::stod(cells[column[name]]) : 0.0; };
-    ParticleInit p;
-    p.position = {number("x"), number("y"), number("z")};
-    p.radius = number("radius");
-    p.material = s.material_index(cells[column["phase"]]);
-    if (p.material < 0)
-      throw std::runtime_error(file + ":" + std::to_string(line_no) + ": phase '" + cells[column["phase"]] +
-                               "' is not a material of " + s.name);
-    rows.emplace_back(std::stol(cells[column["id"]]), p);
-  }
-  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<ParticleInit> out;
-  for (auto& r : rows) out.push_back(r.second);
-  return out;
-}
-
 bool is_run_dir(const fs::path& p) { return fs::is_directory(p) && fs::exists(p / "particles_final.csv"); }
 
 LoadedState load_run(const fs::path& dir, const std::string& scenario_file) {
@@ -133,7 +104,7 @@ LoadedState load_run(const fs::path& dir, const std::string& scenario_file) {
   st.scenario = source == "<built-in default>" || source.empty() ? load_default_scenario() : load_scenario_file(source);
   Scenario& s = st.scenario;
   if (s.walls.size() >= 2) st.initial_height = std::abs(s.walls[1].z - s.walls[0].z);
-  s.particles = read_particles_final((dir / "particles_final.csv").string(), s);
+  s.particles = read_run_particles((dir / "particles_final.csv").string(), s);
   s.electrode.reset();
   const auto& walls = st.summary.contains("final") ? st.summary["final"]["walls"] : ordered_json();
   for (WallSpec& w : s.walls) {

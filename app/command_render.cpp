@@ -10,6 +10,7 @@
 #include "app/commands.h"
 #include "app/offscreen.h"
 #include "core/engine/engine.h"
+#include "core/io/particle_files.h"
 #include "core/io/scenario_loader.h"
 #include "scenes/scene.h"
 #include "scenes/snapshot.h"
@@ -44,46 +45,6 @@ positions are not in the CSV, so displacements are zero.
   --size WxH          picture size in pixels (default 1600x1000)
 )";
 
-// particles_final.csv of `caldem run`: id, phase, x [m], y [m], z [m],
-// radius [m], vx [m/s], vy [m/s], vz [m/s], ... in SI, one header row.
-std::vector<ParticleInit> read_final_particles(const std::string& file, const Scenario& s) {
-  std::ifstream in(file);
-  std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(file + ": empty file");
-  std::map<std::string, size_t> column;
-  {
-    const std::vector<std::string> header = split(line, ',');
-    for (size_t c = 0; c < header.size(); ++c) column[header[c].substr(0, header[c].find(" ["))] = c;
-  }
-  for (const char* need : {"phase", "x", "y", "z", "radius"})
-    if (!column.count(need)) throw std::runtime_error(file + ":1: no column '" + need + "'");
-  std::vector<ParticleInit> out;
-  int line_no = 1;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.empty()) continue;
-    const std::vector<std::string> cells = split(line, ',');
-    auto number = [&](const char* name) {
-      const auto it = column.find(name);
-      if (it == column.end()) return 0.0;
-      if (it->second >= cells.size()) throw std::runtime_error(file + ":" + std::to_string(line_no) + ": too few values");
-      return std::stod(cells[it->second]);
-    };
-    ParticleInit p;
-    p.position = {number("x"), number("y"), number("z")};
-    p.radius = number("radius");
-    p.velocity = {number("vx"), number("vy"), number("vz")};
-    p.angular_velocity = {number("wx"), number("wy"), number("wz")};
-    const std::string phase = cells[column["phase"]];
-    p.material = s.material_index(phase);
-    if (p.material < 0)
-      throw std::runtime_error(file + ":" + std::to_string(line_no) + ": phase '" + phase + "' is not a material of " +
-                               s.name);
-    out.push_back(p);
-  }
-  return out;
-}
-
 struct RunState {
   Scenario scenario;
   nlohmann::json summary;
@@ -110,7 +71,7 @@ RunState load_run_state(const std::string& state, const std::string& scenario_fi
     source = rs.summary["source_file"].get<std::string>();
   }
   rs.scenario = source == "<built-in default>" || source.empty() ? load_default_scenario() : load_scenario_file(source);
-  rs.scenario.particles = read_final_particles(csv.string(), rs.scenario);
+  rs.scenario.particles = read_run_particles(csv.string(), rs.scenario);
   return rs;
 }
 

@@ -4,9 +4,11 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <sstream>
 
+#include "core/io/scenario.h"
 #include "core/io/yaml_reader.h"
 
 namespace caldem {
@@ -93,6 +95,42 @@ std::vector<ParticleRecord> read_particle_csv(const std::string& file, double le
     if (cp >= 0) p.phase = cell(cp, "phase");
     out.push_back(p);
   }
+  return out;
+}
+
+std::vector<ParticleInit> read_run_particles(const std::string& file, const Scenario& s) {
+  std::ifstream in(file);
+  std::string line;
+  if (!std::getline(in, line)) throw ScenarioError(file, 1, 0, "", "empty file");
+  std::map<std::string, size_t> column;
+  const std::vector<std::string> header = split_csv(line);
+  for (size_t c = 0; c < header.size(); ++c) column[header[c].substr(0, header[c].find(" ["))] = c;
+  for (const char* need : {"id", "phase", "x", "y", "z", "radius"})
+    if (!column.count(need)) throw ScenarioError(file, 1, 0, need, "no such column");
+  std::vector<std::pair<long, ParticleInit>> rows;
+  for (int line_no = 2; std::getline(in, line); ++line_no) {
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = split_csv(line);
+    if (cells.size() < header.size()) throw ScenarioError(file, line_no, 0, "", "too few values");
+    auto number = [&](const char* name) {
+      const auto it = column.find(name);
+      return it == column.end() ? 0.0 : to_number(cells[it->second], file, line_no, name);
+    };
+    ParticleInit p;
+    p.position = {number("x"), number("y"), number("z")};
+    p.radius = number("radius");
+    p.velocity = {number("vx"), number("vy"), number("vz")};
+    p.angular_velocity = {number("wx"), number("wy"), number("wz")};
+    const std::string& phase = cells[column["phase"]];
+    p.material = s.material_index(phase);
+    if (p.material < 0)
+      throw ScenarioError(file, line_no, 0, "phase", "'" + phase + "' is not a material of " + s.name);
+    rows.emplace_back(static_cast<long>(number("id")), p);
+  }
+  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<ParticleInit> out;
+  out.reserve(rows.size());
+  for (auto& r : rows) out.push_back(r.second);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/scenario.h"
 #include "core/math/vec3.h"
 
 namespace caldem {
@@ -28,6 +29,11 @@ struct LammpsData {
 };
 
 LammpsData read_lammps_data(const std::string& file);
+
+// particles_final.csv as `caldem run` writes it (id, phase, x [m], y [m],
+// z [m], radius [m], and velocities when present), rows in id order, phases
+// mapped to the materials of `materials_of`. Errors name the file and line.
+std::vector<ParticleInit> read_run_particles(const std::string& file, const Scenario& materials_of);
 
 struct BondRecord {
   uint32_t a = 0, b = 0;  // particle rows, from 0
