@@ -191,20 +191,11 @@ int command_generate(const Args& args) {
     std::fputs(kGenerateHelp, stdout);
     return args.empty() ? 2 : 0;
   }
-  std::string file, out;
-  int threads = 0;
-  for (size_t k = 0; k < args.size(); ++k) {
-    if (args[k] == "--out" && k + 1 < args.size()) out = args[++k];
-    else if (args[k] == "--threads" && k + 1 < args.size()) threads = std::stoi(args[++k]);
-    else if (!args[k].empty() && args[k][0] == '-') {
-      std::fprintf(stderr, "caldem generate: unknown option '%s' (see caldem generate --help)\n", args[k].c_str());
-      return 2;
-    } else if (file.empty()) file = args[k];
-    else {
-      std::fprintf(stderr, "caldem generate: one scenario at a time\n");
-      return 2;
-    }
-  }
+  ScenarioArgs parsed;
+  if (const int rc = parse_scenario_args(args, "generate", "", parsed)) return rc;
+  const std::string& file = parsed.file;
+  const std::string& out = parsed.out;
+  const int threads = parsed.threads;
   try {
     const Scenario s = load_scenario_file(file);
     if (!s.electrode) {

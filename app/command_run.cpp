@@ -22,6 +22,22 @@ std::vector<std::string> split(const std::string& text, char sep) {
   return out;
 }
 
+int parse_scenario_args(const Args& args, const char* command, const char* more, ScenarioArgs& parsed) {
+  for (size_t k = 0; k < args.size(); ++k) {
+    if (args[k] == "--out" && k + 1 < args.size()) parsed.out = args[++k];
+    else if (args[k] == "--threads" && k + 1 < args.size()) parsed.threads = std::stoi(args[++k]);
+    else if (!args[k].empty() && args[k][0] == '-') {
+      std::fprintf(stderr, "caldem %s: unknown option '%s' (see caldem %s --help)\n", command, args[k].c_str(), command);
+      return 2;
+    } else if (parsed.file.empty()) parsed.file = args[k];
+    else {
+      std::fprintf(stderr, "caldem %s: one scenario at a time%s\n", command, more);
+      return 2;
+    }
+  }
+  return 0;
+}
+
 bool wants_help(const Args& args) {
   for (const std::string& a : args)
     if (a == "-h" || a == "--help") return true;
@@ -57,20 +73,11 @@ int command_run(const Args& args) {
     std::fputs(kRunHelp, stdout);
     return 0;
   }
-  std::string file, out;
-  int threads = 0;
-  for (size_t k = 0; k < args.size(); ++k) {
-    if (args[k] == "--out" && k + 1 < args.size()) out = args[++k];
-    else if (args[k] == "--threads" && k + 1 < args.size()) threads = std::stoi(args[++k]);
-    else if (!args[k].empty() && args[k][0] == '-') {
-      std::fprintf(stderr, "caldem run: unknown option '%s' (see caldem run --help)\n", args[k].c_str());
-      return 2;
-    } else if (file.empty()) file = args[k];
-    else {
-      std::fprintf(stderr, "caldem run: one scenario at a time (caldem batch runs several)\n");
-      return 2;
-    }
-  }
+  ScenarioArgs parsed;
+  if (const int rc = parse_scenario_args(args, "run", " (caldem batch runs several)", parsed)) return rc;
+  const std::string& file = parsed.file;
+  const std::string& out = parsed.out;
+  const int threads = parsed.threads;
   try {
     Scenario scenario = file.empty() ? load_default_scenario() : load_scenario_file(file);
     if (prepare_scenario(scenario, &std::cerr))

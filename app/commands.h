@@ -19,6 +19,15 @@ int command_analyze(const Args& args);
 // True when args holds -h or --help.
 bool wants_help(const Args& args);
 
+// SCENARIO [--out DIR] [--threads N], the arguments of run and generate.
+struct ScenarioArgs {
+  std::string file, out;
+  int threads = 0;
+};
+// Returns 0 when they parse, else prints why (naming `command`) and returns
+// the exit code 2. `more` is said when a second scenario is given.
+int parse_scenario_args(const Args& args, const char* command, const char* more, ScenarioArgs& parsed);
+
 // "a,b,,c" -> {"a", "b", "c"}: the comma lists of the options.
 std::vector<std::string> split(const std::string& text, char sep);
 
