@@ -10,6 +10,7 @@ endif()
 
 option(CALDEM_SANITIZE "Build with ASan and UBSan" OFF)
 option(CALDEM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CALDEM_NATIVE "Compile the engine for this machine's CPU (-march=native: wider vectors)" ON)
 
 add_compile_options(-Wall -Wextra)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")

@@ -93,11 +93,12 @@ void run_one(const std::string& data_file, int64_t dense_steps, int threads, int
     stages[st].wall_z = engine.state().walls[1].z;
   }
   char line[512];
-  const int len = std::snprintf(line, sizeof line, "%.4f %.5g %.4f %.5g %.6g %.4f %.5g %.4f %.5g %.6g %lld\n",
+  const int len = std::snprintf(line, sizeof line, "%.4f %.5g %.4f %.5g %.6g %.4f %.5g %.4f %.5g %.6g %lld %.4f\n",
                                 stages[0].seconds, stages[0].rate, stages[0].coordination, stages[0].wall_force,
                                 stages[0].wall_z, stages[1].seconds, stages[1].rate, stages[1].coordination,
                                 stages[1].wall_force, stages[1].wall_z,
-                                static_cast<long long>(engine.neighbor_rebuilds()));
+                                static_cast<long long>(engine.neighbor_rebuilds()),
+                                engine.state().pairs.size() / n);
   if (write(fd, line, len) != len) _exit(1);
 }
 
@@ -110,26 +111,28 @@ int command_bench(const Args& args) {
   }
   std::vector<int> sizes = {10000, 100000}, thread_counts = {1, 2};
   int reps = 1;
+  int64_t dense_override = 0;
   std::string dir = "bench/data";
   for (size_t k = 0; k + 1 < args.size(); k += 2) {
     if (args[k] == "--n") sizes = parse_list(args[k + 1]);
     else if (args[k] == "--threads") thread_counts = parse_list(args[k + 1]);
     else if (args[k] == "--reps") reps = std::stoi(args[k + 1]);
     else if (args[k] == "--data") dir = args[k + 1];
+    else if (args[k] == "--dense-steps") dense_override = std::stoll(args[k + 1]);
     else {
       std::fprintf(stderr, "caldem bench: unknown option '%s'\n", args[k].c_str());
       return 2;
     }
   }
   std::printf("%-8s %-7s %-4s | %-8s %-10s %-5s %-8s | %-8s %-10s %-5s %-8s | %-8s %s\n", "N", "threads", "rep",
-              "s1 [s]", "s1 p-st/s", "Z1", "F1 [N]", "s2 [s]", "s2 p-st/s", "Z2", "F2 [N]", "peak MB", "B/particle");
+              "s1 [s]", "s1 p-st/s", "Z1", "F1 [N]", "s2 [s]", "s2 p-st/s", "Z2", "F2 [N]", "peak MB", "B/particle  pairs/p  rebuilds");
   for (int n : sizes) {
     const std::string file = (std::filesystem::path(dir) / ("data.n" + std::to_string(n))).string();
     if (!std::filesystem::exists(file)) {
       std::fprintf(stderr, "caldem bench: %s is missing; run bench/make_packings.sh first\n", file.c_str());
       return 1;
     }
-    const int64_t dense_steps = static_cast<int64_t>(1.2e8 / n);
+    const int64_t dense_steps = dense_override > 0 ? dense_override : static_cast<int64_t>(1.2e8 / n);
     for (int rep = 0; rep < reps; ++rep)
       for (int threads : thread_counts) {
         int pipe_fd[2];
@@ -158,12 +161,14 @@ int command_bench(const Args& args) {
           return 1;
         }
         double s1, r1, z1, f1, h1, s2, r2, z2, f2, h2;
-        long long rebuilds;
-        std::sscanf(buf, "%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lld", &s1, &r1, &z1, &f1, &h1, &s2, &r2, &z2, &f2,
-                    &h2, &rebuilds);
+        long long rebuilds = 0;
+        double pairs_per_particle = 0;
+        std::sscanf(buf, "%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lld %lf", &s1, &r1, &z1, &f1, &h1, &s2, &r2, &z2, &f2,
+                    &h2, &rebuilds, &pairs_per_particle);
         const double peak_mb = usage.ru_maxrss / 1024.0;
-        std::printf("%-8d %-7d %-4d | %-8.2f %-10.3g %-5.2f %-8.4f | %-8.2f %-10.3g %-5.2f %-8.4f | %-8.1f %.0f\n", n,
-                    threads, rep, s1, r1, z1, f1, s2, r2, z2, f2, peak_mb, usage.ru_maxrss * 1024.0 / n);
+        std::printf("%-8d %-7d %-4d | %-8.2f %-10.3g %-5.2f %-8.4f | %-8.2f %-10.3g %-5.2f %-8.4f | %-8.1f %-11.0f %-8.2f %lld\n",
+                    n, threads, rep, s1, r1, z1, f1, s2, r2, z2, f2, peak_mb, usage.ru_maxrss * 1024.0 / n,
+                    pairs_per_particle, rebuilds);
         std::fflush(stdout);
       }
   }

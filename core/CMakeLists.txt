@@ -45,6 +45,15 @@ add_library(caldem_core STATIC
 )
 target_include_directories(caldem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(caldem_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen yaml-cpp)
+# The force loops vectorise across contacts (engine.cpp, pair_batch): sqrt and
+# division need no errno and no trap, so they can run on all lanes and be
+# blended. No -ffast-math and no FMA contraction: the results are the same
+# IEEE operations in every lane, so a build for the local CPU
+# (CALDEM_NATIVE) gives the same numbers as a generic x86-64 build.
+target_compile_options(caldem_core PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
+if(CALDEM_NATIVE)
+  target_compile_options(caldem_core PRIVATE -march=native)
+endif()
 target_compile_definitions(caldem_core PUBLIC
   CALDEM_RESOURCE_DIR="${CMAKE_SOURCE_DIR}/resources"
   CALDEM_VERSION="${PROJECT_VERSION}")

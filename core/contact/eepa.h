@@ -55,6 +55,17 @@ struct EepaParams {
 
 EepaParams derive_eepa(const Material& a, const Material& b, const EepaInput& input);
 
+// x^e for the exponents the papers use (n, X = 1 or 1.5, ge2022 table 3 and
+// schreiner2023 table 7) without a call to pow, which costs as much as the
+// rest of the contact; any other exponent goes to pow. Exact to rounding.
+inline double eepa_power(double x, double e) {
+  if (e == 1.5) return x * std::sqrt(x);
+  if (e == 1.0) return x;
+  if (e == 0.5) return std::sqrt(x);
+  if (e == 2.0) return x * x;
+  return std::pow(x, e);
+}
+
 inline double eepa_k1(const EepaParams& p, double R_star) {
   return p.n == 1.0 ? 0.5 * p.E_star * R_star : (4.0 / 3.0) * p.E_star * std::sqrt(R_star);
 }
@@ -65,7 +76,7 @@ inline double eepa_hysteretic_force(const EepaParams& p, double R_star, double o
                                     double& k_adh_out) {
   const double k1 = eepa_k1(p, R_star);
   const double k2 = k1 / (1.0 - p.lambda_p);
-  const double dn = p.n == 1.0 ? overlap : std::pow(overlap, p.n);
+  const double dn = eepa_power(overlap, p.n);
   const double load = k1 * dn;
   double unload = k2 * (dn - plastic_overlap_n);
   if (unload >= load) {
@@ -76,10 +87,10 @@ inline double eepa_hysteretic_force(const EepaParams& p, double R_star, double o
   if (k_adh == 0.0 && p.surface_energy > 0.0) {
     const double pull = 1.5 * std::numbers::pi * p.surface_energy * R_star;  // f0 - f_min
     const double dmin_n = plastic_overlap_n - pull / k2;
-    if (dmin_n > 0.0) k_adh = pull / std::pow(dmin_n, p.X / p.n);
+    if (dmin_n > 0.0) k_adh = pull / eepa_power(dmin_n, p.X / p.n);
   }
   k_adh_out = k_adh;
-  const double adhesive = -k_adh * (p.X == 1.0 ? overlap : std::pow(overlap, p.X));
+  const double adhesive = -k_adh * eepa_power(overlap, p.X);
   return p.f0 + std::max(adhesive, std::min(load, unload));
 }
 
@@ -88,14 +99,14 @@ inline ContactForce evaluate(const ContactKinematics& c, const EepaParams& p, Co
   double k_adh = 0.0;
   const double f_hys = eepa_hysteretic_force(p, c.R_star, c.overlap, h.plastic_overlap_n, k_adh);
   const double k1 = eepa_k1(p, c.R_star);
-  const double k_damp = p.n == 1.0 ? k1 : p.n * k1 * std::pow(c.overlap, p.n - 1.0);
+  const double k_damp = p.n == 1.0 ? k1 : p.n * k1 * eepa_power(c.overlap, p.n - 1.0);
   const double v_n = dot(c.velocity, c.normal);  // > 0 when separating
   const double f_n = f_hys - 2.0 * p.zeta * std::sqrt(c.m_star * k_damp) * v_n;
   out.normal_force = f_n;
   out.force_on_i = -f_n * c.normal;
 
   const double k_t = p.zeta_tm * (p.n == 1.0 ? k1 : 8.0 * p.G_star * std::sqrt(c.R_star * c.overlap));
-  const double adhesive = k_adh * (p.X == 1.0 ? c.overlap : std::pow(c.overlap, p.X));
+  const double adhesive = k_adh * eepa_power(c.overlap, p.X);
   const double f_limit = p.friction * std::abs(f_hys + adhesive - p.f0);
   add_tangential_and_rolling(c, v_n, k_t, 2.0 * p.zeta * std::sqrt(c.m_star * k_t), f_limit,
                              p.rolling_friction * std::abs(f_hys), h, out);

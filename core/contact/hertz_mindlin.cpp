@@ -1,5 +1,7 @@
 #include "core/contact/hertz_mindlin.h"
 
+#include <cmath>
+
 #include "core/contact/restitution.h"
 
 namespace caldem {
@@ -19,6 +21,8 @@ HertzMindlinParams derive_hertz_mindlin(const Material& a, const Material& b,
   p.eta_t = 2.0 * linear_damping_ratio(input.restitution);
   p.friction = input.friction;
   p.rolling_friction = input.rolling_friction;
+  p.damp_n = p.eta_n * std::sqrt(2.0 * p.E_star);
+  p.damp_t = p.eta_t * std::sqrt(8.0 * p.G_star);
   return p;
 }
 

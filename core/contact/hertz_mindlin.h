@@ -28,6 +28,10 @@ struct HertzMindlinParams {
   double eta_t = 0.0;         // tangential damping prefactor, 2 zeta (ge2022 eq. 14)
   double friction = 0.0;
   double rolling_friction = 0.0;
+  // Folded constants of the kernel: eta_n sqrt(m* k_n) = damp_n sqrt(m* sqrt(R* delta))
+  // with damp_n = eta_n sqrt(2 E*), and the same with damp_t = eta_t sqrt(8 G*),
+  // so one square root serves both dashpots.
+  double damp_n = 0.0, damp_t = 0.0;
 };
 
 
@@ -44,17 +48,16 @@ inline ContactForce evaluate(const ContactKinematics& c, const HertzMindlinParam
   const double sqrt_Rd = std::sqrt(c.R_star * c.overlap);
   // Hertz: F = 4/3 E* sqrt(R*) delta^(3/2), tangent stiffness k_n = 2 E* sqrt(R* delta).
   const double f_elastic = (4.0 / 3.0) * p.E_star * sqrt_Rd * c.overlap;
-  const double k_n = 2.0 * p.E_star * sqrt_Rd;
+  const double damp = std::sqrt(c.m_star * sqrt_Rd);  // sqrt(m* k_n) / sqrt(2 E*)
   const double v_n = dot(c.velocity, c.normal);  // > 0 when separating
-  double f_n = f_elastic - p.eta_n * std::sqrt(c.m_star * k_n) * v_n;
+  double f_n = f_elastic - p.damp_n * damp * v_n;
   f_n = f_n > 0.0 ? f_n : 0.0;
 
   // Mindlin: k_t = 8 G* sqrt(R* delta), ge2022 eq. 12 with zeta_tm = 1.
   const double k_t = 8.0 * p.G_star * sqrt_Rd;
   out.normal_force = f_n;
   out.force_on_i = -f_n * c.normal;
-  add_tangential_and_rolling(c, v_n, k_t, p.eta_t * std::sqrt(c.m_star * k_t), p.friction * f_n,
-                             p.rolling_friction * f_elastic, h, out);
+  add_tangential_and_rolling(c, v_n, k_t, p.damp_t * damp, p.friction * f_n, p.rolling_friction * f_elastic, h, out);
   return out;
 }
 

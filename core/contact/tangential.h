@@ -13,6 +13,9 @@ namespace caldem {
 // and the rolling torques to `out`.
 //   k_t: tangential stiffness, N/m; c_t: dashpot, N s/m; f_limit: Coulomb
 //   bound mu |F_n|, N; m_roll: rolling moment magnitude per unit arm, N.
+//
+// Written without data-dependent branches (selects instead), so that the
+// engine's batched force loop vectorises across contacts.
 inline void add_tangential_and_rolling(const ContactKinematics& c, double v_n, double k_t, double c_t, double f_limit,
                                        double m_roll, ContactHistory& h, ContactForce& out) {
   const Vec3 v_t = c.velocity - v_n * c.normal;
@@ -21,7 +24,7 @@ inline void add_tangential_and_rolling(const ContactKinematics& c, double v_n, d
   const double s_before = norm2(spring);
   spring -= dot(spring, c.normal) * c.normal;
   const double s_after = norm2(spring);
-  if (s_after > 0.0) spring *= std::sqrt(s_before / s_after);
+  spring *= s_after > 0.0 ? std::sqrt(s_before / s_after) : 1.0;
   spring += (k_t * c.dt) * v_t;  // the surface of j drags i along v_t (ge2022 eq. 11)
 
   // Coulomb limit on the whole tangential force (spring + dashpot). When
@@ -31,25 +34,22 @@ inline void add_tangential_and_rolling(const ContactKinematics& c, double v_n, d
   const Vec3 f_damp = c_t * v_t;
   Vec3 f_t = spring + f_damp;
   const double f_t2 = norm2(f_t);
-  if (f_t2 > f_limit * f_limit) {
-    f_t *= f_limit / std::sqrt(f_t2);
-    spring = f_t - f_damp;
-  }
-  h.tangential_spring = spring;
+  const bool sliding = f_t2 > f_limit * f_limit;
+  f_t *= sliding ? f_limit / std::sqrt(f_t2) : 1.0;
+  const Vec3 slid = f_t - f_damp;
+  h.tangential_spring = {sliding ? slid.x : spring.x, sliding ? slid.y : spring.y, sliding ? slid.z : spring.z};
 
   out.force_on_i += f_t;
   // i's contact point is at +arm_i n, j's at -arm_j n; j feels -f_t.
   out.torque_on_i += cross(c.arm_i * c.normal, f_t);
   out.torque_on_j += cross(c.arm_j * c.normal, f_t);
 
-  if (m_roll > 0.0) {
-    const double w = norm(c.spin);
-    if (w > 0.0) {
-      const Vec3 w_hat = c.spin * (1.0 / w);
-      out.torque_on_i -= (m_roll * c.arm_i) * w_hat;
-      out.torque_on_j += (m_roll * c.arm_j) * w_hat;
-    }
-  }
+  // Rolling: a moment m_roll arm against the relative rotation (zero when
+  // there is none, or m_roll = 0).
+  const double w = norm(c.spin);
+  const Vec3 w_hat = c.spin * (w > 0.0 ? 1.0 / w : 0.0);
+  out.torque_on_i -= (m_roll * c.arm_i) * w_hat;
+  out.torque_on_j += (m_roll * c.arm_j) * w_hat;
 }
 
 }  // namespace caldem

@@ -5,6 +5,8 @@
 #include <numbers>
 #include <sstream>
 
+#include <omp.h>
+
 #include "core/engine/parallel.h"
 #include "core/engine/time_step.h"
 #include "core/geometry/wall.h"
@@ -14,6 +16,7 @@ namespace caldem {
 namespace {
 
 constexpr size_t kBlock = 4096;  // fixed reduction blocks: sums independent of the thread count
+constexpr size_t kBatch = 64;    // touching pairs per vectorised batch of the force loop
 
 // Deterministic sum of f(k) over k < n: partial sums over fixed blocks in
 // parallel, then the blocks in order.
@@ -30,6 +33,12 @@ double block_sum(size_t n, std::vector<double>& scratch, F&& f) {
   }
   double total = 0.0;
   for (size_t b = 0; b < blocks; ++b) total += scratch[b];
+  return total;
+}
+
+Vec3 sum_in_order(const std::vector<Vec3>& parts) {
+  Vec3 total;
+  for (const Vec3& v : parts) total += v;
   return total;
 }
 
@@ -197,6 +206,7 @@ void Engine::initialise_particles() {
     state_.walls[w].z = scenario_.walls[w].z;
     state_.walls[w].history.assign(n, ContactHistory{});
     state_.walls[w].force_on_particle.assign(n, Vec3{});
+    state_.walls[w].touching.assign(n, 0);
   }
   state_.tools.resize(scenario_.tools.size());
   for (size_t t = 0; t < scenario_.tools.size(); ++t) {
@@ -204,6 +214,7 @@ void Engine::initialise_particles() {
     state_.tools[t].z = tool.kind == ToolSpec::Kind::roll ? tool.axis_x : tool.z;
     state_.tools[t].history.assign(n, ContactHistory{});
     state_.tools[t].force_on_particle.assign(n, Vec3{});
+    state_.tools[t].touching.assign(n, 0);
   }
 }
 
@@ -402,53 +413,139 @@ void Engine::refresh_bonds() {
   }
 }
 
+// The law on up to kBatch touching pairs: their data are gathered into lanes
+// (structure of arrays on the stack), the law runs in a loop over the lanes
+// that the compiler vectorises (the laws are written without data-dependent
+// branches), and the results are scattered back. Returns the largest overlap
+// over the smaller radius.
+template <class Evaluate>
+double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate_law) {
+  const ParticleArrays& p = state_.particles;
+  PairArrays& pairs = state_.pairs;
+  const double lx = scenario_.box_x, ly = scenario_.box_y;
+  struct Lanes {
+    double dx[kBatch], dy[kBatch], dz[kBatch], ri[kBatch], rj[kBatch], inv_m[kBatch];
+    double vx[kBatch], vy[kBatch], vz[kBatch];             // v_j - v_i
+    double wix[kBatch], wiy[kBatch], wiz[kBatch], wjx[kBatch], wjy[kBatch], wjz[kBatch];
+    double sx[kBatch], sy[kBatch], sz[kBatch], pn[kBatch], ka[kBatch];  // history
+    double fx[kBatch], fy[kBatch], fz[kBatch], tix[kBatch], tiy[kBatch], tiz[kBatch];
+    double tjx[kBatch], tjy[kBatch], tjz[kBatch], overlap[kBatch], fn[kBatch], ratio[kBatch];
+    uint32_t law[kBatch];
+  } L;
+  for (size_t b = 0; b < count; ++b) {
+    const uint32_t k = list[b];
+    const uint32_t i = pairs.i[k], j = pairs.j[k];
+    L.dx[b] = p.position[j].x + pairs.shift[k][0] * lx - p.position[i].x;
+    L.dy[b] = p.position[j].y + pairs.shift[k][1] * ly - p.position[i].y;
+    L.dz[b] = p.position[j].z - p.position[i].z;
+    L.ri[b] = p.radius[i];
+    L.rj[b] = p.radius[j];
+    L.inv_m[b] = p.inv_mass[i] + p.inv_mass[j];
+    L.vx[b] = p.velocity[j].x - p.velocity[i].x;
+    L.vy[b] = p.velocity[j].y - p.velocity[i].y;
+    L.vz[b] = p.velocity[j].z - p.velocity[i].z;
+    L.wix[b] = p.angular_velocity[i].x, L.wiy[b] = p.angular_velocity[i].y, L.wiz[b] = p.angular_velocity[i].z;
+    L.wjx[b] = p.angular_velocity[j].x, L.wjy[b] = p.angular_velocity[j].y, L.wjz[b] = p.angular_velocity[j].z;
+    const ContactHistory& h = pairs.history[k];
+    L.sx[b] = h.tangential_spring.x, L.sy[b] = h.tangential_spring.y, L.sz[b] = h.tangential_spring.z;
+    L.pn[b] = h.plastic_overlap_n;
+    L.ka[b] = h.adhesive_stiffness;
+    L.law[b] = static_cast<uint32_t>(law_index(p.material[i], p.material[j]));
+  }
+  const double dt = dt_;
+  for (size_t b = 0; b < count; ++b) {
+    const Vec3 d{L.dx[b], L.dy[b], L.dz[b]};
+    const double ri = L.ri[b], rj = L.rj[b];
+    const double r_sum = ri + rj;
+    const double dist = std::sqrt(norm2(d));
+    ContactKinematics c;
+    c.normal = d * (1.0 / dist);
+    c.overlap = r_sum - dist;
+    c.arm_i = ri - 0.5 * c.overlap;
+    c.arm_j = rj - 0.5 * c.overlap;
+    const Vec3 w_i{L.wix[b], L.wiy[b], L.wiz[b]}, w_j{L.wjx[b], L.wjy[b], L.wjz[b]};
+    // v_j - v_i at the contact point: (v_j - w_j x arm_j n) - (v_i + w_i x arm_i n).
+    c.velocity = Vec3{L.vx[b], L.vy[b], L.vz[b]} - cross(w_j, c.arm_j * c.normal) - cross(w_i, c.arm_i * c.normal);
+    c.spin = w_i - w_j;
+    c.R_star = ri * rj / r_sum;
+    c.m_star = 1.0 / L.inv_m[b];
+    c.dt = dt;
+    ContactHistory h{{L.sx[b], L.sy[b], L.sz[b]}, L.pn[b], L.ka[b]};
+    const ContactForce f = evaluate_law(c, L.law[b], h);
+    L.sx[b] = h.tangential_spring.x, L.sy[b] = h.tangential_spring.y, L.sz[b] = h.tangential_spring.z;
+    L.pn[b] = h.plastic_overlap_n;
+    L.ka[b] = h.adhesive_stiffness;
+    L.fx[b] = f.force_on_i.x, L.fy[b] = f.force_on_i.y, L.fz[b] = f.force_on_i.z;
+    L.tix[b] = f.torque_on_i.x, L.tiy[b] = f.torque_on_i.y, L.tiz[b] = f.torque_on_i.z;
+    L.tjx[b] = f.torque_on_j.x, L.tjy[b] = f.torque_on_j.y, L.tjz[b] = f.torque_on_j.z;
+    L.overlap[b] = c.overlap;
+    L.fn[b] = f.normal_force;
+    L.ratio[b] = c.overlap / (ri < rj ? ri : rj);
+  }
+  double max_ratio = 0.0;
+  for (size_t b = 0; b < count; ++b) {
+    const uint32_t k = list[b];
+    pairs.history[k] = ContactHistory{{L.sx[b], L.sy[b], L.sz[b]}, L.pn[b], L.ka[b]};
+    pairs.force_on_i[k] = {L.fx[b], L.fy[b], L.fz[b]};
+    pairs.torque_on_i[k] = {L.tix[b], L.tiy[b], L.tiz[b]};
+    pairs.torque_on_j[k] = {L.tjx[b], L.tjy[b], L.tjz[b]};
+    pairs.overlap[k] = L.overlap[b];
+    pairs.normal_force[k] = L.fn[b];
+    max_ratio = std::max(max_ratio, L.ratio[b]);
+  }
+  return max_ratio;
+}
+
 // The loop over the Verlet pairs; `evaluate_law(kinematics, law index,
 // history)` applies the law (contact/hertz_mindlin.h, contact/eepa.h).
+//
+// Each thread takes a contiguous chunk of pairs and makes two passes over it:
+// the first only tests for overlap (no data-dependent branch but the rare
+// release of a contact) and lists the touching pairs; the second evaluates
+// the law on that list. A pair that does not touch and held nothing costs a
+// distance test and writes nothing (PairArrays::touching). Results are per
+// pair, so they do not depend on how the pairs are split among threads.
 template <class Evaluate>
 void Engine::pair_loop(Evaluate&& evaluate_law) {
   const ParticleArrays& p = state_.particles;
   PairArrays& pairs = state_.pairs;
   const size_t m = pairs.size();
   const double lx = scenario_.box_x, ly = scenario_.box_y;
+  touching_scratch_.resize(m);
   double max_ratio = 0.0;
-#pragma omp parallel for schedule(static) if(m >= kParallelMinimum) reduction(max : max_ratio)
-  for (size_t k = 0; k < m; ++k) {
-    const uint32_t i = pairs.i[k], j = pairs.j[k];
-    const Vec3 d{p.position[j].x + pairs.shift[k][0] * lx - p.position[i].x,
-                 p.position[j].y + pairs.shift[k][1] * ly - p.position[i].y,
-                 p.position[j].z - p.position[i].z};
-    const double ri = p.radius[i], rj = p.radius[j];
-    const double r_sum = ri + rj;
-    const double dist2 = norm2(d);
-    if (dist2 >= r_sum * r_sum) {
-      pairs.history[k] = ContactHistory{};
-      pairs.force_on_i[k] = Vec3{};
-      pairs.torque_on_i[k] = Vec3{};
-      pairs.torque_on_j[k] = Vec3{};
-      pairs.overlap[k] = 0.0;
-      pairs.normal_force[k] = 0.0;
-      continue;
+#pragma omp parallel if(m >= kParallelMinimum) reduction(max : max_ratio)
+  {
+    const size_t t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const size_t begin = m * t / nt, end = m * (t + 1) / nt;
+    uint32_t* const list = touching_scratch_.data() + begin;
+    // Raw pointers: the byte stores to `touching` may alias anything, and
+    // would otherwise make the compiler reload every vector's data pointer.
+    const uint32_t* __restrict pi = pairs.i.data();
+    const uint32_t* __restrict pj = pairs.j.data();
+    const std::array<int8_t, 2>* __restrict shift = pairs.shift.data();
+    const Vec3* __restrict x = p.position.data();
+    const double* __restrict radius = p.radius.data();
+    uint8_t* __restrict touching = pairs.touching.data();
+    size_t count = 0;
+    for (size_t k = begin; k < end; ++k) {
+      const uint32_t i = pi[k], j = pj[k];
+      const Vec3 d{x[j].x + shift[k][0] * lx - x[i].x, x[j].y + shift[k][1] * ly - x[i].y, x[j].z - x[i].z};
+      const double r_sum = radius[i] + radius[j];
+      const bool touch = norm2(d) < r_sum * r_sum;
+      if (!touch && touching[k]) {
+        pairs.history[k] = ContactHistory{};
+        pairs.force_on_i[k] = Vec3{};
+        pairs.torque_on_i[k] = Vec3{};
+        pairs.torque_on_j[k] = Vec3{};
+        pairs.overlap[k] = 0.0;
+        pairs.normal_force[k] = 0.0;
+      }
+      touching[k] = touch;
+      list[count] = static_cast<uint32_t>(k);
+      count += touch;
     }
-    const double dist = std::sqrt(dist2);
-    ContactKinematics c;
-    c.normal = d * (1.0 / dist);
-    c.overlap = r_sum - dist;
-    c.arm_i = ri - 0.5 * c.overlap;
-    c.arm_j = rj - 0.5 * c.overlap;
-    const Vec3 v_i = p.velocity[i] + cross(p.angular_velocity[i], c.arm_i * c.normal);
-    const Vec3 v_j = p.velocity[j] - cross(p.angular_velocity[j], c.arm_j * c.normal);
-    c.velocity = v_j - v_i;
-    c.spin = p.angular_velocity[i] - p.angular_velocity[j];
-    c.R_star = ri * rj / r_sum;
-    c.m_star = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
-    c.dt = dt_;
-    const ContactForce f = evaluate_law(c, law_index(p.material[i], p.material[j]), pairs.history[k]);
-    pairs.force_on_i[k] = f.force_on_i;
-    pairs.torque_on_i[k] = f.torque_on_i;
-    pairs.torque_on_j[k] = f.torque_on_j;
-    pairs.overlap[k] = c.overlap;
-    pairs.normal_force[k] = f.normal_force;
-    max_ratio = std::max(max_ratio, c.overlap / std::min(ri, rj));
+    for (size_t first = 0; first < count; first += kBatch)
+      max_ratio = std::max(max_ratio, pair_batch(list + first, std::min(kBatch, count - first), evaluate_law));
   }
   max_overlap_ratio_ = max_ratio;
 }
@@ -532,22 +629,25 @@ void Engine::gather_forces() {
   ParticleArrays& p = state_.particles;
   const PairArrays& pairs = state_.pairs;
   const BondArrays& bonds = state_.bonds;
-  const std::vector<uint32_t>& start = neighbors_.incidence_start();
-  const std::vector<uint32_t>& entries = neighbors_.incidence();
+  const uint32_t* __restrict start = neighbors_.incidence_start().data();
+  const uint32_t* __restrict entries = neighbors_.incidence().data();
+  const Vec3* __restrict pair_force = pairs.force_on_i.data();
+  const Vec3* __restrict pair_torque_i = pairs.torque_on_i.data();
+  const Vec3* __restrict pair_torque_j = pairs.torque_on_j.data();
+  Vec3* __restrict force = p.force.data();
+  Vec3* __restrict torque = p.torque.data();
   const bool with_bonds = bonds.size() > 0;
   const size_t n = p.size();
 #pragma omp parallel for schedule(static) if(n >= kParallelMinimum)
   for (size_t k = 0; k < n; ++k) {
     Vec3 f, t;
+    // Branch-free: the side of an entry is a coin toss for the branch
+    // predictor. f - F is f + (-1) F exactly, so the sums are unchanged.
     for (uint32_t e = start[k]; e < start[k + 1]; ++e) {
-      const uint32_t pair = entries[e] >> 1;
-      if ((entries[e] & 1u) == 0) {
-        f += pairs.force_on_i[pair];
-        t += pairs.torque_on_i[pair];
-      } else {
-        f -= pairs.force_on_i[pair];
-        t += pairs.torque_on_j[pair];
-      }
+      const uint32_t pair = entries[e] >> 1, side = entries[e] & 1u;
+      const Vec3* torques = side ? pair_torque_j : pair_torque_i;
+      f += (side ? -1.0 : 1.0) * pair_force[pair];
+      t += torques[pair];
     }
     if (with_bonds)
       for (uint32_t e = bond_start_[k]; e < bond_start_[k + 1]; ++e) {
@@ -560,13 +660,15 @@ void Engine::gather_forces() {
           t += bonds.torque_on_j[bond];
         }
       }
-    p.force[k] = f;
-    p.torque[k] = t;
+    force[k] = f;
+    torque[k] = t;
   }
 }
 
 // Plane walls meet particles through the same law as a sphere of infinite
-// radius and mass: R* = r, m* = m.
+// radius and mass: R* = r, m* = m. The wall's force is summed over fixed
+// blocks of particles in the same pass, then over the blocks in order, so it
+// does not depend on the thread count.
 template <class Evaluate>
 void Engine::wall_loop(size_t w, Evaluate&& evaluate_law) {
   ParticleArrays& p = state_.particles;
@@ -576,37 +678,46 @@ void Engine::wall_loop(size_t w, Evaluate&& evaluate_law) {
   const double s = spec.normal_sign;
   const Vec3 normal{0.0, 0.0, -s};
   const Vec3 wall_velocity{0.0, 0.0, wall.velocity};
+  const size_t blocks = (n + kBlock - 1) / kBlock;
+  block_forces_.resize(blocks);
   double max_ratio = max_overlap_ratio_;
 #pragma omp parallel for schedule(static) if(n >= kParallelMinimum) reduction(max : max_ratio)
-  for (size_t k = 0; k < n; ++k) {
-    const double r = p.radius[k];
-    const double overlap = r - s * (p.position[k].z - wall.z);
-    if (overlap <= 0.0) {
-      wall.history[k] = ContactHistory{};
-      wall.force_on_particle[k] = Vec3{};
-      continue;
+  for (size_t b = 0; b < blocks; ++b) {
+    Vec3 sum;
+    const size_t end = std::min(n, (b + 1) * kBlock);
+    for (size_t k = b * kBlock; k < end; ++k) {
+      const double r = p.radius[k];
+      const double overlap = r - s * (p.position[k].z - wall.z);
+      if (overlap <= 0.0) {
+        if (wall.touching[k]) {
+          wall.history[k] = ContactHistory{};
+          wall.force_on_particle[k] = Vec3{};
+          wall.touching[k] = 0;
+        }
+        continue;
+      }
+      ContactKinematics c;
+      c.normal = normal;
+      c.overlap = overlap;
+      c.arm_i = r - 0.5 * overlap;
+      c.arm_j = 0.0;
+      c.velocity = wall_velocity - (p.velocity[k] + cross(p.angular_velocity[k], c.arm_i * normal));
+      c.spin = p.angular_velocity[k];
+      c.R_star = r;
+      c.m_star = 1.0 / p.inv_mass[k];
+      c.dt = dt_;
+      const ContactForce f = evaluate_law(c, law_index(p.material[k], spec.material), wall.history[k]);
+      p.force[k] += f.force_on_i;
+      p.torque[k] += f.torque_on_i;
+      wall.force_on_particle[k] = f.force_on_i;
+      wall.touching[k] = 1;
+      sum += f.force_on_i;
+      max_ratio = std::max(max_ratio, overlap / r);
     }
-    ContactKinematics c;
-    c.normal = normal;
-    c.overlap = overlap;
-    c.arm_i = r - 0.5 * overlap;
-    c.arm_j = 0.0;
-    c.velocity = wall_velocity - (p.velocity[k] + cross(p.angular_velocity[k], c.arm_i * normal));
-    c.spin = p.angular_velocity[k];
-    c.R_star = r;
-    c.m_star = 1.0 / p.inv_mass[k];
-    c.dt = dt_;
-    const ContactForce f = evaluate_law(c, law_index(p.material[k], spec.material), wall.history[k]);
-    p.force[k] += f.force_on_i;
-    p.torque[k] += f.torque_on_i;
-    wall.force_on_particle[k] = f.force_on_i;
-    max_ratio = std::max(max_ratio, overlap / r);
+    block_forces_[b] = sum;
   }
   max_overlap_ratio_ = max_ratio;
-  const auto& fp = wall.force_on_particle;
-  wall.force = {-block_sum(n, block_scratch_, [&](size_t k) { return fp[k].x; }),
-                -block_sum(n, block_scratch_, [&](size_t k) { return fp[k].y; }),
-                -block_sum(n, block_scratch_, [&](size_t k) { return fp[k].z; })};
+  wall.force = -sum_in_order(block_forces_);
 }
 
 void Engine::wall_forces() {
@@ -631,13 +742,26 @@ void Engine::tool_loop(size_t t, Evaluate&& evaluate_law) {
   tool.x = roll ? motion.z : spec.axis_x;
   tool.z = roll ? spec.z : motion.z;
   const double lx = scenario_.box_x, ly = scenario_.box_y;
+  const size_t blocks = (n + kBlock - 1) / kBlock;
+  block_forces_.resize(blocks);
   double max_ratio = max_overlap_ratio_;
 #pragma omp parallel for schedule(static) if(n >= kParallelMinimum) reduction(max : max_ratio)
-  for (size_t k = 0; k < n; ++k) {
+  for (size_t b = 0; b < blocks; ++b) {
+   Vec3 sum;
+   const size_t end = std::min(n, (b + 1) * kBlock);
+   for (size_t k = b * kBlock; k < end; ++k) {
     const Vec3& x = p.position[k];
     const double r = p.radius[k];
+    // The punch is centred in the cell and narrower than it, so particles
+    // meet its nearest periodic image. The roll passes once over the cell and
+    // its nip is often longer than the cell: it has no images, and meets the
+    // particles at their unwrapped x, so a particle it pushes ahead across
+    // the boundary stays ahead of it instead of reappearing under it.
     double dx = x.x - tool.x;
-    dx -= lx * std::round(dx / lx);
+    if (roll)
+      dx += p.image[k][0] * lx;
+    else
+      dx -= lx * std::round(dx / lx);
     ToolContact tc;
     if (roll) {
       tc = roll_contact(spec, tool, x, r, dx);
@@ -647,8 +771,11 @@ void Engine::tool_loop(size_t t, Evaluate&& evaluate_law) {
       tc = punch_contact(spec, tool, x, r, dx, dy);
     }
     if (tc.overlap <= 0.0) {
-      motion.history[k] = ContactHistory{};
-      motion.force_on_particle[k] = Vec3{};
+      if (motion.touching[k]) {
+        motion.history[k] = ContactHistory{};
+        motion.force_on_particle[k] = Vec3{};
+        motion.touching[k] = 0;
+      }
       continue;
     }
     Vec3 surface_velocity{0.0, 0.0, motion.velocity};
@@ -670,13 +797,14 @@ void Engine::tool_loop(size_t t, Evaluate&& evaluate_law) {
     p.force[k] += f.force_on_i;
     p.torque[k] += f.torque_on_i;
     motion.force_on_particle[k] = f.force_on_i;
+    motion.touching[k] = 1;
+    sum += f.force_on_i;
     max_ratio = std::max(max_ratio, tc.overlap / r);
+   }
+   block_forces_[b] = sum;
   }
   max_overlap_ratio_ = max_ratio;
-  const auto& fp = motion.force_on_particle;
-  motion.force = {-block_sum(n, block_scratch_, [&](size_t k) { return fp[k].x; }),
-                  -block_sum(n, block_scratch_, [&](size_t k) { return fp[k].y; }),
-                  -block_sum(n, block_scratch_, [&](size_t k) { return fp[k].z; })};
+  motion.force = -sum_in_order(block_forces_);
 }
 
 // Heat conduction through contacts, bonds and walls: explicit in time,

@@ -80,6 +80,8 @@ class Engine {
   std::vector<BondParams> bond_laws_;       // [a * n_materials + b]
   std::vector<uint8_t> bond_law_defined_;
   std::vector<double> block_scratch_;
+  std::vector<uint32_t> touching_scratch_;
+  std::vector<Vec3> block_forces_;  // wall and tool force per fixed block of particles  // pair_loop's lists of touching pairs
   std::vector<uint32_t> index_of_id_;
   std::vector<uint32_t> bond_start_, bond_incidence_, bond_fill_;
   double max_overlap_ratio_ = 0.0;  // largest overlap / smaller radius of the last force pass
@@ -94,6 +96,8 @@ class Engine {
 
   template <class Evaluate>
   void pair_loop(Evaluate&& evaluate_law);
+  template <class Evaluate>
+  double pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate_law);
   template <class Evaluate>
   void wall_loop(size_t w, Evaluate&& evaluate_law);
   template <class Evaluate>

@@ -84,6 +84,7 @@ WallState read_wall(Reader& r) {
   r.array(s.force_on_particle, "wall forces");
   r.array(s.heat_on_particle, "wall heat");
   s.heat_flow = r.value<double>();
+  s.derive_touching();
   return s;
 }
 
@@ -147,6 +148,7 @@ SavedState decode_state(const std::string& bytes, const std::string& label) {
   std::vector<uint8_t> with_heat;
   r.array(with_heat, "with_heat");
   c.with_heat = !with_heat.empty() && with_heat[0];
+  c.derive_touching();
   BondArrays& b = s.bonds;
   r.array(b.id_a, "bond id_a"), r.array(b.id_b, "bond id_b"), r.array(b.i, "bond i"), r.array(b.j, "bond j");
   r.array(b.image_shift, "bond image_shift"), r.array(b.shift, "bond shift"), r.array(b.radius, "bond radius");

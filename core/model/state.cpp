@@ -62,7 +62,9 @@ void State::permute_particles(const std::vector<uint32_t>& order) {
   for (WallState& w : *group) {
     apply_order(w.history, order, scratch_history_);
     apply_order(w.heat_on_particle, order, scratch_double_);
-    // force_on_particle is rewritten every step; only its size matters.
+    // The force of a touching particle stays in its slot while it touches.
+    apply_order(w.force_on_particle, order, scratch_vec3_);
+    apply_order(w.touching, order, scratch_u8_);
   }
 }
 
@@ -77,6 +79,27 @@ void PairArrays::resize(size_t n) {
   overlap.resize(n);
   normal_force.resize(n);
   heat_flow.resize(with_heat ? n : 0);
+  touching.resize(n);
+}
+
+namespace {
+bool holds_history(const ContactHistory& h) {
+  const Vec3& s = h.tangential_spring;
+  return s.x != 0.0 || s.y != 0.0 || s.z != 0.0 || h.plastic_overlap_n != 0.0 || h.adhesive_stiffness != 0.0;
+}
+}  // namespace
+
+void WallState::derive_touching() {
+  touching.resize(history.size());
+  for (size_t k = 0; k < history.size(); ++k)
+    touching[k] = holds_history(history[k]) || (k < force_on_particle.size() && norm2(force_on_particle[k]) > 0.0);
+}
+
+void PairArrays::derive_touching() {
+  touching.resize(size());
+  for (size_t k = 0; k < size(); ++k) {
+    touching[k] = overlap[k] > 0.0 || holds_history(history[k]) || norm2(force_on_i[k]) > 0.0 || norm2(torque_on_i[k]) > 0.0 || normal_force[k] != 0.0;
+  }
 }
 
 }  // namespace caldem

@@ -57,10 +57,16 @@ struct PairArrays {
   std::vector<Vec3> force_on_i, torque_on_i, torque_on_j;
   std::vector<double> overlap, normal_force;
   std::vector<double> heat_flow;  // W into i (out of j); sized only with_heat
+  // 1 when pair k's slots may hold a contact (it touched at its last
+  // evaluation, or its history was carried over at a rebuild); 0 means every
+  // slot above is zero, so the force pass skips it without writing.
+  std::vector<uint8_t> touching;
   bool with_heat = false;
 
   size_t size() const { return i.size(); }
   void resize(size_t n);
+  // Sets `touching` from the slots (a state read from a file).
+  void derive_touching();
 };
 
 // Solid bonds (bond/parallel_bond.h). Ends are stored by id; the indices and
@@ -100,6 +106,8 @@ struct WallState {
   std::vector<ContactHistory> history;  // one per particle (by index)
   std::vector<Vec3> force_on_particle;       // per particle, for the deterministic sum
   std::vector<double> heat_on_particle;      // W, per particle (heat conduction)
+  std::vector<uint8_t> touching;             // per particle, as PairArrays::touching
+  void derive_touching();                    // from the slots (a state read from a file)
   double heat_flow = 0.0;                    // W from the particles into the wall
 };
 
@@ -121,6 +129,8 @@ struct State {
  private:
   std::vector<ContactHistory> scratch_history_;
   std::vector<double> scratch_double_;
+  std::vector<Vec3> scratch_vec3_;
+  std::vector<uint8_t> scratch_u8_;
 };
 
 }  // namespace caldem

@@ -168,15 +168,24 @@ void NeighborList::restore_contacts(State& state) {
   const size_t m = pairs.size();
 #pragma omp parallel for schedule(static) if(m >= kParallelMinimum)
   for (size_t k = 0; k < m; ++k) {
+    // Every slot zero (PairArrays::touching) until the force pass fills it.
     pairs.history[k] = ContactHistory{};
     pairs.overlap[k] = 0.0;
+    pairs.normal_force[k] = 0.0;
+    pairs.force_on_i[k] = Vec3{};
+    pairs.torque_on_i[k] = Vec3{};
+    pairs.torque_on_j[k] = Vec3{};
+    pairs.touching[k] = 0;
     if (old_index_.empty()) continue;
     const uint32_t i = pairs.i[k], j = pairs.j[k];
     const ContactKey key{p.id[i], p.id[j], pairs.shift[k][0] + p.image[i][0] - p.image[j][0],
                          pairs.shift[k][1] + p.image[i][1] - p.image[j][1]};
     auto it = std::lower_bound(old_index_.begin(), old_index_.end(), key,
                                [this](uint32_t a, const ContactKey& b) { return old_keys_[a] < b; });
-    if (it != old_index_.end() && old_keys_[*it] == key) pairs.history[k] = old_history_[*it];
+    if (it != old_index_.end() && old_keys_[*it] == key) {
+      pairs.history[k] = old_history_[*it];
+      pairs.touching[k] = 1;
+    }
   }
 }
 
