@@ -134,7 +134,8 @@ void set_up_roll(const RollSpec& r, Scenario& s) {
   roll.angular_velocity = r.angular_velocity >= 0.0 ? r.angular_velocity : r.line_speed / r.radius;
   WallStage move;
   move.kind = WallStage::Kind::move_to;
-  move.target = roll.axis_x + (r.travel > 0.0 ? r.travel : 0.8 * s.box_x);
+  // By default the axis ends over 0.8 of the cell: the nip has passed most of it.
+  move.target = r.travel > 0.0 ? roll.axis_x + r.travel : 0.8 * s.box_x;
   move.speed = r.line_speed;
   s.tools.push_back(roll);
   s.tool_stages.push_back({move});

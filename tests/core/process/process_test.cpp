@@ -149,10 +149,13 @@ TEST(Roll, ContactGeometryOfTheCylinder) {
 }
 
 TEST(Roll, RigidMonolayerSqueezedToTheGap) {
-  // Stiff spheres in a row under a roll with a gap 0.1 um below their tops:
-  // each sphere under the roll sits between two equal contacts, so its
-  // largest overlap is close to half the interference, 0.05 um.
-  Scenario s = test::bare(0.3, 0.0, 100e-6);
+  // Stiff spheres in a row under a roll with a gap 0.1 um below their tops,
+  // held by friction and rolling friction on the floor: each sphere under the
+  // roll sits between two equal contacts, so its largest overlap is close to
+  // half the interference, 0.05 um. (Frictionless spheres on a frictionless
+  // floor are pushed ahead of the nip, the whole periodic row with them, and
+  // never squeezed.)
+  Scenario s = test::bare(0.3, 0.5, 100e-6, 0.5);
   s.materials[0].youngs_modulus = 1e10;
   s.time_step.rayleigh_fraction = 0.2;
   s.walls = {test::floor_wall()};
@@ -172,6 +175,34 @@ TEST(Roll, RigidMonolayerSqueezedToTheGap) {
   }
   EXPECT_NEAR(max_overlap / 0.05e-6, 1.0, 0.1);
   EXPECT_GT(max_force, 0.0);
+}
+
+TEST(Roll, StartsClearOfTheBedAndHasNoPeriodicImage) {
+  // A row of spheres across the whole periodic cell and a roll whose nip
+  // reach sqrt(2 R (top - gap)) = 44.7 um is less than the cell: the roll
+  // starts just clear of the bed, so it carries no force at step 0, and
+  // nothing stops the run (an image of the roll one cell ahead would sit
+  // inside the bed and blow it up).
+  Scenario s = test::bare(0.3, 0.0, 100e-6);
+  s.time_step.rayleigh_fraction = 0.2;
+  s.walls = {test::floor_wall()};
+  for (int ix = 0; ix < 9; ++ix) s.particles.push_back(test::sphere({(ix + 0.5) * 11e-6, 50e-6, kR}, kR));
+  s.process.kind = ProcessSpec::Kind::roll;
+  s.process.roll.radius = 1e-3;
+  s.process.roll.gap = 2 * kR - 1e-6;
+  s.process.roll.line_speed = 1.0;
+  s.process.roll.material = "grain";
+  set_up_process(s.process, s);
+  Engine engine(s);
+  EXPECT_EQ(engine.state().tools[0].force.z, 0.0);
+  double max_force = 0.0;
+  for (int step = 0; step < 3000 && !process_done(s.process, engine); ++step) {
+    ASSERT_NO_THROW(engine.step());
+    max_force = std::max(max_force, engine.state().tools[0].force.z);
+  }
+  EXPECT_GT(max_force, 0.0);
+  // By default the axis ends over 0.8 of the cell.
+  EXPECT_NEAR(s.tool_stages[0][0].target, 0.8 * 100e-6, 1e-12);
 }
 
 TEST(ProcessFiles, CompactionRunWritesItsCurveAndFit) {
