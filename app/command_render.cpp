@@ -28,9 +28,9 @@ Renders a state offscreen (no display needed) into a PNG. STATE is, for now,
 a run directory of `caldem run` (summary.json and particles_final.csv) or a
 particles_final.csv in such a directory; saved binary states come with
 checkpoints (a later version). The scenario is the one summary.json names,
-or --scenario FILE; the walls are put where the run ended. The contacts and
-their forces are recomputed from the positions and velocities; the start
-positions are not in the CSV, so displacements are zero.
+or --scenario FILE; the walls and tools are put where the run ended. The
+contacts and their forces are recomputed from the positions and velocities;
+the start positions are not in the CSV, so displacements are zero.
 
   --view NAME         iso, front, side, top, or a view of the scenario's
                       render: section (default: its first view, else iso)
@@ -75,21 +75,37 @@ RunState load_run_state(const std::string& state, const std::string& scenario_fi
   return rs;
 }
 
-// Walls where the run ended; the time, step and strain of the run.
+// The summary's record of one wall or tool at the end, or null.
+const nlohmann::json* final_entry(const nlohmann::json& summary, const char* group, const std::string& name) {
+  if (!summary.contains("final") || !summary["final"].contains(group)) return nullptr;
+  const nlohmann::json& entries = summary["final"][group];
+  return entries.is_object() && entries.contains(name) ? &entries[name] : nullptr;
+}
+
+// Walls and tools where the run ended (a punch's face z, a roll's axis x);
+// the time, step and strain of the run.
 scenes::SceneSnapshot snapshot_of(const RunState& rs) {
   Scenario s = rs.scenario;
-  const auto& walls = rs.summary.contains("final") ? rs.summary["final"]["walls"] : nlohmann::json();
   for (WallSpec& w : s.walls) {
-    if (walls.is_object() && walls.contains(w.name)) w.z = walls[w.name]["z_m"].get<double>();
+    if (const auto* end = final_entry(rs.summary, "walls", w.name)) w.z = (*end)["z_m"].get<double>();
     w.stages.clear();
+  }
+  for (ToolSpec& t : s.tools) {
+    const auto* end = final_entry(rs.summary, "tools", t.name);
+    if (!end) continue;
+    if (t.kind == ToolSpec::Kind::roll) t.axis_x = end->value("x_m", t.axis_x);
+    else t.z = end->value("z_m", t.z);
   }
   Engine engine(s);
   scenes::SceneSnapshot snap = scenes::make_snapshot(engine);
   snap.time = rs.summary.value("simulated_time_s", 0.0);
   snap.step = rs.summary.value("steps", int64_t{0});
   for (size_t w = 0; w < snap.walls.size(); ++w)
-    if (walls.is_object() && walls.contains(s.walls[w].name))
-      snap.walls[w].force_z = walls[s.walls[w].name]["force_z_N"].get<double>();
+    if (const auto* end = final_entry(rs.summary, "walls", s.walls[w].name))
+      snap.walls[w].force_z = (*end)["force_z_N"].get<double>();
+  for (scenes::ToolShape& t : snap.tools)
+    if (const auto* end = final_entry(rs.summary, "tools", t.name))
+      t.force = {end->value("force_x_N", 0.0), 0.0, end->value("force_z_N", 0.0)};
   if (rs.scenario.walls.size() >= 2) {
     const double h0 = std::abs(rs.scenario.walls[1].z - rs.scenario.walls[0].z);
     const double h = std::abs(s.walls[1].z - s.walls[0].z);

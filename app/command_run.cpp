@@ -54,8 +54,12 @@ writes into DIR (default: caldem-out/<scenario name>):
                        max normal force, position and force of each wall
   particles_final.csv  id, phase, x, y, z, radius, vx, vy, vz, wx, wy, wz
   summary.json         counts, steps, wall time, particle-steps/s, final values
+  plots/*.png          the curves of timeseries.csv and of the process
+and the process curves, snapshots and ParaView files the scenario asks for.
 Each file is written to a temporary name and renamed, so earlier outputs are
-never left half-written. A progress line goes to stderr.
+never left half-written. A progress line goes to stderr. When the run stops
+with an error (NaN, runaway overlap) the exit code is 3, and the outputs of
+the last state and the plots of the curves so far are written.
   --threads N   OpenMP threads (results are identical for any N)
 )";
 
@@ -65,6 +69,24 @@ Loads and validates each scenario (keys, types, units, ranges, files, models,
 the time step) without running it. Prints "ok" with the particle count, or the
 error with file, line, column and key. Exit code 1 if any file is bad.
 )";
+
+// A run stopped by a SimulationError has written the outputs of its last
+// state (run/runner.h); the plots of the curves so far are drawn from them.
+// The stop is what the user must see: a failure to draw is reported after
+// it and keeps the exit code of the stop.
+int report_stopped_run(const SimulationError& stop, RunRendering& rendering, const std::string& out_dir) {
+  std::string plot_error;
+  try {
+    const std::vector<std::string> files = rendering.finish();
+    if (!files.empty()) std::printf("pictures in %s:\n", std::filesystem::absolute(out_dir).c_str());
+    for (const std::string& f : files) std::printf("  %s\n", f.c_str());
+  } catch (const std::exception& e) {
+    plot_error = e.what();
+  }
+  std::fprintf(stderr, "caldem run: the run stopped: %s\n(outputs of the last state were written)\n", stop.what());
+  if (!plot_error.empty()) std::fprintf(stderr, "caldem run: and the plots could not be drawn: %s\n", plot_error.c_str());
+  return 3;
+}
 
 }  // namespace
 
@@ -91,7 +113,12 @@ int command_run(const Args& args) {
                  options.out_dir.c_str());
     RunRendering rendering(scenario, options.out_dir);  // snapshots, plots, ParaView (render:)
     rendering.attach(options);
-    const RunResult r = run_scenario(scenario, options);
+    RunResult r;
+    try {
+      r = run_scenario(scenario, options);
+    } catch (const SimulationError& e) {
+      return report_stopped_run(e, rendering, options.out_dir);
+    }
     std::printf("outputs in %s:\n", std::filesystem::absolute(r.out_dir).c_str());
     for (const std::string& f : r.files) std::printf("  %s\n", f.c_str());
     for (const std::string& f : rendering.finish()) std::printf("  %s\n", f.c_str());
@@ -103,8 +130,8 @@ int command_run(const Args& args) {
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "caldem run: %s\n", e.what());
     return 1;
-  } catch (const SimulationError& e) {
-    std::fprintf(stderr, "caldem run: the run stopped: %s\n(outputs of the last state were written)\n", e.what());
+  } catch (const SimulationError& e) {  // while generating the electrode, before the run
+    std::fprintf(stderr, "caldem run: %s\n", e.what());
     return 3;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "caldem run: %s\n", e.what());

@@ -1,5 +1,6 @@
 #include "scenes/plots.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -93,6 +94,62 @@ std::vector<std::pair<std::string, Plot>> timeseries_plots(const CsvTable& t, co
     out.emplace_back(column_stem(t.columns[c]), std::move(p));
   }
   return out;
+}
+
+namespace {
+
+// One process curve: columns of a process file, scaled to the units the
+// axes are read in.
+struct ProcessCurve {
+  const char* file;
+  const char* stem;
+  const char* title;
+  const char* x_column;
+  double x_scale;
+  const char* x_title;
+  const char* y_column;
+  double y_scale;
+  const char* y_title;
+};
+
+const ProcessCurve kProcessCurves[] = {
+    {"compaction.csv", "compaction_pressure_porosity", "pressure vs porosity", "porosity", 1.0, "porosity",
+     "pressure [Pa]", 1e-6, "pressure [MPa]"},
+    {"indentation.csv", "indentation_force_depth", "force vs depth", "depth [m]", 1e6, "depth [um]", "force [N]", 1e3,
+     "force [mN]"},
+    {"calendering.csv", "calendering_line_load", "line load vs roll position", "roll_x [m]", 1e6, "roll x [um]",
+     "line_load [N/m]", 1.0, "line load [N/m]"},
+    {"thickness_profile.csv", "thickness_profile", "thickness along x", "x [m]", 1e6, "x [um]", "thickness [m]", 1e6,
+     "thickness [um]"},
+};
+
+}  // namespace
+
+std::vector<std::pair<std::string, Plot>> process_plots(const std::string& file_name, const CsvTable& t,
+                                                        const std::string& label) {
+  std::vector<std::pair<std::string, Plot>> out;
+  for (const ProcessCurve& c : kProcessCurves) {
+    const int x = t.column(c.x_column), y = t.column(c.y_column);
+    if (file_name != c.file || x < 0 || y < 0) continue;
+    Curve curve;
+    curve.label = label;
+    for (const auto& row : t.rows) {
+      curve.x.push_back(row[x] * c.x_scale);
+      curve.y.push_back(row[y] * c.y_scale);
+    }
+    out.emplace_back(c.stem, Plot{c.title, c.x_title, c.y_title, {std::move(curve)}});
+  }
+  return out;
+}
+
+const std::vector<std::string>& process_plot_files() {
+  static const std::vector<std::string> files = [] {
+    std::vector<std::string> out;
+    for (const ProcessCurve& c : kProcessCurves)
+      if (std::find(out.begin(), out.end(), c.file) == out.end()) out.push_back(c.file);
+    return out;
+  }();
+  return files;
 }
 
 namespace {

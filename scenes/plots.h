@@ -1,6 +1,7 @@
 // Curves as PNG plots, drawn offscreen with VTK's chart classes: axes with
 // quantities and units, a legend. A run plots each column of its time series
-// against time; a batch overlays the same column of every scenario.
+// against time and its process curves; a batch overlays the same time-series
+// column of every scenario.
 #pragma once
 
 #include <string>
@@ -33,6 +34,16 @@ CsvTable read_csv_table(const std::string& path);  // throws naming the file and
 // stem from the column name ("kinetic_energy [J]" -> "kinetic_energy");
 // the time and step columns are axes, not curves.
 std::vector<std::pair<std::string, Plot>> timeseries_plots(const CsvTable& t, const std::string& label);
+
+// The curves of a process file (compaction.csv, indentation.csv,
+// calendering.csv, thickness_profile.csv; process/process.h) against the
+// quantity they are read by rather than time: pressure against porosity,
+// force against depth, line load against the roll's position, thickness
+// along x. Keyed by file stems ("indentation_force_depth"); none for other files.
+std::vector<std::pair<std::string, Plot>> process_plots(const std::string& file_name, const CsvTable& t,
+                                                        const std::string& label);
+// The process files process_plots knows.
+const std::vector<std::string>& process_plot_files();
 
 // "plate_force_z [N]" -> "plate force z [N]"; stem: "plate_force_z".
 std::string axis_title(const std::string& column);

@@ -83,10 +83,15 @@ void RunPictures::on_output(const Engine& engine) {
 
 void RunPictures::finish() {
   if (!spec_.plots) return;
+  std::vector<std::pair<std::string, Plot>> plots;
   const fs::path series = fs::path(out_dir_) / "timeseries.csv";
-  if (!fs::exists(series)) return;
-  const CsvTable table = read_csv_table(series.string());
-  for (const auto& [stem, plot] : timeseries_plots(table, name_)) {
+  if (fs::exists(series)) plots = timeseries_plots(read_csv_table(series.string()), name_);
+  for (const std::string& name : process_plot_files()) {
+    const fs::path curve = fs::path(out_dir_) / name;
+    if (!fs::exists(curve)) continue;
+    for (auto& plot : process_plots(name, read_csv_table(curve.string()), name_)) plots.push_back(std::move(plot));
+  }
+  for (const auto& [stem, plot] : plots) {
     const std::string file = (fs::path("plots") / (stem + ".png")).string();
     render_plot_png(plot, window_, 1200, 800, (fs::path(out_dir_) / file).string());
     files_.push_back(file);

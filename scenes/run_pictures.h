@@ -1,8 +1,9 @@
 // What a run draws besides its CSV files, as its scenario's `render:` asks:
 // snapshots/<view>_<index>.png every snapshot_every steps (and at the end),
 // paraview/particles_<index>.vtp and contacts_<index>.vtp with .pvd series,
-// and at the end plots/<curve>.png of timeseries.csv. Hooked into
-// RunOptions::on_output, which the runner calls at every output row.
+// and at the end plots/<curve>.png of timeseries.csv and of the process
+// curves (plots.h). Hooked into RunOptions::on_output, which the runner calls
+// at every output row.
 #pragma once
 
 #include <cmath>
@@ -24,7 +25,8 @@ class RunPictures {
   // The window must outlive this object; it is resized as the spec asks.
   RunPictures(const Scenario& s, std::string out_dir, vtkRenderWindow* window);
   void on_output(const Engine& engine);
-  // Plots of timeseries.csv (once the runner has written it).
+  // Plots of timeseries.csv and the process curves, once the runner has
+  // written them: at the end of a run, or after it stopped with an error.
   void finish();
   // Written so far, relative to the output directory.
   const std::vector<std::string>& files() const { return files_; }

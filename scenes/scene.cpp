@@ -75,6 +75,15 @@ std::string Scene::annotation_text(const SceneSnapshot& s) {
                   std::abs(w.force_z), area > 0 ? std::abs(w.force_z) / area * 1e-6 : 0.0, s.strain);
     text += buf;
   }
+  for (const ToolShape& t : s.tools) {
+    if (t.kind == ToolSpec::Kind::roll)
+      std::snprintf(buf, sizeof buf, "\n%s: F = %.3g N   axis at x = %.4g um", t.name.c_str(), std::abs(t.force.z),
+                    t.axis_x * 1e6);
+    else
+      std::snprintf(buf, sizeof buf, "\n%s: F = %.3g N   face at z = %.4g um", t.name.c_str(), std::abs(t.force.z),
+                    t.z * 1e6);
+    text += buf;
+  }
   return text;
 }
 
@@ -90,15 +99,16 @@ void Scene::update(const SceneSnapshot& s, const RenderView& v) {
 
   tools_.update(s);
   tools_.cell_box()->SetVisibility(on.cell_box);
-  // Wall actors are rebuilt per snapshot; swap them in the renderer.
+  // Wall and tool actors are rebuilt per snapshot; swap them in the renderer.
   vtkPropCollection* props = renderer_->GetViewProps();
-  for (auto& kept : wall_actors_) props->RemoveItem(kept);
-  wall_actors_.clear();
+  for (auto& kept : tool_actors_) props->RemoveItem(kept);
+  tool_actors_.clear();
   if (on.tools)
-    for (const auto& w : tools_.walls()) {
-      renderer_->AddActor(w);
-      wall_actors_.push_back(w);
-    }
+    for (const auto* actors : {&tools_.walls(), &tools_.tools()})
+      for (const auto& a : *actors) {
+        renderer_->AddActor(a);
+        tool_actors_.push_back(a);
+      }
 
   annotation_->SetVisibility(on.annotation);
   annotation_->SetInput(annotation_text(s).c_str());

@@ -38,7 +38,8 @@ class Scene {
   void update(const SceneSnapshot& s, const RenderView& v);
   void reset_camera(const SceneSnapshot& s, const RenderView& v);
 
-  // The annotation text of a snapshot: name, time, step, strain, plate force and pressure.
+  // The annotation text of a snapshot: name, time, step, strain, plate force
+  // and pressure, and the force and place of each tool.
   static std::string annotation_text(const SceneSnapshot& s);
 
   const ParticlesLayer& particles() const { return particles_; }
@@ -54,7 +55,7 @@ class Scene {
   ToolsLayer tools_;
   vtkSmartPointer<vtkTextActor> annotation_;
   vtkSmartPointer<vtkScalarBarActor> color_bar_;
-  std::vector<vtkSmartPointer<vtkActor>> wall_actors_;  // in the renderer now
+  std::vector<vtkSmartPointer<vtkActor>> tool_actors_;  // walls and tools in the renderer now
 };
 
 // Renders the scene of one view into the window at width x height and writes

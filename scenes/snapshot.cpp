@@ -18,6 +18,15 @@ double wrap(double x, double length) {
   const double w = x - length * std::floor(x / length);
   return w >= length ? 0.0 : w;
 }
+
+// The engine moves a tool like a wall along one axis (Engine::tool_loop):
+// the motion's z is the punch's face height, or the roll's axis x.
+ToolShape tool_shape(const ToolSpec& spec, const WallState& motion) {
+  ToolShape t{spec.kind, spec.name, spec.radius, spec.axis_x, spec.axis_y, spec.z, motion.force};
+  if (spec.kind == ToolSpec::Kind::roll) t.axis_x = motion.z;
+  else t.z = motion.z;
+  return t;
+}
 }  // namespace
 
 void derive_particle_contact_fields(SceneSnapshot& s) {
@@ -92,6 +101,7 @@ SceneSnapshot make_snapshot(const Engine& engine) {
 
   for (size_t w = 0; w < sc.walls.size() && w < st.walls.size(); ++w)
     s.walls.push_back({sc.walls[w].name, st.walls[w].z, sc.walls[w].normal_sign, st.walls[w].force.z});
+  for (size_t t = 0; t < sc.tools.size() && t < st.tools.size(); ++t) s.tools.push_back(tool_shape(sc.tools[t], st.tools[t]));
   if (sc.walls.size() >= 2) {
     const double h0 = std::abs(sc.walls[1].z - sc.walls[0].z);
     const double h = std::abs(st.walls[1].z - st.walls[0].z);

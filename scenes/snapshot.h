@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry/tools.h"
 #include "core/math/vec3.h"
 
 namespace caldem {
@@ -42,6 +43,16 @@ struct WallPlane {
   double force_z = 0.0;  // N, of the particles on the wall
 };
 
+// A punch or a roll (core/geometry/tools.h) where it is now.
+struct ToolShape {
+  ToolSpec::Kind kind = ToolSpec::Kind::punch;
+  std::string name;
+  double radius = 0.0;                // m
+  double axis_x = 0.0, axis_y = 0.0;  // m; the roll's axis_x as the engine moves it, not wrapped
+  double z = 0.0;                     // m, the punch's face or the roll's lowest point (the gap)
+  Vec3 force;                         // N, of the particles on the tool
+};
+
 struct SceneSnapshot {
   uint64_t version = 0;  // unique per snapshot (next_snapshot_version)
   std::string scenario_name;
@@ -63,6 +74,7 @@ struct SceneSnapshot {
   std::vector<ContactLine> contacts;  // touching pairs only
   std::vector<BondLine> bonds;        // empty until the bond models exist
   std::vector<WallPlane> walls;
+  std::vector<ToolShape> tools;
 
   size_t size() const { return id.size(); }
 };

@@ -44,6 +44,12 @@ add_test(NAME e2e.analyze_run COMMAND ${CMAKE_COMMAND}
   -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_analyze
   -P ${CMAKE_CURRENT_SOURCE_DIR}/app/analyze_run.cmake)
 set_tests_properties(e2e.analyze_run PROPERTIES LABELS "e2e;slow" ENVIRONMENT "${CALDEM_TEST_ENV}")
+# A run stopped by a SimulationError: exit code 3, its outputs and the plots of its curves so far.
+add_test(NAME e2e.run_failed COMMAND ${CMAKE_COMMAND}
+  -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_failed
+  -DSCENARIO=${CMAKE_SOURCE_DIR}/resources/scenarios/default.yaml
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/run_failed.cmake)
+set_tests_properties(e2e.run_failed PROPERTIES LABELS "e2e;slow" ENVIRONMENT "${CALDEM_TEST_ENV}")
 # The gimenez2018 C1 electrode from its recipe (docs/validation.md, "Electrode generation").
 add_test(NAME e2e.generate_gimenez2018_c1 COMMAND caldem generate
   ${CMAKE_SOURCE_DIR}/resources/scenarios/gimenez2018_c1.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/e2e_generate_c1)
@@ -58,6 +64,7 @@ add_executable(scenes_tests
   scenes/force_chains_test.cpp
   scenes/offscreen_shim_test.cpp
   scenes/scene_render_test.cpp
+  scenes/tools_layer_test.cpp
   scenes/plots_export_test.cpp
   scenes/render_spec_test.cpp
 )

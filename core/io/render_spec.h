@@ -33,7 +33,7 @@ struct LayerSet {
   bool particles = true;
   bool force_chains = false;
   bool bonds = false;
-  bool tools = true;        // collector, plate (and later punch, roll), translucent
+  bool tools = true;        // collector, plate, punch, roll, translucent
   bool cell_box = true;     // outline of the periodic cell
   bool annotation = true;   // scenario name, time, strain, plate force
   bool color_bar = true;
@@ -73,7 +73,7 @@ struct RenderSpec {
   double snapshot_travel = 0.0;  // m of tool travel (punch depth, roll path) between snapshots; 0: none
   int width = 1600, height = 1000;
   std::vector<RenderView> views{RenderView{}};  // default: one iso view
-  bool plots = true;              // plots/<curve>.png of timeseries.csv at the end
+  bool plots = true;              // plots/<curve>.png of timeseries.csv and the process curves at the end
   int64_t paraview_every = 0;     // steps between paraview/*.vtp states; 0: none
 };
 

@@ -130,6 +130,12 @@ std::string summary_json(const Engine& engine, const RunStats& stats) {
   for (size_t w = 0; w < s.walls.size(); ++w) {
     fin["walls"][s.walls[w].name] = {{"z_m", st.walls[w].z}, {"force_z_N", st.walls[w].force.z}};
   }
+  // A tool moves along one axis (state.h): the punch's face z, the roll's axis x.
+  for (size_t t = 0; t < s.tools.size() && t < st.tools.size(); ++t) {
+    const char* axis = s.tools[t].kind == ToolSpec::Kind::roll ? "x_m" : "z_m";
+    fin["tools"][s.tools[t].name] = {
+        {axis, st.tools[t].z}, {"force_x_N", st.tools[t].force.x}, {"force_z_N", st.tools[t].force.z}};
+  }
   j["final"] = fin;
   if (!stats.process_json.empty()) j["process"] = nlohmann::ordered_json::parse(stats.process_json);
   if (!stats.warnings.empty()) j["warnings"] = stats.warnings;
