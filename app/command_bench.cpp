@@ -23,13 +23,16 @@ namespace caldem::app {
 namespace {
 
 const char* kBenchHelp = R"(caldem bench [--n 10000,100000] [--threads 1,2] [--reps 1] [--data DIR]
+             [--dense-steps S] [--profile on]
 
 Runs the peer calendering benchmark (../shared/peers/in.calender.lmp) on the
 packing files DIR/data.nN written by ../shared/peers/gen_packing.py
 (bench/make_packings.sh makes them) and prints, per N and thread count, the
 particle-steps per second of both stages, the mean coordination number and the
 top-wall force at the end of each stage (compare ../shared/peers/RESULTS.md),
-and the peak resident memory.
+and the peak resident memory, pairs per particle and neighbour rebuilds.
+--dense-steps shortens the dense stage (default 1.2e8 / N steps); --profile on
+prints the share of each engine stage in the dense stage.
 )";
 
 std::vector<int> parse_list(const std::string& s) {
@@ -76,13 +79,14 @@ struct StageResult {
   double seconds = 0, rate = 0, coordination = 0, wall_force = 0, wall_z = 0;
 };
 
-void run_one(const std::string& data_file, int64_t dense_steps, int threads, int fd) {
+void run_one(const std::string& data_file, int64_t dense_steps, int threads, bool profile, int fd) {
   omp_set_num_threads(threads);
   Engine engine(peer_scenario(data_file, dense_steps));
   const double n = static_cast<double>(engine.state().particles.size());
   StageResult stages[2];
   const int64_t lengths[2] = {3000, dense_steps};
   for (int st = 0; st < 2; ++st) {
+    if (st == 1) engine.set_profiling(profile);
     const auto t0 = std::chrono::steady_clock::now();
     engine.run(lengths[st]);
     stages[st].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -100,6 +104,15 @@ void run_one(const std::string& data_file, int64_t dense_steps, int threads, int
                                 static_cast<long long>(engine.neighbor_rebuilds()),
                                 engine.state().pairs.size() / n);
   if (write(fd, line, len) != len) _exit(1);
+  if (profile) {
+    const Engine::StageSeconds& t = engine.stage_seconds();
+    const double total = t.integrate + t.neighbors + t.pairs + t.bonds + t.gather + t.walls + t.heat + t.checks;
+    std::fprintf(stderr,
+                 "  dense stage, %d threads, share of %.2f s: pairs %.1f%%  gather %.1f%%  walls %.1f%%  neighbours %.1f%%  "
+                 "integrate %.1f%%  checks %.1f%%  bonds %.1f%%\n",
+                 threads, total, 100 * t.pairs / total, 100 * t.gather / total, 100 * t.walls / total,
+                 100 * t.neighbors / total, 100 * t.integrate / total, 100 * t.checks / total, 100 * t.bonds / total);
+  }
 }
 
 }  // namespace
@@ -112,6 +125,7 @@ int command_bench(const Args& args) {
   std::vector<int> sizes = {10000, 100000}, thread_counts = {1, 2};
   int reps = 1;
   int64_t dense_override = 0;
+  bool profile = false;
   std::string dir = "bench/data";
   for (size_t k = 0; k + 1 < args.size(); k += 2) {
     if (args[k] == "--n") sizes = parse_list(args[k + 1]);
@@ -119,6 +133,7 @@ int command_bench(const Args& args) {
     else if (args[k] == "--reps") reps = std::stoi(args[k + 1]);
     else if (args[k] == "--data") dir = args[k + 1];
     else if (args[k] == "--dense-steps") dense_override = std::stoll(args[k + 1]);
+    else if (args[k] == "--profile") profile = args[k + 1] == "on";
     else {
       std::fprintf(stderr, "caldem bench: unknown option '%s'\n", args[k].c_str());
       return 2;
@@ -142,7 +157,7 @@ int command_bench(const Args& args) {
         if (child == 0) {
           close(pipe_fd[0]);
           try {
-            run_one(file, dense_steps, threads, pipe_fd[1]);
+            run_one(file, dense_steps, threads, profile, pipe_fd[1]);
           } catch (const std::exception& e) {
             std::fprintf(stderr, "caldem bench: %s\n", e.what());
             _exit(1);

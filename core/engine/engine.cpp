@@ -1,6 +1,7 @@
 #include "core/engine/engine.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -40,6 +41,22 @@ Vec3 sum_in_order(const std::vector<Vec3>& parts) {
   Vec3 total;
   for (const Vec3& v : parts) total += v;
   return total;
+}
+
+// now[k] = 1 when pair k overlaps, for k in [begin, end): a loop without
+// branches that vectorises with gathers of the positions (32-bit indices and
+// plain pointers, so that the compiler sees gathers it can do).
+void overlap_test(const uint32_t* __restrict pi, const uint32_t* __restrict pj, const int8_t* __restrict shift,
+                  const double* __restrict xs, const double* __restrict radius, uint8_t* __restrict now, size_t begin,
+                  size_t end, double lx, double ly) {
+  for (size_t k = begin; k < end; ++k) {
+    const uint32_t i = 3 * pi[k], j = 3 * pj[k];  // Vec3 is three packed doubles
+    const double sx = shift[2 * k], sy = shift[2 * k + 1];
+    const double dx = xs[j] + sx * lx - xs[i], dy = xs[j + 1] + sy * ly - xs[i + 1];
+    const double dz = xs[j + 2] - xs[i + 2];
+    const double r_sum = radius[pi[k]] + radius[pj[k]];
+    now[k] = dx * dx + dy * dy + dz * dz < r_sum * r_sum;
+  }
 }
 
 double param(const std::map<std::string, double>& p, const char* name) { return p.at(name); }
@@ -331,6 +348,7 @@ void Engine::check_stiff_time_step() const {
 }
 
 void Engine::step() {
+  if (profiling_) return profiled_step();
   half_kick_and_drift();
   move_walls();
   update_neighbors();
@@ -340,6 +358,39 @@ void Engine::step() {
   state_.time += dt_;
   ++state_.step;
   check_state();
+}
+
+// step() with a clock read between the stages.
+void Engine::profiled_step() {
+  using clock = std::chrono::steady_clock;
+  StageSeconds& t = stage_seconds_;
+  auto mark = clock::now();
+  auto lap = [&mark](double& into) {
+    const auto now = clock::now();
+    into += std::chrono::duration<double>(now - mark).count();
+    mark = now;
+  };
+  half_kick_and_drift();
+  move_walls();
+  lap(t.integrate);
+  update_neighbors();
+  lap(t.neighbors);
+  pair_forces();
+  lap(t.pairs);
+  bond_forces();
+  lap(t.bonds);
+  gather_forces();
+  lap(t.gather);
+  wall_forces();
+  lap(t.walls);
+  if (heat_) heat_conduction();
+  lap(t.heat);
+  half_kick();
+  state_.time += dt_;
+  ++state_.step;
+  lap(t.integrate);
+  check_state();
+  lap(t.checks);
 }
 
 void Engine::compute_forces() {
@@ -512,6 +563,7 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
   const size_t m = pairs.size();
   const double lx = scenario_.box_x, ly = scenario_.box_y;
   touching_scratch_.resize(m);
+  touch_flags_.resize(m);
   double max_ratio = 0.0;
 #pragma omp parallel if(m >= kParallelMinimum) reduction(max : max_ratio)
   {
@@ -526,12 +578,13 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
     const Vec3* __restrict x = p.position.data();
     const double* __restrict radius = p.radius.data();
     uint8_t* __restrict touching = pairs.touching.data();
+    // The overlap test as a loop without branches (it vectorises, with
+    // gathers of the positions), then the list and the releases.
+    uint8_t* __restrict now = touch_flags_.data();
+    overlap_test(pi, pj, &shift[0][0], &x[0].x, radius, now, begin, end, lx, ly);
     size_t count = 0;
     for (size_t k = begin; k < end; ++k) {
-      const uint32_t i = pi[k], j = pj[k];
-      const Vec3 d{x[j].x + shift[k][0] * lx - x[i].x, x[j].y + shift[k][1] * ly - x[i].y, x[j].z - x[i].z};
-      const double r_sum = radius[i] + radius[j];
-      const bool touch = norm2(d) < r_sum * r_sum;
+      const uint8_t touch = now[k];
       if (!touch && touching[k]) {
         pairs.history[k] = ContactHistory{};
         pairs.force_on_i[k] = Vec3{};

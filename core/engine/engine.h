@@ -55,6 +55,14 @@ class Engine {
   int64_t total_steps() const;  // of the scenario's run section
   int64_t neighbor_rebuilds() const { return neighbors_.rebuild_count(); }
 
+  // Wall-clock seconds spent in each stage of step(), summed while
+  // profiling is on (caldem bench; a clock read per stage, ~0.1 us a step).
+  struct StageSeconds {
+    double integrate = 0, neighbors = 0, pairs = 0, bonds = 0, gather = 0, walls = 0, heat = 0, checks = 0;
+  };
+  void set_profiling(bool on) { profiling_ = on; }
+  const StageSeconds& stage_seconds() const { return stage_seconds_; }
+
   Diagnostics diagnostics() const;
 
   // Replaces the contact parameters of a pair of materials between steps.
@@ -81,11 +89,14 @@ class Engine {
   std::vector<uint8_t> bond_law_defined_;
   std::vector<double> block_scratch_;
   std::vector<uint32_t> touching_scratch_;
+  std::vector<uint8_t> touch_flags_;        // pair_loop's overlap test, this step
   std::vector<Vec3> block_forces_;  // wall and tool force per fixed block of particles  // pair_loop's lists of touching pairs
   std::vector<uint32_t> index_of_id_;
   std::vector<uint32_t> bond_start_, bond_incidence_, bond_fill_;
   double max_overlap_ratio_ = 0.0;  // largest overlap / smaller radius of the last force pass
   bool heat_ = false;
+  bool profiling_ = false;
+  StageSeconds stage_seconds_;
 
   size_t law_index(int a, int b) const { return static_cast<size_t>(a) * n_materials_ + b; }
   void derive_contact_tables();
@@ -103,6 +114,7 @@ class Engine {
   template <class Evaluate>
   void tool_loop(size_t t, Evaluate&& evaluate_law);
 
+  void profiled_step();
   void half_kick_and_drift();
   void move_walls();
   void update_neighbors();
