@@ -17,7 +17,8 @@ namespace caldem {
 namespace {
 
 constexpr size_t kBlock = 4096;  // fixed reduction blocks: sums independent of the thread count
-constexpr size_t kBatch = 64;    // touching pairs per vectorised batch of the force loop
+constexpr size_t kBatch = 64;
+constexpr uint32_t kPrefetch = 16;  // gather: entries fetched ahead (NeighborList pads the list)    // touching pairs per vectorised batch of the force loop
 
 // Deterministic sum of f(k) over k < n: partial sums over fixed blocks in
 // parallel, then the blocks in order.
@@ -225,6 +226,8 @@ void Engine::initialise_particles() {
     state_.walls[w].force_on_particle.assign(n, Vec3{});
     state_.walls[w].touching.assign(n, 0);
   }
+  wall_range_.assign(scenario_.walls.size(), {0, 0});
+  wall_range_valid_.assign(scenario_.walls.size(), 0);
   state_.tools.resize(scenario_.tools.size());
   for (size_t t = 0; t < scenario_.tools.size(); ++t) {
     const ToolSpec& tool = scenario_.tools[t];
@@ -433,6 +436,7 @@ void Engine::move_walls() {
 void Engine::update_neighbors() {
   if (!neighbors_.needs_rebuild(state_.particles)) return;
   neighbors_.rebuild(state_, scenario_.box_x, scenario_.box_y);
+  std::fill(wall_range_valid_.begin(), wall_range_valid_.end(), 0);
   refresh_bonds();
 }
 
@@ -731,14 +735,24 @@ void Engine::wall_loop(size_t w, Evaluate&& evaluate_law) {
   const double s = spec.normal_sign;
   const Vec3 normal{0.0, 0.0, -s};
   const Vec3 wall_velocity{0.0, 0.0, wall.velocity};
+  // Only the particles that can reach the wall (NeighborList::z_range), and
+  // those of the last step's range, which may hold a contact to release; all
+  // of them after a rebuild re-sorted the particles.
+  std::array<size_t, 2> range = s > 0 ? neighbors_.z_range(-INFINITY, wall.z, neighbors_.largest_radius())
+                                       : neighbors_.z_range(wall.z, INFINITY, neighbors_.largest_radius());
+  std::array<size_t, 2> visit{0, n};
+  if (wall_range_valid_[w]) visit = {std::min(range[0], wall_range_[w][0]), std::max(range[1], wall_range_[w][1])};
+  wall_range_[w] = range;
+  wall_range_valid_[w] = 1;
   const size_t blocks = (n + kBlock - 1) / kBlock;
-  block_forces_.resize(blocks);
+  block_forces_.assign(blocks, Vec3{});
+  const size_t first_block = visit[0] / kBlock, end_block = (visit[1] + kBlock - 1) / kBlock;
   double max_ratio = max_overlap_ratio_;
-#pragma omp parallel for schedule(static) if(n >= kParallelMinimum) reduction(max : max_ratio)
-  for (size_t b = 0; b < blocks; ++b) {
+#pragma omp parallel for schedule(static) if(visit[1] - visit[0] >= kParallelMinimum) reduction(max : max_ratio)
+  for (size_t b = first_block; b < end_block; ++b) {
     Vec3 sum;
-    const size_t end = std::min(n, (b + 1) * kBlock);
-    for (size_t k = b * kBlock; k < end; ++k) {
+    const size_t end = std::min(visit[1], (b + 1) * kBlock);
+    for (size_t k = std::max(visit[0], b * kBlock); k < end; ++k) {
       const double r = p.radius[k];
       const double overlap = r - s * (p.position[k].z - wall.z);
       if (overlap <= 0.0) {

@@ -90,7 +90,9 @@ class Engine {
   std::vector<double> block_scratch_;
   std::vector<uint32_t> touching_scratch_;
   std::vector<uint8_t> touch_flags_;        // pair_loop's overlap test, this step
-  std::vector<Vec3> block_forces_;  // wall and tool force per fixed block of particles  // pair_loop's lists of touching pairs
+  std::vector<Vec3> block_forces_;
+  std::vector<std::array<size_t, 2>> wall_range_;  // particles visited by each wall's loop last step
+  std::vector<uint8_t> wall_range_valid_;          // 0 after a rebuild re-sorted them  // wall and tool force per fixed block of particles  // pair_loop's lists of touching pairs
   std::vector<uint32_t> index_of_id_;
   std::vector<uint32_t> bond_start_, bond_incidence_, bond_fill_;
   double max_overlap_ratio_ = 0.0;  // largest overlap / smaller radius of the last force pass

@@ -60,6 +60,7 @@ void NeighborList::wrap_and_sort(State& state, double box_x, double box_y) {
     z_min = std::min(z_min, x.z);
     z_max = std::max(z_max, x.z);
   }
+  r_max_ = r_max;
   // Cells: the largest range over k, k = r_max / r_min clamped to [1, 4].
   const double ratio = r_max / r_min;
   const double k_split = std::clamp(std::floor(ratio), 1.0, 4.0);
@@ -87,6 +88,19 @@ void NeighborList::wrap_and_sort(State& state, double box_x, double box_y) {
   incidence_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);  // reused as a cursor
   for (size_t k = 0; k < n; ++k) order_[incidence_fill_[cell_of_[k]]++] = static_cast<uint32_t>(k);
   state.permute_particles(order_);
+}
+
+std::array<size_t, 2> NeighborList::z_range(double z_lo, double z_hi, double reach) const {
+  if (cell_start_.empty()) return {0, 0};
+  const double margin = reach + skin_;  // radius, displacement and growth since the rebuild
+  auto layer = [this](double z) {
+    return static_cast<size_t>(std::clamp(std::floor((z - z0_) / hz_), 0.0, static_cast<double>(nz_ - 1)));
+  };
+  const size_t per_layer = static_cast<size_t>(nx_) * ny_;
+  if (z_hi + margin < z0_) return {0, 0};
+  const size_t lo = z_lo == -INFINITY ? 0 : layer(z_lo - margin);
+  const size_t hi = z_hi == INFINITY ? nz_ - 1 : layer(z_hi + margin);
+  return {cell_start_[lo * per_layer], cell_start_[(hi + 1) * per_layer]};
 }
 
 void NeighborList::find_pairs(State& state, double box_x, double box_y) {

@@ -21,6 +21,7 @@
 // same for any thread count.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -42,6 +43,13 @@ class NeighborList {
 
   int64_t rebuild_count() const { return rebuilds_; }
 
+  // Index range [first, last) of the particles that can be within `reach`
+  // above z_lo and below z_hi (particles are sorted by cell layer in z, and
+  // move and grow less than skin / 2 between rebuilds): a wall loop visits
+  // only these. `reach` should be the largest radius.
+  std::array<size_t, 2> z_range(double z_lo, double z_hi, double reach) const;
+  double largest_radius() const { return r_max_; }
+
   // Pairs of particle k, as (pair index << 1) | side, side 0 when k is pair.i.
   const std::vector<uint32_t>& incidence_start() const { return incidence_start_; }
   const std::vector<uint32_t>& incidence() const { return incidence_; }
@@ -61,6 +69,7 @@ class NeighborList {
   // Cell grid.
   int nx_ = 1, ny_ = 1, nz_ = 1;
   double hx_ = 0, hy_ = 0, hz_ = 0, z0_ = 0;
+  double r_max_ = 0;
   std::vector<uint32_t> cell_of_, cell_start_, order_;
 
   // Per-thread pair buffers, concatenated in thread order.
