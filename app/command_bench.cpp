@@ -106,11 +106,11 @@ void run_one(const std::string& data_file, int64_t dense_steps, int threads, boo
   if (write(fd, line, len) != len) _exit(1);
   if (profile) {
     const Engine::StageSeconds& t = engine.stage_seconds();
-    const double total = t.integrate + t.neighbors + t.pairs + t.bonds + t.gather + t.walls + t.heat + t.checks;
+    const double total = t.integrate + t.neighbors + t.pairs + t.bonds + t.finish + t.heat + t.checks;
     std::fprintf(stderr,
-                 "  dense stage, %d threads, share of %.2f s: pairs %.1f%%  gather %.1f%%  walls %.1f%%  neighbours %.1f%%  "
+                 "  dense stage, %d threads, share of %.2f s: pairs %.1f%%  gather+walls+kick %.1f%%  neighbours %.1f%%  "
                  "integrate %.1f%%  checks %.1f%%  bonds %.1f%%\n",
-                 threads, total, 100 * t.pairs / total, 100 * t.gather / total, 100 * t.walls / total,
+                 threads, total, 100 * t.pairs / total, 100 * t.finish / total,
                  100 * t.neighbors / total, 100 * t.integrate / total, 100 * t.checks / total, 100 * t.bonds / total);
   }
 }

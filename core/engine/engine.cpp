@@ -16,7 +16,9 @@ namespace caldem {
 
 namespace {
 
-constexpr size_t kBlock = 4096;  // fixed reduction blocks: sums independent of the thread count
+// Fixed blocks of particles: sums over them do not depend on the thread
+// count; small enough to balance two threads at N = 10^4.
+constexpr size_t kBlock = 256;
 constexpr size_t kBatch = 64;
 constexpr uint32_t kPrefetch = 16;  // gather: entries fetched ahead (NeighborList pads the list)    // touching pairs per vectorised batch of the force loop
 
@@ -228,6 +230,7 @@ void Engine::initialise_particles() {
   }
   wall_range_.assign(scenario_.walls.size(), {0, 0});
   wall_range_valid_.assign(scenario_.walls.size(), 0);
+  wall_visit_.assign(scenario_.walls.size(), {0, 0});
   state_.tools.resize(scenario_.tools.size());
   for (size_t t = 0; t < scenario_.tools.size(); ++t) {
     const ToolSpec& tool = scenario_.tools[t];
@@ -355,9 +358,10 @@ void Engine::step() {
   half_kick_and_drift();
   move_walls();
   update_neighbors();
-  compute_forces();
+  pair_forces();
+  bond_forces();
+  finish_forces(true);  // gather, walls, tools, second half kick
   if (heat_) heat_conduction();
-  half_kick();
   state_.time += dt_;
   ++state_.step;
   check_state();
@@ -382,16 +386,12 @@ void Engine::profiled_step() {
   lap(t.pairs);
   bond_forces();
   lap(t.bonds);
-  gather_forces();
-  lap(t.gather);
-  wall_forces();
-  lap(t.walls);
+  finish_forces(true);
+  lap(t.finish);
   if (heat_) heat_conduction();
   lap(t.heat);
-  half_kick();
   state_.time += dt_;
   ++state_.step;
-  lap(t.integrate);
   check_state();
   lap(t.checks);
 }
@@ -399,31 +399,30 @@ void Engine::profiled_step() {
 void Engine::compute_forces() {
   pair_forces();
   bond_forces();
-  gather_forces();
-  wall_forces();
+  finish_forces(false);
 }
 
+// The first half kick and the drift, and in the same pass the largest
+// displacement and radius growth since the last neighbour rebuild.
 void Engine::half_kick_and_drift() {
   ParticleArrays& p = state_.particles;
   const size_t n = p.size();
   const double h = 0.5 * dt_;
-#pragma omp parallel for schedule(static) if(n >= kParallelMinimum)
+  const bool have_reference = neighbors_.reference_positions().size() == n;
+  const Vec3* reference = neighbors_.reference_positions().data();
+  const double* reference_radius = neighbors_.reference_radii().data();
+  double max_d2 = 0.0, max_growth = 0.0;
+#pragma omp parallel for schedule(static) if(n >= kParallelMinimum) reduction(max : max_d2, max_growth)
   for (size_t k = 0; k < n; ++k) {
     p.velocity[k] += (h * p.inv_mass[k]) * p.force[k];
     p.angular_velocity[k] += (h * p.inv_inertia[k]) * p.torque[k];
     p.position[k] += dt_ * p.velocity[k];
+    if (have_reference) {
+      max_d2 = std::max(max_d2, norm2(p.position[k] - reference[k]));
+      max_growth = std::max(max_growth, p.radius[k] - reference_radius[k]);
+    }
   }
-}
-
-void Engine::half_kick() {
-  ParticleArrays& p = state_.particles;
-  const size_t n = p.size();
-  const double h = 0.5 * dt_;
-#pragma omp parallel for schedule(static) if(n >= kParallelMinimum)
-  for (size_t k = 0; k < n; ++k) {
-    p.velocity[k] += (h * p.inv_mass[k]) * p.force[k];
-    p.angular_velocity[k] += (h * p.inv_inertia[k]) * p.torque[k];
-  }
+  rebuild_due_ = !have_reference || neighbors_.exceeds_skin(max_d2, max_growth);
 }
 
 void Engine::move_walls() {
@@ -434,7 +433,8 @@ void Engine::move_walls() {
 }
 
 void Engine::update_neighbors() {
-  if (!neighbors_.needs_rebuild(state_.particles)) return;
+  if (!rebuild_due_) return;
+  rebuild_due_ = false;
   neighbors_.rebuild(state_, scenario_.box_x, scenario_.box_y);
   std::fill(wall_range_valid_.begin(), wall_range_valid_.end(), 0);
   refresh_bonds();
@@ -682,7 +682,10 @@ void Engine::bond_forces() {
   }
 }
 
-void Engine::gather_forces() {
+// The gather of particles [begin, end): pair and bond forces and torques
+// summed per particle in incidence order (fixed, so the sums do not depend on
+// the thread count).
+void Engine::gather_block(size_t begin, size_t end) {
   ParticleArrays& p = state_.particles;
   const PairArrays& pairs = state_.pairs;
   const BondArrays& bonds = state_.bonds;
@@ -694,9 +697,7 @@ void Engine::gather_forces() {
   Vec3* __restrict force = p.force.data();
   Vec3* __restrict torque = p.torque.data();
   const bool with_bonds = bonds.size() > 0;
-  const size_t n = p.size();
-#pragma omp parallel for schedule(static) if(n >= kParallelMinimum)
-  for (size_t k = 0; k < n; ++k) {
+  for (size_t k = begin; k < end; ++k) {
     Vec3 f, t;
     // Branch-free: the side of an entry is a coin toss for the branch
     // predictor. f - F is f + (-1) F exactly, so the sums are unchanged.
@@ -722,86 +723,57 @@ void Engine::gather_forces() {
   }
 }
 
-// Plane walls meet particles through the same law as a sphere of infinite
-// radius and mass: R* = r, m* = m. The wall's force is summed over fixed
-// blocks of particles in the same pass, then over the blocks in order, so it
-// does not depend on the thread count.
+// Plane wall w on particles [begin, end): the same law as a sphere of
+// infinite radius and mass, R* = r, m* = m. Returns the sum of the forces on
+// the particles.
 template <class Evaluate>
-void Engine::wall_loop(size_t w, Evaluate&& evaluate_law) {
+Vec3 Engine::wall_block(size_t w, size_t begin, size_t end, Evaluate& evaluate_law, double& max_ratio) {
   ParticleArrays& p = state_.particles;
-  const size_t n = p.size();
   const WallSpec& spec = scenario_.walls[w];
   WallState& wall = state_.walls[w];
   const double s = spec.normal_sign;
   const Vec3 normal{0.0, 0.0, -s};
   const Vec3 wall_velocity{0.0, 0.0, wall.velocity};
-  // Only the particles that can reach the wall (NeighborList::z_range), and
-  // those of the last step's range, which may hold a contact to release; all
-  // of them after a rebuild re-sorted the particles.
-  std::array<size_t, 2> range = s > 0 ? neighbors_.z_range(-INFINITY, wall.z, neighbors_.largest_radius())
-                                       : neighbors_.z_range(wall.z, INFINITY, neighbors_.largest_radius());
-  std::array<size_t, 2> visit{0, n};
-  if (wall_range_valid_[w]) visit = {std::min(range[0], wall_range_[w][0]), std::max(range[1], wall_range_[w][1])};
-  wall_range_[w] = range;
-  wall_range_valid_[w] = 1;
-  const size_t blocks = (n + kBlock - 1) / kBlock;
-  block_forces_.assign(blocks, Vec3{});
-  const size_t first_block = visit[0] / kBlock, end_block = (visit[1] + kBlock - 1) / kBlock;
-  double max_ratio = max_overlap_ratio_;
-#pragma omp parallel for schedule(static) if(visit[1] - visit[0] >= kParallelMinimum) reduction(max : max_ratio)
-  for (size_t b = first_block; b < end_block; ++b) {
-    Vec3 sum;
-    const size_t end = std::min(visit[1], (b + 1) * kBlock);
-    for (size_t k = std::max(visit[0], b * kBlock); k < end; ++k) {
-      const double r = p.radius[k];
-      const double overlap = r - s * (p.position[k].z - wall.z);
-      if (overlap <= 0.0) {
-        if (wall.touching[k]) {
-          wall.history[k] = ContactHistory{};
-          wall.force_on_particle[k] = Vec3{};
-          wall.touching[k] = 0;
-        }
-        continue;
+  Vec3 sum;
+  for (size_t k = begin; k < end; ++k) {
+    const double r = p.radius[k];
+    const double overlap = r - s * (p.position[k].z - wall.z);
+    if (overlap <= 0.0) {
+      if (wall.touching[k]) {
+        wall.history[k] = ContactHistory{};
+        wall.force_on_particle[k] = Vec3{};
+        wall.touching[k] = 0;
       }
-      ContactKinematics c;
-      c.normal = normal;
-      c.overlap = overlap;
-      c.arm_i = r - 0.5 * overlap;
-      c.arm_j = 0.0;
-      c.velocity = wall_velocity - (p.velocity[k] + cross(p.angular_velocity[k], c.arm_i * normal));
-      c.spin = p.angular_velocity[k];
-      c.R_star = r;
-      c.m_star = 1.0 / p.inv_mass[k];
-      c.dt = dt_;
-      const ContactForce f = evaluate_law(c, law_index(p.material[k], spec.material), wall.history[k]);
-      p.force[k] += f.force_on_i;
-      p.torque[k] += f.torque_on_i;
-      wall.force_on_particle[k] = f.force_on_i;
-      wall.touching[k] = 1;
-      sum += f.force_on_i;
-      max_ratio = std::max(max_ratio, overlap / r);
+      continue;
     }
-    block_forces_[b] = sum;
+    ContactKinematics c;
+    c.normal = normal;
+    c.overlap = overlap;
+    c.arm_i = r - 0.5 * overlap;
+    c.arm_j = 0.0;
+    c.velocity = wall_velocity - (p.velocity[k] + cross(p.angular_velocity[k], c.arm_i * normal));
+    c.spin = p.angular_velocity[k];
+    c.R_star = r;
+    c.m_star = 1.0 / p.inv_mass[k];
+    c.dt = dt_;
+    const ContactForce f = evaluate_law(c, law_index(p.material[k], spec.material), wall.history[k]);
+    p.force[k] += f.force_on_i;
+    p.torque[k] += f.torque_on_i;
+    wall.force_on_particle[k] = f.force_on_i;
+    wall.touching[k] = 1;
+    sum += f.force_on_i;
+    max_ratio = std::max(max_ratio, overlap / r);
   }
-  max_overlap_ratio_ = max_ratio;
-  wall.force = -sum_in_order(block_forces_);
+  return sum;
 }
 
-void Engine::wall_forces() {
-  auto law = [this](const ContactKinematics& c, size_t index, ContactHistory& h) {
-    return law_kind_[index] == LawKind::eepa ? evaluate(c, eepa_[index], h) : evaluate(c, hertz_mindlin_[index], h);
-  };
-  for (size_t w = 0; w < scenario_.walls.size(); ++w) wall_loop(w, law);
-  for (size_t t = 0; t < scenario_.tools.size(); ++t) tool_loop(t, law);
-}
-
-// The punch and the roll (geometry/tools.h): closest-point contacts, the
-// tool's surface velocity at the contact point, R* = r (the tool is much
-// larger than a particle; at the punch's rim this is an approximation).
+// The punch and the roll (geometry/tools.h) on particles [begin, end):
+// closest-point contacts, the tool's surface velocity at the contact point,
+// R* = r (the tool is much larger than a particle; at the punch's rim this is
+// an approximation). Returns the sum of the forces on the particles.
 template <class Evaluate>
-void Engine::tool_loop(size_t t, Evaluate&& evaluate_law) {
+Vec3 Engine::tool_block(size_t t, size_t begin, size_t end, Evaluate& evaluate_law, double& max_ratio) {
   ParticleArrays& p = state_.particles;
-  const size_t n = p.size();
   const ToolSpec& spec = scenario_.tools[t];
   WallState& motion = state_.tools[t];
   const bool roll = spec.kind == ToolSpec::Kind::roll;
@@ -809,14 +781,8 @@ void Engine::tool_loop(size_t t, Evaluate&& evaluate_law) {
   tool.x = roll ? motion.z : spec.axis_x;
   tool.z = roll ? spec.z : motion.z;
   const double lx = scenario_.box_x, ly = scenario_.box_y;
-  const size_t blocks = (n + kBlock - 1) / kBlock;
-  block_forces_.resize(blocks);
-  double max_ratio = max_overlap_ratio_;
-#pragma omp parallel for schedule(static) if(n >= kParallelMinimum) reduction(max : max_ratio)
-  for (size_t b = 0; b < blocks; ++b) {
-   Vec3 sum;
-   const size_t end = std::min(n, (b + 1) * kBlock);
-   for (size_t k = b * kBlock; k < end; ++k) {
+  Vec3 sum;
+  for (size_t k = begin; k < end; ++k) {
     const Vec3& x = p.position[k];
     const double r = p.radius[k];
     // The punch is centred in the cell and narrower than it, so particles
@@ -867,11 +833,68 @@ void Engine::tool_loop(size_t t, Evaluate&& evaluate_law) {
     motion.touching[k] = 1;
     sum += f.force_on_i;
     max_ratio = std::max(max_ratio, tc.overlap / r);
-   }
-   block_forces_[b] = sum;
+  }
+  return sum;
+}
+
+// The end of the force pass in one parallel loop over fixed blocks of
+// particles: the gather, the walls and the tools, and (when `kick`) the
+// second half kick and the finite check. Walls and tools sum their force per
+// block and then over the blocks in order, so the totals do not depend on the
+// thread count; per particle the order is gather, walls, tools as before.
+// One parallel region instead of five: on two cores every region's fork and
+// join is a synchronisation that a busy machine makes expensive.
+void Engine::finish_forces(bool kick) {
+  ParticleArrays& p = state_.particles;
+  const size_t n = p.size();
+  const size_t n_walls = scenario_.walls.size(), n_tools = scenario_.tools.size();
+  // Walls visit only the particles that can reach them (NeighborList::z_range)
+  // and those of the last step's range, which may hold a contact to release;
+  // all of them after a rebuild re-sorted the particles.
+  for (size_t w = 0; w < n_walls; ++w) {
+    const double z = state_.walls[w].z, reach = neighbors_.largest_radius();
+    const std::array<size_t, 2> range = scenario_.walls[w].normal_sign > 0 ? neighbors_.z_range(-INFINITY, z, reach)
+                                                                          : neighbors_.z_range(z, INFINITY, reach);
+    wall_visit_[w] = wall_range_valid_[w] ? std::array<size_t, 2>{std::min(range[0], wall_range_[w][0]),
+                                                                  std::max(range[1], wall_range_[w][1])}
+                                          : std::array<size_t, 2>{0, n};
+    wall_range_[w] = range;
+    wall_range_valid_[w] = 1;
+  }
+  const size_t blocks = (n + kBlock - 1) / kBlock;
+  block_forces_.assign((n_walls + n_tools) * blocks, Vec3{});
+  auto law = [this](const ContactKinematics& c, size_t index, ContactHistory& h) {
+    return law_kind_[index] == LawKind::eepa ? evaluate(c, eepa_[index], h) : evaluate(c, hertz_mindlin_[index], h);
+  };
+  const double h = 0.5 * dt_;
+  double max_ratio = max_overlap_ratio_;
+  bool finite = true;
+#pragma omp parallel for schedule(static) if(n >= kParallelMinimum) reduction(max : max_ratio) reduction(&& : finite)
+  for (size_t b = 0; b < blocks; ++b) {
+    const size_t begin = b * kBlock, end = std::min(n, begin + kBlock);
+    gather_block(begin, end);
+    for (size_t w = 0; w < n_walls; ++w) {
+      const size_t lo = std::max(begin, wall_visit_[w][0]), hi = std::min(end, wall_visit_[w][1]);
+      if (lo < hi) block_forces_[w * blocks + b] = wall_block(w, lo, hi, law, max_ratio);
+    }
+    for (size_t t = 0; t < n_tools; ++t)
+      block_forces_[(n_walls + t) * blocks + b] = tool_block(t, begin, end, law, max_ratio);
+    if (!kick) continue;
+    for (size_t k = begin; k < end; ++k) {
+      p.velocity[k] += (h * p.inv_mass[k]) * p.force[k];
+      p.angular_velocity[k] += (h * p.inv_inertia[k]) * p.torque[k];
+      const Vec3& x = p.position[k];
+      const Vec3& v = p.velocity[k];
+      finite = finite && std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
+    }
   }
   max_overlap_ratio_ = max_ratio;
-  motion.force = -sum_in_order(block_forces_);
+  state_finite_ = finite;
+  for (size_t g = 0; g < n_walls + n_tools; ++g) {
+    Vec3 total;
+    for (size_t b = 0; b < blocks; ++b) total += block_forces_[g * blocks + b];
+    (g < n_walls ? state_.walls[g] : state_.tools[g - n_walls]).force = -total;
+  }
 }
 
 // Heat conduction through contacts, bonds and walls: explicit in time,
@@ -935,16 +958,7 @@ void Engine::heat_conduction() {
 }
 
 void Engine::check_state() const {
-  const ParticleArrays& p = state_.particles;
-  const size_t n = p.size();
-  bool finite = true;
-#pragma omp parallel for schedule(static) if(n >= kParallelMinimum) reduction(&& : finite)
-  for (size_t k = 0; k < n; ++k) {
-    const Vec3& x = p.position[k];
-    const Vec3& v = p.velocity[k];
-    finite = finite && std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
-  }
-  if (!finite) {
+  if (!state_finite_) {
     std::ostringstream s;
     s << "the state became NaN or infinite at step " << state_.step << " (t = " << state_.time
       << " s); the time step " << dt_ << " s may be too large";

@@ -58,7 +58,8 @@ class Engine {
   // Wall-clock seconds spent in each stage of step(), summed while
   // profiling is on (caldem bench; a clock read per stage, ~0.1 us a step).
   struct StageSeconds {
-    double integrate = 0, neighbors = 0, pairs = 0, bonds = 0, gather = 0, walls = 0, heat = 0, checks = 0;
+    // finish: the gather of pair and bond forces, walls and tools, second half kick.
+    double integrate = 0, neighbors = 0, pairs = 0, bonds = 0, finish = 0, heat = 0, checks = 0;
   };
   void set_profiling(bool on) { profiling_ = on; }
   const StageSeconds& stage_seconds() const { return stage_seconds_; }
@@ -92,7 +93,10 @@ class Engine {
   std::vector<uint8_t> touch_flags_;        // pair_loop's overlap test, this step
   std::vector<Vec3> block_forces_;
   std::vector<std::array<size_t, 2>> wall_range_;  // particles visited by each wall's loop last step
-  std::vector<uint8_t> wall_range_valid_;          // 0 after a rebuild re-sorted them  // wall and tool force per fixed block of particles  // pair_loop's lists of touching pairs
+  std::vector<uint8_t> wall_range_valid_;          // 0 after a rebuild re-sorted them
+  std::vector<std::array<size_t, 2>> wall_visit_;  // this step's
+  bool state_finite_ = true;                       // positions and velocities after the last step
+  bool rebuild_due_ = false;                       // set by the drift  // wall and tool force per fixed block of particles  // pair_loop's lists of touching pairs
   std::vector<uint32_t> index_of_id_;
   std::vector<uint32_t> bond_start_, bond_incidence_, bond_fill_;
   double max_overlap_ratio_ = 0.0;  // largest overlap / smaller radius of the last force pass
@@ -112,9 +116,11 @@ class Engine {
   template <class Evaluate>
   double pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate_law);
   template <class Evaluate>
-  void wall_loop(size_t w, Evaluate&& evaluate_law);
+  Vec3 wall_block(size_t w, size_t begin, size_t end, Evaluate& evaluate_law, double& max_ratio);
   template <class Evaluate>
-  void tool_loop(size_t t, Evaluate&& evaluate_law);
+  Vec3 tool_block(size_t t, size_t begin, size_t end, Evaluate& evaluate_law, double& max_ratio);
+  void gather_block(size_t begin, size_t end);
+  void finish_forces(bool kick);
 
   void profiled_step();
   void half_kick_and_drift();
@@ -123,10 +129,7 @@ class Engine {
   void refresh_bonds();
   void pair_forces();
   void bond_forces();
-  void wall_forces();
-  void gather_forces();
   void heat_conduction();
-  void half_kick();
   void check_state() const;
   void compute_forces();
 };

@@ -17,7 +17,7 @@ bool NeighborList::needs_rebuild(const ParticleArrays& p) const {
     max_d2 = std::max(max_d2, norm2(p.position[k] - reference_position_[k]));
     max_growth = std::max(max_growth, p.radius[k] - reference_radius_[k]);
   }
-  return std::sqrt(max_d2) + max_growth > 0.5 * skin_;
+  return exceeds_skin(max_d2, max_growth);
 }
 
 void NeighborList::save_contacts(const State& state) {

@@ -22,6 +22,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -36,6 +37,11 @@ class NeighborList {
 
   // True when a rebuild is due. Cheap: one pass over positions and radii.
   bool needs_rebuild(const ParticleArrays& p) const;
+  // The same from the largest squared displacement and radius growth since
+  // the last rebuild (the engine measures them while it moves the particles).
+  bool exceeds_skin(double max_d2, double max_growth) const { return std::sqrt(max_d2) + max_growth > 0.5 * skin_; }
+  const std::vector<Vec3>& reference_positions() const { return reference_position_; }
+  const std::vector<double>& reference_radii() const { return reference_radius_; }
 
   // Wraps positions, sorts particles by cell, rebuilds the pair list and carries
   // the history of pairs in contact. Builds the per-particle incidence lists.
