@@ -50,6 +50,11 @@ add_test(NAME e2e.run_failed COMMAND ${CMAKE_COMMAND}
   -DSCENARIO=${CMAKE_SOURCE_DIR}/resources/scenarios/default.yaml
   -P ${CMAKE_CURRENT_SOURCE_DIR}/app/run_failed.cmake)
 set_tests_properties(e2e.run_failed PROPERTIES LABELS "e2e;slow" ENVIRONMENT "${CALDEM_TEST_ENV}")
+# Regression: a short run reproduces its stored final state bit for bit on 1 and 2 threads.
+add_test(NAME e2e.regression_hertz COMMAND ${CMAKE_COMMAND}
+  -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_regression -DCASE=regression_hertz
+  -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data -P ${CMAKE_CURRENT_SOURCE_DIR}/app/regression.cmake)
+set_tests_properties(e2e.regression_hertz PROPERTIES LABELS "e2e" ENVIRONMENT "${CALDEM_TEST_ENV}")
 # The gimenez2018 C1 electrode from its recipe (docs/validation.md, "Electrode generation").
 add_test(NAME e2e.generate_gimenez2018_c1 COMMAND caldem generate
   ${CMAKE_SOURCE_DIR}/resources/scenarios/gimenez2018_c1.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/e2e_generate_c1)

@@ -11,6 +11,12 @@ std::string csv_number(double v) {
   return buf;
 }
 
+std::string csv_exact_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v + 0.0);
+  return buf;
+}
+
 std::string csv_table(const std::vector<std::string>& columns, const std::vector<std::vector<double>>& rows) {
   std::ostringstream out;
   for (size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c];

@@ -8,6 +8,8 @@
 namespace caldem {
 
 std::string csv_number(double v);
+// All 17 significant digits: the value reads back bit for bit (particles_final.csv).
+std::string csv_exact_number(double v);
 std::string csv_table(const std::vector<std::string>& columns, const std::vector<std::vector<double>>& rows);
 
 }  // namespace caldem

@@ -62,7 +62,9 @@ std::string TimeSeries::csv() const { return csv_table(columns_, rows_); }
 std::string particles_csv(const Engine& engine) {
   const Scenario& s = engine.scenario();
   const ParticleArrays& p = engine.state().particles;
-  // Rows by id, so the file does not depend on the internal cell order.
+  // Rows by id, so the file does not depend on the internal cell order; all
+  // digits, so that a run restarted from it (or compared with it) is exact.
+  const auto& number = csv_exact_number;
   std::vector<size_t> by_id(p.size());
   for (size_t k = 0; k < p.size(); ++k) by_id[p.id[k]] = k;
   std::ostringstream out;
