@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# caldem against LAMMPS on the peer calendering case of ../shared/peers, in
+# turns, on the same packing files, and the ratio of the medians.
+#
+#   bash bench/peer_bench.sh                 # N = 10^4 and 10^5, 1 and 2 cores, 3 repetitions
+#   NS="10000" REPS=5 bash bench/peer_bench.sh
+#
+# Each repetition runs, one after the other: caldem on 1 and 2 threads
+# (`caldem bench`), LAMMPS gran/hertz/history (its fastest granular kernel)
+# on 1 rank and on 2 ranks (`mpirun -np 2`: Debian's LAMMPS has no OpenMP),
+# so slow phases of a noisy machine hit both codes alike. The dense stage's
+# particle-steps per second are compared (../shared/peers/RESULTS.md).
+# Installs lammps and openmpi-bin (Debian, --no-install-recommends) if missing.
+# Raw logs in ${OUT:-bench/results}/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+peers="${CALDEM_PEERS:-../shared/peers}"
+NS=${NS:-"10000 100000"}
+REPS=${REPS:-3}
+OUT=${OUT:-bench/results}
+CALDEM=${CALDEM:-build/app/caldem}
+
+need=()
+command -v lmp > /dev/null 2>&1 || need+=(lammps)
+command -v mpirun > /dev/null 2>&1 || need+=(openmpi-bin)
+if [ ${#need[@]} -gt 0 ]; then
+  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${need[@]}"
+fi
+[ -x "$CALDEM" ] || { echo "peer_bench: $CALDEM is missing; run scripts/build.sh first" >&2; exit 1; }
+NS="$NS" bash bench/make_packings.sh > /dev/null
+mkdir -p "$OUT"
+data_dir=$(cd bench/data && pwd)
+out_dir=$(cd "$OUT" && pwd)
+peers_dir=$(cd "$peers" && pwd)
+
+# The calibrated gran/hertz/history constants of the peers (calib_hertzhist.py, RESULTS.md).
+KN=7.326007e+08 KT=9.049774e+08 GN=3.802013e+13 GT=1.901006e+13
+
+run_lammps() {  # n ranks rep
+  local n=$1 np=$2 rep=$3 log
+  log="$out_dir/lmp_hertzhist_n${n}_np${np}_r${rep}.log"
+  local -a pre=()
+  [ "$np" = 2 ] && pre=(mpirun --allow-run-as-root --bind-to core -np 2)
+  (cd "$data_dir" && OMP_NUM_THREADS=1 "${pre[@]}" lmp -in "$peers_dir/in.calender.lmp" \
+     -var data "data.n$n" -var model hertzhist -var s2 $((120000000 / n)) \
+     -var kn $KN -var kt $KT -var gn $GN -var gt $GT -log "$log" -screen none)
+  # The second 'Loop time' line is the dense stage.
+  awk -v n="$n" '/^Loop time/ {k++; if (k == 2) printf "%.4g\n", n * $9 / $4}' "$log"
+}
+
+run_caldem() {  # n threads rep
+  local n=$1 t=$2 rep=$3 log
+  log="$out_dir/caldem_n${n}_t${t}_r${rep}.log"
+  "$CALDEM" bench --n "$n" --threads "$t" --data "$data_dir" > "$log" 2>&1
+  awk -v n="$n" '$1 == n {print $11}' "$log"
+}
+
+median() { sort -g | awk '{a[NR] = $1} END {if (NR % 2) print a[(NR + 1) / 2]; else print (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
+
+echo "peer benchmark, dense stage, particle-steps/s; $(date -u +%F) on $(lscpu | sed -n 's/^Model name: *//p') ($(nproc) cores)"
+for n in $NS; do
+  declare -A got=()
+  for rep in $(seq 1 "$REPS"); do
+    for c in 1 2; do
+      rc=$(run_caldem "$n" "$c" "$rep"); got[caldem_$c]+="$rc "
+      rl=$(run_lammps "$n" "$c" "$rep"); got[lammps_$c]+="$rl "
+      echo "  N = $n rep $rep cores $c: caldem $rc  lammps $rl"
+    done
+  done
+  for c in 1 2; do
+    mc=$(echo "${got[caldem_$c]}" | tr ' ' '\n' | grep . | median)
+    ml=$(echo "${got[lammps_$c]}" | tr ' ' '\n' | grep . | median)
+    printf "N = %-7s cores = %s  caldem median %.3g (%s)  lammps median %.3g (%s)  ratio %.2f\n" "$n" "$c" "$mc" \
+      "$(echo ${got[caldem_$c]})" "$ml" "$(echo ${got[lammps_$c]})" "$(awk -v a="$mc" -v b="$ml" 'BEGIN {print a / b}')"
+  done
+  unset got
+done
