@@ -11,6 +11,7 @@
 //   --publish-hz HZ     snapshots per second from the engine while running (default 15)
 //   --chains            show the force chains
 //   --color-by NAME     phase, radius, displacement, velocity, contact_force, ...
+//   --tab NAME          the editor tab in front: Recipe, Contacts, Process or Output
 #include <cstdio>
 #include <cstdlib>
 #include <unistd.h>
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
   QApplication::setApplicationName("caldem-gui");
   QApplication::setApplicationVersion(CALDEM_VERSION);
 
-  QString scenario, screenshot, color_by;
+  QString scenario, screenshot, color_by, tab;
   bool start = false, chains = false, quit_when_done = false;
   double after = 5.0, measure = 0.0, view_budget = -1.0, publish_hz = -1.0;
   int width = 1600, height = 1000;
@@ -69,12 +70,13 @@ int main(int argc, char** argv) {
     else if (a == "--after") after = next().toDouble();
     else if (a == "--measure") measure = next().toDouble();
     else if (a == "--color-by") color_by = next();
+    else if (a == "--tab") tab = next();
     else if (a == "--size") {
       const QStringList wh = next().split('x');
       if (wh.size() == 2) width = wh[0].toInt(), height = wh[1].toInt();
     } else if (a == "-h" || a == "--help") {
       std::puts("caldem-gui [SCENARIO] [--run] [--size WxH] [--screenshot FILE --after S] [--measure S]\n"
-                "           [--chains] [--color-by NAME]");
+                "           [--chains] [--color-by NAME] [--tab Recipe|Contacts|Process|Output]");
       return 0;
     } else if (a.startsWith("-")) {
       std::fprintf(stderr, "caldem-gui: unknown option %s\n", qPrintable(a));
@@ -91,6 +93,7 @@ int main(int argc, char** argv) {
   if (!color_by.isEmpty())
     for (QComboBox* c : window.findChildren<QComboBox*>())
       if (c->findText(color_by) >= 0 && c->findText("phase") >= 0) c->setCurrentText(color_by);
+  if (!tab.isEmpty()) window.show_editor(tab);
   if (view_budget > 0) window.view()->set_frame_budget(view_budget);
   if (publish_hz > 0) window.set_publish_hz(publish_hz);
   QElapsedTimer run_clock;

@@ -39,6 +39,7 @@ add_library(caldem_core STATIC
   neighbor/neighbor_list.cpp
   process/analysis.cpp
   process/process.cpp
+  process/process_registry.cpp
   run/prepare.cpp
   run/runner.cpp
   run/outputs.cpp

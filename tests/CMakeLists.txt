@@ -17,6 +17,7 @@ add_executable(core_tests
   core/engine/wall_motion_test.cpp
   core/io/units_test.cpp
   core/process/process_test.cpp
+  core/process/process_registry_test.cpp
   core/io/scenario_errors_test.cpp
   core/analysis/porosity_test.cpp
   core/analysis/thickness_test.cpp
@@ -98,7 +99,13 @@ if(TARGET caldem_widgets)
       ContactEditSavesExactlyThatKey OpenedAndSavedUnchangedIsTheSameScenario BadValueShowsItsValidationMessage
       RunPauseAndStepCountStepsAndPlot ViewRendersANonBlankFrame MalformedFileShowsTheLoaderMessageAndChangesNothing
       ParameterChangedWhileRunningReachesTheEngineAndIsMarked RunToTheEndWritesTheFilesOfCaldemRun
-      RecipeImpliesAParticleCountAsTheUserTypes ProcessEditorIsBuiltFromStageDescriptions)
+      RecipeImpliesAParticleCountAsTheUserTypes ProcessEditorIsBuiltFromStageDescriptions
+      EveryValueOfTheExamplesIsEditedInPlace EveryEntryOfTheExamplesIsRemovedInPlace
+      ProcessParameterEditChangesOnlyThatValueInTheFile BadProcessValueShowsItsMessageAndWritesNothing
+      CompactionStagesAreATableOfKindAndValue ChoosingAProcessWritesItsSectionAndNoneTakesItOut
+      GenerateCanBeCancelledAndLeavesTheScenarioAsItWas GenerateOnASmallRecipeSetsTheParticleCount
+      ContactPresetFillsTheModelAndItsParameters ContactPairsAreAddedAndRemovedInTheFile
+      PhasesAreAddedAndRemovedInTheFile)
     add_test(NAME gui.${gui_case}
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/widgets/xvfb_run.sh $<TARGET_FILE:widgets_tests> ${gui_case})
     set_tests_properties(gui.${gui_case} PROPERTIES LABELS "gui" TIMEOUT 180

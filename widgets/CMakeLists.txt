@@ -3,10 +3,11 @@
 # OpenGL through Qt: never with the OSMesa link order of the headless programs.
 set(CMAKE_AUTOMOC ON)
 add_library(caldem_widgets STATIC
+  yaml_splice.cpp
   scenario_document.cpp
   param_form.cpp
   contact_editor.cpp
-  process_descriptors.cpp
+  contact_presets.cpp
   process_editor.cpp
   recipe_editor.cpp
   vtk_view.cpp

@@ -2,7 +2,9 @@
 
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QHBoxLayout>
 #include <QLabel>
+#include <QPushButton>
 #include <QVBoxLayout>
 
 namespace caldem::widgets {
@@ -36,15 +38,58 @@ std::vector<std::pair<int, int>> entry_pairs(const YAML::Node& contacts, size_t 
 
 }  // namespace
 
+void ContactEditor::show_problem(const QString& problem) {
+  if (!problem_) return;
+  problem_->setText(problem);
+  problem_->setVisible(!problem.isEmpty());
+}
+
+QWidget* ContactEditor::add_row(const Scenario& scenario) {
+  auto* row = new QWidget(this);
+  auto* h = new QHBoxLayout(row);
+  h->setContentsMargins(0, 0, 0, 0);
+  new_a_ = new QComboBox(row);
+  new_b_ = new QComboBox(row);
+  for (QComboBox* c : {new_a_, new_b_}) {
+    c->addItem("*");
+    for (const Material& m : scenario.materials) c->addItem(QString::fromStdString(m.name));
+    c->setToolTip("a material, or * for every pair no other entry names");
+  }
+  new_a_->setObjectName("new_pair_a");
+  new_b_->setObjectName("new_pair_b");
+  add_ = new QPushButton("Add pair", row);
+  add_->setObjectName("add_contact_pair");
+  add_->setToolTip("a new entry for this pair of materials (hertz_mindlin at its defaults)");
+  h->addWidget(new QLabel("new entry", row));
+  h->addWidget(new_a_, 1);
+  h->addWidget(new QLabel("\u2013", row));
+  h->addWidget(new_b_, 1);
+  h->addWidget(add_);
+  connect(add_, &QPushButton::clicked, this, [this] { emit entry_added(new_a_->currentText(), new_b_->currentText()); });
+  return row;
+}
+
 void ContactEditor::build(const ScenarioDocument& doc, const Scenario& scenario) {
+  // The old boxes leave the tree now (one of them may be emitting the signal
+  // that asked for this build) and are deleted once it has returned.
   while (QLayoutItem* item = layout_->takeAt(0)) {
-    if (item->widget()) item->widget()->deleteLater();
+    if (QWidget* w = item->widget()) {
+      w->hide();
+      w->setParent(nullptr);
+      w->deleteLater();
+    }
     delete item;
   }
   boxes_.clear();
+  problem_ = new QLabel(this);
+  problem_->setObjectName("contact_problem");
+  problem_->setStyleSheet("color: #b00020;");
+  problem_->setWordWrap(true);
+  problem_->hide();
+  layout_->addWidget(problem_);
   const YAML::Node contacts = doc.root()["contacts"];
-  if (!contacts || !contacts.IsSequence()) return;
-  for (size_t k = 0; k < contacts.size(); ++k) {
+  const size_t entries = contacts && contacts.IsSequence() ? contacts.size() : 0;
+  for (size_t k = 0; k < entries; ++k) {
     Box box;
     box.pairs = entry_pairs(contacts, k, scenario);
     const YAML::Node between = contacts[k]["between"];
@@ -55,6 +100,22 @@ void ContactEditor::build(const ScenarioDocument& doc, const Scenario& scenario)
     group->setObjectName(QString("contact_%1").arg(k));
     auto* v = new QVBoxLayout(group);
     auto* head = new QFormLayout();
+    auto* preset_row = new QHBoxLayout();
+    box.preset = new QComboBox(group);
+    box.preset->setObjectName(QString("contact_preset_%1").arg(k));
+    box.preset->addItem("fill from an example...");
+    for (const ContactPreset& p : presets_) {
+      box.preset->addItem(QString::fromStdString(p.label()));
+      box.preset->setItemData(box.preset->count() - 1, QString::fromStdString(p.description()), Qt::ToolTipRole);
+    }
+    box.preset->setToolTip("the model and parameters of a contact entry of an example scenario");
+    box.preset->setEnabled(!presets_.empty());
+    box.remove = new QPushButton("Remove", group);
+    box.remove->setObjectName(QString("remove_contact_%1").arg(k));
+    box.remove->setToolTip("remove this entry (its pairs then need another one, e.g. the * default)");
+    preset_row->addWidget(box.preset, 1);
+    preset_row->addWidget(box.remove);
+    head->addRow("preset", preset_row);
     box.model = new QComboBox(group);
     box.model->setObjectName(QString("contact_model_%1").arg(k));
     for (const ContactModelDesc& m : contact_models()) {
@@ -106,10 +167,15 @@ void ContactEditor::build(const ScenarioDocument& doc, const Scenario& scenario)
       bond_params->build(d ? d->params : std::vector<ParamDesc>{}, {});
       emit bond_model_changed(entry, d ? m : QString());
     });
+    connect(box.preset, &QComboBox::currentIndexChanged, this, [this, entry](int index) {
+      if (index > 0) emit preset_chosen(entry, index - 1);
+    });
+    connect(box.remove, &QPushButton::clicked, this, [this, entry] { emit entry_removed(entry); });
     box.frame = group;
     layout_->addWidget(group);
     boxes_.push_back(box);
   }
+  layout_->addWidget(add_row(scenario));
   layout_->addStretch(1);
 }
 

@@ -1,6 +1,7 @@
 #include "widgets/main_window.h"
 
 #include <filesystem>
+#include <set>
 
 #include <QAction>
 #include <QApplication>
@@ -26,13 +27,12 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
-#include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
 #include <QVBoxLayout>
 
-#include "core/generate/electrode_builder.h"
 #include "core/io/yaml_reader.h"
+#include "core/run/prepare.h"
 #include "widgets/contact_editor.h"
 #include "widgets/engine_worker.h"
 #include "widgets/live_plots.h"
@@ -56,7 +56,44 @@ QScrollArea* scrolled(QWidget* w) {
   return area;
 }
 
-QString si_text(double v, const char* unit, double scale) { return QString("%1 %2").arg(v / scale, 0, 'g', 4).arg(unit); }
+// A new particle phase of mass fraction 0: a name no phase has, and a
+// material no other phase uses when there is one (else the first phase's).
+YAML::Node new_phase_node(const ScenarioDocument& doc, const Scenario& s) {
+  const YamlPath list{std::string("electrode"), std::string("phases")};
+  const size_t n = doc.sequence_size(list);
+  std::set<std::string> names, materials;
+  for (size_t k = 0; k < n; ++k) {
+    YamlPath p = list;
+    p.push_back(static_cast<int>(k));
+    p.push_back(std::string("name"));
+    names.insert(doc.scalar(p));
+    p.back() = std::string("material");
+    if (doc.has(p)) materials.insert(doc.scalar(p));
+  }
+  std::string name = "phase" + std::to_string(n + 1);
+  for (int k = 2; names.count(name); ++k) name = "phase" + std::to_string(n + k);
+  std::string material = materials.empty() ? std::string() : *materials.begin();
+  std::set<int> walls;
+  for (const WallSpec& w : s.walls) walls.insert(w.material);
+  for (size_t m = 0; m < s.materials.size(); ++m)
+    if (!materials.count(s.materials[m].name) && !walls.count(static_cast<int>(m))) {
+      material = s.materials[m].name;
+      break;
+    }
+  if (material.empty() && !s.materials.empty()) material = s.materials.front().name;
+  YAML::Node size(YAML::NodeType::Map);
+  size.SetStyle(YAML::EmitterStyle::Flow);
+  size["x10"] = "5 um";
+  size["x50"] = "10 um";
+  size["x90"] = "20 um";
+  size["classes"] = "5";
+  YAML::Node phase(YAML::NodeType::Map);
+  phase["name"] = name;
+  phase["material"] = material;
+  phase["mass_fraction"] = "0";
+  phase["size"] = size;
+  return phase;
+}
 
 }  // namespace
 
@@ -110,6 +147,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 MainWindow::~MainWindow() {
+  if (cancel_generation_) cancel_generation_->store(true);
+  for (const QPointer<QThread>& t : generate_threads_)  // they post to this window: they end first
+    if (t) t->wait();
   worker_->request_pause();
   worker_thread_.quit();
   worker_thread_.wait();
@@ -195,6 +235,9 @@ QWidget* MainWindow::build_editors() {
   recipe_ = new RecipeEditor();
   contacts_ = new ContactEditor();
   process_ = new ProcessEditor();
+  std::vector<std::string> examples;
+  for (const QString& f : example_files()) examples.push_back(f.toStdString());
+  contacts_->set_presets(contact_presets(examples));
   tabs_->addTab(scrolled(recipe_), "Recipe");
   tabs_->addTab(scrolled(contacts_), "Contacts");
   tabs_->addTab(scrolled(process_), "Process");
@@ -203,11 +246,19 @@ QWidget* MainWindow::build_editors() {
   connect(recipe_, &RecipeEditor::scalar_edited, this,
           [this](const YamlPath& p, const QString& t) { edit_scalar(p, t, true); });
   connect(recipe_, &RecipeEditor::generate_requested, this, &MainWindow::generate);
-  connect(recipe_, &RecipeEditor::cancel_requested, this, [this] {
-    generation_cancelled_ = true;
-    recipe_->set_generating(false, "cancelled");
-    show_message("generation cancelled: the build finishes in the background and its result is discarded");
+  connect(recipe_, &RecipeEditor::phase_added, this, [this] {
+    const YamlPath list{std::string("electrode"), std::string("phases")};
+    const int n = static_cast<int>(doc_.sequence_size(list));
+    YamlPath at = list;
+    at.push_back(n);
+    doc_.set_node(at, new_phase_node(doc_, *scenario_));
+    recipe_restructured("phase added (mass fraction 0)");
   });
+  connect(recipe_, &RecipeEditor::phase_removed, this, [this](int phase) {
+    doc_.remove({std::string("electrode"), std::string("phases"), phase});
+    recipe_restructured(QString("phase %1 removed").arg(phase + 1));
+  });
+  connect(recipe_, &RecipeEditor::cancel_requested, this, &MainWindow::cancel_generation);
   connect(contacts_, &ContactEditor::param_edited, this, [this](int entry, const QString& key, const QString& text) {
     edit_scalar({std::string("contacts"), entry, key.toStdString()}, text, false);
     contact_changed(entry, key);
@@ -246,29 +297,67 @@ QWidget* MainWindow::build_editors() {
     refresh_title();
     contact_changed(entry, model.isEmpty() ? QString("no bonds") : "bond " + model);
   });
+  connect(contacts_, &ContactEditor::preset_chosen, this, [this](int entry, int preset) {
+    apply_contact_preset(entry, contacts_->presets().at(preset));
+  });
+  connect(contacts_, &ContactEditor::entry_removed, this, [this](int entry) {
+    doc_.remove({std::string("contacts"), entry});
+    contacts_restructured(QString("contact entry %1 removed").arg(entry));
+  });
+  connect(contacts_, &ContactEditor::entry_added, this, [this](const QString& a, const QString& b) {
+    YAML::Node between(YAML::NodeType::Sequence);
+    between.SetStyle(YAML::EmitterStyle::Flow);
+    between.push_back(a.toStdString());
+    between.push_back(b.toStdString());
+    YAML::Node entry(YAML::NodeType::Map);
+    entry["between"] = between;
+    entry["model"] = contact_models().front().name;
+    const int n = static_cast<int>(doc_.sequence_size({std::string("contacts")}));
+    doc_.set_node({std::string("contacts"), n}, entry);
+    contacts_restructured(QString("contact entry %1 - %2 added").arg(a, b));
+  });
+
+  // A change of the process's structure (its kind, a stage added or removed):
+  // the editor is rebuilt from the document, valid or not, with the loader's verdict.
   auto restructure = [this] {
     refresh_title();
+    QString problem;
     try {
       scenario_ = doc_.resolve();
-      QTimer::singleShot(0, this, [this] { process_->build(doc_, *scenario_); });
       show_message("process changed: it applies at the next Reset");
     } catch (const std::exception& e) {
-      show_message(e.what(), true);
+      problem = e.what();
+      show_message(problem, true);
     }
+    process_->build(doc_, *scenario_);
+    process_->show_problem(problem);
   };
   connect(process_, &ProcessEditor::scalar_edited, this, [this](const YamlPath& p, const QString& t) {
-    edit_scalar(p, t, true);
-    show_message("process changed: it applies at the next Reset");
+    const QString problem = edit_scalar(p, t, true);
+    process_->show_problem(problem);
+    if (problem.isEmpty())
+      show_message(QString("%1 = %2: it applies at the next Reset").arg(QString::fromStdString(path_text(p)), t));
   });
   connect(process_, &ProcessEditor::node_replaced, this, [this, restructure](const YamlPath& p, const YAML::Node& n) {
     doc_.set_node(p, n);
     restructure();
   });
-  connect(process_, &ProcessEditor::stage_removed, this, [this, restructure](const YamlPath& p) {
+  connect(process_, &ProcessEditor::node_removed, this, [this, restructure](const YamlPath& p) {
     doc_.remove(p);
     restructure();
   });
+  connect(process_, &ProcessEditor::key_swapped, this,
+          [this, restructure](const YamlPath& from, const YamlPath& to, const QString& text) {
+            doc_.remove(from);
+            doc_.set_scalar(to, text.toStdString());
+            restructure();
+          });
   return tabs_;
+}
+
+void MainWindow::show_editor(const QString& tab) {
+  for (int i = 0; i < tabs_->count(); ++i)
+    if (tabs_->tabText(i).compare(tab, Qt::CaseInsensitive) == 0) tabs_->setCurrentIndex(i);
 }
 
 QWidget* MainWindow::build_output_tab() {
@@ -570,6 +659,11 @@ void MainWindow::refresh_title() {
 
 void MainWindow::load_document(ScenarioDocument doc) {
   pause();
+  if (generating_) {  // the build in flight belongs to the old document: stopped and forgotten
+    cancel_generation_->store(true);
+    generating_ = false;
+  }
+  ++generation_;
   Scenario s;
   try {
     s = doc.resolve();
@@ -626,23 +720,76 @@ void MainWindow::rebuild_editors() {
 
 // ---- edits
 
-void MainWindow::edit_scalar(const YamlPath& path, const QString& text, bool resolve_now) {
+QString MainWindow::edit_scalar(const YamlPath& path, const QString& text, bool resolve_now) {
   try {
     doc_.set_scalar(path, text.toStdString());
   } catch (const std::exception& e) {
     show_message(e.what(), true);
-    return;
+    return e.what();
   }
   refresh_title();
-  if (!resolve_now) return;
+  if (!resolve_now) return {};
   try {
     scenario_ = doc_.resolve();
     recipe_->refresh(&*scenario_, {});
     show_message(QString("%1 = %2").arg(QString::fromStdString(path_text(path)), text));
+    return {};
   } catch (const std::exception& e) {
     recipe_->refresh(nullptr, e.what());
     show_message(e.what(), true);
+    return e.what();
   }
+}
+
+void MainWindow::recipe_restructured(const QString& what) {
+  refresh_title();
+  QString problem;
+  try {
+    scenario_ = doc_.resolve();
+    show_message(what);
+  } catch (const std::exception& e) {
+    problem = e.what();
+    show_message(problem, true);
+  }
+  recipe_->build(doc_, *scenario_);
+  if (!problem.isEmpty()) recipe_->refresh(nullptr, problem);
+}
+
+void MainWindow::contacts_restructured(const QString& what) {
+  refresh_title();
+  QString problem;
+  try {
+    scenario_ = doc_.resolve();
+    show_message(what + ": it applies at the next Reset");
+  } catch (const std::exception& e) {
+    problem = e.what();
+    show_message(problem, true);
+  }
+  contacts_->build(doc_, *scenario_);
+  contacts_->show_problem(problem);
+}
+
+void MainWindow::apply_contact_preset(int entry, const ContactPreset& preset) {
+  const YamlPath base{std::string("contacts"), entry};
+  auto at = [&base](const std::string& key) {
+    YamlPath p = base;
+    p.push_back(key);
+    return p;
+  };
+  // The entry becomes the preset's: keys it lacks go (they take their defaults), its keys are set in place.
+  std::vector<std::string> drop;
+  for (const auto& kv : doc_.root()["contacts"][entry]) {
+    const std::string key = kv.first.as<std::string>();
+    bool keep = key == "between" || key == "model" || (key == "bond" && preset.bond.IsDefined());
+    for (const auto& [k, text] : preset.params) keep = keep || k == key;
+    if (!keep) drop.push_back(key);
+  }
+  for (const std::string& key : drop) doc_.remove(at(key));
+  doc_.set_scalar(at("model"), preset.model);
+  for (const auto& [key, text] : preset.params) doc_.set_scalar(at(key), text);
+  if (preset.bond.IsDefined()) doc_.set_node(at("bond"), preset.bond);
+  contacts_restructured(QString::fromStdString("preset " + preset.label()));
+  if (contacts_->problem_label()->isHidden()) contact_changed(entry, QString::fromStdString("preset " + preset.file));
 }
 
 void MainWindow::contact_changed(int entry, const QString& what) {
@@ -766,38 +913,59 @@ void MainWindow::generate() {
   if (!scenario_ || !scenario_->electrode || generating_) return;
   pause();
   generating_ = true;
-  generation_cancelled_ = false;
+  const uint64_t id = ++generation_;
+  cancel_generation_ = std::make_shared<std::atomic<bool>>(false);
   recipe_->set_generating(true);
   show_message("generating the electrode structure...");
-  const Scenario s = *scenario_;
-  QThread* t = QThread::create([this, s] {
+  // The build runs on its own thread; it polls the flag between growth steps
+  // and posts its progress and its result back to this (GUI) thread.
+  QThread* thread = QThread::create([this, s = *scenario_, cancel = cancel_generation_, id]() mutable {
+    BuildProgress progress;
+    progress.cancelled = [cancel] { return cancel->load(); };
+    progress.fraction = [this, id](double done) {
+      QMetaObject::invokeMethod(this, [this, id, done] {
+        if (id == generation_) recipe_->set_progress(done);
+      });
+    };
+    QString outcome = "done", problem;
     try {
-      ElectrodeStructure e = build_electrode(s);
-      Scenario g = s;
-      g.particles = e.particles;
-      g.bonds.clear();
-      for (const Bond& b : e.bonds) g.bonds.push_back({b.a, b.b, b.radius});
-      QMetaObject::invokeMethod(this, [this, g, n = e.particles.size(), nb = e.bonds.size()] {
-        generating_ = false;
-        if (generation_cancelled_) return;
-        recipe_->set_generating(false, QString("%1 particles, %2 bonds").arg(n).arg(nb));
+      prepare_scenario(s, progress);
+    } catch (const BuildCancelled&) {
+      outcome = "cancelled";
+    } catch (const std::exception& e) {
+      outcome = "failed";
+      problem = e.what();
+    }
+    QMetaObject::invokeMethod(this, [this, id, outcome, problem, g = std::move(s)] {
+      if (id != generation_) return;  // a newer document or build took over
+      generating_ = false;
+      if (outcome == "done") {
+        const QString counts = QString("%1 particles, %2 bonds").arg(g.particles.size()).arg(g.bonds.size());
+        recipe_->set_generating(false, counts, true);
         generated_ = g;
         start_engine(*generated_);
-        show_message(QString("generated %1 particles and %2 bonds (kept for this session; caldem generate "
-                             "writes them as CSV files)")
-                         .arg(n)
-                         .arg(nb));
-      });
-    } catch (const std::exception& ex) {
-      QMetaObject::invokeMethod(this, [this, m = QString(ex.what())] {
-        generating_ = false;
+        show_message("generated " + counts + " (kept for this session; caldem generate writes them as CSV files)");
+      } else if (outcome == "cancelled") {
+        recipe_->set_generating(false, "cancelled");
+        show_message("generation cancelled: the scenario is as it was");
+      } else {
         recipe_->set_generating(false, "failed");
-        show_error("Generation failed", m);
-      });
-    }
+        show_error("Generation failed", problem);
+      }
+      emit generation_finished(outcome);
+    });
   });
-  connect(t, &QThread::finished, t, &QObject::deleteLater);
-  t->start();
+  connect(thread, &QThread::finished, thread, &QObject::deleteLater);
+  std::erase_if(generate_threads_, [](const QPointer<QThread>& t) { return t.isNull(); });
+  generate_threads_.push_back(thread);
+  thread->start();
+}
+
+void MainWindow::cancel_generation() {
+  if (!generating_ || !cancel_generation_) return;
+  cancel_generation_->store(true);
+  recipe_->set_cancelling();
+  show_message("cancelling the generation: it stops at its next growth step");
 }
 
 }  // namespace caldem::widgets

@@ -5,10 +5,12 @@
 // the engine lives in an EngineWorker on its own thread.
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <optional>
 
 #include <QMainWindow>
+#include <QPointer>
 #include <QThread>
 
 #include "core/io/scenario.h"
@@ -29,6 +31,7 @@ class QTimer;
 namespace caldem::widgets {
 
 class ContactEditor;
+struct ContactPreset;
 class EngineWorker;
 class LivePlots;
 class ProcessEditor;
@@ -55,11 +58,19 @@ class MainWindow : public QMainWindow {
   void pause();
   void step_n(int64_t n);
   void reset();
+  // Generate (Recipe tab): builds the recipe's structure on its own thread;
+  // cancel_generation stops it at its next growth step.
+  void generate();
+  void cancel_generation();
+  bool generating() const { return generating_; }
+  const std::optional<Scenario>& generated() const { return generated_; }
   bool running() const { return running_; }
   int64_t current_step() const { return current_step_; }
   void set_output_dir(const QString& dir);
   void set_publish_hz(double hz);  // snapshots per second while running (default 15)
 
+  // Brings an editor tab to the front: "Recipe", "Contacts", "Process" or "Output".
+  void show_editor(const QString& tab);
   ContactEditor* contact_editor() const { return contacts_; }
   RecipeEditor* recipe_editor() const { return recipe_; }
   ProcessEditor* process_editor() const { return process_; }
@@ -77,6 +88,7 @@ class MainWindow : public QMainWindow {
  signals:
   void run_stopped();
   void outputs_written(const QString& dir);
+  void generation_finished(const QString& outcome);  // "done", "cancelled" or "failed"
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -96,7 +108,9 @@ class MainWindow : public QMainWindow {
   bool out_dir_custom_ = false;
   bool ask_on_close_ = true;
   bool generating_ = false;
-  bool generation_cancelled_ = false;
+  uint64_t generation_ = 0;  // of the build whose result the GUI waits for
+  std::shared_ptr<std::atomic<bool>> cancel_generation_;
+  std::vector<QPointer<QThread>> generate_threads_;  // a cancelled one may still be ending
 
   QTabWidget* tabs_ = nullptr;
   RecipeEditor* recipe_ = nullptr;
@@ -137,9 +151,13 @@ class MainWindow : public QMainWindow {
   void start_engine(const Scenario& s);
   void update_run_actions();
   // Edits from the editors.
-  void edit_scalar(const YamlPath& path, const QString& text, bool resolve_now);
+  // Returns the loader's message when the document no longer resolves.
+  QString edit_scalar(const YamlPath& path, const QString& text, bool resolve_now);
   void contact_changed(int entry, const QString& what);
-  void generate();
+  // After an entry or a phase was added or removed: resolved again, the editor rebuilt.
+  void contacts_restructured(const QString& what);
+  void recipe_restructured(const QString& what);
+  void apply_contact_preset(int entry, const ContactPreset& preset);
 };
 
 }  // namespace caldem::widgets

@@ -27,9 +27,13 @@ std::string number_text(double v) {
 }  // namespace
 
 std::string file_text(const ParamDesc& p, double si_value) {
-  const double scale = unit_scale(p);
-  if (scale == 1.0) return number_text(si_value);
-  return number_text(si_value / scale) + " " + p.unit;
+  if (p.unit.empty() || p.unit == "-") return number_text(si_value);
+  try {
+    // With its unit even when that is SI: "0.05 m/s" reads better than "0.05".
+    return number_text(si_value / parse_value("1 " + p.unit, p.dimension)) + " " + p.unit;
+  } catch (const std::exception&) {
+    return number_text(si_value);
+  }
 }
 
 QString display_text(const ParamDesc& p, double si_value) {
@@ -73,24 +77,26 @@ void ParamField::set_value(double si_value) {
   message_->hide();
 }
 
-void ParamField::commit() {
-  const QString text = edit_->text().trimmed();
+std::string parse_field(const ParamDesc& p, const QString& text, double& si_value) {
+  const QString trimmed = text.trimmed();
   bool ok = false;
-  const double shown = text.toDouble(&ok);
-  std::string problem;
-  double si = 0.0;
-  if (!ok) {
+  const double shown = trimmed.toDouble(&ok);
+  if (ok) {
+    si_value = shown * unit_scale(p);
+  } else {
     // A value with its own unit ("0.2 GPa") is accepted too.
     try {
-      si = parse_value(text.toStdString(), desc_.dimension);
-      ok = true;
+      si_value = parse_value(trimmed.toStdString(), p.dimension);
     } catch (const std::exception& e) {
-      problem = "not a number: " + std::string(e.what());
+      return "not a number: " + std::string(e.what());
     }
-  } else {
-    si = shown * unit_scale(desc_);
   }
-  if (ok) problem = desc_.check(si);
+  return p.check(si_value);
+}
+
+void ParamField::commit() {
+  double si = 0.0;
+  const std::string problem = parse_field(desc_, edit_->text(), si);
   if (!problem.empty()) {
     error_ = QString::fromStdString(desc_.name + ": " + problem);
     message_->setText(error_);

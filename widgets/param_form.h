@@ -23,6 +23,10 @@ double unit_scale(const ParamDesc& p);
 // A value in SI as the text a scenario file would carry: "0.4", "1.5e+14 N/m3".
 std::string file_text(const ParamDesc& p, double si_value);
 QString display_text(const ParamDesc& p, double si_value);
+// What the user typed into a field of `p` (a number in the display unit, or a
+// value with its own unit, "0.2 GPa"), in SI; empty when it is valid, else
+// the reason, e.g. "must be in (0, 1], got 1.2".
+std::string parse_field(const ParamDesc& p, const QString& text, double& si_value);
 
 class ParamField : public QObject {
   Q_OBJECT

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <QChart>
+#include <QComboBox>
 #include <QChartView>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -36,10 +37,19 @@ RecipeEditor::RecipeEditor(QWidget* parent) : QWidget(parent), layout_(new QVBox
 
 void RecipeEditor::build(const ScenarioDocument& doc, const Scenario& scenario) {
   doc_ = &doc;
-  if (body_) {
+  if (body_) {  // out of the tree now, deleted once the signal that asked for this build has returned
     layout_->removeWidget(body_);
+    body_->hide();
+    body_->setParent(nullptr);
     body_->deleteLater();
   }
+  count_ = problem_ = nullptr;
+  phases_ = nullptr;
+  psd_box_ = nullptr;
+  psd_form_ = nullptr;
+  psd_plot_ = nullptr;
+  generate_ = cancel_ = nullptr;
+  progress_ = nullptr;
   body_ = new QWidget(this);
   layout_->addWidget(body_);
   auto* v = new QVBoxLayout(body_);
@@ -52,7 +62,6 @@ void RecipeEditor::build(const ScenarioDocument& doc, const Scenario& scenario) 
     none->setWordWrap(true);
     v->addWidget(none);
     v->addStretch(1);
-    count_ = nullptr;
     return;
   }
   const ElectrodeRecipe& r = *scenario.electrode;
@@ -85,45 +94,7 @@ void RecipeEditor::build(const ScenarioDocument& doc, const Scenario& scenario) 
   gv->addWidget(form);
   v->addWidget(geometry);
 
-  auto* phases = new QGroupBox("Phases", body_);
-  auto* pv = new QVBoxLayout(phases);
-  phases_ = new QTableWidget(static_cast<int>(r.phases.size()), 4, phases);
-  phases_->setObjectName("phases_table");
-  phases_->setHorizontalHeaderLabels({"phase", "material / kind", "mass fraction", "density [g/cm3]"});
-  phases_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  phases_->verticalHeader()->hide();
-  phases_->setSelectionBehavior(QAbstractItemView::SelectRows);
-  phases_->setSelectionMode(QAbstractItemView::SingleSelection);
-  for (size_t i = 0; i < r.phases.size(); ++i) {
-    const PhaseRecipe& p = r.phases[i];
-    const int row = static_cast<int>(i);
-    auto item = [&](const QString& t, bool editable) {
-      auto* it = new QTableWidgetItem(t);
-      if (!editable) it->setFlags(it->flags() & ~Qt::ItemIsEditable);
-      return it;
-    };
-    const double density = p.implicit_in_bonds ? p.density : scenario.materials[p.material].density;
-    phases_->setItem(row, 0, item(QString::fromStdString(p.name), false));
-    phases_->setItem(row, 1,
-                     item(p.implicit_in_bonds ? QString("implicit (bond volume)")
-                                              : QString::fromStdString(scenario.materials[p.material].name),
-                          false));
-    phases_->setItem(row, 2, item(QString::number(p.mass_fraction), true));
-    phases_->setItem(row, 3, item(QString::number(density * 1e-3), p.implicit_in_bonds));
-  }
-  phases_->setMaximumHeight(40 + 30 * std::max<int>(2, static_cast<int>(r.phases.size())));
-  connect(phases_, &QTableWidget::cellChanged, this, [this](int row, int column) {
-    const QString text = phases_->item(row, column)->text();
-    if (column == 2)
-      emit scalar_edited(under(kRecipe, {std::string("phases"), row, std::string("mass_fraction")}), text);
-    if (column == 3)
-      emit scalar_edited(under(kRecipe, {std::string("phases"), row, std::string("density")}), text + " g/cm3");
-  });
-  connect(phases_, &QTableWidget::currentCellChanged, this, [this](int row, int, int, int) {
-    if (row >= 0) show_phase(row);
-  });
-  pv->addWidget(phases_);
-  v->addWidget(phases);
+  v->addWidget(phases_group(doc, scenario));
 
   psd_box_ = new QGroupBox("Size distribution", body_);
   auto* sv = new QHBoxLayout(psd_box_);
@@ -155,11 +126,15 @@ void RecipeEditor::build(const ScenarioDocument& doc, const Scenario& scenario) 
   problem_->hide();
   auto* row = new QHBoxLayout();
   generate_ = new QPushButton("Generate", gen);
+  generate_->setObjectName("generate");
   generate_->setToolTip("Pack the particles by growth, bring them to the thickness and make the bonds");
   cancel_ = new QPushButton("Cancel", gen);
+  cancel_->setObjectName("cancel_generate");
+  cancel_->setToolTip("Stop the build at its next growth step; the scenario stays as it was");
   cancel_->setEnabled(false);
   progress_ = new QProgressBar(gen);
-  progress_->setRange(0, 1);
+  progress_->setObjectName("generate_progress");
+  progress_->setRange(0, 1000);
   progress_->setValue(0);
   progress_->setTextVisible(true);
   row->addWidget(generate_);
@@ -173,9 +148,14 @@ void RecipeEditor::build(const ScenarioDocument& doc, const Scenario& scenario) 
   connect(generate_, &QPushButton::clicked, this, &RecipeEditor::generate_requested);
   connect(cancel_, &QPushButton::clicked, this, &RecipeEditor::cancel_requested);
 
+  // The resolved phases describe the table's rows only when the file still resolves to them.
+  bool rows_match = static_cast<int>(r.phases.size()) == phases_->rowCount();
+  for (int i = 0; rows_match && i < phases_->rowCount(); ++i)
+    rows_match = phases_->item(i, 0)->text().toStdString() == r.phases[i].name;
+  if (!rows_match) phases_resolved_.clear();
   int first = 0;
-  for (size_t i = 0; i < r.phases.size(); ++i)
-    if (!r.phases[i].implicit_in_bonds) {
+  for (size_t i = 0; i < phases_resolved_.size(); ++i)
+    if (!phases_resolved_[i].implicit_in_bonds) {
       first = static_cast<int>(i);
       break;
     }
@@ -184,9 +164,93 @@ void RecipeEditor::build(const ScenarioDocument& doc, const Scenario& scenario) 
   refresh(&scenario, {});
 }
 
+// The phases as the file gives them (so the table follows the document even
+// while the loader rejects it): name, material or implicit, mass fraction, density.
+QWidget* RecipeEditor::phases_group(const ScenarioDocument& doc, const Scenario& scenario) {
+  auto* phases = new QGroupBox("Phases", body_);
+  auto* pv = new QVBoxLayout(phases);
+  const YamlPath list = under(kRecipe, {std::string("phases")});
+  const int rows = static_cast<int>(doc.sequence_size(list));
+  phases_ = new QTableWidget(rows, 4, phases);
+  phases_->setObjectName("phases_table");
+  phases_->setHorizontalHeaderLabels({"phase", "material / kind", "mass fraction", "density [g/cm3]"});
+  phases_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  phases_->verticalHeader()->hide();
+  phases_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  phases_->setSelectionMode(QAbstractItemView::SingleSelection);
+  auto item = [](const QString& t, bool editable) {
+    auto* it = new QTableWidgetItem(t);
+    if (!editable) it->setFlags(it->flags() & ~Qt::ItemIsEditable);
+    return it;
+  };
+  for (int row = 0; row < rows; ++row) {
+    auto key = [&](const char* k) { return under(list, {row, std::string(k)}); };
+    const bool implicit = doc.scalar(key("implicit")) == "true";
+    const std::string material = doc.scalar(key("material"));
+    phases_->setItem(row, 0, item(QString::fromStdString(doc.scalar(key("name"))), true));
+    phases_->setItem(row, 2, item(QString::fromStdString(doc.scalar(key("mass_fraction"))), true));
+    if (implicit) {
+      phases_->setItem(row, 1, item("implicit (bond volume)", false));
+      double density = 0.0;
+      try {
+        density = parse_value(doc.scalar(key("density")), dim::density);
+      } catch (const std::exception&) {
+      }
+      phases_->setItem(row, 3, item(QString::number(density * 1e-3), true));
+      continue;
+    }
+    auto* combo = new QComboBox(phases_);
+    combo->setObjectName(QString("phase_material_%1").arg(row));
+    for (const Material& m : scenario.materials) combo->addItem(QString::fromStdString(m.name));
+    combo->setCurrentText(QString::fromStdString(material));
+    phases_->setCellWidget(row, 1, combo);
+    const int m = scenario.material_index(material);
+    phases_->setItem(row, 3, item(m >= 0 ? QString::number(scenario.materials[m].density * 1e-3) : "", false));
+    connect(combo, &QComboBox::currentTextChanged, this, [this, row](const QString& name) {
+      emit scalar_edited(under(kRecipe, {std::string("phases"), row, std::string("material")}), name);
+    });
+  }
+  phases_->setMaximumHeight(40 + 30 * std::max(2, rows));
+  connect(phases_, &QTableWidget::cellChanged, this, [this](int row, int column) {
+    const QString text = phases_->item(row, column)->text();
+    const YamlPath phase = under(kRecipe, {std::string("phases"), row});
+    if (column == 0) emit scalar_edited(under(phase, {std::string("name")}), text);
+    if (column == 2) emit scalar_edited(under(phase, {std::string("mass_fraction")}), text);
+    if (column == 3) emit scalar_edited(under(phase, {std::string("density")}), text + " g/cm3");
+  });
+  connect(phases_, &QTableWidget::currentCellChanged, this, [this](int row, int, int, int) {
+    if (row >= 0) show_phase(row);
+  });
+  pv->addWidget(phases_);
+  auto* buttons = new QHBoxLayout();
+  auto* add = new QPushButton("Add phase", phases);
+  add->setObjectName("add_phase");
+  add->setToolTip("a particle phase of mass fraction 0 (move mass to it from the others)");
+  auto* remove = new QPushButton("Remove phase", phases);
+  remove->setObjectName("remove_phase");
+  remove->setToolTip("remove the selected phase (the mass fractions must then sum to 1 again)");
+  remove->setEnabled(rows > 1);
+  buttons->addWidget(add);
+  buttons->addWidget(remove);
+  buttons->addStretch(1);
+  pv->addLayout(buttons);
+  connect(add, &QPushButton::clicked, this, &RecipeEditor::phase_added);
+  connect(remove, &QPushButton::clicked, this, [this, rows] {
+    const QList<QTableWidgetSelectionRange> selected = phases_->selectedRanges();
+    emit phase_removed(selected.isEmpty() ? rows - 1 : selected.front().topRow());
+  });
+  return phases;
+}
+
 void RecipeEditor::show_phase(int phase) {
-  if (!doc_ || phase < 0 || phase >= static_cast<int>(phases_resolved_.size())) return;
+  if (!doc_ || !psd_form_) return;
   selected_phase_ = phase;
+  if (phase < 0 || phase >= static_cast<int>(phases_resolved_.size())) {
+    psd_box_->setTitle("Size distribution (shown once the recipe is valid)");
+    psd_form_->build({}, {});
+    plot_phase(-1);
+    return;
+  }
   const PhaseRecipe& p = phases_resolved_[phase];
   psd_box_->setTitle(QString::fromStdString("Size distribution of " + p.name));
   std::vector<ParamDesc> params;
@@ -249,8 +313,10 @@ void RecipeEditor::refresh(const Scenario* scenario, const QString& problem) {
     return;
   }
   problem_->hide();
+  const bool was_invalid = phases_resolved_.empty();
   phases_resolved_ = scenario->electrode->phases;
-  plot_phase(selected_phase_);
+  if (was_invalid) show_phase(selected_phase_);
+  else plot_phase(selected_phase_);
   if (scenario->electrode->import) {
     count_->setText("particles from the measured list " + QString::fromStdString(scenario->electrode->import->csv));
     return;
@@ -270,13 +336,24 @@ void RecipeEditor::refresh(const Scenario* scenario, const QString& problem) {
   }
 }
 
-void RecipeEditor::set_generating(bool on, const QString& text) {
+void RecipeEditor::set_generating(bool on, const QString& text, bool complete) {
   if (!generate_) return;
   generate_->setEnabled(!on);
   cancel_->setEnabled(on);
-  progress_->setRange(0, on ? 0 : 1);  // busy indicator while building
-  progress_->setValue(on ? 0 : 1);
-  progress_->setFormat(text.isEmpty() ? (on ? "building..." : "%p%") : text);
+  progress_->setRange(0, 1000);
+  if (on || complete) progress_->setValue(on ? 0 : 1000);
+  progress_->setFormat(text.isEmpty() ? (on ? "building... %p%" : "%p%") : text);
+}
+
+void RecipeEditor::set_progress(double done) {
+  if (!progress_ || !cancel_->isEnabled()) return;
+  progress_->setValue(static_cast<int>(std::lround(std::clamp(done, 0.0, 1.0) * 1000)));
+}
+
+void RecipeEditor::set_cancelling() {
+  if (!cancel_) return;
+  cancel_->setEnabled(false);
+  progress_->setFormat("cancelling at the next step... %p%");
 }
 
 }  // namespace caldem::widgets

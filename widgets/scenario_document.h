@@ -1,26 +1,24 @@
-// The scenario file as the user edits it: the YAML document of the file
-// (yaml-cpp keeps the order of keys and the flow/block style of each node), in
-// which an editor changes only the keys the user touched, so a file opened and
-// saved without changes is the same scenario (comments may go). The resolved
-// Scenario is always re-read through the core loader, which stays the only
-// judge of what a file means.
+// The scenario file as the user edits it. The document keeps the file's text
+// and changes only the bytes of what the user touched: a file opened and saved
+// without changes is byte for byte the same, comments included, and a changed
+// value changes that value's text alone (yaml_splice.h). Every edit is also
+// made on the parsed YAML tree, and the spliced text is kept only when it
+// parses to that same tree; when it does not (a YAML construct the splicer
+// does not handle), the tree is written out whole instead: the scenario is
+// always right, the layout is kept whenever it can be. The resolved Scenario is
+// always re-read through the core loader, which stays the only judge of what a
+// file means.
 #pragma once
 
+#include <optional>
 #include <string>
-#include <variant>
-#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
 #include "core/io/scenario.h"
+#include "widgets/yaml_splice.h"
 
 namespace caldem::widgets {
-
-// A key path into the document: map keys and sequence indices,
-// e.g. {"contacts", 0, "friction"}.
-using YamlKey = std::variant<std::string, int>;
-using YamlPath = std::vector<YamlKey>;
-std::string path_text(const YamlPath& path);  // "contacts[0].friction"
 
 class ScenarioDocument {
  public:
@@ -34,8 +32,8 @@ class ScenarioDocument {
 
   const std::string& file() const { return file_; }  // empty until saved
   bool modified() const { return modified_; }
-  std::string text() const;  // the document as it would be saved
-  void save_as(const std::string& file);  // atomically; throws naming the path
+  const std::string& text() const { return text_; }  // the document as it would be saved
+  void save_as(const std::string& file);              // atomically; throws naming the path
 
   // Re-reads the document through the core loader (ScenarioError on a bad value).
   Scenario resolve() const;
@@ -46,18 +44,25 @@ class ScenarioDocument {
   // Sets a scalar, creating the maps on the way when they are missing.
   void set_scalar(const YamlPath& path, const std::string& text);
   void remove(const YamlPath& path);
-  // Replaces (or creates) a node, e.g. a motion stage map.
+  // Replaces (or creates) a node, e.g. a motion stage map; an index one past
+  // the end of a sequence appends.
   void set_node(const YamlPath& path, const YAML::Node& node);
   size_t sequence_size(const YamlPath& path) const;
+  // Edits since the document was opened that had to rewrite the whole file
+  // (0 for every edit the GUI makes on the example scenarios).
+  int rewrites() const { return rewrites_; }
 
  private:
-  YAML::Node root_;
+  YAML::Node root_;  // parsed from text_
+  std::string text_;
   std::string file_;
   std::string label_ = "untitled.yaml";
   std::string base_dir_ = ".";
   bool modified_ = false;
+  int rewrites_ = 0;
 
-  YAML::Node walk(const YamlPath& path, bool create);
+  // Keeps `spliced` when it parses to `expected`, else writes `expected` out.
+  void commit(const YAML::Node& expected, const std::optional<std::string>& spliced);
 };
 
 }  // namespace caldem::widgets

@@ -173,26 +173,38 @@ StructureMeasurements measure_structure(const ElectrodeRecipe& recipe, const std
   return m;
 }
 
-ElectrodeStructure build_electrode(const Scenario& scenario, std::ostream* progress) {
+ElectrodeStructure build_electrode(const Scenario& scenario, std::ostream* log) {
+  BuildProgress progress;
+  progress.log = log;
+  return build_electrode(scenario, progress);
+}
+
+// Of the whole build, the packing takes about nine tenths; bonds and measurements the rest.
+ElectrodeStructure build_electrode(const Scenario& scenario, const BuildProgress& progress) {
+  constexpr double kPackingDone = 0.9, kBondsDone = 0.95;
   const ElectrodeRecipe& r = recipe_of(scenario);
+  progress.report(0.0);
+  progress.check();
   ElectrodeStructure e;
   auto t0 = std::chrono::steady_clock::now();
   if (r.import) {
     e.imported = true;
     e.particles = import_particles(scenario, r, e.removed_by_crop);
     e.particle_class.assign(e.particles.size(), -1);
-    if (progress) *progress << "  imported " << e.particles.size() << " particles (" << e.removed_by_crop
+    if (progress.log) *progress.log << "  imported " << e.particles.size() << " particles (" << e.removed_by_crop
                             << " outside the box)\n";
   } else {
     e.plan = plan_electrode(scenario);
     const std::vector<ParticleInit> spheres = spheres_of(e.plan, e.particle_class);
     GrowthResult g = grow_packing(scenario.materials, r.box_x, r.box_y, e.plan.height, spheres, r.growth,
-                                  scenario.seed, progress);
+                                  scenario.seed, progress, 0.0, kPackingDone);
     e.particles = g.particles;
     e.growth = std::move(g);
     if (r.finish == Finish::cutoff) e.removed_by_cutoff = apply_cutoff(r.thickness, e.particles, e.particle_class);
   }
   e.seconds_packing = seconds_since(t0);
+  progress.report(kPackingDone);
+  progress.check();
   for (const ParticleInit& p : e.particles) {
     e.particle_phase.push_back(phase_of_material(r, p.material));
     e.measurements.particle_mass += scenario.materials[p.material].density * sphere_volume(2.0 * p.radius);
@@ -220,6 +232,8 @@ ElectrodeStructure build_electrode(const Scenario& scenario, std::ostream* progr
     e.bond_stats = bond_statistics(e.bonds, e.particles.size());
   }
   e.seconds_bonds = seconds_since(t0);
+  progress.report(kBondsDone);
+  progress.check();
 
   t0 = std::chrono::steady_clock::now();
   const double mass = e.measurements.particle_mass;
@@ -227,6 +241,7 @@ ElectrodeStructure build_electrode(const Scenario& scenario, std::ostream* progr
   e.measurements.particle_mass = mass;
   if (!e.imported) measure_classes(e, e.measurements);
   e.seconds_measurements = seconds_since(t0);
+  progress.report(1.0);
   return e;
 }
 

@@ -76,8 +76,10 @@ struct ElectrodeStructure {
 // The particle counts the recipe asks for (reported before building).
 CountPlan plan_electrode(const Scenario& scenario);
 
-// Throws std::runtime_error (and ScenarioError for a bad import file).
-ElectrodeStructure build_electrode(const Scenario& scenario, std::ostream* progress = nullptr);
+// Throws std::runtime_error (and ScenarioError for a bad import file), and
+// BuildCancelled when `progress` says it is cancelled (growth_packing.h).
+ElectrodeStructure build_electrode(const Scenario& scenario, const BuildProgress& progress);
+ElectrodeStructure build_electrode(const Scenario& scenario, std::ostream* log = nullptr);
 
 // The measurements alone, for any packing on a collector at z = 0.
 StructureMeasurements measure_structure(const ElectrodeRecipe& recipe, const std::vector<ParticleInit>& particles,

@@ -71,9 +71,13 @@ void damp_velocities(State& state, double damping) {
 
 }  // namespace
 
+void BuildProgress::check() const {
+  if (cancelled && cancelled()) throw BuildCancelled();
+}
+
 GrowthResult grow_packing(const std::vector<Material>& materials, double box_x, double box_y, double height,
                           const std::vector<ParticleInit>& spheres, const GrowthRecipe& recipe, uint64_t seed,
-                          std::ostream* progress) {
+                          const BuildProgress& progress, double from, double to) {
   if (spheres.empty()) throw std::runtime_error("growth packing: no particles to pack");
   const double f0 = recipe.initial_size_fraction;
   double r_min = INFINITY;
@@ -107,7 +111,16 @@ GrowthResult grow_packing(const std::vector<Material>& materials, double box_x, 
   constexpr int kCheckEvery = 10;
   const int64_t step_cap = 20 * recipe.growth_steps + 100000;
   int64_t next_report = recipe.growth_steps / 5;
+  // The growth is most of the build; the relaxation after it takes the last tenth.
+  const double growth_end = from + 0.9 * (to - from);
+  double reported = -1.0;
+  auto report = [&](double done) {
+    if (done - reported < 0.005) return;  // a few hundred reports, not one per step
+    reported = done;
+    progress.report(done);
+  };
   while (scale < 1.0) {
+    progress.check();
     if (!paused) {
       scale = std::min(1.0, scale + growth_per_step);
       const ParticleArrays& p = engine.state().particles;
@@ -128,8 +141,9 @@ GrowthResult grow_packing(const std::vector<Material>& materials, double box_x, 
       paused = overlap > recipe.max_overlap && pause_run < recipe.max_pause_steps;
       if (!paused) pause_run = 0;
     }
-    if (progress && result.growth_steps >= next_report) {
-      *progress << "  growth: size " << scale << " of full, step " << result.growth_steps << ", paused "
+    report(from + (growth_end - from) * (scale - f0) / (1.0 - f0));
+    if (progress.log && result.growth_steps >= next_report) {
+      *progress.log << "  growth: size " << scale << " of full, step " << result.growth_steps << ", paused "
                 << result.paused_steps << "\n";
       next_report += recipe.growth_steps / 5;
     }
@@ -139,11 +153,15 @@ GrowthResult grow_packing(const std::vector<Material>& materials, double box_x, 
   }
   double overlap = largest_overlap_ratio(engine.state(), height);
   while (overlap > recipe.final_overlap && result.relax_steps < recipe.max_relax_steps) {
+    progress.check();
+    report(growth_end + (to - growth_end) * static_cast<double>(result.relax_steps) /
+                            static_cast<double>(std::max<int64_t>(1, recipe.max_relax_steps)));
     engine.step();
     damp_velocities(engine.mutable_state(), recipe.velocity_damping);
     ++result.relax_steps;
     if (result.relax_steps % kCheckEvery == 0) overlap = largest_overlap_ratio(engine.state(), height);
   }
+  progress.report(to);
   result.final_max_overlap = largest_overlap_ratio(engine.state(), height);
   result.neighbor_rebuilds = engine.neighbor_rebuilds();
 

@@ -9,7 +9,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
+#include <stdexcept>
 #include <vector>
 
 #include "core/generate/recipe.h"
@@ -28,11 +30,31 @@ struct GrowthResult {
   int64_t neighbor_rebuilds = 0;
 };
 
+// How a long build tells how far it is and is stopped from outside (the GUI's
+// Cancel button). The callbacks run on the building thread, between growth and
+// relaxation steps and between the stages of the build; a build that finds
+// `cancelled` true throws BuildCancelled and leaves nothing behind.
+struct BuildProgress {
+  std::ostream* log = nullptr;               // a few lines per stage (caldem generate)
+  std::function<void(double done)> fraction;  // 0 .. 1 of the whole build, rising
+  std::function<bool()> cancelled;
+
+  void report(double done) const {
+    if (fraction) fraction(done);
+  }
+  void check() const;  // throws BuildCancelled when cancelled
+};
+
+struct BuildCancelled : std::runtime_error {
+  BuildCancelled() : std::runtime_error("the build was cancelled") {}
+};
+
 // `spheres` holds the full-size radius and material of each particle (positions
 // ignored). Deterministic for a seed. Throws std::runtime_error when the
-// initial spheres do not fit or the engine fails.
+// initial spheres do not fit or the engine fails. Reports the growth as the
+// fractions `from` .. `to` of the whole build.
 GrowthResult grow_packing(const std::vector<Material>& materials, double box_x, double box_y, double height,
                           const std::vector<ParticleInit>& spheres, const GrowthRecipe& recipe, uint64_t seed,
-                          std::ostream* progress = nullptr);
+                          const BuildProgress& progress = {}, double from = 0.0, double to = 1.0);
 
 }  // namespace caldem

@@ -3,64 +3,66 @@
 #include <stdexcept>
 
 #include "core/process/process.h"
+#include "core/process/process_registry.h"
 
 namespace caldem {
 
 namespace {
 
-void read_compaction(const YamlField& f, Scenario& s) {
-  f.allow_only({"plate", "speed", "stages", "release_speed"});
-  CompactionSpec& c = s.process.compaction;
-  c.plate = f.text_or("plate", "plate");
-  c.speed = f.at("speed").quantity(dim::velocity, 0.0);
-  if (auto r = f.find("release_speed")) c.release_speed = r->quantity(dim::velocity, 0.0);
-  for (const YamlField& st : f.at("stages").items()) {
-    st.allow_only({"pressure", "gap", "strain", "hold"});
-    CompactionStage stage;
-    if (auto p = st.find("pressure")) {
-      stage.kind = CompactionStage::Kind::pressure;
-      stage.value = p->quantity(dim::pressure, 0.0);
-    } else if (auto g = st.find("gap")) {
-      stage.kind = CompactionStage::Kind::gap;
-      stage.value = g->quantity(dim::length, 0.0);
-    } else if (auto e = st.find("strain")) {
-      stage.kind = CompactionStage::Kind::strain;
-      stage.value = e->quantity(dim::none, 0.0);
-      if (stage.value >= 1.0) e->fail("a strain must be below 1");
-    } else if (auto h = st.find("hold")) {
-      stage.kind = CompactionStage::Kind::hold;
-      stage.value = h->quantity(dim::time, 0.0);
+double checked_number(const YamlField& v, const ParamDesc& desc, bool integer) {
+  const double x = integer ? static_cast<double>(v.integer()) : v.quantity(desc.dimension);
+  if (const std::string why = desc.check(x); !why.empty()) v.fail(why);
+  return x;
+}
+
+// The names and numbers of a process, read and range-checked from its row of
+// the registry (process/process_registry.h).
+void read_keys(const YamlField& f, const ProcessDesc& d, ProcessSpec& spec) {
+  f.allow_only(process_keys(d));
+  for (const ProcessName& n : d.names) {
+    if (auto v = f.find(n.key)) n.set(spec, v->text());
+    else if (!n.default_name.empty()) n.set(spec, n.default_name);
+    else f.at(n.key);  // names the missing key
+  }
+  for (const ProcessNumber& n : d.numbers) {
+    const auto v = f.find(n.desc.name);
+    if (v) {
+      if (!n.alternative.empty() && f.has(n.alternative))
+        v->fail("give " + n.desc.name + " or " + n.alternative + ", not both");
+      n.set(spec, checked_number(*v, n.desc, n.integer));
+    } else if (!n.alternative.empty()) {
+      // Not given: 0 in the spec, and its alternative must be there.
+      if (n.required && !f.has(n.alternative)) f.fail("give " + n.desc.name + " or " + n.alternative);
+      n.set(spec, 0.0);
+    } else if (n.required) {
+      f.at(n.desc.name);
     } else {
-      st.fail("a stage needs one of pressure, gap, strain or hold");
+      n.set(spec, n.desc.default_value);
     }
-    c.stages.push_back(stage);
+  }
+}
+
+void read_stages(const YamlField& f, const ProcessDesc& d, CompactionSpec& c) {
+  std::vector<std::string> keys;
+  std::string list;
+  for (const CompactionStageDesc& k : d.stages) {
+    keys.push_back(k.value.name);
+    list += (list.empty() ? "" : ", ") + k.value.name;
+  }
+  c.stages.clear();
+  for (const YamlField& st : f.at("stages").items()) {
+    st.allow_only(keys);
+    const CompactionStageDesc* kind = nullptr;
+    for (const CompactionStageDesc& k : d.stages) {
+      auto v = st.find(k.value.name);
+      if (!v) continue;
+      if (kind) st.fail("a stage is one of " + list + ": give one");
+      kind = &k;
+      c.stages.push_back({k.kind, checked_number(*v, k.value, false)});
+    }
+    if (!kind) st.fail("a stage needs one of " + list);
   }
   if (c.stages.empty()) f.at("stages").fail("give at least one stage");
-}
-
-void read_indentation(const YamlField& f, Scenario& s) {
-  f.allow_only({"diameter", "max_depth", "depth_fraction", "speed", "material"});
-  IndentationSpec& in = s.process.indentation;
-  in.diameter = f.at("diameter").quantity(dim::length, 0.0);
-  if (auto d = f.find("max_depth")) in.max_depth = d->quantity(dim::length, 0.0);
-  else in.depth_fraction = f.at("depth_fraction").quantity(dim::none, 0.0);
-  in.speed = f.at("speed").quantity(dim::velocity, 0.0);
-  in.material = f.at("material").text();
-}
-
-void read_roll(const YamlField& f, Scenario& s) {
-  f.allow_only({"radius", "gap", "line_speed", "angular_velocity", "travel", "material", "buckets"});
-  RollSpec& r = s.process.roll;
-  r.radius = f.at("radius").quantity(dim::length, 0.0);
-  r.gap = f.at("gap").quantity(dim::length, 0.0);
-  r.line_speed = f.at("line_speed").quantity(dim::velocity, 0.0);
-  if (auto w = f.find("angular_velocity")) r.angular_velocity = w->quantity(dim::angular_velocity);
-  if (auto t = f.find("travel")) r.travel = t->quantity(dim::length, 0.0);
-  r.material = f.at("material").text();
-  if (auto b = f.find("buckets")) {
-    r.buckets = static_cast<int>(b->integer());
-    if (r.buckets < 1) b->fail("must be >= 1");
-  }
 }
 
 }  // namespace
@@ -68,25 +70,26 @@ void read_roll(const YamlField& f, Scenario& s) {
 void read_process(const YamlField& root, Scenario& s) {
   auto f = root.find("process");
   if (!f) return;
-  f->allow_only({"compaction", "indentation", "roll", "quasi_static_limit"});
-  if (auto q = f->find("quasi_static_limit")) s.process.quasi_static_limit = q->quantity(dim::none, 0.0);
+  std::vector<std::string> keys;
+  std::string list;
+  for (const ProcessDesc& p : processes()) {
+    keys.push_back(p.name);
+    list += (list.empty() ? "" : keys.size() == processes().size() ? " or " : ", ") + p.name;
+  }
+  keys.push_back(quasi_static_limit_param().name);
+  f->allow_only(keys);
+  if (auto q = f->find(quasi_static_limit_param().name))
+    s.process.quasi_static_limit = checked_number(*q, quasi_static_limit_param(), false);
   int given = 0;
-  if (auto c = f->find("compaction")) {
-    s.process.kind = ProcessSpec::Kind::compaction;
-    read_compaction(*c, s);
+  for (const ProcessDesc& p : processes()) {
+    auto v = f->find(p.name);
+    if (!v) continue;
+    s.process.kind = p.kind;
+    read_keys(*v, p, s.process);
+    if (!p.stages.empty()) read_stages(*v, p, s.process.compaction);
     ++given;
   }
-  if (auto i = f->find("indentation")) {
-    s.process.kind = ProcessSpec::Kind::indentation;
-    read_indentation(*i, s);
-    ++given;
-  }
-  if (auto r = f->find("roll")) {
-    s.process.kind = ProcessSpec::Kind::roll;
-    read_roll(*r, s);
-    ++given;
-  }
-  if (given != 1) f->fail("give exactly one of compaction, indentation or roll");
+  if (given != 1) f->fail("give exactly one of " + list);
   // A recipe-only scenario gets its process once its structure is built (run/prepare.h).
   if (s.particles.empty() && s.electrode) return;
   try {

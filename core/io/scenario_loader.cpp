@@ -13,6 +13,7 @@
 #include "core/io/process_loader.h"
 #include "core/io/render_spec.h"
 #include "core/io/yaml_reader.h"
+#include "core/process/process_registry.h"
 
 namespace caldem {
 namespace {
@@ -168,26 +169,44 @@ void read_particles(const YamlField& root, const LoadContext& ctx, Scenario& s, 
   }
 }
 
+// A wall-motion stage, read and range-checked from its row of the process
+// registry (process/process_registry.h).
 WallStage read_stage(const YamlField& f) {
-  f.allow_only({"velocity", "move_to", "speed", "hold", "steps", "time"});
+  auto checked = [](const YamlField& v, const ParamDesc& desc) {
+    const double x = v.quantity(desc.dimension);
+    if (const std::string why = desc.check(x); !why.empty()) v.fail(why);
+    return x;
+  };
+  std::vector<std::string> keys;
+  for (const WallStageDesc& d : wall_stage_kinds()) {
+    keys.push_back(d.kind);
+    for (const ParamDesc& p : d.params)
+      if (p.name != d.kind) keys.push_back(p.name);
+  }
+  keys.push_back(wall_stage_steps_param().name);
+  keys.push_back(wall_stage_time_param().name);
+  f.allow_only(keys);
   WallStage st;
-  if (auto v = f.find("velocity")) {
-    st.kind = WallStage::Kind::velocity;
-    st.velocity = v->quantity(dim::velocity);
-  } else if (auto t = f.find("move_to")) {
-    st.kind = WallStage::Kind::move_to;
-    st.target = t->quantity(dim::length);
-    st.speed = f.at("speed").quantity(dim::velocity, 0.0);
-  } else if (f.find("hold")) {
-    st.kind = WallStage::Kind::hold;
-  } else {
-    f.fail("a motion stage needs 'velocity', 'move_to' or 'hold'");
+  const WallStageDesc* kind = nullptr;
+  for (const WallStageDesc& d : wall_stage_kinds())
+    if (f.has(d.kind)) {
+      kind = &d;
+      break;
+    }
+  if (!kind) f.fail("a motion stage needs 'velocity', 'move_to' or 'hold'");
+  st.kind = kind->stage_kind;
+  for (const ParamDesc& p : kind->params) {
+    const double v = checked(f.at(p.name), p);
+    if (p.name == "velocity") st.velocity = v;
+    else if (p.name == "move_to") st.target = v;
+    else if (p.name == "speed") st.speed = v;
   }
-  if (auto n = f.find("steps")) {
+  if (auto n = f.find(wall_stage_steps_param().name)) {
     st.steps = n->integer();
-    if (st.steps < 0) n->fail("must be >= 0");
+    if (const std::string why = wall_stage_steps_param().check(static_cast<double>(st.steps)); !why.empty())
+      n->fail(why);
   }
-  if (auto t = f.find("time")) st.duration = t->quantity(dim::time, 0.0);
+  if (auto t = f.find(wall_stage_time_param().name)) st.duration = checked(*t, wall_stage_time_param());
   if (st.kind != WallStage::Kind::move_to && st.steps < 0 && st.duration < 0.0)
     f.fail("a stage needs a duration: 'steps' or 'time'");
   return st;

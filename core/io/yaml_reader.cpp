@@ -90,14 +90,18 @@ std::vector<std::pair<std::string, YamlField>> YamlField::entries() const {
 }
 
 void YamlField::allow_only(std::initializer_list<const char*> keys) const {
+  allow_only(std::vector<std::string>(keys.begin(), keys.end()));
+}
+
+void YamlField::allow_only(const std::vector<std::string>& keys) const {
   if (!node_.IsMap()) fail("expected a map of keys");
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string key = it->first.as<std::string>();
     bool known = false;
-    for (const char* k : keys) known = known || key == k;
+    for (const std::string& k : keys) known = known || key == k;
     if (!known) {
       std::string list;
-      for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
+      for (const std::string& k : keys) list += (list.empty() ? "" : ", ") + k;
       YamlField(it->first, child_path(key), file_).fail("unknown key '" + key + "' (known here: " + list + ")");
     }
   }

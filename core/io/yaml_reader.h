@@ -45,6 +45,7 @@ class YamlField {
 
   // Rejects keys other than these, naming the first unknown one.
   void allow_only(std::initializer_list<const char*> keys) const;
+  void allow_only(const std::vector<std::string>& keys) const;
 
   std::string text() const;
   double quantity(const Dimension& expected) const;  // number or number-with-unit

@@ -5,18 +5,26 @@
 
 namespace caldem {
 
-bool prepare_scenario(Scenario& s, std::ostream* progress) {
+bool prepare_scenario(Scenario& s, const BuildProgress& progress) {
   if (!s.particles.empty() || !s.electrode) return false;
   const ElectrodeStructure e = build_electrode(s, progress);
-  s.particles = e.particles;
-  s.bonds.clear();
-  for (const Bond& b : e.bonds) s.bonds.push_back({b.a, b.b, b.radius});
+  Scenario built = s;
+  built.particles = e.particles;
+  built.bonds.clear();
+  for (const Bond& b : e.bonds) built.bonds.push_back({b.a, b.b, b.radius});
   // Bonds carry load only where the contact entry of their pair names a bond law.
   bool any_law = false;
-  for (const ContactSpec& c : s.contacts) any_law = any_law || !c.bond_model.empty();
-  if (!any_law) s.bonds.clear();
-  set_up_process(s.process, s);
+  for (const ContactSpec& c : built.contacts) any_law = any_law || !c.bond_model.empty();
+  if (!any_law) built.bonds.clear();
+  set_up_process(built.process, built);
+  s = std::move(built);
   return true;
+}
+
+bool prepare_scenario(Scenario& s, std::ostream* log) {
+  BuildProgress progress;
+  progress.log = log;
+  return prepare_scenario(s, progress);
 }
 
 }  // namespace caldem

@@ -2,16 +2,20 @@
 // electrode (`electrode:`) but lists no particles gets its structure built
 // here (generate/electrode_builder.h), with its binder bonds, and then its
 // process set up on that structure (process/process.h). `caldem run` and the
-// GUI both call it, so a recipe-only scenario runs the same in both.
+// GUI's Generate both call it, so a recipe-only scenario runs the same in both.
 #pragma once
 
 #include <iosfwd>
 
+#include "core/generate/growth_packing.h"
 #include "core/io/scenario.h"
 
 namespace caldem {
 
-// Returns true when it generated the structure.
-bool prepare_scenario(Scenario& s, std::ostream* progress = nullptr);
+// Returns true when it generated the structure. With `progress`, the build
+// reports how far it is and throws BuildCancelled when it is cancelled; the
+// scenario is then left as it was.
+bool prepare_scenario(Scenario& s, const BuildProgress& progress);
+bool prepare_scenario(Scenario& s, std::ostream* log = nullptr);
 
 }  // namespace caldem

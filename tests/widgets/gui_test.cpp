@@ -10,7 +10,11 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
 #include <QSignalSpy>
+#include <QTableWidget>
+#include <QTimer>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
@@ -23,10 +27,14 @@
 #include "widgets/contact_editor.h"
 #include "widgets/live_plots.h"
 #include "widgets/main_window.h"
+#include "widgets/process_editor.h"
 #include "widgets/recipe_editor.h"
+#include "widgets/scenario_document.h"
 #include "widgets/vtk_view.h"
 
 using caldem::widgets::MainWindow;
+using caldem::widgets::ScenarioDocument;
+using caldem::widgets::YamlPath;
 namespace fs = std::filesystem;
 
 namespace {
@@ -67,6 +75,72 @@ QString small_scenario(const QTemporaryDir& dir, int steps) {
   return path;
 }
 
+// `text` with its one occurrence of `from` replaced by `to` (fails the test when not exactly one).
+std::string with_replaced(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  if (at == std::string::npos || text.find(from, at + 1) != std::string::npos) {
+    qWarning("'%s' is not in the text exactly once", from.c_str());
+    return {};
+  }
+  return text.replace(at, from.size(), to);
+}
+
+// The bytes where two texts differ: [begin, end) in each, after the common prefix and suffix.
+struct Difference {
+  size_t begin = 0, old_end = 0, new_end = 0;
+};
+Difference difference(const std::string& a, const std::string& b) {
+  size_t p = 0;
+  while (p < a.size() && p < b.size() && a[p] == b[p]) ++p;
+  size_t q = 0;
+  while (q < a.size() - p && q < b.size() - p && a[a.size() - 1 - q] == b[b.size() - 1 - q]) ++q;
+  return {p, a.size() - q, b.size() - q};
+}
+
+// Every scalar value of a document (map values and list items) with its path.
+void scalar_paths(const YAML::Node& n, YamlPath at, std::vector<std::pair<YamlPath, YAML::Node>>& out) {
+  if (n.IsScalar()) out.push_back({at, n});
+  if (n.IsMap())
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      YamlPath p = at;
+      p.push_back(it->first.Scalar());
+      scalar_paths(it->second, p, out);
+    }
+  if (n.IsSequence())
+    for (size_t k = 0; k < n.size(); ++k) {
+      YamlPath p = at;
+      p.push_back(static_cast<int>(k));
+      scalar_paths(n[k], p, out);
+    }
+}
+
+// Every map entry and list item of a document, deepest first.
+void entry_paths(const YAML::Node& n, YamlPath at, std::vector<YamlPath>& out) {
+  if (n.IsMap())
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      YamlPath p = at;
+      p.push_back(it->first.Scalar());
+      entry_paths(it->second, p, out);
+      out.push_back(p);
+    }
+  if (n.IsSequence())
+    for (size_t k = 0; k < n.size(); ++k) {
+      YamlPath p = at;
+      p.push_back(static_cast<int>(k));
+      entry_paths(n[k], p, out);
+      out.push_back(p);
+    }
+}
+
+// A recipe that builds in well under a second: gimenez2018 C1 on a 40 um x 40 um section.
+QString small_recipe(const QTemporaryDir& dir) {
+  const std::string text =
+      with_replaced(read(example("gimenez2018_c1.yaml")), "box: {x: 150 um, y: 150 um}", "box: {x: 40 um, y: 40 um}");
+  const QString path = dir.filePath("small_recipe.yaml");
+  std::ofstream(path.toStdString()) << text;
+  return path;
+}
+
 bool wait_stopped(MainWindow& w, int timeout_ms = 60000) {
   QSignalSpy spy(&w, &MainWindow::run_stopped);
   return w.running() ? spy.wait(timeout_ms) : true;
@@ -95,6 +169,10 @@ class GuiTest : public QObject {
     YAML::Node original = YAML::LoadFile(example("compaction_snapshots.yaml").toStdString());
     original["contacts"][0]["friction"] = "0.3";
     QCOMPARE(emitted(YAML::LoadFile(out.toStdString())), emitted(original));
+    // Byte for byte: the file with that value's text changed, comments and all.
+    const std::string expected = with_replaced(read(example("compaction_snapshots.yaml")), "friction: 0.4", "friction: 0.3");
+    QVERIFY(!expected.empty());
+    QCOMPARE(read(out), expected);
     const caldem::Scenario s = caldem::load_scenario_file(out.toStdString());
     QCOMPARE(s.contacts.front().params.at("friction"), 0.3);
   }
@@ -108,7 +186,7 @@ class GuiTest : public QObject {
       const QString out = dir.filePath(fs::path(file.toStdString()).filename().c_str());
       QVERIFY(!w.document().modified());
       QVERIFY(w.save_to(out));
-      QCOMPARE(emitted(YAML::LoadFile(out.toStdString())), emitted(YAML::LoadFile(file.toStdString())));
+      QCOMPARE(read(out), read(file));  // byte for byte, comments included
     }
   }
 
@@ -267,11 +345,339 @@ class GuiTest : public QObject {
     QVERIFY(w.document().modified());
   }
 
+  void EveryValueOfTheExamplesIsEditedInPlace() {
+    // Each scalar of each example set alone: the text changes inside that
+    // value's bytes and nowhere else, and no edit falls back to rewriting the file.
+    for (const QString& file : MainWindow::example_files()) {
+      const ScenarioDocument original = ScenarioDocument::open(file.toStdString());
+      std::vector<std::pair<YamlPath, YAML::Node>> scalars;
+      scalar_paths(original.root(), {}, scalars);
+      QVERIFY(scalars.size() > 20);
+      for (const auto& [path, node] : scalars) {
+        ScenarioDocument doc = original;
+        doc.set_scalar(path, "12345");
+        const std::string where = file.toStdString() + ": " + caldem::widgets::path_text(path);
+        QVERIFY2(doc.rewrites() == 0, where.c_str());
+        const Difference d = difference(original.text(), doc.text());
+        const size_t at = node.Mark().pos;
+        QVERIFY2(d.begin >= at && d.new_end <= at + 5, where.c_str());
+        QVERIFY2(d.old_end <= at + node.Scalar().size() + 2, where.c_str());  // + 2: quotes
+        QCOMPARE(doc.scalar(path), std::string("12345"));
+      }
+    }
+  }
+
+  void EveryEntryOfTheExamplesIsRemovedInPlace() {
+    for (const QString& file : MainWindow::example_files()) {
+      const ScenarioDocument original = ScenarioDocument::open(file.toStdString());
+      std::vector<YamlPath> entries;
+      entry_paths(original.root(), {}, entries);
+      for (const YamlPath& path : entries) {
+        ScenarioDocument doc = original;
+        doc.remove(path);
+        const std::string where = file.toStdString() + ": " + caldem::widgets::path_text(path);
+        QVERIFY2(doc.rewrites() == 0, where.c_str());
+        QVERIFY2(doc.text().size() < original.text().size(), where.c_str());
+        // What is gone is one piece of the original (the last of a block leaves `{}` or `[]`).
+        const Difference d = difference(original.text(), doc.text());
+        const std::string added = doc.text().substr(d.begin, d.new_end - d.begin);
+        const bool emptied = std::string(" {}").find(added) != std::string::npos ||
+                             std::string(" []").find(added) != std::string::npos;
+        QVERIFY2(emptied, (where + ": " + added).c_str());
+      }
+    }
+  }
+
+  void ProcessParameterEditChangesOnlyThatValueInTheFile() {
+    MainWindow w;
+    w.set_ask_on_close(false);
+    w.show();
+    const QString file = example("gimenez2018_c1_indentation.yaml");
+    QVERIFY(w.open_file(file));
+    caldem::widgets::ProcessEditor* process = w.process_editor();
+    QCOMPARE(process->process_combo()->currentData().toString(), QString("indentation"));
+    QCOMPARE(process->name_combo("material")->currentText(), QString("steel"));
+    QCOMPARE(process->depth_combo()->currentText(), QString("depth_fraction"));
+    caldem::widgets::ParamField* speed = process->process_form()->field("speed");
+    QVERIFY(speed != nullptr);
+    QCOMPARE(speed->edit()->text(), QString("0.02"));  // shown in its unit, m/s
+    type_into(speed->edit(), "0.05");
+    QVERIFY(w.document().modified());
+    QCOMPARE(w.scenario()->process.indentation.speed, 0.05);
+    QTemporaryDir dir;
+    const QString out = dir.filePath("edited.yaml");
+    QVERIFY(w.save_to(out));
+    const std::string expected = with_replaced(read(file), "speed: 0.02 m/s", "speed: 0.05 m/s");
+    QVERIFY(!expected.empty());
+    QCOMPARE(read(out), expected);
+    // The depth given the other way: one key out, the other in its place.
+    process->depth_combo()->setCurrentIndex(1);
+    QTRY_VERIFY(w.process_editor()->process_form()->field("max_depth") != nullptr);
+    QVERIFY(w.process_editor()->process_form()->field("depth_fraction") == nullptr);
+    QVERIFY(!w.document().has({std::string("process"), std::string("indentation"), std::string("depth_fraction")}));
+    QCOMPARE(w.document().scalar({std::string("process"), std::string("indentation"), std::string("max_depth")}),
+             std::string("5 um"));
+    QVERIFY2(w.process_editor()->problem_label()->isHidden(), qPrintable(w.process_editor()->problem_label()->text()));
+    QCOMPARE(w.document().rewrites(), 0);
+  }
+
+  void BadProcessValueShowsItsMessageAndWritesNothing() {
+    MainWindow w;
+    w.set_ask_on_close(false);
+    w.show();
+    QVERIFY(w.open_file(example("gimenez2018_c1_indentation.yaml")));
+    w.show_editor("Process");
+    caldem::widgets::ParamField* fraction = w.process_editor()->process_form()->field("depth_fraction");
+    type_into(fraction->edit(), "1.5");
+    QVERIFY(!fraction->valid());
+    QTRY_VERIFY(fraction->message()->isVisible());
+    QVERIFY2(fraction->message()->text().contains("must be in (0, 1)"), qPrintable(fraction->message()->text()));
+    QVERIFY(!w.document().modified());
+    // A compaction stage's value, checked against its kind's range.
+    QVERIFY(w.open_file(example("compaction_ladder.yaml")));
+    w.show_editor("Process");
+    auto* value = w.process_editor()->findChild<QLineEdit*>("stage_value_0");
+    QVERIFY(value != nullptr);
+    type_into(value, "-3");
+    QLabel* message = w.process_editor()->stage_message();
+    QTRY_VERIFY(message->isVisible());
+    QVERIFY2(message->text().contains("stage 1: pressure must be in (0"), qPrintable(message->text()));
+    QVERIFY(!w.document().modified());
+  }
+
+  void CompactionStagesAreATableOfKindAndValue() {
+    MainWindow w;
+    w.set_ask_on_close(false);
+    w.show();
+    const QString file = example("compaction_ladder.yaml");
+    QVERIFY(w.open_file(file));
+    QTableWidget* table = w.process_editor()->stage_table();
+    QVERIFY(table != nullptr);
+    QCOMPARE(table->rowCount(), 6);
+    auto* kind = w.process_editor()->findChild<QComboBox*>("stage_kind_1");
+    QCOMPARE(kind->currentData().toString(), QString("hold"));
+    QCOMPARE(table->item(0, 2)->text(), QString("bar"));
+    // The value of stage 2 (hold 2 us), then the kind of stage 1.
+    type_into(w.process_editor()->findChild<QLineEdit*>("stage_value_1"), "4");
+    std::string expected = with_replaced(read(file), "- {hold: 2 us}\n      - {pressure: 20 bar}",
+                                         "- {hold: 4 us}\n      - {pressure: 20 bar}");
+    QCOMPARE(w.document().text(), expected);
+    w.process_editor()->findChild<QComboBox*>("stage_kind_0")->setCurrentIndex(1);  // to a gap
+    QTRY_COMPARE(w.process_editor()->findChild<QComboBox*>("stage_kind_0")->currentData().toString(), QString("gap"));
+    expected = with_replaced(expected, "- {pressure: 10 bar}", "- {gap: 50 um}");
+    QCOMPARE(w.document().text(), expected);
+    QCOMPARE(w.scenario()->process.compaction.stages.front().kind, caldem::CompactionStage::Kind::gap);
+    // Add a stage (a hold at the end), then remove it again.
+    w.process_editor()->findChild<QPushButton*>("add_compaction_stage")->click();
+    QTRY_COMPARE(w.process_editor()->stage_table()->rowCount(), 7);
+    QCOMPARE(w.document().text(), with_replaced(expected, "      - {hold: 2 us}\n\ntime_step",
+                                                "      - {hold: 2 us}\n      - {hold: 5 us}\n\ntime_step"));
+    w.process_editor()->stage_table()->selectRow(6);
+    w.process_editor()->findChild<QPushButton*>("remove_compaction_stage")->click();
+    QTRY_COMPARE(w.process_editor()->stage_table()->rowCount(), 6);
+    QCOMPARE(w.document().text(), expected);
+    QCOMPARE(w.document().rewrites(), 0);
+  }
+
+  void ChoosingAProcessWritesItsSectionAndNoneTakesItOut() {
+    MainWindow w;
+    w.set_ask_on_close(false);
+    w.show();
+    const QString file = example("compaction_snapshots.yaml");
+    QVERIFY(w.open_file(file));
+    QComboBox* kind = w.process_editor()->process_combo();
+    QCOMPARE(kind->currentIndex(), 0);  // none
+    kind->setCurrentIndex(kind->findData("indentation"));
+    QTRY_VERIFY(w.process_editor()->process_form() != nullptr);
+    // The file is the original with the section added after its last key.
+    const std::string original = read(file);
+    QVERIFY(w.document().text().starts_with(original));
+    QCOMPARE(w.document().text().substr(original.size()), std::string("process:\n"
+                                                                      "  indentation:\n"
+                                                                      "    material: steel\n"
+                                                                      "    diameter: 100 um\n"
+                                                                      "    depth_fraction: 0.1\n"
+                                                                      "    speed: 0.01 m/s\n"));
+    // This box is too narrow for the default punch: the loader says so beside the form.
+    QLabel* problem = w.process_editor()->problem_label();
+    QVERIFY(!problem->isHidden());
+    QVERIFY2(problem->text().contains("wider than the punch"), qPrintable(problem->text()));
+    type_into(w.process_editor()->process_form()->field("diameter")->edit(), "40");
+    QVERIFY2(problem->isHidden(), qPrintable(problem->text()));
+    QCOMPARE(w.scenario()->process.kind, caldem::ProcessSpec::Kind::indentation);
+    QCOMPARE(w.scenario()->process.indentation.material, std::string("steel"));
+    QCOMPARE(w.scenario()->process.indentation.diameter, 40e-6);
+    kind = w.process_editor()->process_combo();
+    kind->setCurrentIndex(kind->findData("compaction"));
+    QTRY_VERIFY(w.process_editor()->stage_table() != nullptr);
+    QCOMPARE(w.scenario()->process.kind, caldem::ProcessSpec::Kind::compaction);
+    QCOMPARE(w.scenario()->process.compaction.plate, std::string("plate"));
+    w.process_editor()->process_combo()->setCurrentIndex(0);
+    QTRY_VERIFY(w.process_editor()->process_form() == nullptr);
+    QCOMPARE(w.document().text(), original);  // back to the file as it was
+    QCOMPARE(w.document().rewrites(), 0);
+  }
+
+  void GenerateCanBeCancelledAndLeavesTheScenarioAsItWas() {
+    MainWindow w;
+    w.set_ask_on_close(false);
+    w.show();
+    QVERIFY(w.open_file(example("gimenez2018_c1.yaml")));  // several seconds to build
+    const std::string before = w.document().text();
+    const QString count = w.recipe_editor()->count_label()->text();
+    QSignalSpy finished(&w, &MainWindow::generation_finished);
+    w.recipe_editor()->generate_button()->click();
+    QVERIFY(w.generating());
+    QVERIFY(!w.recipe_editor()->generate_button()->isEnabled());
+    // The GUI thread goes on while the build runs: its progress arrives, a timer fires.
+    QProgressBar* progress = w.recipe_editor()->progress_bar();
+    QTRY_VERIFY_WITH_TIMEOUT(progress->value() > 0, 60000);
+    bool ticked_while_building = false;
+    QTimer::singleShot(0, &w, [&] { ticked_while_building = w.generating(); });
+    QTRY_VERIFY(ticked_while_building);
+    w.recipe_editor()->cancel_button()->click();
+    QVERIFY(finished.wait(60000));
+    QCOMPARE(finished.front().front().toString(), QString("cancelled"));  // stopped by the build, not finished
+    QVERIFY(progress->value() < progress->maximum());
+    QVERIFY(!w.generating());
+    QVERIFY(w.recipe_editor()->generate_button()->isEnabled());
+    QVERIFY(!w.generated().has_value());
+    QCOMPARE(w.document().text(), before);
+    QVERIFY(!w.document().modified());
+    QCOMPARE(w.recipe_editor()->count_label()->text(), count);
+    QVERIFY(w.scenario()->particles.empty());
+  }
+
+  void GenerateOnASmallRecipeSetsTheParticleCount() {
+    QTemporaryDir dir;
+    MainWindow w;
+    w.set_ask_on_close(false);
+    w.show();
+    QVERIFY(w.open_file(small_recipe(dir)));
+    QSignalSpy finished(&w, &MainWindow::generation_finished);
+    w.recipe_editor()->generate_button()->click();
+    QVERIFY(finished.wait(120000));
+    QCOMPARE(finished.front().front().toString(), QString("done"));
+    QVERIFY(w.generated().has_value());
+    const size_t n = w.generated()->particles.size();
+    QVERIFY(n > 100);
+    // The count the recipe implied (finish: plate, so nothing is cut off) is the count built.
+    QVERIFY2(w.recipe_editor()->count_label()->text().contains(QString("<b>%1</b>").arg(n)),
+             qPrintable(w.recipe_editor()->count_label()->text()));
+    QVERIFY(w.recipe_editor()->progress_bar()->text().contains(QString("%1 particles").arg(n)));
+    QTRY_VERIFY_WITH_TIMEOUT(w.view()->snapshot() != nullptr && w.view()->snapshot()->size() == n, 20000);
+    QVERIFY(!w.document().modified());  // the structure is kept for the session, not written into the file
+  }
+
+  void ContactPresetFillsTheModelAndItsParameters() {
+    MainWindow w;
+    w.set_ask_on_close(false);
+    w.show();
+    QVERIFY(w.open_file(example("compaction_snapshots.yaml")));
+    auto* contacts = w.contact_editor();
+    auto choose = [&](const QString& file, const QString& pair) {
+      QComboBox* preset = contacts->preset_combo(0);
+      for (int i = 1; i < preset->count(); ++i)
+        if (preset->itemText(i).startsWith(file + ": " + pair + ",")) {
+          preset->setCurrentIndex(i);
+          return true;
+        }
+      return false;
+    };
+    QVERIFY(choose("compaction_ladder.yaml", "am - am"));
+    QCOMPARE(contacts->model_combo(0)->currentText(), QString("eepa"));
+    QCOMPARE(contacts->params(0)->field("friction")->value(), 0.25);
+    QCOMPARE(contacts->params(0)->field("rolling_friction")->value(), 0.01);
+    QCOMPARE(contacts->params(0)->field("plasticity_ratio")->value(), 0.5);
+    QCOMPARE(contacts->params(0)->field("pull_off_force")->value(), 0.0);  // not in the preset: its default
+    QCOMPARE(contacts->bond_combo(0)->currentText(), QString("none"));
+    QCOMPARE(w.scenario()->contacts.front().model, std::string("eepa"));
+    // In the file: the entry's keys set in place, the preset's new ones after them.
+    const std::string original = read(example("compaction_snapshots.yaml"));
+    std::string expected = with_replaced(original, "    model: hertz_mindlin\n    restitution: 0.5\n    friction: 0.4\n",
+                                         "    model: eepa\n    restitution: 0.5\n    friction: 0.25\n"
+                                         "    rolling_friction: 0.01\n    exponent: 1.5\n    plasticity_ratio: 0.5\n");
+    QCOMPARE(w.document().text(), expected);
+    // A preset with binder bonds brings its bond law.
+    QVERIFY(choose("gimenez2018_c1_indentation.yaml", "mcmb - mcmb"));
+    QCOMPARE(contacts->model_combo(0)->currentText(), QString("hertz_mindlin"));
+    QCOMPARE(contacts->params(0)->field("restitution")->value(), 0.25);
+    QCOMPARE(contacts->bond_combo(0)->currentText(), QString("hertzian_bond"));
+    QCOMPARE(contacts->bond_params(0)->field("damping")->value(), 0.95);
+    QCOMPARE(contacts->bond_params(0)->field("normal_stiffness")->value(), 13.5e10);
+    QCOMPARE(w.scenario()->contacts.front().bond_model, std::string("hertzian_bond"));
+    QVERIFY(contacts->problem_label()->isHidden());
+    QCOMPARE(w.document().rewrites(), 0);
+  }
+
+  void ContactPairsAreAddedAndRemovedInTheFile() {
+    MainWindow w;
+    w.set_ask_on_close(false);
+    w.show();
+    const QString file = example("compaction_ladder.yaml");
+    QVERIFY(w.open_file(file));
+    QCOMPARE(w.contact_editor()->entries(), size_t(2));
+    const std::string original = read(file);
+    const std::string entry = "  - between: [am, steel]\n    model: hertz_mindlin\n    restitution: 0.5\n"
+                              "    friction: 0.25\n";
+    w.contact_editor()->remove_button(1)->click();
+    QCOMPARE(w.contact_editor()->entries(), size_t(1));
+    QCOMPARE(w.document().text(), with_replaced(original, entry, ""));
+    // The walls are steel: their pair with the particles now has no law, and the editor says so.
+    QLabel* problem = w.contact_editor()->problem_label();
+    QVERIFY(!problem->isHidden());
+    QVERIFY2(problem->text().contains("steel"), qPrintable(problem->text()));
+    w.contact_editor()->new_pair_combo(0)->setCurrentText("am");
+    w.contact_editor()->new_pair_combo(1)->setCurrentText("steel");
+    w.contact_editor()->add_button()->click();
+    QCOMPARE(w.contact_editor()->entries(), size_t(2));
+    QCOMPARE(w.document().text(), with_replaced(original, entry, "  - between: [am, steel]\n    model: hertz_mindlin\n"));
+    QVERIFY2(w.contact_editor()->problem_label()->isHidden(), qPrintable(w.contact_editor()->problem_label()->text()));
+    QCOMPARE(w.contact_editor()->model_combo(1)->currentText(), QString("hertz_mindlin"));
+    QCOMPARE(w.scenario()->contacts.size(), size_t(2));
+    QCOMPARE(w.document().rewrites(), 0);
+  }
+
+  void PhasesAreAddedAndRemovedInTheFile() {
+    MainWindow w;
+    w.set_ask_on_close(false);
+    w.show();
+    const QString file = example("gimenez2018_c1.yaml");
+    QVERIFY(w.open_file(file));
+    const std::string original = read(file);
+    const QString count = w.recipe_editor()->count_label()->text();
+    w.recipe_editor()->findChild<QPushButton*>("add_phase")->click();
+    QCOMPARE(w.recipe_editor()->phases_table()->rowCount(), 3);
+    const std::string added = "      implicit: true\n"
+                              "    - name: phase3\n"
+                              "      material: mcmb\n"
+                              "      mass_fraction: 0\n"
+                              "      size: {x10: 5 um, x50: 10 um, x90: 20 um, classes: 5}\n";
+    QCOMPARE(w.document().text(), with_replaced(original, "      implicit: true\n", added));
+    QCOMPARE(w.scenario()->electrode->phases.size(), size_t(3));
+    QCOMPARE(w.recipe_editor()->count_label()->text(), count);  // a phase of no mass adds no particles
+    // Mass moved to it: the count changes; the phase removed again: the fractions no longer sum to 1.
+    QTableWidget* table = w.recipe_editor()->phases_table();
+    table->item(0, 2)->setText("0.90");
+    table->item(2, 2)->setText("0.06");
+    QVERIFY(w.recipe_editor()->count_label()->text() != count);
+    QCOMPARE(w.scenario()->electrode->phases[2].mass_fraction, 0.06);
+    table->selectRow(2);
+    w.recipe_editor()->findChild<QPushButton*>("remove_phase")->click();
+    QCOMPARE(w.recipe_editor()->phases_table()->rowCount(), 2);
+    QVERIFY2(w.recipe_editor()->count_label()->text().contains("not valid"),
+             qPrintable(w.recipe_editor()->count_label()->text()));
+    w.recipe_editor()->phases_table()->item(0, 2)->setText("0.96");
+    QCOMPARE(w.recipe_editor()->count_label()->text(), count);
+    QCOMPARE(w.document().text(), original);
+    QCOMPARE(w.document().rewrites(), 0);
+  }
+
   void ProcessEditorIsBuiltFromStageDescriptions() {
     MainWindow w;
     w.set_ask_on_close(false);
     QVERIFY(w.open_file(example("compaction_snapshots.yaml")));
-    auto* kind = w.findChild<QComboBox*>("stage_kind_1_0");
+    auto* kind = w.findChild<QComboBox*>("wall_stage_kind_1_0");
     QVERIFY(kind != nullptr);
     QCOMPARE(kind->currentData().toString(), QString("velocity"));
     QVERIFY(kind->count() >= 3);

@@ -85,6 +85,37 @@ TEST(ElectrodeGeneration, HitsPorosityAndThicknessAndIsDeterministic) {
   EXPECT_EQ(a.bonds.size(), b.bonds.size());
 }
 
+TEST(ElectrodeGeneration, ReportsARisingFractionThatEndsAtOne) {
+  std::vector<double> seen;
+  BuildProgress progress;
+  progress.fraction = [&](double done) { seen.push_back(done); };
+  const ElectrodeStructure e = build_electrode(small(), progress);
+  EXPECT_FALSE(e.particles.empty());
+  ASSERT_GT(seen.size(), 10u);  // the growth reports as it goes, not only at the end
+  for (size_t k = 1; k < seen.size(); ++k) EXPECT_GE(seen[k], seen[k - 1]);
+  EXPECT_EQ(seen.front(), 0.0);
+  EXPECT_EQ(seen.back(), 1.0);
+}
+
+TEST(ElectrodeGeneration, CancelStopsTheBuildDuringTheGrowth) {
+  double last = 0.0;
+  int polls_after_cancel = 0;
+  bool cancel = false;
+  BuildProgress progress;
+  progress.fraction = [&](double done) {
+    last = done;
+    cancel = cancel || done > 0.2;
+  };
+  progress.cancelled = [&] {
+    polls_after_cancel += cancel;
+    return cancel;
+  };
+  EXPECT_THROW(build_electrode(small(), progress), BuildCancelled);
+  // Stopped at the first step after the request, well before the growth ends.
+  EXPECT_EQ(polls_after_cancel, 1);
+  EXPECT_LT(last, 0.3);
+}
+
 TEST(ElectrodeGeneration, CutoffRemovesParticlesAboveTheThickness) {
   std::string text = kRecipe;
   text.replace(text.find("  growth:"), 0, "  finish: cutoff\n");
