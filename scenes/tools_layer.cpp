@@ -207,13 +207,11 @@ std::array<double, 6> scene_bounds(const SceneSnapshot& s) {
 std::vector<std::vector<ProfilePoint>> roll_profile(const ToolShape& roll, double box_x, double z_lo, double z_hi) {
   std::vector<std::vector<ProfilePoint>> out;
   if (!(box_x > 0.0) || !(roll.radius > 0.0) || !(z_hi > z_lo)) return out;
-  const double centre = wrap(roll.axis_x, box_x);
-  for (double image : {centre - box_x, centre, centre + box_x}) {
-    const Rect window{std::max(0.0, image - 0.5 * box_x), std::min(box_x, image + 0.5 * box_x), z_lo, z_hi};
-    if (!(window.x1 > window.x0)) continue;
-    const Circle circle{image, roll.z, roll.radius};
-    for (const auto& [a, b] : arcs_inside(circle, window)) out.push_back(sample_arc(circle, a, b));
-  }
+  // The roll has no periodic image (Engine::tool_block): it passes once over
+  // the cell, so only the arc of its own surface over the cell is drawn.
+  const Rect window{0.0, box_x, z_lo, z_hi};
+  const Circle circle{roll.axis_x, roll.z, roll.radius};
+  for (const auto& [a, b] : arcs_inside(circle, window)) out.push_back(sample_arc(circle, a, b));
   return out;
 }
 

@@ -78,44 +78,40 @@ int count_in_columns(const Image& im, double from, double to, Test test) {
   return n;
 }
 
-// The engine's periodic minimum image of a particle's offset from the roll
-// axis (Engine::tool_loop).
-double minimum_image(double dx, double box) { return dx - box * std::round(dx / box); }
-
 TEST(RollProfile, LiesWhereTheRollContactTouches) {
+  // The roll has no periodic image (Engine::tool_block): the drawn arc is its
+  // own surface over the cell, where roll_contact starts to touch.
   const double box = 60e-6, r = 1e-6;
-  for (double radius : {15e-6, 40e-6, 0.4}) {
-    for (double axis_x : {-4e-3, 12e-6, 50e-6}) {
-      const ToolShape roll = roll_at(axis_x, radius);
-      const auto pieces = roll_profile(roll, box, 0.0, 35e-6);
-      ASSERT_FALSE(pieces.empty()) << radius << " " << axis_x;
-      ToolSpec spec;
-      spec.kind = ToolSpec::Kind::roll;
-      spec.radius = radius;
-      ToolState state;
-      state.x = axis_x;
-      state.z = roll.z;
-      for (const auto& piece : pieces)
-        for (const ProfilePoint& p : piece) {
-          EXPECT_GE(p.x, -1e-15);
-          EXPECT_LE(p.x, box + 1e-15);
-          EXPECT_GE(p.z, 0.0);
-          EXPECT_LE(p.z, 35e-6 * (1 + 1e-12));
-          const double dx = minimum_image(p.x - axis_x, box);
-          EXPECT_NEAR(std::hypot(dx, p.z - (roll.z + radius)), radius, 1e-15 + 1e-12 * radius);
-          // A sphere just outside the drawn surface is free, one just inside
-          // touches; not at the cusp where two images' arcs meet, which a
-          // sphere beside it meets on the other arc.
-          if (std::abs(dx) > 0.5 * box - 2.0 * r) continue;
-          auto overlap = [&](double gap) {
-            const Vec3 c{p.x + p.normal_x * (r + gap), 0.0, p.z + p.normal_z * (r + gap)};
-            return roll_contact(spec, state, c, r, minimum_image(c.x - axis_x, box)).overlap;
-          };
-          EXPECT_EQ(overlap(1e-9), 0.0) << "x = " << p.x << ", z = " << p.z;
-          EXPECT_NEAR(overlap(-1e-9), 1e-9, 1e-11) << "x = " << p.x << ", z = " << p.z;
-        }
-    }
+  const std::vector<std::pair<double, double>> cases = {
+      {15e-6, 12e-6}, {15e-6, 50e-6}, {40e-6, 12e-6}, {40e-6, 50e-6}, {0.4, -4e-3}, {0.4, 30e-6}};
+  for (const auto& [radius, axis_x] : cases) {
+    const ToolShape roll = roll_at(axis_x, radius);
+    const auto pieces = roll_profile(roll, box, 0.0, 35e-6);
+    ASSERT_FALSE(pieces.empty()) << radius << " " << axis_x;
+    ToolSpec spec;
+    spec.kind = ToolSpec::Kind::roll;
+    spec.radius = radius;
+    ToolState state;
+    state.x = axis_x;
+    state.z = roll.z;
+    for (const auto& piece : pieces)
+      for (const ProfilePoint& p : piece) {
+        EXPECT_GE(p.x, -1e-15);
+        EXPECT_LE(p.x, box + 1e-15);
+        EXPECT_GE(p.z, 0.0);
+        EXPECT_LE(p.z, 35e-6 * (1 + 1e-12));
+        EXPECT_NEAR(std::hypot(p.x - axis_x, p.z - (roll.z + radius)), radius, 1e-15 + 1e-12 * radius);
+        // A sphere just outside the drawn surface is free, one just inside touches.
+        auto overlap = [&](double gap) {
+          const Vec3 c{p.x + p.normal_x * (r + gap), 0.0, p.z + p.normal_z * (r + gap)};
+          return roll_contact(spec, state, c, r, c.x - axis_x).overlap;
+        };
+        EXPECT_EQ(overlap(1e-9), 0.0) << "x = " << p.x << ", z = " << p.z;
+        EXPECT_NEAR(overlap(-1e-9), 1e-9, 1e-11) << "x = " << p.x << ", z = " << p.z;
+      }
   }
+  // A small roll well before the cell is not drawn.
+  EXPECT_TRUE(roll_profile(roll_at(-200e-6, 15e-6), box, 0.0, 35e-6).empty());
 }
 
 TEST(ToolsBounds, AHugeRollDoesNotWidenTheScene) {
