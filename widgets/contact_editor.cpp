@@ -70,16 +70,7 @@ QWidget* ContactEditor::add_row(const Scenario& scenario) {
 }
 
 void ContactEditor::build(const ScenarioDocument& doc, const Scenario& scenario) {
-  // The old boxes leave the tree now (one of them may be emitting the signal
-  // that asked for this build) and are deleted once it has returned.
-  while (QLayoutItem* item = layout_->takeAt(0)) {
-    if (QWidget* w = item->widget()) {
-      w->hide();
-      w->setParent(nullptr);
-      w->deleteLater();
-    }
-    delete item;
-  }
+  clear_layout_later(layout_);
   boxes_.clear();
   problem_ = new QLabel(this);
   problem_->setObjectName("contact_problem");

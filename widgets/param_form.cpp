@@ -1,5 +1,8 @@
 #include "widgets/param_form.h"
 
+#include <QLayout>
+#include <QWidget>
+
 #include <cmath>
 #include <cstdio>
 
@@ -157,6 +160,17 @@ std::map<std::string, double> ParamForm::values() const {
   std::map<std::string, double> v;
   for (ParamField* f : fields_) v[f->desc().name] = f->value();
   return v;
+}
+
+void clear_layout_later(QLayout* layout) {
+  while (QLayoutItem* item = layout->takeAt(0)) {
+    if (QWidget* w = item->widget()) {
+      w->hide();
+      w->setParent(nullptr);
+      w->deleteLater();
+    }
+    delete item;
+  }
 }
 
 }  // namespace caldem::widgets

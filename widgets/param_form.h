@@ -15,6 +15,7 @@
 #include "core/contact/registry.h"
 
 class QGridLayout;
+class QLayout;
 
 namespace caldem::widgets {
 
@@ -27,6 +28,11 @@ QString display_text(const ParamDesc& p, double si_value);
 // value with its own unit, "0.2 GPa"), in SI; empty when it is valid, else
 // the reason, e.g. "must be in (0, 1], got 1.2".
 std::string parse_field(const ParamDesc& p, const QString& text, double& si_value);
+
+// Takes every item out of `layout` now and deletes its widgets once control
+// returns to the event loop (one of them may be emitting the signal that
+// asked for the rebuild).
+void clear_layout_later(QLayout* layout);
 
 class ParamField : public QObject {
   Q_OBJECT

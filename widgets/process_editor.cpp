@@ -162,16 +162,7 @@ void ProcessEditor::show_problem(const QString& problem) {
 }
 
 void ProcessEditor::build(const ScenarioDocument& doc, const Scenario& scenario) {
-  // The old forms leave the tree now (one of them may be emitting the signal
-  // that asked for this build) and are deleted once it has returned.
-  while (QLayoutItem* item = layout_->takeAt(0)) {
-    if (QWidget* w = item->widget()) {
-      w->hide();
-      w->setParent(nullptr);
-      w->deleteLater();
-    }
-    delete item;
-  }
+  clear_layout_later(layout_);
   process_ = nullptr;
   numbers_ = nullptr;
   alternative_ = nullptr;

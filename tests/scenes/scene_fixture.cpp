@@ -1,5 +1,7 @@
 #include "scene_fixture.h"
 
+#include "app/offscreen.h"
+
 #include <filesystem>
 #include <stdexcept>
 
@@ -64,6 +66,11 @@ std::string temp_path(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / "caldem_scenes_tests";
   std::filesystem::create_directories(dir);
   return (dir / name).string();
+}
+
+vtkRenderWindow* offscreen_window() {
+  static app::OffscreenWindow offscreen(320, 240);
+  return offscreen.window();
 }
 
 }  // namespace caldem::scenes::testing

@@ -9,6 +9,8 @@
 
 #include "scenes/snapshot.h"
 
+class vtkRenderWindow;
+
 namespace caldem::scenes::testing {
 
 SceneSnapshot lattice_snapshot();
@@ -33,5 +35,8 @@ int count_pixels(const Image& im, Test test) {
 }
 
 std::string temp_path(const std::string& name);
+
+// One 320 x 240 offscreen (OSMesa) render window shared by a test program.
+vtkRenderWindow* offscreen_window();
 
 }  // namespace caldem::scenes::testing

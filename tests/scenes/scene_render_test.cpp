@@ -20,10 +20,7 @@ using testing::lattice_snapshot;
 using testing::read_png;
 using testing::temp_path;
 
-vtkRenderWindow* window() {
-  static app::OffscreenWindow offscreen(320, 240);
-  return offscreen.window();
-}
+vtkRenderWindow* window() { return testing::offscreen_window(); }
 
 Image render(const SceneSnapshot& s, const RenderView& v, const std::string& name, int w = 400, int h = 300) {
   Scene scene;
