@@ -100,6 +100,7 @@ if(TARGET caldem_widgets)
       RunPauseAndStepCountStepsAndPlot ViewRendersANonBlankFrame MalformedFileShowsTheLoaderMessageAndChangesNothing
       ParameterChangedWhileRunningReachesTheEngineAndIsMarked RunToTheEndWritesTheFilesOfCaldemRun
       RecipeImpliesAParticleCountAsTheUserTypes ProcessEditorIsBuiltFromStageDescriptions
+      ProcessPlotShowsThePunchForAnIndentation
       EveryValueOfTheExamplesIsEditedInPlace EveryEntryOfTheExamplesIsRemovedInPlace
       ProcessParameterEditChangesOnlyThatValueInTheFile BadProcessValueShowsItsMessageAndWritesNothing
       CompactionStagesAreATableOfKindAndValue ChoosingAProcessWritesItsSectionAndNoneTakesItOut

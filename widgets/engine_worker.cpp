@@ -85,13 +85,24 @@ void EngineWorker::publish(bool running, double rate) {
   sample.bonds_intact = static_cast<double>(d.bonds_intact);
   sample.bonds_broken = static_cast<double>(d.bonds_broken);
   sample.max_overlap = d.max_overlap;
-  for (const scenes::WallPlane& w : snapshot->walls)
-    if (w.normal_sign < 0) {
-      sample.has_plate = true;
-      sample.plate_z = w.z;
-      sample.plate_force = std::abs(w.force_z);
-      break;
-    }
+  // The process curve: the first tool (punch face height or roll axis x,
+  // and its vertical force) or else the plate.
+  if (!snapshot->tools.empty()) {
+    const scenes::ToolShape& t = snapshot->tools.front();
+    const bool roll = t.kind == ToolSpec::Kind::roll;
+    sample.has_plate = true;
+    sample.curve = roll ? ProcessCurve::roll : ProcessCurve::punch;
+    sample.plate_z = roll ? t.axis_x : t.z;
+    sample.plate_force = std::abs(t.force.z);
+  } else {
+    for (const scenes::WallPlane& w : snapshot->walls)
+      if (w.normal_sign < 0) {
+        sample.has_plate = true;
+        sample.plate_z = w.z;
+        sample.plate_force = std::abs(w.force_z);
+        break;
+      }
+  }
   last_publish_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   bool notify = false;
   {

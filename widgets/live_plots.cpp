@@ -110,8 +110,28 @@ void LivePlots::clear() {
 }
 
 void LivePlots::add(const LiveSample& s) {
+  if (s.has_plate && s.curve != labelled_) label_process(s.curve);
   samples_.push_back(s);
   dirty_ = true;
+}
+
+QString LivePlots::process_title() const { return process_.chart->title(); }
+
+// Titles, axis and legend of the process plot for what it shows.
+void LivePlots::label_process(ProcessCurve curve) {
+  labelled_ = curve;
+  struct Labels {
+    const char *title, *x, *series;
+  };
+  const Labels l = curve == ProcessCurve::punch ? Labels{"Process: punch force against the punch face height",
+                                                         "punch face [um]", "punch force"}
+                   : curve == ProcessCurve::roll ? Labels{"Process: roll force (z) against the roll axis position",
+                                                          "roll axis x [um]", "roll force"}
+                                                 : Labels{"Process: plate force against plate position",
+                                                          "plate position [um]", "plate force"};
+  process_.chart->setTitle(l.title);
+  process_.x->setTitleText(l.x);
+  process_.series.front()->setName(l.series);
 }
 
 void LivePlots::mark_edit(const QString& what) {

@@ -17,6 +17,10 @@ class QLogValueAxis;
 
 namespace caldem::widgets {
 
+// What the process plot shows: the plate (a wall facing down), the punch or
+// the roll (the scenario's first tool).
+enum class ProcessCurve { plate, punch, roll };
+
 struct LiveSample {
   double time = 0.0;  // s
   int64_t step = 0;
@@ -24,6 +28,7 @@ struct LiveSample {
   double contacts = 0.0, bonds_intact = 0.0, bonds_broken = 0.0;
   bool has_plate = false;
   double plate_z = 0.0, plate_force = 0.0;  // m, N (pushing on the particles: positive)
+  ProcessCurve curve = ProcessCurve::plate;  // plate_z is the punch face or the roll axis x for a tool
   double max_overlap = 0.0;                 // m
 };
 
@@ -36,6 +41,7 @@ class LivePlots : public QWidget {
   void mark_edit(const QString& what);  // at the last sample
   size_t points() const { return samples_.size(); }
   size_t edit_marks() const { return marks_; }
+  QString process_title() const;
   QChartView* process_view() const { return process_view_; }
 
  private:
@@ -49,6 +55,8 @@ class LivePlots : public QWidget {
   Chart process_, energy_, counts_;
   QChartView *process_view_, *energy_view_, *counts_view_;
   std::vector<LiveSample> samples_;
+  ProcessCurve labelled_ = ProcessCurve::plate;
+  void label_process(ProcessCurve curve);
   size_t marks_ = 0;
   bool dirty_ = false;
   void make_chart(Chart& c, const QString& title, const QString& x, const QString& y,

@@ -230,6 +230,42 @@ class GuiTest : public QObject {
     QTRY_COMPARE_WITH_TIMEOUT(w.current_step(), int64_t(0), 10000);
   }
 
+  void ProcessPlotShowsThePunchForAnIndentation() {
+    // A small bed under a flat punch: the process plot is the punch's force
+    // against its face height, labelled so, not the plate's.
+    QTemporaryDir dir;
+    const QString path = dir.filePath("punch.yaml");
+    std::ofstream(path.toStdString()) << R"(caldem: 1
+name: punch-plot
+seed: 3
+materials:
+  grain: {density: 2200 kg/m3, youngs_modulus: 1 GPa, poisson_ratio: 0.3}
+  steel: {density: 7800 kg/m3, youngs_modulus: 210 GPa, poisson_ratio: 0.3}
+box: {x: 100 um, y: 100 um}
+particles:
+  insert: {count: 250, diameters: [8 um, 10 um], number_fractions: [0.5, 0.5], height: 40 um, min_gap: 0.1 um, material: grain}
+walls:
+  - {name: collector, z: 0, facing: up, material: steel}
+contacts:
+  - {between: [grain, grain], model: hertz_mindlin, restitution: 0.5, friction: 0.4}
+  - {between: [grain, steel], model: hertz_mindlin, restitution: 0.5, friction: 0.4}
+process:
+  indentation: {diameter: 40 um, depth_fraction: 0.15, speed: 2 m/s, material: steel}
+time_step: {rayleigh_fraction: 0.2}
+run: {steps: 100000}
+output: {every: 50}
+)";
+    MainWindow w;
+    w.set_ask_on_close(false);
+    w.show();
+    QVERIFY(w.open_file(path));
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.step_n(300);
+    QVERIFY(wait_stopped(w));
+    QTRY_VERIFY_WITH_TIMEOUT(w.plots()->points() > 1, 10000);
+    QVERIFY2(w.plots()->process_title().contains("punch"), qPrintable(w.plots()->process_title()));
+  }
+
   void ViewRendersANonBlankFrame() {
     MainWindow w;
     w.set_ask_on_close(false);
