@@ -19,8 +19,7 @@ namespace {
 // Fixed blocks of particles: sums over them do not depend on the thread
 // count; small enough to balance two threads at N = 10^4.
 constexpr size_t kBlock = 256;
-constexpr size_t kBatch = 64;
-constexpr uint32_t kPrefetch = 16;  // gather: entries fetched ahead (NeighborList pads the list)    // touching pairs per vectorised batch of the force loop
+constexpr size_t kBatch = 64;  // touching pairs per vectorised batch of the force loop
 
 // Deterministic sum of f(k) over k < n: partial sums over fixed blocks in
 // parallel, then the blocks in order.
@@ -37,12 +36,6 @@ double block_sum(size_t n, std::vector<double>& scratch, F&& f) {
   }
   double total = 0.0;
   for (size_t b = 0; b < blocks; ++b) total += scratch[b];
-  return total;
-}
-
-Vec3 sum_in_order(const std::vector<Vec3>& parts) {
-  Vec3 total;
-  for (const Vec3& v : parts) total += v;
   return total;
 }
 
@@ -353,47 +346,35 @@ void Engine::check_stiff_time_step() const {
   }
 }
 
+// One step of velocity Verlet. While profiling (caldem bench --profile on),
+// the wall-clock time of each stage is added to stage_seconds_.
 void Engine::step() {
-  if (profiling_) return profiled_step();
-  half_kick_and_drift();
-  move_walls();
-  update_neighbors();
-  pair_forces();
-  bond_forces();
-  finish_forces(true);  // gather, walls, tools, second half kick
-  if (heat_) heat_conduction();
-  state_.time += dt_;
-  ++state_.step;
-  check_state();
-}
-
-// step() with a clock read between the stages.
-void Engine::profiled_step() {
   using clock = std::chrono::steady_clock;
-  StageSeconds& t = stage_seconds_;
-  auto mark = clock::now();
-  auto lap = [&mark](double& into) {
+  clock::time_point mark;
+  if (profiling_) mark = clock::now();
+  auto lap = [&](double StageSeconds::*stage) {
+    if (!profiling_) return;
     const auto now = clock::now();
-    into += std::chrono::duration<double>(now - mark).count();
+    stage_seconds_.*stage += std::chrono::duration<double>(now - mark).count();
     mark = now;
   };
   half_kick_and_drift();
   move_walls();
-  lap(t.integrate);
+  lap(&StageSeconds::integrate);
   update_neighbors();
-  lap(t.neighbors);
+  lap(&StageSeconds::neighbors);
   pair_forces();
-  lap(t.pairs);
+  lap(&StageSeconds::pairs);
   bond_forces();
-  lap(t.bonds);
-  finish_forces(true);
-  lap(t.finish);
+  lap(&StageSeconds::bonds);
+  finish_forces(true);  // gather, walls, tools, second half kick
+  lap(&StageSeconds::finish);
   if (heat_) heat_conduction();
-  lap(t.heat);
+  lap(&StageSeconds::heat);
   state_.time += dt_;
   ++state_.step;
   check_state();
-  lap(t.checks);
+  lap(&StageSeconds::checks);
 }
 
 void Engine::compute_forces() {
@@ -589,14 +570,7 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
     size_t count = 0;
     for (size_t k = begin; k < end; ++k) {
       const uint8_t touch = now[k];
-      if (!touch && touching[k]) {
-        pairs.history[k] = ContactHistory{};
-        pairs.force_on_i[k] = Vec3{};
-        pairs.torque_on_i[k] = Vec3{};
-        pairs.torque_on_j[k] = Vec3{};
-        pairs.overlap[k] = 0.0;
-        pairs.normal_force[k] = 0.0;
-      }
+      if (!touch && touching[k]) pairs.clear_slots(k);
       touching[k] = touch;
       list[count] = static_cast<uint32_t>(k);
       count += touch;
@@ -739,11 +713,7 @@ Vec3 Engine::wall_block(size_t w, size_t begin, size_t end, Evaluate& evaluate_l
     const double r = p.radius[k];
     const double overlap = r - s * (p.position[k].z - wall.z);
     if (overlap <= 0.0) {
-      if (wall.touching[k]) {
-        wall.history[k] = ContactHistory{};
-        wall.force_on_particle[k] = Vec3{};
-        wall.touching[k] = 0;
-      }
+      if (wall.touching[k]) wall.release(k);
       continue;
     }
     ContactKinematics c;
@@ -804,11 +774,7 @@ Vec3 Engine::tool_block(size_t t, size_t begin, size_t end, Evaluate& evaluate_l
       tc = punch_contact(spec, tool, x, r, dx, dy);
     }
     if (tc.overlap <= 0.0) {
-      if (motion.touching[k]) {
-        motion.history[k] = ContactHistory{};
-        motion.force_on_particle[k] = Vec3{};
-        motion.touching[k] = 0;
-      }
+      if (motion.touching[k]) motion.release(k);
       continue;
     }
     Vec3 surface_velocity{0.0, 0.0, motion.velocity};

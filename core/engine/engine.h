@@ -122,7 +122,6 @@ class Engine {
   void gather_block(size_t begin, size_t end);
   void finish_forces(bool kick);
 
-  void profiled_step();
   void half_kick_and_drift();
   void move_walls();
   void update_neighbors();

@@ -89,6 +89,21 @@ bool holds_history(const ContactHistory& h) {
 }
 }  // namespace
 
+void WallState::release(size_t k) {
+  history[k] = ContactHistory{};
+  force_on_particle[k] = Vec3{};
+  touching[k] = 0;
+}
+
+void PairArrays::clear_slots(size_t k) {
+  history[k] = ContactHistory{};
+  force_on_i[k] = Vec3{};
+  torque_on_i[k] = Vec3{};
+  torque_on_j[k] = Vec3{};
+  overlap[k] = 0.0;
+  normal_force[k] = 0.0;
+}
+
 void WallState::derive_touching() {
   touching.resize(history.size());
   for (size_t k = 0; k < history.size(); ++k)
@@ -98,7 +113,8 @@ void WallState::derive_touching() {
 void PairArrays::derive_touching() {
   touching.resize(size());
   for (size_t k = 0; k < size(); ++k) {
-    touching[k] = overlap[k] > 0.0 || holds_history(history[k]) || norm2(force_on_i[k]) > 0.0 || norm2(torque_on_i[k]) > 0.0 || normal_force[k] != 0.0;
+    touching[k] = overlap[k] > 0.0 || holds_history(history[k]) || norm2(force_on_i[k]) > 0.0 ||
+                  norm2(torque_on_i[k]) > 0.0 || normal_force[k] != 0.0;
   }
 }
 

@@ -65,6 +65,8 @@ struct PairArrays {
 
   size_t size() const { return i.size(); }
   void resize(size_t n);
+  // Zeroes every slot of pair k (a contact released); the caller sets `touching`.
+  void clear_slots(size_t k);
   // Sets `touching` from the slots (a state read from a file).
   void derive_touching();
 };
@@ -108,6 +110,7 @@ struct WallState {
   std::vector<double> heat_on_particle;      // W, per particle (heat conduction)
   std::vector<uint8_t> touching;             // per particle, as PairArrays::touching
   void derive_touching();                    // from the slots (a state read from a file)
+  void release(size_t k);                    // particle k's contact ends: history, force and flag zeroed
   double heat_flow = 0.0;                    // W from the particles into the wall
 };
 

@@ -8,18 +8,6 @@
 
 namespace caldem {
 
-bool NeighborList::needs_rebuild(const ParticleArrays& p) const {
-  const size_t n = p.size();
-  if (reference_position_.size() != n) return true;
-  double max_d2 = 0.0, max_growth = 0.0;
-#pragma omp parallel for schedule(static) if(n >= kParallelMinimum) reduction(max : max_d2, max_growth)
-  for (size_t k = 0; k < n; ++k) {
-    max_d2 = std::max(max_d2, norm2(p.position[k] - reference_position_[k]));
-    max_growth = std::max(max_growth, p.radius[k] - reference_radius_[k]);
-  }
-  return exceeds_skin(max_d2, max_growth);
-}
-
 void NeighborList::save_contacts(const State& state) {
   const PairArrays& pairs = state.pairs;
   const ParticleArrays& p = state.particles;
@@ -183,12 +171,7 @@ void NeighborList::restore_contacts(State& state) {
 #pragma omp parallel for schedule(static) if(m >= kParallelMinimum)
   for (size_t k = 0; k < m; ++k) {
     // Every slot zero (PairArrays::touching) until the force pass fills it.
-    pairs.history[k] = ContactHistory{};
-    pairs.overlap[k] = 0.0;
-    pairs.normal_force[k] = 0.0;
-    pairs.force_on_i[k] = Vec3{};
-    pairs.torque_on_i[k] = Vec3{};
-    pairs.torque_on_j[k] = Vec3{};
+    pairs.clear_slots(k);
     pairs.touching[k] = 0;
     if (old_index_.empty()) continue;
     const uint32_t i = pairs.i[k], j = pairs.j[k];

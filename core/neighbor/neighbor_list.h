@@ -35,10 +35,9 @@ class NeighborList {
   void set_skin(double skin) { skin_ = skin; }
   double skin() const { return skin_; }
 
-  // True when a rebuild is due. Cheap: one pass over positions and radii.
-  bool needs_rebuild(const ParticleArrays& p) const;
-  // The same from the largest squared displacement and radius growth since
-  // the last rebuild (the engine measures them while it moves the particles).
+  // True when a rebuild is due, from the largest squared displacement and
+  // radius growth since the last rebuild (the engine measures them while it
+  // moves the particles, against reference_positions() and reference_radii()).
   bool exceeds_skin(double max_d2, double max_growth) const { return std::sqrt(max_d2) + max_growth > 0.5 * skin_; }
   const std::vector<Vec3>& reference_positions() const { return reference_position_; }
   const std::vector<double>& reference_radii() const { return reference_radius_; }
