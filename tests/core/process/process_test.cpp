@@ -148,6 +148,21 @@ TEST(Roll, ContactGeometryOfTheCylinder) {
   EXPECT_LT(c.overlap, 2e-6 - (0.4 - std::sqrt(0.16 - 1e-6)) + 1e-8);
 }
 
+// A row of nine spheres 11 um apart on the floor of the 100 um cell of `s`,
+// under a 1 mm roll of the particles' material set up at `gap` and `speed`.
+Scenario roll_over_a_row(Scenario s, double gap, double speed) {
+  s.time_step.rayleigh_fraction = 0.2;
+  s.walls = {test::floor_wall()};
+  for (int ix = 0; ix < 9; ++ix) s.particles.push_back(test::sphere({(ix + 0.5) * 11e-6, 50e-6, kR}, kR));
+  s.process.kind = ProcessSpec::Kind::roll;
+  s.process.roll.radius = 1e-3;
+  s.process.roll.gap = gap;
+  s.process.roll.line_speed = speed;
+  s.process.roll.material = "grain";
+  set_up_process(s.process, s);
+  return s;
+}
+
 TEST(Roll, RigidMonolayerSqueezedToTheGap) {
   // Stiff spheres in a row under a roll with a gap 0.1 um below their tops,
   // held by friction and rolling friction on the floor: each sphere under the
@@ -155,17 +170,9 @@ TEST(Roll, RigidMonolayerSqueezedToTheGap) {
   // half the interference, 0.05 um. (Frictionless spheres on a frictionless
   // floor are pushed ahead of the nip, the whole periodic row with them, and
   // never squeezed.)
-  Scenario s = test::bare(0.3, 0.5, 100e-6, 0.5);
-  s.materials[0].youngs_modulus = 1e10;
-  s.time_step.rayleigh_fraction = 0.2;
-  s.walls = {test::floor_wall()};
-  for (int ix = 0; ix < 9; ++ix) s.particles.push_back(test::sphere({(ix + 0.5) * 11e-6, 50e-6, kR}, kR));
-  s.process.kind = ProcessSpec::Kind::roll;
-  s.process.roll.radius = 1e-3;
-  s.process.roll.gap = 2 * kR - 0.1e-6;
-  s.process.roll.line_speed = 0.2;
-  s.process.roll.material = "grain";
-  set_up_process(s.process, s);
+  Scenario stiff = test::bare(0.3, 0.5, 100e-6, 0.5);
+  stiff.materials[0].youngs_modulus = 1e10;
+  const Scenario s = roll_over_a_row(stiff, 2 * kR - 0.1e-6, 0.2);
   Engine engine(s);
   double max_overlap = 0.0, max_force = 0.0;
   while (!process_done(s.process, engine)) {
@@ -183,16 +190,7 @@ TEST(Roll, StartsClearOfTheBedAndHasNoPeriodicImage) {
   // starts just clear of the bed, so it carries no force at step 0, and
   // nothing stops the run (an image of the roll one cell ahead would sit
   // inside the bed and blow it up).
-  Scenario s = test::bare(0.3, 0.0, 100e-6);
-  s.time_step.rayleigh_fraction = 0.2;
-  s.walls = {test::floor_wall()};
-  for (int ix = 0; ix < 9; ++ix) s.particles.push_back(test::sphere({(ix + 0.5) * 11e-6, 50e-6, kR}, kR));
-  s.process.kind = ProcessSpec::Kind::roll;
-  s.process.roll.radius = 1e-3;
-  s.process.roll.gap = 2 * kR - 1e-6;
-  s.process.roll.line_speed = 1.0;
-  s.process.roll.material = "grain";
-  set_up_process(s.process, s);
+  const Scenario s = roll_over_a_row(test::bare(0.3, 0.0, 100e-6), 2 * kR - 1e-6, 1.0);
   Engine engine(s);
   EXPECT_EQ(engine.state().tools[0].force.z, 0.0);
   double max_force = 0.0;
