@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -83,6 +84,10 @@ struct LoadedState {
   Scenario scenario;
   ordered_json summary;
   double initial_height = 0.0;  // between the first two walls at the start, m
+  // A saved state with its continuation (io/state_file.h, version 2): the
+  // engine adopts it as it was, so contact forces with their tangential
+  // history and bond loads are the run's own, not recomputed from positions.
+  std::optional<SavedState> saved;
 };
 
 bool is_run_dir(const fs::path& p) { return fs::is_directory(p) && fs::exists(p / "particles_final.csv"); }
@@ -138,7 +143,7 @@ LoadedState load_saved(const fs::path& file, const LoadedState& run) {
   LoadedState st = run;
   st.name = file.stem().string();
   st.summary = ordered_json();
-  const SavedState saved = read_state_file(file.string());
+  SavedState saved = read_state_file(file.string());
   const ParticleArrays& p = saved.state.particles;
   Scenario& s = st.scenario;
   s.particles.assign(p.size(), ParticleInit{});
@@ -158,8 +163,10 @@ LoadedState load_saved(const fs::path& file, const LoadedState& run) {
   }
   const BondArrays& b = saved.state.bonds;
   s.bonds.clear();
+  const bool adopt = saved.continuation.has_value();
   for (size_t k = 0; k < b.size(); ++k)
-    if (b.intact[k]) s.bonds.push_back({b.id_a[k], b.id_b[k], b.radius[k]});
+    if (adopt || b.intact[k]) s.bonds.push_back({b.id_a[k], b.id_b[k], b.radius[k]});  // broken ones stay flagged
+  if (adopt) st.saved = std::move(saved);
   return st;
 }
 
@@ -201,7 +208,7 @@ ordered_json analyse_state(const LoadedState& st, const Options& o, const fs::pa
   ordered_json j, times;
   j["state"] = st.name;
   auto t0 = clock::now();
-  Engine engine(st.scenario);
+  Engine engine = st.saved ? Engine(st.scenario, st.saved->state, *st.saved->continuation) : Engine(st.scenario);
   const ContactNetwork net = contact_network(engine);
   times["contacts_s"] = seconds_since(t0);
   const Scenario& s = engine.scenario();

@@ -46,7 +46,7 @@ bool wants_help(const Args& args) {
 
 namespace {
 
-const char* kRunHelp = R"(caldem run [SCENARIO] [--out DIR] [--threads N]
+const char* kRunHelp = R"(caldem run [SCENARIO] [--out DIR] [--threads N] [--resume STATE]
 
 Runs SCENARIO (a YAML file; the built-in default when omitted) headless and
 writes into DIR (default: caldem-out/<scenario name>):
@@ -61,6 +61,13 @@ never left half-written. A progress line goes to stderr. When the run stops
 with an error (NaN, runaway overlap) the exit code is 3, and the outputs of
 the last state and the plots of the curves so far are written.
   --threads N   OpenMP threads (results are identical for any N)
+  --resume STATE
+                continue from a state file that a run of the same SCENARIO
+                saved (output: {state_every: N}, DIR/states/*.cdst) to the
+                scenario's end; the result is the same, bit for bit, as the
+                run that was not stopped (same thread count). The curves in DIR
+                start at the state's step. A scenario that generates its
+                electrode generates it again (the same structure, same seed).
 )";
 
 const char* kCheckHelp = R"(caldem check SCENARIO...
@@ -95,8 +102,18 @@ int command_run(const Args& args) {
     std::fputs(kRunHelp, stdout);
     return 0;
   }
+  Args rest;
+  std::string resume;
+  for (size_t k = 0; k < args.size(); ++k) {
+    if (args[k] != "--resume") rest.push_back(args[k]);
+    else if (k + 1 < args.size()) resume = args[++k];
+    else {
+      std::fprintf(stderr, "caldem run: --resume needs a state file\n");
+      return 2;
+    }
+  }
   ScenarioArgs parsed;
-  if (const int rc = parse_scenario_args(args, "run", " (caldem batch runs several)", parsed)) return rc;
+  if (const int rc = parse_scenario_args(rest, "run", " (caldem batch runs several)", parsed)) return rc;
   const std::string& file = parsed.file;
   const std::string& out = parsed.out;
   const int threads = parsed.threads;
@@ -109,6 +126,7 @@ int command_run(const Args& args) {
     options.out_dir = out.empty() ? (std::filesystem::path("caldem-out") / scenario.name).string() : out;
     options.threads = threads;
     options.progress = &std::cerr;
+    options.resume_from = resume;
     std::fprintf(stderr, "caldem run: %s, %zu particles -> %s\n", scenario.name.c_str(), scenario.particles.size(),
                  options.out_dir.c_str());
     RunRendering rendering(scenario, options.out_dir);  // snapshots, plots, ParaView (render:)
@@ -124,7 +142,8 @@ int command_run(const Args& args) {
     for (const std::string& f : rendering.finish()) std::printf("  %s\n", f.c_str());
     std::printf("%lld steps in %.2f s (%.3g particle-steps/s, %d threads)\n", static_cast<long long>(r.stats.steps),
                 r.stats.wall_seconds,
-                r.stats.wall_seconds > 0 ? scenario.particles.size() * r.stats.steps / r.stats.wall_seconds : 0.0,
+                r.stats.wall_seconds > 0 ? scenario.particles.size() * (r.stats.steps - r.stats.first_step) / r.stats.wall_seconds
+                                         : 0.0,
                 r.stats.threads);
     return 0;
   } catch (const ScenarioError& e) {

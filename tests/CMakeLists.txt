@@ -13,6 +13,7 @@ add_executable(core_tests
   core/engine/energy_test.cpp
   core/engine/heat_test.cpp
   core/engine/determinism_test.cpp
+  core/engine/resume_test.cpp
   core/engine/neighbor_test.cpp
   core/engine/wall_motion_test.cpp
   core/io/units_test.cpp
@@ -56,6 +57,10 @@ add_test(NAME e2e.regression_hertz COMMAND ${CMAKE_COMMAND}
   -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_regression -DCASE=regression_hertz
   -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data -P ${CMAKE_CURRENT_SOURCE_DIR}/app/regression.cmake)
 set_tests_properties(e2e.regression_hertz PROPERTIES LABELS "e2e" ENVIRONMENT "${CALDEM_TEST_ENV}")
+add_test(NAME e2e.resume_bit_for_bit COMMAND ${CMAKE_COMMAND}
+  -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_resume -DCASE=regression_hertz
+  -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data -P ${CMAKE_CURRENT_SOURCE_DIR}/app/resume.cmake)
+set_tests_properties(e2e.resume_bit_for_bit PROPERTIES LABELS "e2e" ENVIRONMENT "${CALDEM_TEST_ENV}")
 # The gimenez2018 C1 electrode from its recipe (docs/validation.md, "Electrode generation").
 add_test(NAME e2e.generate_gimenez2018_c1 COMMAND caldem generate
   ${CMAKE_SOURCE_DIR}/resources/scenarios/gimenez2018_c1.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/e2e_generate_c1)

@@ -101,6 +101,18 @@ inline double contact_conductance(double k_i, double k_j, double contact_radius)
 }  // namespace
 
 Engine::Engine(Scenario scenario) : scenario_(std::move(scenario)) {
+  set_up();
+  neighbors_.rebuild(state_, scenario_.box_x, scenario_.box_y);
+  refresh_bonds();
+  compute_forces();
+}
+
+Engine::Engine(Scenario scenario, State state, const EngineContinuation& from) : scenario_(std::move(scenario)) {
+  set_up();
+  adopt(std::move(state), from);
+}
+
+void Engine::set_up() {
   if (scenario_.particles.empty()) throw SimulationError("the scenario has no particles");
   dt_ = resolve_time_step(scenario_);
   derive_contact_tables();
@@ -111,9 +123,56 @@ Engine::Engine(Scenario scenario) : scenario_(std::move(scenario)) {
   double d_min = INFINITY;
   for (double r : state_.particles.radius) d_min = std::min(d_min, 2.0 * r);
   neighbors_.set_skin(scenario_.neighbor_skin > 0.0 ? scenario_.neighbor_skin : 0.25 * d_min);
-  neighbors_.rebuild(state_, scenario_.box_x, scenario_.box_y);
+}
+
+// A saved state continues where it stopped: its particle order, pair list and
+// forces are kept as they are (the last step's forces start the next step's
+// half kick), and the neighbour list gets back the reference its skin test
+// measures against, so the next rebuild comes at the same step. The state must
+// be of this scenario: the same particles by id and material, the same bonds
+// and walls, and forces without NaN.
+void Engine::adopt(State state, const EngineContinuation& from) {
+  const State& fresh = state_;
+  const size_t n = fresh.particles.size();
+  auto refuse = [](const std::string& what) {
+    throw SimulationError("the saved state does not belong to this scenario: " + what);
+  };
+  if (state.particles.size() != n)
+    refuse(std::to_string(state.particles.size()) + " particles, the scenario has " + std::to_string(n));
+  std::vector<uint16_t> material_of_id(n, UINT16_MAX);
+  for (size_t k = 0; k < n; ++k) {
+    const uint32_t id = state.particles.id[k];
+    if (id >= n || material_of_id[id] != UINT16_MAX) refuse("particle id " + std::to_string(id) + " out of range or twice");
+    material_of_id[id] = state.particles.material[k];
+  }
+  for (size_t id = 0; id < n; ++id)
+    if (material_of_id[id] != fresh.particles.material[id]) refuse("particle " + std::to_string(id) + " has another material");
+  if (state.bonds.size() != fresh.bonds.size()) refuse("another number of bonds");
+  if (state.walls.size() != fresh.walls.size() || state.tools.size() != fresh.tools.size())
+    refuse("another number of walls or tools");
+  if (state.pairs.with_heat != fresh.pairs.with_heat) refuse("heat conduction is on in one and off in the other");
+  if (from.reference_position.size() != n || from.wall_range.size() != fresh.walls.size() ||
+      from.wall_range_valid.size() != fresh.walls.size())
+    refuse("its continuation data are of another size");
+  state_ = std::move(state);
+  neighbors_.restore(from, state_);
   refresh_bonds();
-  compute_forces();
+  for (size_t w = 0; w < wall_range_.size(); ++w) {
+    wall_range_[w] = {static_cast<size_t>(from.wall_range[w][0]), static_cast<size_t>(from.wall_range[w][1])};
+    wall_range_valid_[w] = from.wall_range_valid[w];
+  }
+  rebuild_due_ = from.rebuild_due != 0;
+}
+
+EngineContinuation Engine::continuation() const {
+  EngineContinuation out;
+  neighbors_.save(out);
+  for (size_t w = 0; w < wall_range_.size(); ++w) {
+    out.wall_range.push_back({wall_range_[w][0], wall_range_[w][1]});
+    out.wall_range_valid.push_back(wall_range_valid_[w]);
+  }
+  out.rebuild_due = rebuild_due_ ? 1 : 0;
+  return out;
 }
 
 int64_t Engine::total_steps() const {

@@ -20,6 +20,7 @@
 #include "core/contact/eepa.h"
 #include "core/contact/hertz_mindlin.h"
 #include "core/io/scenario.h"
+#include "core/model/continuation.h"
 #include "core/model/state.h"
 #include "core/neighbor/neighbor_list.h"
 
@@ -44,6 +45,11 @@ struct Diagnostics {
 class Engine {
  public:
   explicit Engine(Scenario scenario);
+  // Continues a saved state of this scenario bit for bit (io/state_file.h):
+  // the state as it was after its last step, with what the engine carried
+  // beside it. Throws SimulationError when the state is of another scenario.
+  Engine(Scenario scenario, State state, const EngineContinuation& from);
+  EngineContinuation continuation() const;
 
   void step();
   void run(int64_t steps) { for (int64_t k = 0; k < steps; ++k) step(); }
@@ -89,14 +95,14 @@ class Engine {
   std::vector<BondParams> bond_laws_;       // [a * n_materials + b]
   std::vector<uint8_t> bond_law_defined_;
   std::vector<double> block_scratch_;
-  std::vector<uint32_t> touching_scratch_;
+  std::vector<uint32_t> touching_scratch_;      // pair_loop's lists of touching pairs
   std::vector<uint8_t> touch_flags_;        // pair_loop's overlap test, this step
-  std::vector<Vec3> block_forces_;
+  std::vector<Vec3> block_forces_;             // wall and tool force per fixed block of particles
   std::vector<std::array<size_t, 2>> wall_range_;  // particles visited by each wall's loop last step
   std::vector<uint8_t> wall_range_valid_;          // 0 after a rebuild re-sorted them
   std::vector<std::array<size_t, 2>> wall_visit_;  // this step's
   bool state_finite_ = true;                       // positions and velocities after the last step
-  bool rebuild_due_ = false;                       // set by the drift  // wall and tool force per fixed block of particles  // pair_loop's lists of touching pairs
+  bool rebuild_due_ = false;                       // set by the drift
   std::vector<uint32_t> index_of_id_;
   std::vector<uint32_t> bond_start_, bond_incidence_, bond_fill_;
   double max_overlap_ratio_ = 0.0;  // largest overlap / smaller radius of the last force pass
@@ -105,6 +111,8 @@ class Engine {
   StageSeconds stage_seconds_;
 
   size_t law_index(int a, int b) const { return static_cast<size_t>(a) * n_materials_ + b; }
+  void set_up();
+  void adopt(State state, const EngineContinuation& from);
   void derive_contact_tables();
   void initialise_particles();
   void initialise_bonds();

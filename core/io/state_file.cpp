@@ -88,9 +88,27 @@ WallState read_wall(Reader& r) {
   return s;
 }
 
+void write_continuation(Writer& w, const EngineContinuation& c) {
+  w.array(c.reference_position), w.array(c.reference_radius), w.array(c.cell_start);
+  w.value(c.cells), w.value(c.grid), w.value(c.rebuilds);
+  w.array(c.wall_range), w.array(c.wall_range_valid), w.value(c.rebuild_due);
+}
+
+EngineContinuation read_continuation(Reader& r) {
+  EngineContinuation c;
+  r.array(c.reference_position, "reference positions"), r.array(c.reference_radius, "reference radii");
+  r.array(c.cell_start, "cell starts");
+  c.cells = r.value<std::array<int32_t, 3>>();
+  c.grid = r.value<std::array<double, 5>>();
+  c.rebuilds = r.value<int64_t>();
+  r.array(c.wall_range, "wall ranges"), r.array(c.wall_range_valid, "wall range flags");
+  c.rebuild_due = r.value<uint8_t>();
+  return c;
+}
+
 }  // namespace
 
-std::string encode_state(const State& s, double box_x, double box_y) {
+std::string encode_state(const State& s, double box_x, double box_y, const EngineContinuation* continuation) {
   Writer w;
   w.out.append(kMagic, sizeof kMagic);
   w.value(kStateFileVersion);
@@ -116,6 +134,8 @@ std::string encode_state(const State& s, double box_x, double box_y) {
   w.value(static_cast<uint64_t>(s.tools.size()));
   for (const WallState& tool : s.tools) write_wall(w, tool);
   w.array(s.broken_bonds);
+  w.value(static_cast<uint8_t>(continuation ? 1 : 0));
+  if (continuation) write_continuation(w, *continuation);
   return w.out;
 }
 
@@ -125,9 +145,9 @@ SavedState decode_state(const std::string& bytes, const std::string& label) {
   if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) throw std::runtime_error(label + ": not a caldem state file");
   r.at = sizeof kMagic;
   const uint32_t version = r.value<uint32_t>();
-  if (version != kStateFileVersion)
-    throw std::runtime_error(label + ": state file version " + std::to_string(version) + ", this caldem reads " +
-                             std::to_string(kStateFileVersion));
+  if (version < 1 || version > kStateFileVersion)
+    throw std::runtime_error(label + ": state file version " + std::to_string(version) +
+                             ", this caldem reads versions 1 to " + std::to_string(kStateFileVersion));
   r.value<uint32_t>();
   SavedState out;
   State& s = out.state;
@@ -161,14 +181,16 @@ SavedState decode_state(const std::string& bytes, const std::string& label) {
     for (uint64_t k = 0; k < n; ++k) list->push_back(read_wall(r));
   }
   r.array(s.broken_bonds, "broken bonds");
+  if (version >= 2 && r.value<uint8_t>() == 1) out.continuation = read_continuation(r);
   if (r.at != bytes.size()) throw std::runtime_error(label + ": " + std::to_string(bytes.size() - r.at) + " trailing bytes");
   if (p.position.size() != p.id.size() || c.j.size() != c.i.size())
     throw std::runtime_error(label + ": inconsistent array lengths");
   return out;
 }
 
-void write_state_file(const std::string& path, const State& state, double box_x, double box_y) {
-  write_file_atomically(path, encode_state(state, box_x, box_y));
+void write_state_file(const std::string& path, const State& state, double box_x, double box_y,
+                      const EngineContinuation* continuation) {
+  write_file_atomically(path, encode_state(state, box_x, box_y, continuation));
 }
 
 SavedState read_state_file(const std::string& path) {

@@ -23,27 +23,40 @@
 //       stage u64, stage_start_step i64, stage_start_time f64, force Vec3,
 //       history, force_on_particle, heat_on_particle (arrays), heat_flow f64
 //     broken bonds: one array of BrokenBond records
+//   version 2 adds, at the end, a u8 flag and, when it is 1, what the engine
+//   carries beside the state (model/continuation.h), so a run resumes from
+//   the file bit for bit: reference positions (Vec3 array), reference radii
+//   (f64 array), cell starts (u32 array), cells 3 x i32, grid 5 x f64
+//   (hx, hy, hz, z0, largest radius), rebuilds i64, wall ranges (array of
+//   2 x u64), wall range flags (u8 array), rebuild due u8.
+// Version 1 files (no continuation) are still read, for analysis and
+// pictures; resuming needs version 2.
 // A reader checks the magic, the version and every element size, so a file of
 // another layout is refused with a message instead of misread.
 #pragma once
 
+#include <optional>
 #include <string>
 
+#include "core/model/continuation.h"
 #include "core/model/state.h"
 
 namespace caldem {
 
-inline constexpr uint32_t kStateFileVersion = 1;
+inline constexpr uint32_t kStateFileVersion = 2;
 
 struct SavedState {
   State state;
   double box_x = 0.0, box_y = 0.0;
+  std::optional<EngineContinuation> continuation;  // absent in version 1 files
 };
 
-std::string encode_state(const State& state, double box_x, double box_y);
+std::string encode_state(const State& state, double box_x, double box_y,
+                         const EngineContinuation* continuation = nullptr);
 SavedState decode_state(const std::string& bytes, const std::string& label);
 
-void write_state_file(const std::string& path, const State& state, double box_x, double box_y);
+void write_state_file(const std::string& path, const State& state, double box_x, double box_y,
+                      const EngineContinuation* continuation = nullptr);
 SavedState read_state_file(const std::string& path);
 
 }  // namespace caldem

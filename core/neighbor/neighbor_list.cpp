@@ -204,6 +204,25 @@ void NeighborList::build_incidence(const State& state) {
   }
 }
 
+void NeighborList::save(EngineContinuation& out) const {
+  out.reference_position = reference_position_;
+  out.reference_radius = reference_radius_;
+  out.cell_start = cell_start_;
+  out.cells = {nx_, ny_, nz_};
+  out.grid = {hx_, hy_, hz_, z0_, r_max_};
+  out.rebuilds = rebuilds_;
+}
+
+void NeighborList::restore(const EngineContinuation& from, const State& state) {
+  reference_position_ = from.reference_position;
+  reference_radius_ = from.reference_radius;
+  cell_start_ = from.cell_start;
+  nx_ = from.cells[0], ny_ = from.cells[1], nz_ = from.cells[2];
+  hx_ = from.grid[0], hy_ = from.grid[1], hz_ = from.grid[2], z0_ = from.grid[3], r_max_ = from.grid[4];
+  rebuilds_ = from.rebuilds;
+  build_incidence(state);
+}
+
 void NeighborList::rebuild(State& state, double box_x, double box_y) {
   save_contacts(state);
   wrap_and_sort(state, box_x, box_y);

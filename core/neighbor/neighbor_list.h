@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/model/continuation.h"
 #include "core/model/state.h"
 
 namespace caldem {
@@ -47,6 +48,12 @@ class NeighborList {
   void rebuild(State& state, double box_x, double box_y);
 
   int64_t rebuild_count() const { return rebuilds_; }
+
+  // The reference state of the last rebuild, and its restoration on the same
+  // particle order and pair list (a resumed run, model/continuation.h); the
+  // per-particle incidence lists are rebuilt from the pairs.
+  void save(EngineContinuation& out) const;
+  void restore(const EngineContinuation& from, const State& state);
 
   // Index range [first, last) of the particles that can be within `reach`
   // above z_lo and below z_hi (particles are sorted by cell layer in z, and

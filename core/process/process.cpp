@@ -177,7 +177,7 @@ class CompactionRecorder : public ProcessRecorder {
   CompactionRecorder(const ProcessSpec& spec, const Engine& e) : limit_(spec.quasi_static_limit) {
     plate_ = wall_index(e.scenario(), spec.compaction.plate);
     collector_ = collector_index(e.scenario());
-    h0_ = bed_top(e);
+    h0_ = initial_bed_top(e.scenario());  // of the scenario's structure: also right for a resumed run
     d_mean_ = mean_diameter(e);
     rho_ = mean_density(e);
   }
@@ -247,7 +247,7 @@ class CompactionRecorder : public ProcessRecorder {
 class IndentationRecorder : public ProcessRecorder {
  public:
   IndentationRecorder(const ProcessSpec& spec, const Engine& e) : limit_(spec.quasi_static_limit) {
-    surface_ = bed_top(e);
+    surface_ = initial_bed_top(e.scenario());
     d_mean_ = mean_diameter(e);
     rho_ = mean_density(e);
     area_ = 3.14159265358979 * std::pow(e.scenario().tools[0].radius, 2);
@@ -304,7 +304,7 @@ class IndentationRecorder : public ProcessRecorder {
 // bucket is the mean of its highest particle tops, robust to single outliers).
 class RollRecorder : public ProcessRecorder {
  public:
-  RollRecorder(const ProcessSpec& spec, const Engine& e) : spec_(spec.roll) { h0_ = bed_top(e); }
+  RollRecorder(const ProcessSpec& spec, const Engine& e) : spec_(spec.roll) { h0_ = initial_bed_top(e.scenario()); }
   void sample(const Engine& e) override {
     const WallState& roll = e.state().tools[0];
     const double width = e.scenario().box_y;

@@ -108,12 +108,16 @@ std::string summary_json(const Engine& engine, const RunStats& stats) {
   j["contacts"] = d.contact_count;
   j["wall_contacts"] = d.wall_contact_count;
   j["steps"] = stats.steps;
+  if (!stats.resumed_from.empty()) {
+    j["resumed_from"] = stats.resumed_from;
+    j["resumed_at_step"] = stats.first_step;
+  }
   j["time_step_s"] = engine.time_step();
   j["simulated_time_s"] = st.time;
   j["wall_time_s"] = stats.wall_seconds;
   j["threads"] = stats.threads;
   j["particle_steps_per_second"] =
-      stats.wall_seconds > 0 ? static_cast<double>(st.particles.size()) * stats.steps / stats.wall_seconds : 0.0;
+      stats.wall_seconds > 0 ? static_cast<double>(st.particles.size()) * (stats.steps - stats.first_step) / stats.wall_seconds : 0.0;
   j["neighbor_rebuilds"] = engine.neighbor_rebuilds();
   nlohmann::ordered_json fin;
   fin["kinetic_energy_J"] = d.kinetic_energy;

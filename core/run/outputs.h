@@ -29,7 +29,9 @@ std::string particles_csv(const Engine& engine);
 std::string broken_bonds_csv(const Engine& engine);
 
 struct RunStats {
-  int64_t steps = 0;
+  int64_t steps = 0;              // the step the run ended at
+  int64_t first_step = 0;         // the step it started from (a resumed run's state)
+  std::string resumed_from;       // the state file it resumed from, or empty
   double wall_seconds = 0.0;
   int threads = 1;
   std::string error;  // empty when the run finished

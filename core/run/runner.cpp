@@ -41,6 +41,21 @@ void write_outputs(const Engine& engine, const TimeSeries& series, RunStats stat
   }
 }
 
+Engine make_engine(const Scenario& scenario, const std::string& resume_from) {
+  if (resume_from.empty()) return Engine(scenario);
+  SavedState saved = read_state_file(resume_from);
+  if (!saved.continuation)
+    throw std::runtime_error(resume_from + ": a version 1 state file, which cannot be resumed (it lacks the neighbour "
+                             "list's reference state); save states with this caldem to resume them");
+  if (saved.box_x != scenario.box_x || saved.box_y != scenario.box_y)
+    throw std::runtime_error(resume_from + ": saved in a box of another size than the scenario's");
+  try {
+    return Engine(scenario, std::move(saved.state), *saved.continuation);
+  } catch (const SimulationError& e) {
+    throw std::runtime_error(resume_from + ": " + e.what());
+  }
+}
+
 }  // namespace
 
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
@@ -50,7 +65,9 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   result.out_dir = options.out_dir;
   result.stats.threads = omp_get_max_threads();
 
-  Engine engine(scenario);
+  Engine engine = make_engine(scenario, options.resume_from);
+  result.stats.first_step = engine.state().step;
+  result.stats.resumed_from = options.resume_from;
   TimeSeries series(engine.scenario());
   const int64_t total = engine.total_steps();
   const int64_t every = std::max<int64_t>(1, scenario.output.every);
@@ -67,7 +84,7 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   auto last_progress = start;
   const size_t n = engine.state().particles.size();
   try {
-    for (int64_t k = 0; k < total; ++k) {
+    for (int64_t k = engine.state().step; k < total; ++k) {
       engine.step();
       // A process ends the run when its motion is complete; run.steps caps it.
       const bool last = k + 1 == total || (process && process_done(scenario.process, engine));
@@ -77,13 +94,15 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
         std::snprintf(name, sizeof name, "state_%09lld.cdst", static_cast<long long>(engine.state().step));
         const std::string states = (std::filesystem::path(options.out_dir) / "states").string();
         ensure_directory(states);
-        write_state_file((std::filesystem::path(states) / name).string(), engine.state(), scenario.box_x, scenario.box_y);
+        const EngineContinuation continuation = engine.continuation();
+        write_state_file((std::filesystem::path(states) / name).string(), engine.state(), scenario.box_x, scenario.box_y,
+                         &continuation);
       }
       const auto now = clock::now();
       if (options.progress && (std::chrono::duration<double>(now - last_progress).count() > 0.5 || last)) {
         last_progress = now;
         const double elapsed = std::chrono::duration<double>(now - start).count();
-        const double rate = (k + 1) / std::max(elapsed, 1e-9);
+        const double rate = (k + 1 - result.stats.first_step) / std::max(elapsed, 1e-9);
         char line[200];
         std::snprintf(line, sizeof line, "\r%s: step %lld/%lld  t = %.4g s  %.0f steps/s  %.3g particle-steps/s  left %s   ",
                       scenario.name.c_str(), static_cast<long long>(k + 1), static_cast<long long>(total),

@@ -15,6 +15,10 @@ struct RunOptions {
   std::string out_dir = "caldem-out";
   int threads = 0;              // 0: OpenMP's default
   std::ostream* progress = nullptr;  // a progress line, rewritten in place
+  // A state file saved by a run of the same scenario (output.state_every):
+  // the run continues from it, bit for bit, to the scenario's end; the curves
+  // of the new output folder start at the state's step.
+  std::string resume_from;
   // Called after each output row; later layers hook snapshots in here.
   std::function<void(const Engine&)> on_output;
 };

@@ -45,12 +45,12 @@ TEST(StateFile, WrongMagicVersionOrTruncationIsRefused) {
   const std::string bytes = encode_state(small_run().state(), 60e-6, 60e-6);
   EXPECT_THROW(decode_state("not a state file at all", "x"), std::runtime_error);
   std::string other = bytes;
-  other[8] = 2;  // version
+  other[8] = 9;  // version
   try {
     decode_state(other, "x.state");
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("version 2"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("version 9"), std::string::npos);
   }
   EXPECT_THROW(decode_state(bytes.substr(0, bytes.size() - 3), "x"), std::runtime_error);
 }

@@ -1,0 +1,92 @@
+// A run resumed from a saved state (engine.h, io/state_file.h) continues bit
+// for bit: the state file carries the neighbour list's reference state, so
+// the resumed engine rebuilds its lists at the same steps, keeps the pair
+// order and sums every force in the same order as the run that went on.
+#include <gtest/gtest.h>
+
+#include "core/engine/engine.h"
+#include "core/io/scenario_loader.h"
+#include "core/io/state_file.h"
+#include "tests/core/test_scenarios.h"
+
+namespace caldem {
+namespace {
+
+std::string full_state(const Engine& e) {
+  const EngineContinuation c = e.continuation();
+  return encode_state(e.state(), e.scenario().box_x, e.scenario().box_y, &c);
+}
+
+// Runs `before` steps, saves the state through its file encoding, runs
+// `after` more; then a second engine resumes from the saved bytes and runs
+// the same `after` steps. Returns both final states, encoded.
+std::pair<std::string, std::string> run_and_resume(const Scenario& s, int before, int after, int64_t& rebuilds_after) {
+  Engine straight(s);
+  straight.run(before);
+  const std::string saved = full_state(straight);
+  const int64_t rebuilds_at_save = straight.neighbor_rebuilds();
+  straight.run(after);
+  rebuilds_after = straight.neighbor_rebuilds() - rebuilds_at_save;
+  SavedState back = decode_state(saved, "memory");
+  EXPECT_TRUE(back.continuation.has_value());
+  Engine resumed(s, std::move(back.state), *back.continuation);
+  resumed.run(after);
+  EXPECT_EQ(resumed.neighbor_rebuilds(), straight.neighbor_rebuilds());
+  return {full_state(straight), full_state(resumed)};
+}
+
+// The default scenario: 1800 spheres with friction compacted by a plate.
+TEST(Resume, CompactedBedContinuesBitForBit) {
+  const Scenario s = load_scenario_text(default_scenario_text(), "default", ".");
+  int64_t rebuilds = 0;
+  const auto [straight, resumed] = run_and_resume(s, 700, 900, rebuilds);
+  EXPECT_GT(rebuilds, 0);  // the continuation was needed: the lists were rebuilt after the save
+  EXPECT_TRUE(straight == resumed);
+}
+
+// A bonded lattice thrown at the floor across the periodic boundary: bonds,
+// wall contacts and the bond image shifts go through the save.
+TEST(Resume, BondedClusterContinuesBitForBit) {
+  Scenario s = test::bare(0.5, 0.3, 60e-6, 0.02);
+  s.contacts[0].bond_model = "parallel_bond";
+  s.contacts[0].bond_params = {{"normal_stiffness", 1e13}, {"shear_stiffness", 1e13}, {"tensile_strength", 2e6},
+                               {"shear_strength", 2e6},    {"damping", 1.0},        {"conductivity", 0.0}};
+  const double r = 5e-6, a = 10.2e-6;
+  auto index = [](int x, int y, int z) { return static_cast<uint32_t>((z * 3 + y) * 3 + x); };
+  for (int z = 0; z < 3; ++z)
+    for (int y = 0; y < 3; ++y)
+      for (int x = 0; x < 3; ++x)
+        s.particles.push_back(test::sphere({52e-6 + x * a, 20e-6 + y * a, 12e-6 + z * a}, r, {1.5, 0.3, -2.0},
+                                           {0.0, 0.0, 1e4 * (x - 1)}));
+  for (int z = 0; z < 3; ++z)
+    for (int y = 0; y < 3; ++y)
+      for (int x = 0; x < 3; ++x) {
+        if (x < 2) s.bonds.push_back({index(x, y, z), index(x + 1, y, z), 0.5 * r});
+        if (y < 2) s.bonds.push_back({index(x, y, z), index(x, y + 1, z), 0.5 * r});
+        if (z < 2) s.bonds.push_back({index(x, y, z), index(x, y, z + 1), 0.5 * r});
+      }
+  s.walls = {test::floor_wall(0.0)};
+  int64_t rebuilds = 0;
+  const auto [straight, resumed] = run_and_resume(s, 1500, 3000, rebuilds);
+  EXPECT_GT(rebuilds, 0);
+  EXPECT_TRUE(straight == resumed);
+}
+
+TEST(Resume, StateOfAnotherScenarioIsRefused) {
+  Scenario s = test::bare(0.5, 0.3, 60e-6);
+  for (int k = 0; k < 10; ++k) s.particles.push_back(test::sphere({(k + 0.5) * 6e-6, 30e-6, 10e-6}, 2.5e-6));
+  Engine e(s);
+  e.run(10);
+  const EngineContinuation c = e.continuation();
+  s.particles.pop_back();
+  try {
+    Engine other(s, e.state(), c);
+    FAIL() << "a state of 10 particles was adopted by a scenario of 9";
+  } catch (const SimulationError& error) {
+    EXPECT_NE(std::string(error.what()).find("does not belong to this scenario: 10 particles"), std::string::npos)
+        << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace caldem
