@@ -30,7 +30,7 @@ void write_outputs(const Engine& engine, const TimeSeries& series, RunStats stat
   files = {"timeseries.csv", "particles_final.csv", "summary.json"};
   if (process) {
     for (const std::string& f : process->write(dir, stats.process_json)) files.push_back(f);
-    stats.warnings = process->warnings();
+    for (const std::string& w : process->warnings()) stats.warnings.push_back(w);
   }
   write_file_atomically((fs::path(dir) / "timeseries.csv").string(), series.csv());
   write_file_atomically((fs::path(dir) / "particles_final.csv").string(), particles_csv(engine));
@@ -40,6 +40,37 @@ void write_outputs(const Engine& engine, const TimeSeries& series, RunStats stat
     files.push_back("bonds_broken.csv");
   }
 }
+
+// gimenez2018 eq. 12 applies the bond damping alpha once per time step
+// (phi = alpha phi' + dphi, as the dissipate factor of LIGGGHTS's granular
+// bond): a bond's load then relaxes as alpha^steps, with the time constant
+// dt / (1 - alpha). Over a run much longer than that the bonds are dashpots
+// that carry no static load, and the result depends on the time step. Users
+// who take alpha from a paper need to know.
+}  // namespace
+
+std::vector<std::string> bond_damping_warnings(const Scenario& s, double dt, int64_t steps) {
+  std::vector<std::string> out;
+  for (const ContactSpec& c : s.contacts) {
+    if (c.bond_model.empty()) continue;
+    const auto it = c.bond_params.find("damping");
+    if (it == c.bond_params.end() || !(it->second < 1.0)) continue;
+    const double relax_steps = 1.0 / (1.0 - it->second);
+    if (steps < 100 * relax_steps) continue;
+    char line[400];
+    std::snprintf(line, sizeof line,
+                  "bond damping %g between %s and %s (gimenez2018 eq. 12, applied every step) relaxes bond loads "
+                  "with a time constant of %.3g steps = %.3g s, against a run of up to %lld steps: the bonds act as "
+                  "dashpots that carry no static load, and results depend on the time step (damping 1 keeps them "
+                  "elastic)",
+                  it->second, s.materials[c.material_a].name.c_str(), s.materials[c.material_b].name.c_str(),
+                  relax_steps, relax_steps * dt, static_cast<long long>(steps));
+    out.push_back(line);
+  }
+  return out;
+}
+
+namespace {
 
 Engine make_engine(const Scenario& scenario, const std::string& resume_from) {
   if (resume_from.empty()) return Engine(scenario);
@@ -68,6 +99,7 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   Engine engine = make_engine(scenario, options.resume_from);
   result.stats.first_step = engine.state().step;
   result.stats.resumed_from = options.resume_from;
+  result.stats.warnings = bond_damping_warnings(engine.scenario(), engine.time_step(), engine.total_steps());
   TimeSeries series(engine.scenario());
   const int64_t total = engine.total_steps();
   const int64_t every = std::max<int64_t>(1, scenario.output.every);
@@ -124,11 +156,10 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   result.stats.steps = engine.state().step;
   result.stats.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
   write_outputs(engine, series, result.stats, process.get(), options.out_dir, result.files);
-  if (process) {
-    result.stats.warnings = process->warnings();
-    if (options.progress)
-      for (const std::string& w : result.stats.warnings) *options.progress << "warning: " << w << '\n';
-  }
+  if (process)
+    for (const std::string& w : process->warnings()) result.stats.warnings.push_back(w);
+  if (options.progress)
+    for (const std::string& w : result.stats.warnings) *options.progress << "warning: " << w << '\n';
   return result;
 }
 

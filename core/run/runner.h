@@ -35,4 +35,9 @@ struct RunResult {
 // of the last state are written.
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
 
+// Warnings for bond laws whose damping (gimenez2018 eq. 12, per step) relaxes
+// the bond loads within a small part of a run of `steps` steps of `dt`; they
+// go into summary.json with the process's warnings.
+std::vector<std::string> bond_damping_warnings(const Scenario& scenario, double dt, int64_t steps);
+
 }  // namespace caldem

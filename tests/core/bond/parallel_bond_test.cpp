@@ -7,6 +7,7 @@
 
 #include "core/bond/parallel_bond.h"
 #include "core/engine/engine.h"
+#include "core/run/runner.h"
 #include "tests/core/test_scenarios.h"
 
 namespace caldem {
@@ -175,6 +176,32 @@ TEST(BondedPair, DampingDecaysEnergyAtTheExpectedRate) {
   undamped.run(steps);
   const Diagnostics d = undamped.diagnostics();
   EXPECT_NEAR((d.kinetic_energy + d.elastic_energy) / e0, 1.0, 1e-3);
+}
+
+// The same law read at a paper's alpha = 0.95 (gimenez2018 table 2): a bond
+// held stretched loses its load as alpha^steps, whatever its stiffness, so over
+// a process of 10^5 steps it carries nothing; the run says so in its warnings.
+TEST(BondedPair, PerStepDampingRelaxesAHeldStretchAndIsWarnedAbout) {
+  const double alpha = 0.95;
+  BondParams p;
+  p.normal_stiffness = p.shear_stiffness = 1e14;
+  p.tensile_strength = p.shear_strength = 1e12;
+  p.damping = alpha;
+  BondLoad load;
+  BondKinematics k{{1, 0, 0}, {1e-3, 0, 0}, {}, 5e-6, 5e-6, kRb, 1e-9};
+  evaluate_bond(k, p, load);  // one step of stretching ...
+  const double stretched = load.normal_force;
+  k.velocity = {};
+  for (int step = 0; step < 100; ++step) evaluate_bond(k, p, load);  // ... then held still
+  EXPECT_NEAR(load.normal_force / stretched, std::pow(alpha, 100), 1e-12);
+  EXPECT_LT(load.normal_force / stretched, 0.01);
+
+  Scenario s = bonded_pair(alpha, 0.01);
+  const std::vector<std::string> warned = bond_damping_warnings(s, 1e-9, 100000);
+  ASSERT_EQ(warned.size(), 1u);
+  EXPECT_NE(warned[0].find("time constant of 20 steps"), std::string::npos) << warned[0];
+  EXPECT_TRUE(bond_damping_warnings(s, 1e-9, 1000).empty());  // a run within 100 time constants
+  EXPECT_TRUE(bond_damping_warnings(bonded_pair(1.0, 0.01), 1e-9, 100000).empty());
 }
 
 TEST(BondedPair, BreakageIsRecordedAndThePairFallsBackToItsContact) {
