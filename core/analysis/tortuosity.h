@@ -8,11 +8,20 @@
 // of the chosen axis (half a voxel from the first and last centres, so a
 // conductance of 2); the other faces are periodic (x and y, when asked) or
 // no-flux (z always). Only pore voxels connected to both faces are unknowns;
-// the rest hold no flux. The system is symmetric positive definite and solved
-// by Eigen's conjugate gradient (Jacobi or incomplete-Cholesky
-// preconditioned), starting from the linear profile. Then
+// the rest hold no flux. The system is symmetric positive definite. Then
 //   D_eff / D = Q n_axis / (n_1 n_2),  Q the flux through the inlet in voxel units,
 // and a straight channel has tau = 1.
+//
+// Two solvers of the same system, both conjugate gradient from the linear
+// profile to the same relative residual |r| / |b|:
+// - multigrid (default): matrix-free on the voxel grid, preconditioned by one
+//   geometric multigrid V-cycle per iteration (scheme in tortuosity.cpp). The
+//   memory is a few vectors of the grid (~45 bytes per voxel), the iterations
+//   stay under about ten as the voxel shrinks: tens of seconds per axis at
+//   83 M voxels where the assembled solve took ~10 min (docs/performance.md).
+// - eigen_cg: the system assembled as an Eigen sparse matrix and solved by
+//   Eigen's ConjugateGradient (Jacobi or incomplete Cholesky). Kept as the
+//   independent reference the multigrid is tested against.
 #pragma once
 
 #include <cstdint>
@@ -42,12 +51,16 @@ struct VoxelGrid {
 VoxelGrid voxelise(const std::vector<ParticleInit>& spheres, double box_x, double box_y, double z_min, double z_max,
                    double voxel, const std::vector<uint8_t>& solid_material = {});
 
+enum class TortuositySolver { multigrid, eigen_cg };
+
 struct TortuosityOptions {
   bool periodic_xy = true;     // lateral x/y faces periodic; false: no-flux
   bool binder_is_pore = true;  // binder voxels conduct (tau_pore+binder) or not (tau_pore)
-  bool incomplete_cholesky = false;
+  TortuositySolver solver = TortuositySolver::multigrid;
+  bool incomplete_cholesky = false;  // eigen_cg: incomplete-Cholesky instead of Jacobi preconditioner
   double tolerance = 1e-6;     // relative residual (tau changes by < 1e-4 below it, docs/validation.md)
   int max_iterations = 20000;
+  int coarsest_cells = 4096;   // multigrid: coarsen until a level has at most this many cells, solve it directly
 };
 
 struct Tortuosity {
@@ -57,8 +70,9 @@ struct Tortuosity {
   double relative_diffusivity = 0.0;  // D_eff / D
   double flux_mismatch = 0.0;  // |Q_in - Q_out| / Q_in
   int iterations = 0;
-  double residual = 0.0;
+  double residual = 0.0;       // |b - A c| / |b| as the solver tracked it
   int64_t unknowns = 0;
+  int levels = 0;              // multigrid levels, the voxel grid included (0 for eigen_cg)
 };
 
 // axis 0, 1, 2 = x, y, z.

@@ -1,10 +1,14 @@
 // Tortuosity factor (ge2022 §2.4.2): straight channels have tau = 1 along
 // them and no path across; a symmetric lattice is isotropic; the solve
-// converges on refinement; pendular-ring binder (eqs. 39-40) adds where the
-// particles meet and lowers the conducting fraction.
+// converges on refinement; the matrix-free multigrid solve agrees with the
+// assembled Eigen solve and does not depend on the thread count;
+// pendular-ring binder (eqs. 39-40) adds where the particles meet and lowers
+// the conducting fraction.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
+#include <random>
 
 #include "core/analysis/binder_phase.h"
 #include "core/analysis/tortuosity.h"
@@ -23,23 +27,53 @@ VoxelGrid solid_block(int nx, int ny, int nz) {
   return g;
 }
 
-TEST(Tortuosity, StraightChannelsHaveTauOneAlongThem) {
+// Pore voxels placed independently with probability `porosity` (above the
+// site-percolation threshold 0.31, so they span the box, with dead ends and
+// isolated clusters).
+VoxelGrid random_pores(int nx, int ny, int nz, double porosity, unsigned seed) {
+  VoxelGrid g = solid_block(nx, ny, nz);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (uint8_t& v : g.phase)
+    if (u(rng) < porosity) v = static_cast<uint8_t>(VoxelPhase::pore);
+  return g;
+}
+
+VoxelGrid straight_channels_along_x() {
   VoxelGrid g = solid_block(20, 12, 10);
   for (int k = 0; k < g.nz; ++k)
     for (int j = 0; j < g.ny; ++j)
       if ((j % 4 == 1 || j % 4 == 2) && k % 3 == 1)
         for (int i = 0; i < g.nx; ++i) g.phase[g.index(i, j, k)] = static_cast<uint8_t>(VoxelPhase::pore);
-  for (bool periodic : {true, false}) {
-    TortuosityOptions o;
-    o.periodic_xy = periodic;
-    const Tortuosity x = tortuosity_factor(g, 0, o);
-    EXPECT_NEAR(x.tau, 1.0, 1e-6) << "periodic " << periodic;
-    EXPECT_NEAR(x.porosity, 2.0 / 4.0 * 3.0 / 10.0, 1e-12);
-    EXPECT_NEAR(x.connected_fraction, 1.0, 1e-12);
-    EXPECT_LT(x.flux_mismatch, 1e-6);
-    EXPECT_TRUE(std::isinf(tortuosity_factor(g, 1, o).tau));
-    EXPECT_TRUE(std::isinf(tortuosity_factor(g, 2, o).tau));
-  }
+  return g;
+}
+
+TEST(Tortuosity, StraightChannelsHaveTauOneAlongThem) {
+  const VoxelGrid g = straight_channels_along_x();
+  for (TortuositySolver solver : {TortuositySolver::multigrid, TortuositySolver::eigen_cg})
+    for (bool periodic : {true, false}) {
+      TortuosityOptions o;
+      o.solver = solver;
+      o.periodic_xy = periodic;
+      const Tortuosity x = tortuosity_factor(g, 0, o);
+      EXPECT_NEAR(x.tau, 1.0, 1e-6) << "periodic " << periodic;
+      EXPECT_NEAR(x.porosity, 2.0 / 4.0 * 3.0 / 10.0, 1e-12);
+      EXPECT_NEAR(x.connected_fraction, 1.0, 1e-12);
+      EXPECT_LT(x.flux_mismatch, 1e-6);
+      EXPECT_TRUE(std::isinf(tortuosity_factor(g, 1, o).tau));
+      EXPECT_TRUE(std::isinf(tortuosity_factor(g, 2, o).tau));
+    }
+}
+
+TEST(Tortuosity, IsolatedPoresCountInPorosityButCarryNoFlux) {
+  const VoxelGrid channels = straight_channels_along_x();
+  VoxelGrid g = channels;
+  for (int i = 5; i < 9; ++i) g.phase[g.index(i, 0, 0)] = static_cast<uint8_t>(VoxelPhase::pore);  // a closed pocket
+  const Tortuosity with = tortuosity_factor(g, 0), without = tortuosity_factor(channels, 0);
+  EXPECT_EQ(with.unknowns, without.unknowns);
+  EXPECT_NEAR(with.connected_fraction, static_cast<double>(without.unknowns) / (without.unknowns + 4), 1e-12);
+  EXPECT_NEAR(with.relative_diffusivity, without.relative_diffusivity, 1e-9);
+  EXPECT_NEAR(with.tau / without.tau, with.porosity / without.porosity, 1e-9);
 }
 
 TEST(Tortuosity, OpenBoxAndPreconditionersAgree) {
@@ -56,6 +90,64 @@ TEST(Tortuosity, OpenBoxAndPreconditionersAgree) {
   o.incomplete_cholesky = true;
   EXPECT_NEAR(tortuosity_factor(g, 0, o).tau, jacobi, 1e-6 * jacobi);
   EXPECT_GT(jacobi, 1.5);
+}
+
+// The matrix-free multigrid solve against the assembled Eigen solve, both to
+// a relative residual of 1e-10, on random structures with odd and even
+// lengths (odd periodic lengths make same-coloured neighbours across the
+// wrap), periodic and no-flux sides, every axis, and a coarsest level of 8
+// cells so that the V-cycle runs through four or five levels.
+TEST(Tortuosity, MultigridAgreesWithAssembledSolveOnRandomStructures) {
+  struct Case {
+    int nx, ny, nz;
+    double porosity;
+    unsigned seed;
+  };
+  int with_isolated_pores = 0;
+  for (const Case& c : {Case{17, 14, 11, 0.6, 1}, Case{16, 15, 9, 0.7, 2}, Case{13, 13, 13, 0.5, 3}}) {
+    const VoxelGrid g = random_pores(c.nx, c.ny, c.nz, c.porosity, c.seed);
+    for (bool periodic : {true, false})
+      for (int axis = 0; axis < 3; ++axis) {
+        TortuosityOptions o;
+        o.periodic_xy = periodic;
+        o.tolerance = 1e-10;
+        o.coarsest_cells = 8;
+        o.solver = TortuositySolver::eigen_cg;
+        const Tortuosity reference = tortuosity_factor(g, axis, o);
+        o.solver = TortuositySolver::multigrid;
+        const Tortuosity multigrid = tortuosity_factor(g, axis, o);
+        const std::string where = "seed " + std::to_string(c.seed) + " periodic " + std::to_string(periodic) +
+                                  " axis " + std::to_string(axis);
+        ASSERT_TRUE(std::isfinite(reference.tau)) << where;
+        EXPECT_GT(reference.tau, 1.0) << where;
+        with_isolated_pores += reference.connected_fraction < 1.0;
+        EXPECT_EQ(multigrid.unknowns, reference.unknowns) << where;
+        EXPECT_NEAR(multigrid.tau, reference.tau, 1e-8 * reference.tau) << where;
+        EXPECT_LT(multigrid.flux_mismatch, 1e-8) << where;
+        EXPECT_GE(multigrid.levels, 4) << where;
+        EXPECT_LE(multigrid.residual, 1e-10) << where;
+      }
+  }
+  EXPECT_GT(with_isolated_pores, 10);  // of 18: the unknowns left out isolated clusters, the same in both
+}
+
+// Planes are split among threads, sums are added in plane order: 1 and 2
+// threads give the same bits (the grid is above the size solved on one thread).
+TEST(Tortuosity, ThreadCountDoesNotChangeTheResult) {
+  const VoxelGrid g = random_pores(41, 33, 25, 0.6, 7);
+  const int threads = omp_get_max_threads();
+  for (int axis = 0; axis < 3; ++axis) {
+    TortuosityOptions o;
+    o.coarsest_cells = 64;
+    omp_set_num_threads(1);
+    const Tortuosity one = tortuosity_factor(g, axis, o);
+    omp_set_num_threads(2);
+    const Tortuosity two = tortuosity_factor(g, axis, o);
+    EXPECT_EQ(two.tau, one.tau) << "axis " << axis;
+    EXPECT_EQ(two.iterations, one.iterations);
+    EXPECT_EQ(two.residual, one.residual);
+  }
+  omp_set_num_threads(threads);
 }
 
 // Body-centred cubic lattice of spheres (overlapping slightly) in a periodic
@@ -82,6 +174,8 @@ TEST(Tortuosity, LatticeConvergesOnRefinementAndIsIsotropic) {
     const Tortuosity x = tortuosity_factor(g, 0), y = tortuosity_factor(g, 1);
     EXPECT_NEAR(x.tau, y.tau, 1e-6 * x.tau);
     EXPECT_GT(x.tau, 1.0);
+    EXPECT_LE(x.iterations, 12);  // the V-cycle keeps the iterations flat as the voxels shrink
+    RecordProperty("iterations_n" + std::to_string(n), x.iterations);
     if (previous > 0.0) {
       const double change = std::abs(x.tau - previous);
       EXPECT_LT(change, previous_change);
