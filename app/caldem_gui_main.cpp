@@ -32,10 +32,16 @@ int main(int argc, char** argv) {
   // The engine's OpenMP threads share the cores with the GUI and the renderer
   // (software OpenGL on a machine without a GPU): waiting threads must sleep,
   // not spin, or a spinning thread takes the core its partner needs (measured:
-  // 80% of the engine's time in libgomp's barrier). libgomp reads the policy
-  // when it loads, before main, so the program restarts itself with it set.
-  if (!std::getenv("OMP_WAIT_POLICY")) {
-    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+  // 80% of the engine's time in libgomp's barrier). And Mesa's llvmpipe
+  // rasterizes on threads of its own, one per core, beside the GUI thread:
+  // a frame then takes the engine's cores while the view's budget sees only
+  // the GUI thread's time (docs/performance.md, "GUI"); with LP_NUM_THREADS=0
+  // it draws on the GUI thread alone, so the budget is the share of one core
+  // the view takes. Both are read when the libraries load, before main, so
+  // the program restarts itself with them set, unless the user set them.
+  if (!std::getenv("OMP_WAIT_POLICY") || !std::getenv("LP_NUM_THREADS")) {
+    if (!std::getenv("OMP_WAIT_POLICY")) setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+    if (!std::getenv("LP_NUM_THREADS")) setenv("LP_NUM_THREADS", "0", 1);
     execv("/proc/self/exe", argv);  // returns only on failure: go on as we are
   }
   // VTK's OpenGL2 backend needs a 3.2 core context with depth and stencil.

@@ -6,6 +6,11 @@
 #include <stdexcept>
 
 #include <vtkActor.h>
+#include <vtkCellArray.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty2D.h>
 #include <vtkPropCollection.h>
 #include <vtkRendererCollection.h>
 #include <vtkLookupTable.h>
@@ -24,7 +29,9 @@ namespace caldem::scenes {
 Scene::Scene()
     : renderer_(vtkSmartPointer<vtkRenderer>::New()),
       annotation_(vtkSmartPointer<vtkTextActor>::New()),
-      color_bar_(vtkSmartPointer<vtkScalarBarActor>::New()) {
+      color_bar_(vtkSmartPointer<vtkScalarBarActor>::New()),
+      legend_anchor_(vtkSmartPointer<vtkCoordinate>::New()),
+      legend_title_(vtkSmartPointer<vtkTextActor>::New()) {
   renderer_->SetBackground(1.0, 1.0, 1.0);  // white, like the figures of the papers
   renderer_->UseFXAAOn();
   renderer_->AddActor(particles_.actor());
@@ -61,6 +68,20 @@ Scene::Scene()
     p->BoldOff();
     p->ItalicOff();
   }
+
+  // The legend's block starts where the colour bar's title would be.
+  legend_anchor_->SetCoordinateSystemToNormalizedViewport();
+  legend_anchor_->SetValue(0.82, 0.93);
+  legend_title_->SetInput("phase");
+  legend_title_->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+  legend_title_->GetPositionCoordinate()->SetReferenceCoordinate(legend_anchor_);
+  vtkTextProperty* title = legend_title_->GetTextProperty();
+  title->SetColor(0.1, 0.1, 0.1);
+  title->SetFontFamilyToArial();
+  title->SetJustificationToLeft();
+  title->SetVerticalJustificationToTop();
+  legend_title_->SetVisibility(false);
+  renderer_->AddViewProp(legend_title_);
 }
 
 std::string Scene::annotation_text(const SceneSnapshot& s) {
@@ -113,12 +134,74 @@ void Scene::update(const SceneSnapshot& s, const RenderView& v) {
   annotation_->SetVisibility(on.annotation);
   annotation_->SetInput(annotation_text(s).c_str());
   const bool bar = on.color_bar && on.particles && particles_.lookup_table();
-  color_bar_->SetVisibility(bar);
-  if (bar) {
+  const bool categories = bar && v.color_by == ColorBy::phase;
+  color_bar_->SetVisibility(bar && !categories);
+  if (bar && !categories) {
     color_bar_->SetLookupTable(particles_.lookup_table());
     color_bar_->SetTitle(particles_.scalar_title().c_str());
-    color_bar_->SetDrawAnnotations(v.color_by == ColorBy::phase);
-    color_bar_->SetNumberOfLabels(v.color_by == ColorBy::phase ? 0 : 5);
+    color_bar_->SetDrawAnnotations(false);
+    color_bar_->SetNumberOfLabels(5);
+  }
+  update_phase_legend(categories);
+}
+
+// One entry per annotated value of the phase table (scenes/color_map.h).
+void Scene::update_phase_legend(bool show) {
+  vtkScalarsToColors* lut = show ? particles_.lookup_table() : nullptr;
+  const int n = lut ? static_cast<int>(lut->GetNumberOfAnnotatedValues()) : 0;
+  legend_title_->SetVisibility(n > 0);
+  for (int k = 0; k < n || k < static_cast<int>(legend_.size()); ++k) {
+    if (k >= static_cast<int>(legend_.size())) {
+      LegendEntry e{vtkSmartPointer<vtkActor2D>::New(), vtkSmartPointer<vtkTextActor>::New()};
+      auto mapper = vtkSmartPointer<vtkPolyDataMapper2D>::New();
+      mapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+      e.swatch->SetMapper(mapper);
+      for (vtkActor2D* a : {e.swatch.Get(), static_cast<vtkActor2D*>(e.name.Get())}) {
+        a->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+        a->GetPositionCoordinate()->SetReferenceCoordinate(legend_anchor_);
+      }
+      vtkTextProperty* text = e.name->GetTextProperty();
+      text->SetColor(0.1, 0.1, 0.1);
+      text->SetFontFamilyToArial();
+      text->SetJustificationToLeft();
+      text->SetVerticalJustificationToCentered();
+      renderer_->AddViewProp(e.swatch);
+      renderer_->AddViewProp(e.name);
+      legend_.push_back(e);
+    }
+    LegendEntry& e = legend_[k];
+    const bool used = k < n;
+    e.swatch->SetVisibility(used);
+    e.name->SetVisibility(used);
+    if (!used) continue;
+    const vtkVariant value = lut->GetAnnotatedValue(k);
+    double rgba[4];
+    lut->GetIndexedColor(lut->GetAnnotatedValueIndex(value), rgba);
+    e.swatch->GetProperty()->SetColor(rgba[0], rgba[1], rgba[2]);
+    e.name->SetInput(lut->GetAnnotation(k).c_str());
+  }
+  layout_phase_legend();
+}
+
+void Scene::layout_phase_legend() {
+  const double px = font_pixels_;
+  const double title = 1.5 * px, line = 1.45 * px, side = 0.95 * px;
+  legend_title_->GetTextProperty()->SetFontSize(font_pixels_);
+  legend_title_->GetPositionCoordinate()->SetValue(0.0, 0.0);
+  for (size_t k = 0; k < legend_.size(); ++k) {
+    const double centre = -(title + (k + 0.5) * line);
+    auto square = vtkSmartPointer<vtkPoints>::New();
+    for (auto [x, y] : {std::pair{0.0, 0.0}, {side, 0.0}, {side, side}, {0.0, side}}) square->InsertNextPoint(x, y, 0.0);
+    auto cells = vtkSmartPointer<vtkCellArray>::New();
+    const vtkIdType corners[4] = {0, 1, 2, 3};
+    cells->InsertNextCell(4, corners);
+    auto poly = vtkSmartPointer<vtkPolyData>::New();
+    poly->SetPoints(square);
+    poly->SetPolys(cells);
+    static_cast<vtkPolyDataMapper2D*>(legend_[k].swatch->GetMapper())->SetInputData(poly);
+    legend_[k].swatch->GetPositionCoordinate()->SetValue(0.0, centre - side / 2);
+    legend_[k].name->GetTextProperty()->SetFontSize(font_pixels_ * 9 / 10);
+    legend_[k].name->GetPositionCoordinate()->SetValue(side + 0.5 * px, centre);
   }
 }
 
@@ -127,6 +210,8 @@ void Scene::set_font_size(int pixels) {
   color_bar_->GetTitleTextProperty()->SetFontSize(pixels);
   color_bar_->GetLabelTextProperty()->SetFontSize(pixels * 9 / 10);
   color_bar_->GetAnnotationTextProperty()->SetFontSize(pixels * 9 / 10);
+  font_pixels_ = pixels;
+  layout_phase_legend();
 }
 
 void Scene::reset_camera(const SceneSnapshot& s, const RenderView& v) {

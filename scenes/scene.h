@@ -20,6 +20,8 @@
 #include "scenes/snapshot.h"
 #include "scenes/tools_layer.h"
 
+#include <vtkActor2D.h>
+#include <vtkCoordinate.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
@@ -56,6 +58,21 @@ class Scene {
   vtkSmartPointer<vtkTextActor> annotation_;
   vtkSmartPointer<vtkScalarBarActor> color_bar_;
   std::vector<vtkSmartPointer<vtkActor>> tool_actors_;  // walls and tools in the renderer now
+
+  // Colour by phase: a categorical legend (a swatch and the name per phase,
+  // under a title) in place of the colour bar, which shows one phase as a
+  // single block with its label clipped. Laid out in pixels from the top
+  // left of its block, so it reads the same for 1..N phases at any size.
+  struct LegendEntry {
+    vtkSmartPointer<vtkActor2D> swatch;
+    vtkSmartPointer<vtkTextActor> name;
+  };
+  vtkSmartPointer<vtkCoordinate> legend_anchor_;
+  vtkSmartPointer<vtkTextActor> legend_title_;
+  std::vector<LegendEntry> legend_;
+  int font_pixels_ = 15;
+  void update_phase_legend(bool show);
+  void layout_phase_legend();
 };
 
 // Renders the scene of one view into the window at width x height and writes

@@ -111,7 +111,7 @@ if(TARGET caldem_widgets)
       CompactionStagesAreATableOfKindAndValue ChoosingAProcessWritesItsSectionAndNoneTakesItOut
       GenerateCanBeCancelledAndLeavesTheScenarioAsItWas GenerateOnASmallRecipeSetsTheParticleCount
       ContactPresetFillsTheModelAndItsParameters ContactPairsAreAddedAndRemovedInTheFile
-      PhasesAreAddedAndRemovedInTheFile)
+      PhasesAreAddedAndRemovedInTheFile IntegerFieldsAcceptWholeNumbersOnly RunWithARenderSectionWritesItsPictures)
     add_test(NAME gui.${gui_case}
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/widgets/xvfb_run.sh $<TARGET_FILE:widgets_tests> ${gui_case})
     set_tests_properties(gui.${gui_case} PROPERTIES LABELS "gui" TIMEOUT 180

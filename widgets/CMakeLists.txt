@@ -13,6 +13,7 @@ add_library(caldem_widgets STATIC
   vtk_view.cpp
   live_plots.cpp
   engine_worker.cpp
+  run_pictures_gui.cpp
   main_window.cpp
 )
 target_link_libraries(caldem_widgets PUBLIC caldem_scenes caldem_core Qt6::Widgets Qt6::OpenGLWidgets Qt6::Charts)

@@ -7,6 +7,7 @@
 
 #include "core/io/atomic_file.h"
 #include "core/process/analysis.h"
+#include "core/geometry/tools.h"
 
 namespace caldem::widgets {
 
@@ -72,42 +73,53 @@ double EngineWorker::inertial_number() const {
   return -1.0;
 }
 
-void EngineWorker::publish(bool running, double rate) {
-  if (!engine_) return;
-  const auto t0 = Clock::now();
-  auto snapshot = std::make_shared<const scenes::SceneSnapshot>(scenes::make_snapshot(*engine_));
+// The live curves' point now: diagnostics and the process curve, from the
+// first tool (punch face height or roll axis x, and its vertical force) or
+// else the plate.
+LiveSample EngineWorker::live_sample() const {
   const Diagnostics d = engine_->diagnostics();
+  const Scenario& sc = engine_->scenario();
+  const State& st = engine_->state();
   LiveSample sample;
-  sample.time = engine_->state().time;
-  sample.step = engine_->state().step;
+  sample.time = st.time;
+  sample.step = st.step;
   sample.kinetic_energy = d.kinetic_energy;
   sample.contacts = static_cast<double>(d.contact_count);
   sample.bonds_intact = static_cast<double>(d.bonds_intact);
   sample.bonds_broken = static_cast<double>(d.bonds_broken);
   sample.max_overlap = d.max_overlap;
-  // The process curve: the first tool (punch face height or roll axis x,
-  // and its vertical force) or else the plate.
-  if (!snapshot->tools.empty()) {
-    const scenes::ToolShape& t = snapshot->tools.front();
-    const bool roll = t.kind == ToolSpec::Kind::roll;
+  if (!sc.tools.empty() && !st.tools.empty()) {
+    // The engine moves a tool along one axis: the punch's face z, the roll's axis x.
     sample.has_plate = true;
-    sample.curve = roll ? ProcessCurve::roll : ProcessCurve::punch;
-    sample.plate_z = roll ? t.axis_x : t.z;
-    sample.plate_force = std::abs(t.force.z);
+    sample.curve = sc.tools.front().kind == ToolSpec::Kind::roll ? ProcessCurve::roll : ProcessCurve::punch;
+    sample.plate_z = st.tools.front().z;
+    sample.plate_force = std::abs(st.tools.front().force.z);
   } else {
-    for (const scenes::WallPlane& w : snapshot->walls)
-      if (w.normal_sign < 0) {
+    for (size_t w = 0; w < sc.walls.size() && w < st.walls.size(); ++w)
+      if (sc.walls[w].normal_sign < 0) {
         sample.has_plate = true;
-        sample.plate_z = w.z;
-        sample.plate_force = std::abs(w.force_z);
+        sample.plate_z = st.walls[w].z;
+        sample.plate_force = std::abs(st.walls[w].force.z);
         break;
       }
   }
+  return sample;
+}
+
+void EngineWorker::publish(bool running, double rate, bool with_snapshot) {
+  if (!engine_) return;
+  const auto t0 = Clock::now();
+  std::shared_ptr<const scenes::SceneSnapshot> snapshot;
+  if (with_snapshot) {
+    snapshot = std::make_shared<const scenes::SceneSnapshot>(scenes::make_snapshot(*engine_));
+    ++snapshots_taken_;
+  }
+  const LiveSample sample = live_sample();
   last_publish_ms_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   bool notify = false;
   {
     std::lock_guard lock(mailbox_mutex_);
-    mailbox_.snapshot = std::move(snapshot);
+    if (snapshot) mailbox_.snapshot = std::move(snapshot);
     mailbox_.samples.push_back(sample);
     mailbox_.status = status(running, rate);
     notify = !mailbox_full_;
@@ -132,8 +144,11 @@ void EngineWorker::apply_edits() {
   }
 }
 
-void EngineWorker::reset(const Scenario& scenario, const std::string& out_dir, uint64_t epoch) {
+void EngineWorker::reset(const Scenario& scenario, const std::string& out_dir, uint64_t epoch, bool pictures) {
   epoch_ = epoch;
+  pictures_ = pictures ? std::make_unique<PictureSchedule>(scenario.render) : nullptr;
+  first_picture_.reset();
+  snapshot_wanted_ = true;
   {
     std::lock_guard lock(mailbox_mutex_);
     mailbox_ = Publication{};
@@ -184,8 +199,12 @@ void EngineWorker::run(int64_t steps) {
   int64_t rate_steps = 0;
   double rate = 0.0;
   int64_t done = 0;
+  double last_snapshot_ms = 0.0;
+  auto last_snapshot = start;
   std::string error;
-  publish(true, 0.0);
+  publish(true, 0.0, false);
+  if (first_picture_) emit picture_due(std::move(first_picture_), first_due_, epoch_);
+  first_picture_.reset();
   try {
     while (!pause_requested_ && !at_end() && (steps < 0 || done < steps)) {
       apply_edits();
@@ -204,12 +223,21 @@ void EngineWorker::run(int64_t steps) {
       } else if (rate == 0.0 && since > 100.0) {
         rate = rate_steps * 1000.0 / since;
       }
-      // The next snapshot waits at least nine times as long as the last one
-      // took, so copying out never costs the engine more than a tenth.
-      const double wait_ms = std::max(publish_interval_ms_, 9.0 * last_publish_ms_);
-      if (std::chrono::duration<double, std::milli>(now - last_publish).count() >= wait_ms) {
-        publish(true, rate);
+      // A snapshot only when the view asked for one, and the next one waits
+      // at least nine times as long as the last one took: copying out never
+      // costs the engine more than a tenth.
+      const double since_publish = std::chrono::duration<double, std::milli>(now - last_publish).count();
+      if (since_publish >= publish_interval_ms_) {
+        const bool snapshot =
+            snapshot_wanted_ && std::chrono::duration<double, std::milli>(now - last_snapshot).count() >= 9.0 * last_snapshot_ms;
+        if (snapshot) snapshot_wanted_ = false;
+        const auto t0 = Clock::now();
+        publish(true, rate, snapshot);
         last_publish = Clock::now();
+        if (snapshot) {
+          last_snapshot = last_publish;
+          last_snapshot_ms = std::chrono::duration<double, std::milli>(last_publish - t0).count();
+        }
       }
     }
   } catch (const SimulationError& e) {
@@ -233,6 +261,16 @@ void EngineWorker::run(int64_t steps) {
 void EngineWorker::record() {
   series_->record(*engine_);
   if (process_) process_->sample(*engine_);
+  if (!pictures_) return;
+  const PictureSchedule::Due due = pictures_->due(*engine_);
+  if (!due.any()) return;
+  auto snapshot = std::make_shared<const scenes::SceneSnapshot>(scenes::make_snapshot(*engine_));
+  if (engine_->state().step == 0 && stepped_since_reset_ == 0) {
+    first_picture_ = std::move(snapshot);
+    first_due_ = due;
+  } else {
+    emit picture_due(std::move(snapshot), due, epoch_);
+  }
 }
 
 bool EngineWorker::at_end() const {

@@ -1,13 +1,20 @@
 // The engine on its own thread. The worker owns the Engine and steps it; the
 // GUI never touches it. Between steps it applies the queued parameter edits
 // (Engine::set_contact), records the time series at the scenario's output
-// interval, and at a steady rate (15 Hz, or slower when a snapshot is costly:
-// snapshots take at most a tenth of the worker's time) leaves the newest snapshot, sample
-// and status in a mailbox that the GUI empties when it is ready: a slow frame
-// never queues work or slows the engine beyond the cost of the copy.
+// interval, and at a steady rate (15 Hz) leaves the newest sample and status
+// in a mailbox that the GUI empties when it is ready. A snapshot for the view
+// (a copy of every particle and contact, serial work while the engine's other
+// threads wait) goes with a publication only when the view asked for one
+// (want_snapshot): the view asks when its frame budget lets it draw, so the
+// engine copies as many snapshots as the view draws and no more, and a slow
+// frame never queues work or slows the engine beyond the cost of its copy.
 // A run that reaches the end of the scenario writes the files `caldem run`
 // writes (run/outputs.h and the process's files), with the same values: rows
 // are recorded at the same steps and the run ends where the runner's does.
+// With `pictures`, it also hands the snapshots due at those rows
+// (picture_due) to the pictures' thread (run_pictures_gui.h); the row at
+// the start goes out when the engine first runs, so opening a file writes
+// nothing.
 #pragma once
 
 #include <atomic>
@@ -26,6 +33,7 @@
 #include "core/run/outputs.h"
 #include "scenes/snapshot.h"
 #include "widgets/live_plots.h"
+#include "widgets/run_pictures_gui.h"
 
 namespace caldem::widgets {
 
@@ -62,10 +70,13 @@ class EngineWorker : public QObject {
   void queue_contact(const ContactSpec& spec);
   Publication take();  // what was published since the last take
   void set_publish_hz(double hz) { publish_interval_ms_ = 1000.0 / hz; }
+  // The next publication while running carries a snapshot (paused, every one does).
+  void want_snapshot() { snapshot_wanted_ = true; }
+  int64_t snapshots_taken() const { return snapshots_taken_; }
 
   // Run on the worker thread (QMetaObject::invokeMethod).
   // epoch tags what it publishes, so the GUI can drop what an older engine sent.
-  void reset(const Scenario& scenario, const std::string& out_dir, uint64_t epoch);
+  void reset(const Scenario& scenario, const std::string& out_dir, uint64_t epoch, bool pictures = false);
   void run(int64_t steps);  // < 0: to the end of the scenario's run
   void set_output_dir(const std::string& dir) { out_dir_ = dir; }
 
@@ -74,6 +85,8 @@ class EngineWorker : public QObject {
   void stopped();    // the run loop returned (paused, N steps done, end, error)
   void run_finished(const QString& out_dir, const QStringList& files);
   void failed(const QString& message);
+  void picture_due(std::shared_ptr<const caldem::scenes::SceneSnapshot> snapshot,
+                   caldem::widgets::PictureSchedule::Due due, quint64 epoch);
 
  private:
   std::unique_ptr<Engine> engine_;
@@ -81,6 +94,8 @@ class EngineWorker : public QObject {
   std::unique_ptr<ProcessRecorder> process_;  // the process's curves, as the runner records them
   std::string out_dir_;
   std::atomic<bool> pause_requested_{false};
+  std::atomic<bool> snapshot_wanted_{true};
+  std::atomic<int64_t> snapshots_taken_{0};
   std::mutex edits_mutex_;
   std::vector<ContactSpec> edits_;
   int64_t edits_applied_ = 0;
@@ -90,6 +105,9 @@ class EngineWorker : public QObject {
   double last_publish_ms_ = 0.0;
   bool finished_ = false;
   uint64_t epoch_ = 0;
+  std::unique_ptr<PictureSchedule> pictures_;
+  std::shared_ptr<const scenes::SceneSnapshot> first_picture_;  // the start's, until the engine runs
+  PictureSchedule::Due first_due_;
   double mean_diameter_ = 0.0, mean_density_ = 0.0;  // of the particles, for the inertial number
   double inertial_number() const;
 
@@ -99,7 +117,8 @@ class EngineWorker : public QObject {
   bool mailbox_full_ = false;
 
   WorkerStatus status(bool running, double rate) const;
-  void publish(bool running, double rate);
+  void publish(bool running, double rate, bool with_snapshot = true);
+  LiveSample live_sample() const;
   void apply_edits();
   void record();  // an output row: time series and process, as run/runner.cpp does
   bool at_end() const;

@@ -122,12 +122,17 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
           Qt::QueuedConnection);
   connect(worker_, &EngineWorker::run_finished, this,
           [this](const QString& dir, const QStringList& files) {
-            show_message(QString("run finished: %1 written to %2").arg(files.join(", "), dir));
-            emit outputs_written(dir);
+            if (!pictures_) return outputs_done(dir, files);
+            // The snapshots of the run were handed over before this: its
+            // plots are drawn after them, then the run's files are complete.
+            run_files_ = files;
+            QMetaObject::invokeMethod(pictures_, [p = pictures_] { p->finish(); });
           },
           Qt::QueuedConnection);
   worker_thread_.setObjectName("caldem-engine");
   worker_thread_.start();
+  pictures_thread_.setObjectName("caldem-pictures");
+  pictures_thread_.start(QThread::LowPriority);
 
   build_toolbar();
   build_menus();
@@ -150,9 +155,12 @@ MainWindow::~MainWindow() {
   if (cancel_generation_) cancel_generation_->store(true);
   for (const QPointer<QThread>& t : generate_threads_)  // they post to this window: they end first
     if (t) t->wait();
+  drop_pictures();  // while the worker, its sender, exists
   worker_->request_pause();
   worker_thread_.quit();
   worker_thread_.wait();
+  pictures_thread_.quit();
+  pictures_thread_.wait();
 }
 
 void MainWindow::build_menus() {
@@ -485,6 +493,8 @@ QWidget* MainWindow::build_view_panel() {
   connect(budget, &QComboBox::currentIndexChanged, this,
           [this, budget](int) { view_->set_frame_budget(budget->currentData().toDouble()); });
   view_->setObjectName("view3d");
+  // The engine copies a snapshot out only when the view can draw it.
+  connect(view_, &VtkView::snapshot_wanted, this, [this] { worker_->want_snapshot(); });
   v->addWidget(controls);
   v->addWidget(controls2);
   v->addWidget(view_, 1);
@@ -715,7 +725,7 @@ void MainWindow::rebuild_editors() {
   out.push_back({"paraview every", dim::none, "-", 0, 0, inf, true, true,
                  "steps between ParaView files of caldem run (0: none)"});
   values["paraview every"] = static_cast<double>(scenario_->render.paraview_every);
-  output_form_->build(out, values);
+  output_form_->build(out, values, {"run steps", "output every", "snapshot every", "paraview every"});
 }
 
 // ---- edits
@@ -817,8 +827,43 @@ void MainWindow::start_engine(const Scenario& s) {
   current_step_ = 0;
   const std::string dir = out_dir_.toStdString();
   const uint64_t epoch = ++epoch_;
-  QMetaObject::invokeMethod(worker_, [w = worker_, s, dir, epoch] { w->reset(s, dir, epoch); });
+  drop_pictures();
+  const bool pictures = PictureSchedule::wanted(s.render);
+  if (pictures) {
+    pictures_ = new RunPicturesGui(s, dir);
+    pictures_->moveToThread(&pictures_thread_);
+    connect(worker_, &EngineWorker::picture_due, pictures_,
+            [p = pictures_, epoch](std::shared_ptr<const scenes::SceneSnapshot> snapshot, PictureSchedule::Due due,
+                                   quint64 from) {
+              if (from == epoch) p->draw(std::move(snapshot), due);
+            });
+    connect(pictures_, &RunPicturesGui::finished, this,
+            [this, p = pictures_](const QStringList& files, const QString& problem) {
+              if (p != pictures_) return;
+              if (!problem.isEmpty()) show_message("pictures: " + problem, true);
+              outputs_done(out_dir_, run_files_ + files);
+            },
+            Qt::QueuedConnection);
+  }
+  QMetaObject::invokeMethod(worker_, [w = worker_, s, dir, epoch, pictures] { w->reset(s, dir, epoch, pictures); });
   update_run_actions();
+}
+
+// The pictures of an engine a Reset replaced: deleted on their thread, after
+// what they were given to draw.
+void MainWindow::drop_pictures() {
+  if (!pictures_) return;
+  disconnect(worker_, &EngineWorker::picture_due, pictures_, nullptr);
+  pictures_->deleteLater();
+  pictures_ = nullptr;
+}
+
+void MainWindow::outputs_done(const QString& dir, const QStringList& files) {
+  // The count in the status bar (a list of pictures would push the step and
+  // the inertial number out of it), the names in its tooltip.
+  show_message(QString("run finished: %1 files written to %2").arg(files.size()).arg(dir));
+  message_label_->setToolTip(files.join("\n"));
+  emit outputs_written(dir);
 }
 
 void MainWindow::run() {
@@ -858,6 +903,7 @@ void MainWindow::set_output_dir(const QString& dir) {
   out_dir_custom_ = true;
   out_dir_edit_->setText(dir);
   QMetaObject::invokeMethod(worker_, [w = worker_, d = dir.toStdString()] { w->set_output_dir(d); });
+  if (pictures_) QMetaObject::invokeMethod(pictures_, [p = pictures_, d = dir.toStdString()] { p->set_output_dir(d); });
 }
 
 void MainWindow::set_publish_hz(double hz) { worker_->set_publish_hz(hz); }

@@ -36,6 +36,7 @@ class EngineWorker;
 class LivePlots;
 class ProcessEditor;
 class RecipeEditor;
+class RunPicturesGui;
 class VtkView;
 class ParamForm;
 
@@ -99,6 +100,10 @@ class MainWindow : public QMainWindow {
   std::optional<Scenario> generated_;         // with a structure from Generate
   QThread worker_thread_;
   EngineWorker* worker_ = nullptr;
+  // The `render:` pictures of the current engine's run, drawn on their own thread.
+  QThread pictures_thread_;
+  RunPicturesGui* pictures_ = nullptr;
+  QStringList run_files_;  // the run's CSV and JSON files, until the pictures are done
   bool running_ = false;
   int64_t current_step_ = 0;
   int64_t edits_seen_ = 0;
@@ -149,6 +154,8 @@ class MainWindow : public QMainWindow {
   void on_published();
   void on_stopped();
   void start_engine(const Scenario& s);
+  void drop_pictures();
+  void outputs_done(const QString& dir, const QStringList& files);
   void update_run_actions();
   // Edits from the editors.
   // Returns the loader's message when the document no longer resolves.

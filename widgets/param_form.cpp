@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include <QGridLayout>
+#include <QRegularExpressionValidator>
 
 #include "core/io/units.h"
 
@@ -27,9 +28,18 @@ std::string number_text(double v) {
   std::snprintf(buf, sizeof buf, "%.10g", v);
   return buf;
 }
+
+// Whole numbers as digits, up to the largest a double holds exactly and beyond
+// (a seed may be any 64-bit number).
+std::string integer_text(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.0f", std::round(v));
+  return buf;
+}
 }  // namespace
 
-std::string file_text(const ParamDesc& p, double si_value) {
+std::string file_text(const ParamDesc& p, double si_value, bool integer) {
+  if (integer) return integer_text(si_value);
   if (p.unit.empty() || p.unit == "-") return number_text(si_value);
   try {
     // With its unit even when that is SI: "0.05 m/s" reads better than "0.05".
@@ -39,13 +49,15 @@ std::string file_text(const ParamDesc& p, double si_value) {
   }
 }
 
-QString display_text(const ParamDesc& p, double si_value) {
+QString display_text(const ParamDesc& p, double si_value, bool integer) {
+  if (integer) return QString::fromStdString(integer_text(si_value));
   return QString::fromStdString(number_text(si_value / unit_scale(p)));
 }
 
-ParamField::ParamField(const ParamDesc& desc, QGridLayout* grid, int row, QWidget* parent)
+ParamField::ParamField(const ParamDesc& desc, QGridLayout* grid, int row, QWidget* parent, bool integer)
     : QObject(parent),
       desc_(desc),
+      integer_(integer),
       name_(new QLabel(QString::fromStdString(desc.name), parent)),
       edit_(new QLineEdit(parent)),
       unit_(new QLabel(QString::fromStdString(desc.unit == "-" ? "" : desc.unit), parent)),
@@ -54,12 +66,17 @@ ParamField::ParamField(const ParamDesc& desc, QGridLayout* grid, int row, QWidge
                           ? std::string(desc.min_inclusive ? "[" : "(") + file_text(desc, desc.min) + ", " +
                                 file_text(desc, desc.max) + (desc.max_inclusive ? "]" : ")")
                           : "any value";
-  const QString help =
-      QString::fromStdString(desc.help + "\ndefault " + file_text(desc, desc.default_value) + ", range " + range);
+  const QString help = QString::fromStdString(desc.help + "\ndefault " + file_text(desc, desc.default_value, integer) +
+                                              ", range " + range + (integer ? ", a whole number" : ""));
   name_->setToolTip(help);
   edit_->setToolTip(help);
   edit_->setObjectName(QString::fromStdString("param_" + desc.name));
   edit_->setMinimumWidth(90);
+  if (integer_) {
+    // Digits only: a decimal point or an exponent cannot be typed.
+    edit_->setValidator(new QRegularExpressionValidator(QRegularExpression("[+-]?[0-9]*"), edit_));
+    edit_->setAlignment(Qt::AlignRight);
+  }
   message_->setObjectName(QString::fromStdString("message_" + desc.name));
   message_->setStyleSheet("color: #b00020;");
   message_->setWordWrap(true);
@@ -75,14 +92,21 @@ ParamField::ParamField(const ParamDesc& desc, QGridLayout* grid, int row, QWidge
 void ParamField::set_value(double si_value) {
   value_ = si_value;
   error_.clear();
-  edit_->setText(display_text(desc_, si_value));
+  edit_->setText(display_text(desc_, si_value, integer_));
   edit_->setStyleSheet("");
   message_->hide();
 }
 
-std::string parse_field(const ParamDesc& p, const QString& text, double& si_value) {
+std::string parse_field(const ParamDesc& p, const QString& text, double& si_value, bool integer) {
   const QString trimmed = text.trimmed();
   bool ok = false;
+  if (integer) {
+    const double v = trimmed.toDouble(&ok);
+    if (!ok) return "not a whole number: '" + trimmed.toStdString() + "'";
+    if (v != std::floor(v)) return "must be a whole number, got " + trimmed.toStdString();
+    si_value = v;
+    return p.check(si_value);
+  }
   const double shown = trimmed.toDouble(&ok);
   if (ok) {
     si_value = shown * unit_scale(p);
@@ -99,7 +123,7 @@ std::string parse_field(const ParamDesc& p, const QString& text, double& si_valu
 
 void ParamField::commit() {
   double si = 0.0;
-  const std::string problem = parse_field(desc_, edit_->text(), si);
+  const std::string problem = parse_field(desc_, edit_->text(), si, integer_);
   if (!problem.empty()) {
     error_ = QString::fromStdString(desc_.name + ": " + problem);
     message_->setText(error_);
@@ -112,7 +136,7 @@ void ParamField::commit() {
   edit_->setStyleSheet("");
   if (si == value_) return;
   value_ = si;
-  emit edited(QString::fromStdString(desc_.name), si, QString::fromStdString(file_text(desc_, si)));
+  emit edited(QString::fromStdString(desc_.name), si, QString::fromStdString(file_text(desc_, si, integer_)));
 }
 
 void ParamField::set_live(bool live) {
@@ -133,7 +157,8 @@ ParamForm::ParamForm(QWidget* parent) : QWidget(parent), grid_(new QGridLayout(t
   grid_->setColumnStretch(1, 1);
 }
 
-void ParamForm::build(const std::vector<ParamDesc>& params, const std::map<std::string, double>& values) {
+void ParamForm::build(const std::vector<ParamDesc>& params, const std::map<std::string, double>& values,
+                      const std::set<std::string>& integers) {
   for (ParamField* f : fields_) {
     f->remove_from(grid_);
     f->deleteLater();
@@ -141,7 +166,7 @@ void ParamForm::build(const std::vector<ParamDesc>& params, const std::map<std::
   fields_.clear();
   int row = 0;
   for (const ParamDesc& p : params) {
-    auto* f = new ParamField(p, grid_, row, this);
+    auto* f = new ParamField(p, grid_, row, this, integers.count(p.name) > 0);
     auto it = values.find(p.name);
     f->set_value(it != values.end() ? it->second : p.default_value);
     connect(f, &ParamField::edited, this, &ParamForm::edited);

@@ -252,8 +252,10 @@ QWidget* ProcessEditor::process_group(const ScenarioDocument& doc, const Scenari
   // The numbers; of a pair of alternatives, the one the file gives.
   std::vector<ParamDesc> shown;
   std::map<std::string, double> values;
+  std::set<std::string> integers;
   const ProcessNumber* chosen = nullptr;
   for (const ProcessNumber& n : desc->numbers) {
+    if (n.integer) integers.insert(n.desc.name);
     if (!n.alternative.empty()) {
       const bool given = doc.has(under(base, {n.desc.name}));
       const bool other_given = doc.has(under(base, {n.alternative}));
@@ -284,7 +286,7 @@ QWidget* ProcessEditor::process_group(const ScenarioDocument& doc, const Scenari
   }
   numbers_ = new ParamForm(group);
   numbers_->setObjectName("process_numbers");
-  numbers_->build(shown, values);
+  numbers_->build(shown, values, integers);
   v->addWidget(numbers_);
   connect(numbers_, &ParamForm::edited, this, [this, base](const QString& name, double, const QString& text) {
     emit scalar_edited(under(base, {name.toStdString()}), text);
@@ -422,7 +424,7 @@ QWidget* ProcessEditor::wall_stage_widget(const YAML::Node& stage, const WallSta
   if (stage[wall_stage_time_param().name]) params.push_back(wall_stage_time_param());
   else if (stage[wall_stage_steps_param().name] || k != "move_to") params.push_back(wall_stage_steps_param());
   auto* form = new ParamForm(frame);
-  form->build(params, wall_stage_values(resolved));
+  form->build(params, wall_stage_values(resolved), {wall_stage_steps_param().name});
   v->addWidget(form);
   const YamlPath base{std::string("walls"), wall, std::string("motion"), index};
   connect(form, &ParamForm::edited, this, [this, base](const QString& name, double, const QString& text) {

@@ -82,7 +82,8 @@ void RecipeEditor::build(const ScenarioDocument& doc, const Scenario& scenario) 
                        {"box y", r.box_y},
                        {"thickness", r.thickness},
                        {solids ? "solids_fraction" : "porosity", solids ? 1.0 - r.porosity : r.porosity},
-                       {"seed", static_cast<double>(scenario.seed)}});
+                       {"seed", static_cast<double>(scenario.seed)}},
+              {"seed"});
   for (ParamField* f : form->fields()) f->set_live(true);
   connect(form, &ParamForm::edited, this, [this](const QString& name, double, const QString& text) {
     const std::string n = name.toStdString();
@@ -263,7 +264,7 @@ void RecipeEditor::show_phase(int phase) {
     values = {{"x10", p.quantiles->x10}, {"x50", p.quantiles->x50}, {"x90", p.quantiles->x90},
               {"classes", static_cast<double>(p.quantiles->classes)}};
   }
-  psd_form_->build(params, values);
+  psd_form_->build(params, values, {"classes"});
   for (ParamField* f : psd_form_->fields()) f->set_live(true);
   plot_phase(phase);
 }

@@ -20,6 +20,7 @@
 
 #include "scenes/camera.h"
 #include "scenes/tools_layer.h"
+#include "widgets/run_pictures_gui.h"
 
 namespace caldem::widgets {
 
@@ -51,6 +52,7 @@ VtkView::VtkView(QWidget* parent) : QWidget(parent), window_(new VtkWindow()) {
   container->setMinimumSize(320, 240);
   container->setFocusPolicy(Qt::StrongFocus);
   layout->addWidget(container);
+  connect(window_, &VtkWindow::snapshot_wanted, this, &VtkView::snapshot_wanted);
 }
 
 VtkWindow::VtkWindow()
@@ -73,6 +75,7 @@ VtkWindow::VtkWindow()
   observe(vtkCommand::WindowIsDirectEvent, on_is_direct);
   window_->AddRenderer(scene_->renderer());
   scene_->set_font_size(15);
+  connect(this, &QOpenGLWindow::frameSwapped, this, &VtkWindow::frame_swapped);
 }
 
 VtkWindow::~VtkWindow() {
@@ -97,14 +100,19 @@ RenderView VtkWindow::effective_view() const {
 }
 
 void VtkWindow::paintGL() {
-  QElapsedTimer clock;
-  clock.start();
+  std::lock_guard lock(vtk_render_mutex());  // waiting for a picture is not the frame's cost
+  frame_clock_.start();
   prepare_scene();
   window_->SetReadyForRendering(true);
   window_->Render();
   window_->SetReadyForRendering(false);
+}
+
+void VtkWindow::frame_swapped() {
+  if (!frame_clock_.isValid()) return;
   ++frames_;
-  last_paint_ms_ = clock.nsecsElapsed() * 1e-6;
+  last_paint_ms_ = frame_clock_.nsecsElapsed() * 1e-6;
+  frame_clock_.invalidate();
   paint_ms_total_ += last_paint_ms_;
   const qint64 now = QDateTime::currentMSecsSinceEpoch();
   last_paint_end_ = now;
@@ -115,6 +123,22 @@ void VtkWindow::paintGL() {
     fps_window_start_ = now;
     fps_window_frames_ = 0;
   }
+  if (running_) ask_for_snapshot();
+}
+
+void VtkWindow::ask_for_snapshot() {
+  if (want_scheduled_) return;
+  const qint64 gap = frame_budget_ >= 1.0 ? 0 : static_cast<qint64>(last_paint_ms_ * (1.0 / frame_budget_ - 1.0));
+  const qint64 wait = last_paint_end_ + gap - QDateTime::currentMSecsSinceEpoch();
+  if (wait <= 0) {
+    emit snapshot_wanted();
+    return;
+  }
+  want_scheduled_ = true;
+  QTimer::singleShot(static_cast<int>(wait), this, [this] {
+    want_scheduled_ = false;
+    if (running_) emit snapshot_wanted();
+  });
 }
 
 void VtkWindow::show_snapshot(std::shared_ptr<const scenes::SceneSnapshot> s) {
@@ -124,7 +148,8 @@ void VtkWindow::show_snapshot(std::shared_ptr<const scenes::SceneSnapshot> s) {
     update();
     return;
   }
-  // Draw when the pause since the last frame makes the drawing share fit.
+  // Draw when the pause since the last frame makes the drawing share fit
+  // (the snapshot was asked for then; a snapshot that came unasked waits).
   const qint64 gap = static_cast<qint64>(last_paint_ms_ * (1.0 / frame_budget_ - 1.0));
   const qint64 wait = last_paint_end_ + gap - QDateTime::currentMSecsSinceEpoch();
   if (wait <= 0) {
@@ -151,6 +176,7 @@ void VtkWindow::set_running(bool running) {
   running_ = running;
   scene_dirty_ = true;
   update();
+  if (running_) emit snapshot_wanted();
 }
 
 void VtkWindow::apply_camera_preset(CameraPreset preset) {
@@ -170,11 +196,15 @@ void VtkWindow::prepare_scene() {
     }
     scene_dirty_ = false;
   }
+  // Anti-aliasing is a full-screen pass: a software renderer spends it on
+  // the engine's cores, so the running view goes without.
+  scene_->renderer()->SetUseFXAA(!running_);
   scene_->renderer()->ResetCameraClippingRange();
 }
 
 QImage VtkWindow::grab_frame() {
   if (!isExposed() || !context()) return {};
+  std::lock_guard lock(vtk_render_mutex());
   makeCurrent();
   prepare_scene();
   auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();

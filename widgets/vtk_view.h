@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <memory>
 
+#include <QElapsedTimer>
 #include <QOpenGLWindow>
 #include <QPoint>
 #include <QWidget>
@@ -48,13 +49,20 @@ class VtkWindow : public QOpenGLWindow {
   QImage grab_frame();
   // The share of the time the view may spend drawing new snapshots while the
   // engine runs (1: draw every snapshot). On a software renderer drawing
-  // competes with the engine for the cores; a new snapshot waits until the
-  // share is respected. Mouse interaction always draws at once.
+  // competes with the engine for the cores; the view asks for the next
+  // snapshot (snapshot_wanted) only once the pause after its last frame makes
+  // the share fit, the frame's cost counted up to the end of its buffer swap,
+  // where a software renderer does most of its work. Mouse interaction always
+  // draws at once.
   void set_frame_budget(double share) { frame_budget_ = std::clamp(share, 0.01, 1.0); }
   double frame_budget() const { return frame_budget_; }
   double frames_per_second() const { return fps_; }
   int64_t frames() const { return frames_; }
   double mean_paint_ms() const { return frames_ > 0 ? paint_ms_total_ / frames_ : 0.0; }
+
+ signals:
+  // While running: the view can draw a new snapshot now.
+  void snapshot_wanted();
 
  protected:
   void initializeGL() override;
@@ -85,7 +93,11 @@ class VtkWindow : public QOpenGLWindow {
   bool paint_scheduled_ = false;
   qint64 fps_window_start_ = 0;
   int fps_window_frames_ = 0;
+  QElapsedTimer frame_clock_;  // from the start of paintGL to the end of the swap
+  bool want_scheduled_ = false;
   RenderView effective_view() const;
+  void frame_swapped();
+  void ask_for_snapshot();  // after the pause the budget asks for
   void prepare_scene();  // applies a new snapshot or view to the scene
 };
 
@@ -107,6 +119,9 @@ class VtkView : public QWidget {
   double frames_per_second() const { return window_->frames_per_second(); }
   int64_t frames() const { return window_->frames(); }
   double mean_paint_ms() const { return window_->mean_paint_ms(); }
+
+ signals:
+  void snapshot_wanted();
 
  private:
   VtkWindow* window_;

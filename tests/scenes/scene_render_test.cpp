@@ -3,6 +3,8 @@
 // colour, the camera presets, splats, bonds, and the layer caches.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstdlib>
 
 #include <vtkActor.h>
@@ -157,6 +159,55 @@ TEST(SceneRender, AnnotationNamesScenarioTimeForceAndStrain) {
   EXPECT_NE(text.find("t = 1.5 us"), std::string::npos);
   EXPECT_NE(text.find("plate: F = 0.2 N"), std::string::npos);
   EXPECT_NE(text.find("strain 0.100"), std::string::npos);
+}
+
+// Pixels of one flat colour (2-D swatches are not shaded) in the legend's
+// strip, the right fifth of the picture.
+int legend_pixels(const Image& im, std::array<double, 3> rgb) {
+  int n = 0;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = im.width * 4 / 5; x < im.width; ++x) {
+      const unsigned char* p = im.at(x, y);
+      bool same = true;
+      for (int c = 0; c < 3; ++c) same = same && std::abs(p[c] - rgb[c] * 255.0) < 4.0;
+      n += same;
+    }
+  return n;
+}
+
+TEST(PhaseLegend, OnePhaseIsOneSwatchNotABar) {
+  SceneSnapshot s = lattice_snapshot();
+  for (auto& m : s.material) m = 0;
+  RenderView v;
+  v.color_by = ColorBy::phase;
+  const Image im = render(s, v, "legend_one_phase.png", 400, 300);
+  // Font 12 px at this height (render_png), swatch 0.95 of it: about 130
+  // pixels. The old colour bar filled a 28 x 228 pixel block with the colour.
+  const int blue = legend_pixels(im, {0.30, 0.47, 0.74});
+  EXPECT_GT(blue, 60);
+  EXPECT_LT(blue, 400);
+}
+
+TEST(PhaseLegend, EachPhaseHasItsSwatch) {
+  RenderView v;
+  v.color_by = ColorBy::phase;
+  const Image im = render(lattice_snapshot(), v, "legend_two_phases.png", 800, 600);  // 14 px font: ~170 px a swatch
+  for (const auto& rgb : {std::array<double, 3>{0.30, 0.47, 0.74}, std::array<double, 3>{0.89, 0.55, 0.20}}) {
+    const int n = legend_pixels(im, rgb);
+    EXPECT_GT(n, 100) << "a phase has no swatch";
+    EXPECT_LT(n, 1200) << "a swatch is a bar";
+  }
+}
+
+TEST(PhaseLegend, OtherQuantitiesKeepTheColourBar) {
+  RenderView v;
+  v.color_by = ColorBy::phase;
+  Scene scene;
+  scene.update(lattice_snapshot(), v);
+  v.color_by = ColorBy::radius;
+  scene.update(lattice_snapshot(), v);
+  const Image im = render(lattice_snapshot(), v, "legend_radius.png", 400, 300);
+  EXPECT_EQ(legend_pixels(im, {0.30, 0.47, 0.74}), 0);
 }
 
 }  // namespace

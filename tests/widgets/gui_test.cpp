@@ -7,6 +7,9 @@
 #include <QAbstractButton>
 #include <QApplication>
 #include <QComboBox>
+#include <QFileInfo>
+#include <QImage>
+#include <QSet>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
@@ -23,10 +26,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/io/scenario_loader.h"
+#include "core/process/process_registry.h"
 #include "core/run/runner.h"
 #include "widgets/contact_editor.h"
 #include "widgets/live_plots.h"
 #include "widgets/main_window.h"
+#include "widgets/param_form.h"
 #include "widgets/process_editor.h"
 #include "widgets/recipe_editor.h"
 #include "widgets/scenario_document.h"
@@ -707,6 +712,73 @@ output: {every: 50}
     QCOMPARE(w.recipe_editor()->count_label()->text(), count);
     QCOMPARE(w.document().text(), original);
     QCOMPARE(w.document().rewrites(), 0);
+  }
+
+  void IntegerFieldsAcceptWholeNumbersOnly() {
+    MainWindow w;
+    w.set_ask_on_close(false);
+    w.show();
+    const QString file = example("gimenez2018_c1.yaml");
+    QVERIFY(w.open_file(file));
+    auto* seed = w.recipe_editor()->findChild<QLineEdit*>("param_seed");
+    QVERIFY(seed != nullptr);
+    QVERIFY(seed->validator() != nullptr);
+    type_into(seed, "12.5");  // the point cannot be typed
+    QCOMPARE(seed->text(), QString("125"));
+    QCOMPARE(w.document().text(), with_replaced(read(file), "seed: 2018", "seed: 125"));
+    // Counts of the Output tab and of the process registry, and the steps of
+    // a wall stage, are whole numbers too; physical values keep their decimals.
+    for (const char* name : {"param_run steps", "param_output every", "param_snapshot every", "param_classes"}) {
+      auto* f = w.findChild<QLineEdit*>(name);
+      QVERIFY2(f != nullptr && f->validator() != nullptr, name);
+    }
+    auto* thickness = w.recipe_editor()->findChild<QLineEdit*>("param_thickness");
+    QVERIFY(thickness != nullptr && thickness->validator() == nullptr);
+    QVERIFY(w.open_file(example("compaction_snapshots.yaml")));
+    auto* steps = w.findChild<QLineEdit*>("param_steps");
+    QVERIFY(steps != nullptr && steps->validator() != nullptr);
+    QVERIFY2(!steps->text().contains('e') && !steps->text().contains('.'), qPrintable(steps->text()));
+    // A fraction set by program (not typed) is refused with its reason.
+    steps->setText("12.5");
+    QVERIFY(QMetaObject::invokeMethod(steps, "editingFinished"));
+    auto* message = steps->parentWidget()->findChild<QLabel*>("message_steps");  // of the same form
+    QVERIFY(message != nullptr);
+    QTRY_VERIFY(!message->isHidden());  // on a tab not in front: hidden is what the field decides
+    QVERIFY2(message->text().contains("whole number"), qPrintable(message->text()));
+    double v = 0;
+    QVERIFY(caldem::widgets::parse_field(caldem::wall_stage_steps_param(), "2e3", v, true).empty());
+    QCOMPARE(v, 2000.0);
+  }
+
+  void RunWithARenderSectionWritesItsPictures() {
+    // The scenario's render: section asks for snapshots of two views every
+    // 1000 steps (and at the end), ParaView files and plots: the GUI writes
+    // the files caldem run writes, drawn without OSMesa.
+    QTemporaryDir dir;
+    const QString file = small_scenario(dir, 1200);
+    MainWindow w;
+    w.set_ask_on_close(false);
+    w.show();
+    QVERIFY(w.open_file(file));
+    w.set_output_dir(dir.filePath("gui"));
+    QSignalSpy written(&w, &MainWindow::outputs_written);
+    w.run();
+    QVERIFY(written.wait(120000));
+    for (const char* f : {"snapshots/iso_0000.png", "snapshots/iso_0001.png", "snapshots/iso_0002.png",
+                          "snapshots/chains_0000.png", "snapshots/chains_0002.png", "paraview/particles.pvd",
+                          "paraview/particles_0000.vtp", "plots/kinetic_energy.png"}) {
+      QVERIFY2(QFileInfo::exists(dir.filePath(QString("gui/") + f)), f);
+    }
+    QVERIFY(!QFileInfo::exists(dir.filePath("gui/snapshots/iso_0003.png")));
+    for (const char* f : {"snapshots/iso_0002.png", "snapshots/chains_0002.png"}) {
+      QImage image(dir.filePath(QString("gui/") + f));
+      QCOMPARE(image.size(), QSize(1200, 800));
+      // Not blank: many distinct colours (particles shaded by displacement, or chains).
+      QSet<QRgb> colours;
+      for (int y = 0; y < image.height(); y += 4)
+        for (int x = 0; x < image.width(); x += 4) colours.insert(image.pixel(x, y));
+      QVERIFY2(colours.size() > 50, f);
+    }
   }
 
   void ProcessEditorIsBuiltFromStageDescriptions() {
