@@ -208,7 +208,10 @@ ordered_json analyse_state(const LoadedState& st, const Options& o, const fs::pa
   ordered_json j, times;
   j["state"] = st.name;
   auto t0 = clock::now();
-  Engine engine = st.saved ? Engine(st.scenario, st.saved->state, *st.saved->continuation) : Engine(st.scenario);
+  std::optional<Engine> adopted;
+  if (st.saved) adopted.emplace(st.scenario, st.saved->state, *st.saved->continuation);
+  else adopted.emplace(st.scenario);
+  const Engine& engine = *adopted;
   const ContactNetwork net = contact_network(engine);
   times["contacts_s"] = seconds_since(t0);
   const Scenario& s = engine.scenario();

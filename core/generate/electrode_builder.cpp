@@ -126,6 +126,35 @@ void measure_classes(const ElectrodeStructure& e, StructureMeasurements& m) {
 
 }  // namespace
 
+void repeat_along_x(std::vector<ParticleInit>& particles, std::vector<BondInit>& bonds, double box_x, int copies) {
+  const size_t n = particles.size(), m = bonds.size();
+  // The element's particles may lie outside [0, box_x) (the packing moves them
+  // unwrapped); wrapped first, the copies tile the bed without overlapping.
+  for (ParticleInit& q : particles) {
+    q.position.x -= box_x * std::floor(q.position.x / box_x);
+    if (q.position.x >= box_x) q.position.x -= box_x;
+  }
+  particles.resize(n * copies);
+  for (int c = 1; c < copies; ++c)
+    for (size_t k = 0; k < n; ++k) {
+      ParticleInit& q = particles[c * n + k];
+      q = particles[k];
+      q.position.x += c * box_x;
+    }
+  // The copy that holds each bond's second end: the nearest image of b seen from a.
+  std::vector<int> shift(m);
+  for (size_t k = 0; k < m; ++k)
+    shift[k] = static_cast<int>(std::round((particles[bonds[k].b].position.x - particles[bonds[k].a].position.x) / box_x));
+  const std::vector<BondInit> element(bonds.begin(), bonds.end());
+  bonds.resize(m * copies);
+  for (int c = 0; c < copies; ++c)
+    for (size_t k = 0; k < m; ++k) {
+      const BondInit& b = element[k];
+      const int partner = ((c - shift[k]) % copies + copies) % copies;
+      bonds[c * m + k] = {static_cast<uint32_t>(c * n + b.a), static_cast<uint32_t>(partner * n + b.b), b.radius};
+    }
+}
+
 CountPlan plan_electrode(const Scenario& scenario) {
   const ElectrodeRecipe& r = recipe_of(scenario);
   return plan_counts(r, scenario.materials, packing_height(r));

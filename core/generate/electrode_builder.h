@@ -73,6 +73,13 @@ struct ElectrodeStructure {
   double seconds_packing = 0.0, seconds_bonds = 0.0, seconds_measurements = 0.0;
 };
 
+// The volume element repeated `copies` times along x (ElectrodeRecipe::
+// repeat_x): particles shifted by whole box lengths, each bond copied with
+// its copy's particles, and a bond that crosses the element's periodic x
+// boundary joined to the particle of the neighbouring copy, so the long bed
+// (periodic in x over copies * box_x) is bonded as the element was.
+void repeat_along_x(std::vector<ParticleInit>& particles, std::vector<BondInit>& bonds, double box_x, int copies);
+
 // The particle counts the recipe asks for (reported before building).
 CountPlan plan_electrode(const Scenario& scenario);
 

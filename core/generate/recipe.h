@@ -100,6 +100,9 @@ struct ElectrodeRecipe {
   double cutoff_extra_height = 0.0;  // m grown above the thickness before the cutoff; 0: one largest diameter
   std::optional<BondRecipe> bonds;
   std::optional<ImportRecipe> import;
+  // Copies of the generated volume element along x: a long bed for the roll
+  // (schreiner2023 §5.2 builds its 9 mm bed from 18 copies of a 500 um one).
+  int repeat_x = 1;
   // Measurement resolution.
   double grid_spacing = 0.0;      // m; 0: a tenth of the smallest particle diameter
   int64_t monte_carlo_points = 2000000;

@@ -193,7 +193,7 @@ void read_measure(const YamlField& f, ElectrodeRecipe& r) {
 
 ElectrodeRecipe read_electrode(const YamlField& f, Scenario& s, const std::string& base_dir) {
   f.allow_only({"box", "thickness", "porosity", "solids_fraction", "phases", "finish", "cutoff_extra_height",
-                "growth", "bonds", "import", "measure"});
+                "growth", "bonds", "import", "measure", "repeat_x"});
   ElectrodeRecipe r;
   const YamlField box = f.at("box");
   box.allow_only({"x", "y"});
@@ -245,6 +245,11 @@ ElectrodeRecipe read_electrode(const YamlField& f, Scenario& s, const std::strin
   }
   if (auto im = f.find("import")) r.import = read_import(*im, s, base_dir);
   if (auto m = f.find("measure")) read_measure(*m, r);
+  if (auto n = f.find("repeat_x")) {
+    const int64_t copies = n->integer();
+    if (copies < 1 || copies > 10000) n->fail("must be a whole number of copies from 1 to 10000");
+    r.repeat_x = static_cast<int>(copies);
+  }
   return r;
 }
 

@@ -12,6 +12,11 @@ bool prepare_scenario(Scenario& s, const BuildProgress& progress) {
   built.particles = e.particles;
   built.bonds.clear();
   for (const Bond& b : e.bonds) built.bonds.push_back({b.a, b.b, b.radius});
+  const int copies = s.electrode->repeat_x;
+  if (copies > 1) {
+    repeat_along_x(built.particles, built.bonds, built.box_x, copies);
+    built.box_x *= copies;
+  }
   // Bonds carry load only where the contact entry of their pair names a bond law.
   bool any_law = false;
   for (const ContactSpec& c : built.contacts) any_law = any_law || !c.bond_model.empty();

@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include "core/engine/engine.h"
 #include "core/generate/electrode_builder.h"
 #include "core/io/scenario_loader.h"
 #include "core/io/yaml_reader.h"
+#include "core/run/prepare.h"
 
 namespace caldem {
 namespace {
@@ -174,6 +176,55 @@ run: {steps: 1}
   EXPECT_FALSE(e.calibration->reached);
   EXPECT_DOUBLE_EQ(e.bond_probability, 1.0);
   EXPECT_EQ(e.bonds.size(), 176u);
+}
+
+}  // namespace
+}  // namespace caldem
+
+namespace caldem {
+namespace {
+
+// Distance of two particles across the nearest periodic image in x and y.
+double image_distance(const Vec3& a, const Vec3& b, double box_x, double box_y) {
+  Vec3 d = b - a;
+  d.x -= box_x * std::round(d.x / box_x);
+  d.y -= box_y * std::round(d.y / box_y);
+  return norm(d);
+}
+
+// A volume element repeated along x (schreiner2023 §5.2) keeps every bond at
+// the length it had in the element, also the bonds across its x boundary,
+// which now join neighbouring copies.
+TEST(ElectrodeRepeat, CopiesAlongXKeepEveryBondLength) {
+  std::string text = kRecipe;
+  text.replace(text.find("  growth:"), 0, "  repeat_x: 3\n");
+  text.replace(text.find("restitution: 0.25}"), 18,
+               "restitution: 0.25, bond: {model: hertzian_bond, normal_stiffness: 1e10 N/m3, "
+               "shear_stiffness: 1e10 N/m3}}");
+  Scenario element = load_scenario_text(text, "small.yaml", ".");
+  Scenario bed = element;
+  element.electrode->repeat_x = 1;
+  ASSERT_TRUE(prepare_scenario(element, static_cast<std::ostream*>(nullptr)));
+  ASSERT_TRUE(prepare_scenario(bed, static_cast<std::ostream*>(nullptr)));
+  const size_t n = element.particles.size(), m = element.bonds.size();
+  ASSERT_GT(m, 0u);
+  EXPECT_DOUBLE_EQ(bed.box_x, 3 * element.box_x);
+  ASSERT_EQ(bed.particles.size(), 3 * n);
+  ASSERT_EQ(bed.bonds.size(), 3 * m);
+  int crossing = 0;
+  for (size_t k = 0; k < 3 * m; ++k) {
+    const BondInit& b = bed.bonds[k];
+    const BondInit& original = element.bonds[k % m];
+    EXPECT_EQ(b.a % n, original.a);
+    EXPECT_EQ(b.b % n, original.b);
+    const double in_element = image_distance(element.particles[original.a].position,
+                                             element.particles[original.b].position, element.box_x, element.box_y);
+    EXPECT_NEAR(image_distance(bed.particles[b.a].position, bed.particles[b.b].position, bed.box_x, bed.box_y),
+                in_element, 1e-12);
+    crossing += b.a / n != b.b / n;
+  }
+  EXPECT_GT(crossing, 0);  // some bonds cross the element's boundary and join two copies
+  EXPECT_NO_THROW(Engine engine(bed));
 }
 
 }  // namespace
