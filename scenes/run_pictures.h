@@ -20,6 +20,31 @@ class vtkRenderWindow;
 
 namespace caldem::scenes {
 
+// Which pictures of a scenario's render: section are due at an output row:
+// snapshots every N steps, by strain of the gap between the first two walls
+// or by travel of the first tool, and ParaView files every N steps. The
+// headless RunPictures and the GUI's picture thread share it.
+class PictureSchedule {
+ public:
+  struct Due {
+    bool snapshot = false, paraview = false;
+    bool any() const { return snapshot || paraview; }
+  };
+  explicit PictureSchedule(const RenderSpec& spec) : spec_(spec) {}
+  Due due(const Engine& engine);
+  // True when the spec asks for any picture at all (plots included).
+  static bool wanted(const RenderSpec& spec);
+
+ private:
+  RenderSpec spec_;
+  int64_t total_steps_ = -1;
+  double next_strain_ = 0.0, next_travel_ = 0.0;  // the next snapshot by progress
+  double tool_start_ = std::nan("");
+};
+
+// "<stem>_<index, 4 digits>.<ext>", the names of numbered pictures and files.
+std::string indexed_file(const std::string& stem, int index, const char* ext);
+
 class RunPictures {
  public:
   // The window must outlive this object; it is resized as the spec asks.
@@ -36,13 +61,11 @@ class RunPictures {
   std::string name_;
   std::string out_dir_;
   vtkRenderWindow* window_;
-  int64_t total_steps_ = -1;
+  PictureSchedule schedule_;
   std::vector<std::unique_ptr<Scene>> scenes_;  // one per view, so each keeps its cache
   int snapshot_index_ = 0, paraview_index_ = 0;
   PvdSeries particles_pvd_, contacts_pvd_;
   std::vector<std::string> files_;
-  double next_strain_ = 0.0, next_travel_ = 0.0;  // the next snapshot by progress
-  double tool_start_ = std::nan("");
 };
 
 }  // namespace caldem::scenes

@@ -13,6 +13,7 @@
 #include <vtkSmartPointer.h>
 
 #include "scenes/plots.h"
+#include "scenes/run_pictures.h"
 #include "scenes/scene.h"
 #include "scenes/vtk_export.h"
 
@@ -20,48 +21,11 @@ namespace caldem::widgets {
 namespace {
 namespace fs = std::filesystem;
 
-std::string indexed(const std::string& stem, int index, const char* ext) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "_%04d.%s", index, ext);
-  return stem + buf;
-}
 }  // namespace
 
 std::mutex& vtk_render_mutex() {
   static std::mutex m;
   return m;
-}
-
-bool PictureSchedule::wanted(const RenderSpec& r) {
-  return r.snapshot_every > 0 || r.snapshot_strain > 0.0 || r.snapshot_travel > 0.0 || r.paraview_every > 0 || r.plots;
-}
-
-PictureSchedule::Due PictureSchedule::due(const Engine& engine) {
-  if (total_steps_ < 0) total_steps_ = engine.total_steps();
-  const int64_t step = engine.state().step;
-  auto every = [&](int64_t n) { return n > 0 && (step % n == 0 || step == total_steps_); };
-  Due d;
-  d.paraview = every(spec_.paraview_every);
-  d.snapshot = every(spec_.snapshot_every);
-  const State& st = engine.state();
-  const Scenario& sc = engine.scenario();
-  if (spec_.snapshot_strain > 0.0 && sc.walls.size() >= 2) {
-    const double h0 = std::abs(sc.walls[1].z - sc.walls[0].z), h = std::abs(st.walls[1].z - st.walls[0].z);
-    const double strain = h0 > 0.0 ? (h0 - h) / h0 : 0.0;
-    if (strain >= next_strain_) {
-      d.snapshot = true;
-      while (next_strain_ <= strain) next_strain_ += spec_.snapshot_strain;
-    }
-  }
-  if (spec_.snapshot_travel > 0.0 && !st.tools.empty()) {
-    if (std::isnan(tool_start_)) tool_start_ = st.tools[0].z;
-    const double travel = std::abs(st.tools[0].z - tool_start_);
-    if (travel >= next_travel_) {
-      d.snapshot = true;
-      while (next_travel_ <= travel) next_travel_ += spec_.snapshot_travel;
-    }
-  }
-  return d;
 }
 
 // The context, the VTK window drawing into it (VTK renders into framebuffers
@@ -147,7 +111,7 @@ void RunPicturesGui::draw(std::shared_ptr<const scenes::SceneSnapshot> s, Pictur
     if (due.snapshot && make_current()) {
       for (size_t v = 0; v < spec_.views.size(); ++v) {
         const std::string file =
-            (fs::path("snapshots") / indexed(spec_.views[v].name, snapshot_index_, "png")).string();
+            (fs::path("snapshots") / scenes::indexed_file(spec_.views[v].name, snapshot_index_, "png")).string();
         scenes::render_png(*gl_->scenes[v], gl_->window, *s, spec_.views[v], spec_.width, spec_.height,
                            (fs::path(out_dir_) / file).string());
         files_ << QString::fromStdString(file);
@@ -164,8 +128,8 @@ void RunPicturesGui::draw(std::shared_ptr<const scenes::SceneSnapshot> s, Pictur
             std::make_unique<scenes::PvdSeries>((fs::path(out_dir_) / "paraview" / "contacts.pvd").string());
         files_ << "paraview/particles.pvd" << "paraview/contacts.pvd";
       }
-      const std::string particles = indexed("particles", paraview_index_, "vtp");
-      const std::string contacts = indexed("contacts", paraview_index_, "vtp");
+      const std::string particles = scenes::indexed_file("particles", paraview_index_, "vtp");
+      const std::string contacts = scenes::indexed_file("contacts", paraview_index_, "vtp");
       scenes::write_particles_vtp(*s, (fs::path(out_dir_) / "paraview" / particles).string());
       scenes::write_contacts_vtp(*s, (fs::path(out_dir_) / "paraview" / contacts).string());
       particles_pvd_->add(s->time, particles);

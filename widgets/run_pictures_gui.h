@@ -21,6 +21,7 @@
 
 #include "core/engine/engine.h"
 #include "core/io/render_spec.h"
+#include "scenes/run_pictures.h"
 #include "scenes/snapshot.h"
 #include "scenes/vtk_export.h"
 
@@ -33,26 +34,8 @@ namespace caldem::widgets {
 // and the pictures' thread render one at a time, each holding this lock.
 std::mutex& vtk_render_mutex();
 
-// Which pictures an output row is due for; the same rule as
-// scenes::RunPictures::on_output (steps, strain of the first two walls'
-// gap, travel of the first tool; and at the last step).
-class PictureSchedule {
- public:
-  struct Due {
-    bool snapshot = false, paraview = false;
-    bool any() const { return snapshot || paraview; }
-  };
-  explicit PictureSchedule(const RenderSpec& spec) : spec_(spec) {}
-  Due due(const Engine& engine);
-  // True when the spec asks for any picture at all (plots included).
-  static bool wanted(const RenderSpec& spec);
-
- private:
-  RenderSpec spec_;
-  int64_t total_steps_ = -1;
-  double next_strain_ = 0.0, next_travel_ = 0.0;
-  double tool_start_ = std::nan("");
-};
+// Which pictures an output row is due for: the rule of scenes/run_pictures.h.
+using PictureSchedule = scenes::PictureSchedule;
 
 // Lives on its own thread (moveToThread after construction, which must be on
 // the GUI thread: the offscreen surface is made there).
