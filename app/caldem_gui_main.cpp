@@ -30,17 +30,21 @@
 
 int main(int argc, char** argv) {
   // The engine's OpenMP threads share the cores with the GUI and the renderer
-  // (software OpenGL on a machine without a GPU): waiting threads must sleep,
-  // not spin, or a spinning thread takes the core its partner needs (measured:
-  // 80% of the engine's time in libgomp's barrier). And Mesa's llvmpipe
+  // (software OpenGL on a machine without a GPU): waiting threads must not
+  // spin without bound, or a spinning thread takes the core its partner needs
+  // (measured with libgomp's default: 80% of the engine's time in its barrier).
+  // The GUI bounds the spin as `caldem run` does (GOMP_SPINCOUNT=20000), so the
+  // two run the engine under the same policy (PASSIVE measured 10-20% slower
+  // on the idle machine, docs/performance.md "GUI"). And Mesa's llvmpipe
   // rasterizes on threads of its own, one per core, beside the GUI thread:
   // a frame then takes the engine's cores while the view's budget sees only
-  // the GUI thread's time (docs/performance.md, "GUI"); with LP_NUM_THREADS=0
-  // it draws on the GUI thread alone, so the budget is the share of one core
-  // the view takes. Both are read when the libraries load, before main, so
-  // the program restarts itself with them set, unless the user set them.
-  if (!std::getenv("OMP_WAIT_POLICY") || !std::getenv("LP_NUM_THREADS")) {
-    if (!std::getenv("OMP_WAIT_POLICY")) setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+  // the GUI thread's time; with LP_NUM_THREADS=0 it draws on the GUI thread
+  // alone, so the budget is the share of one core the view takes. Both are
+  // read when the libraries load, before main, so the program restarts itself
+  // with them set, unless the user set them.
+  const bool policy_set = std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT");
+  if (!policy_set || !std::getenv("LP_NUM_THREADS")) {
+    if (!policy_set) setenv("GOMP_SPINCOUNT", "20000", 1);
     if (!std::getenv("LP_NUM_THREADS")) setenv("LP_NUM_THREADS", "0", 1);
     execv("/proc/self/exe", argv);  // returns only on failure: go on as we are
   }

@@ -109,6 +109,10 @@ LoadedState load_run(const fs::path& dir, const std::string& scenario_file) {
   st.scenario = source == "<built-in default>" || source.empty() ? load_default_scenario() : load_scenario_file(source);
   Scenario& s = st.scenario;
   if (s.walls.size() >= 2) st.initial_height = std::abs(s.walls[1].z - s.walls[0].z);
+  // A compaction process starts its plate on the bed, not where the file put
+  // it: its initial thickness is the reference of the compression.
+  if (st.summary.contains("process") && st.summary["process"].contains("initial_thickness_m"))
+    st.initial_height = st.summary["process"]["initial_thickness_m"].get<double>();
   s.particles = read_run_particles((dir / "particles_final.csv").string(), s);
   s.electrode.reset();
   const auto& walls = st.summary.contains("final") ? st.summary["final"]["walls"] : ordered_json();

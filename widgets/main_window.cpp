@@ -484,7 +484,7 @@ QWidget* MainWindow::build_view_panel() {
   budget->addItem("view: balanced (25%)", 0.25);
   budget->addItem("view: smooth (50%)", 0.50);
   budget->addItem("view: every snapshot", 1.0);
-  budget->setCurrentIndex(2);
+  budget->setCurrentIndex(0);  // the engine first: the GUI costs it at most about 10% (performance.md)
   budget->setToolTip("Share of the time the live view may spend drawing while the engine runs. On a software "
                      "OpenGL renderer drawing takes cores from the engine; on a GPU any choice is cheap.");
   row2->addWidget(budget);

@@ -88,7 +88,7 @@ class VtkWindow : public QOpenGLWindow {
   int64_t frames_ = 0;
   double paint_ms_total_ = 0.0;
   double last_paint_ms_ = 0.0;
-  double frame_budget_ = 0.5;
+  double frame_budget_ = 0.1;
   qint64 last_paint_end_ = 0;
   bool paint_scheduled_ = false;
   qint64 fps_window_start_ = 0;
