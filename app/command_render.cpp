@@ -3,12 +3,14 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
 #include "app/offscreen.h"
+#include "app/run_files.h"
 #include "core/engine/engine.h"
 #include "core/io/particle_files.h"
 #include "core/io/scenario_loader.h"
@@ -24,13 +26,15 @@ const char* kRenderHelp = R"(caldem render STATE [--scenario FILE] [--view NAME]
               [--color-map MAP] [--range MIN,MAX] [--layers LIST] [--particles STYLE]
               [--threshold T] [--size WxH] --out FILE.png
 
-Renders a state offscreen (no display needed) into a PNG. STATE is, for now,
+Renders a state offscreen (no display needed) into a PNG. STATE is a saved
+state of a run (RUN_DIR/states/state_<step>.cdst, output: {state_every: N}),
 a run directory of `caldem run` (summary.json and particles_final.csv) or a
-particles_final.csv in such a directory; saved binary states come with
-checkpoints (a later version). The scenario is the one summary.json names,
-or --scenario FILE; the walls and tools are put where the run ended. The
-contacts and their forces are recomputed from the positions and velocities;
-the start positions are not in the CSV, so displacements are zero.
+particles_final.csv in such a directory. The scenario is the one the run's
+summary.json names, or --scenario FILE. A saved state (version 2) is drawn as
+it was: walls, tools, contact forces, bonds and displacements of the run. A
+run directory is drawn from particles_final.csv with the walls and tools where
+the run ended; its contact forces are recomputed from the positions and its
+displacements are zero (the CSV has no start positions).
 
   --view NAME         iso, front, side, top, or a view of the scenario's
                       render: section (default: its first view, else iso)
@@ -114,6 +118,22 @@ scenes::SceneSnapshot snapshot_of(const RunState& rs) {
   return snap;
 }
 
+// A saved state as the run had it: the engine adopts a version 2 state
+// (forces, bonds, walls and tools of that step); a version 1 state is
+// rebuilt from its positions. Strain from the first two walls.
+scenes::SceneSnapshot snapshot_of_saved(const std::string& file, const std::string& scenario_file) {
+  const LoadedState run = load_run_scenario(run_dir_of_state(file), scenario_file);
+  const LoadedState st = load_saved(file, run);
+  std::optional<Engine> engine;
+  if (st.saved) engine.emplace(st.scenario, st.saved->state, *st.saved->continuation);
+  else engine.emplace(st.scenario);
+  scenes::SceneSnapshot snap = scenes::make_snapshot(*engine);
+  const State& s = engine->state();
+  if (st.initial_height > 0.0 && s.walls.size() >= 2)
+    snap.strain = (st.initial_height - std::abs(s.walls[1].z - s.walls[0].z)) / st.initial_height;
+  return snap;
+}
+
 }  // namespace
 
 int command_render(const Args& args) {
@@ -158,7 +178,9 @@ int command_render(const Args& args) {
     return 2;
   }
   try {
-    const RunState rs = load_run_state(state, scenario_file);
+    const bool saved_state = fs::path(state).extension() == ".cdst";
+    const RunState rs = saved_state ? RunState{load_run_scenario(run_dir_of_state(state), scenario_file).scenario, {}}
+                                    : load_run_state(state, scenario_file);
     RenderView view = rs.scenario.render.views.empty() ? RenderView{} : rs.scenario.render.views.front();
     if (!view_name.empty()) {
       bool found = false;
@@ -199,7 +221,7 @@ int command_render(const Args& args) {
     }
     if (!threshold.empty()) view.chain_threshold = std::stod(threshold);
 
-    const scenes::SceneSnapshot snap = snapshot_of(rs);
+    const scenes::SceneSnapshot snap = saved_state ? snapshot_of_saved(state, scenario_file) : snapshot_of(rs);
     OffscreenWindow offscreen(width, height);
     scenes::Scene scene;
     scenes::render_png(scene, offscreen.window(), snap, view, width, height, out);

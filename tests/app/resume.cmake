@@ -1,6 +1,7 @@
 # Resume: a run stopped at a saved state and resumed from it ends in the
 # stored final state of the regression case (regression.cmake), bit for bit,
-# on 1 and on 2 threads; a state of another scenario is refused by name.
+# on 1 and on 2 threads; the renderer draws the saved state; a state of
+# another scenario is refused by name.
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 file(READ ${DATA}/${CASE}.yaml text)
@@ -32,6 +33,16 @@ foreach(threads 1 2)
     message(FATAL_ERROR "summary.json of the resumed run does not say where it resumed: ${summary}")
   endif()
 endforeach()
+# The renderer draws a saved state as the run had it.
+execute_process(COMMAND ${CALDEM} render ${OUT}/t1/full/states/state_000001700.cdst --out ${OUT}/state.png
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/state.png)
+  message(FATAL_ERROR "caldem render of a saved state failed (${rc}): ${err}")
+endif()
+file(SIZE ${OUT}/state.png png_bytes)
+if(png_bytes LESS 20000)
+  message(FATAL_ERROR "the picture of the saved state is suspiciously small (${png_bytes} bytes)")
+endif()
 # A state of another scenario (fewer particles) is refused.
 string(REPLACE "count: 450" "count: 400" other "${text}")
 file(WRITE ${OUT}/other.yaml "${other}")
