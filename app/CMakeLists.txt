@@ -6,7 +6,6 @@ add_executable(caldem
   command_render.cpp
   command_batch.cpp
   command_analyze.cpp
-  run_files.cpp
 )
 
 # The OSMesa renderer and its GL shim (app/offscreen.h), for headless programs

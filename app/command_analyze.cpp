@@ -15,7 +15,6 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
-#include "app/run_files.h"
 #include "core/analysis/binder_phase.h"
 #include "core/analysis/contact_network.h"
 #include "core/analysis/coordination.h"
@@ -31,6 +30,7 @@
 #include "core/io/scenario_loader.h"
 #include "core/io/state_file.h"
 #include "core/io/units.h"
+#include "core/run/run_dir.h"
 
 namespace caldem::app {
 namespace {

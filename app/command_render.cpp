@@ -10,10 +10,10 @@
 
 #include "app/commands.h"
 #include "app/offscreen.h"
-#include "app/run_files.h"
 #include "core/engine/engine.h"
 #include "core/io/particle_files.h"
 #include "core/io/scenario_loader.h"
+#include "core/run/run_dir.h"
 #include "scenes/scene.h"
 #include "scenes/snapshot.h"
 

@@ -42,6 +42,7 @@ add_library(caldem_core STATIC
   process/process_registry.cpp
   run/prepare.cpp
   run/runner.cpp
+  run/run_dir.cpp
   run/outputs.cpp
 )
 target_include_directories(caldem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

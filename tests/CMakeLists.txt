@@ -115,7 +115,8 @@ if(TARGET caldem_widgets)
       CompactionStagesAreATableOfKindAndValue ChoosingAProcessWritesItsSectionAndNoneTakesItOut
       GenerateCanBeCancelledAndLeavesTheScenarioAsItWas GenerateOnASmallRecipeSetsTheParticleCount
       ContactPresetFillsTheModelAndItsParameters ContactPairsAreAddedAndRemovedInTheFile
-      PhasesAreAddedAndRemovedInTheFile IntegerFieldsAcceptWholeNumbersOnly RunWithARenderSectionWritesItsPictures)
+      PhasesAreAddedAndRemovedInTheFile IntegerFieldsAcceptWholeNumbersOnly RunWithARenderSectionWritesItsPictures
+      OpenStateContinuesTheSavedRunBitForBit)
     add_test(NAME gui.${gui_case}
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/widgets/xvfb_run.sh $<TARGET_FILE:widgets_tests> ${gui_case})
     set_tests_properties(gui.${gui_case} PROPERTIES LABELS "gui" TIMEOUT 180

@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include "core/io/atomic_file.h"
+#include "core/io/state_file.h"
 #include "core/process/analysis.h"
 #include "core/geometry/tools.h"
 
@@ -144,7 +145,8 @@ void EngineWorker::apply_edits() {
   }
 }
 
-void EngineWorker::reset(const Scenario& scenario, const std::string& out_dir, uint64_t epoch, bool pictures) {
+void EngineWorker::reset(const Scenario& scenario, const std::string& out_dir, uint64_t epoch, bool pictures,
+                         const std::string& resume_from) {
   epoch_ = epoch;
   pictures_ = pictures ? std::make_unique<PictureSchedule>(scenario.render) : nullptr;
   first_picture_.reset();
@@ -166,7 +168,13 @@ void EngineWorker::reset(const Scenario& scenario, const std::string& out_dir, u
     edits_.clear();
   }
   try {
-    engine_ = std::make_unique<Engine>(scenario);
+    if (resume_from.empty()) {
+      engine_ = std::make_unique<Engine>(scenario);
+    } else {
+      SavedState saved = read_state_file(resume_from);
+      if (!saved.continuation) throw std::runtime_error(resume_from + ": a version 1 state file cannot be continued");
+      engine_ = std::make_unique<Engine>(scenario, std::move(saved.state), *saved.continuation);
+    }
     series_ = std::make_unique<TimeSeries>(engine_->scenario());
     double d = 0.0, rho = 0.0;
     for (const ParticleInit& p : scenario.particles) {

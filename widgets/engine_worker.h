@@ -76,7 +76,10 @@ class EngineWorker : public QObject {
 
   // Run on the worker thread (QMetaObject::invokeMethod).
   // epoch tags what it publishes, so the GUI can drop what an older engine sent.
-  void reset(const Scenario& scenario, const std::string& out_dir, uint64_t epoch, bool pictures = false);
+  // A new engine for `scenario`; with `resume_from` (a saved state of a run of
+  // this scenario, io/state_file.h) it adopts that state and continues it.
+  void reset(const Scenario& scenario, const std::string& out_dir, uint64_t epoch, bool pictures = false,
+             const std::string& resume_from = "");
   void run(int64_t steps);  // < 0: to the end of the scenario's run
   void set_output_dir(const std::string& dir) { out_dir_ = dir; }
 

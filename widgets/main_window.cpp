@@ -33,6 +33,7 @@
 
 #include "core/io/yaml_reader.h"
 #include "core/run/prepare.h"
+#include "core/run/run_dir.h"
 #include "widgets/contact_editor.h"
 #include "widgets/engine_worker.h"
 #include "widgets/live_plots.h"
@@ -172,6 +173,11 @@ void MainWindow::build_menus() {
     if (!maybe_save()) return;
     const QString path = QFileDialog::getOpenFileName(this, "Open scenario", QString(), "Scenarios (*.yaml *.yml)");
     if (!path.isEmpty()) open_file(path);
+  });
+  file->addAction("Open &State...", this, [this] {
+    if (!maybe_save()) return;
+    const QString path = QFileDialog::getOpenFileName(this, "Open a saved state", QString(), "States (*.cdst)");
+    if (!path.isEmpty()) open_state(path);
   });
   QMenu* examples = file->addMenu("Open &Example");
   for (const QString& path : example_files())
@@ -606,6 +612,26 @@ bool MainWindow::open_file(const QString& path) {
   return false;
 }
 
+bool MainWindow::open_state(const QString& path) {
+  try {
+    const std::string file = path.toStdString();
+    const LoadedState run = load_run_scenario(run_dir_of_state(file), "", true);
+    const std::string source = run.summary.value("source_file", std::string());
+    if (source.empty() || source == "<built-in default>")
+      throw std::runtime_error("the run's summary.json names no scenario file to open with the state");
+    if (!open_file(QString::fromStdString(source))) return false;
+    // The structure is the state's (a generated electrode is not generated again).
+    generated_ = load_saved(file, run, true).scenario;
+    resume_from_ = file;
+    start_engine(*generated_);
+    show_message("continuing " + path);
+    return true;
+  } catch (const std::exception& e) {
+    show_error("Cannot open the state", QString("%1\n\n%2").arg(path, e.what()));
+  }
+  return false;
+}
+
 bool MainWindow::save_to(const QString& path) {
   try {
     doc_.save_as(path.toStdString());
@@ -845,7 +871,10 @@ void MainWindow::start_engine(const Scenario& s) {
             },
             Qt::QueuedConnection);
   }
-  QMetaObject::invokeMethod(worker_, [w = worker_, s, dir, epoch, pictures] { w->reset(s, dir, epoch, pictures); });
+  QMetaObject::invokeMethod(worker_, [w = worker_, s, dir, epoch, pictures, resume = resume_from_] {
+    w->reset(s, dir, epoch, pictures, resume);
+  });
+  resume_from_.clear();  // Reset goes back to time 0
   update_run_actions();
 }
 

@@ -49,6 +49,10 @@ class MainWindow : public QMainWindow {
   // Files. open_file shows the loader's message in a dialog and changes
   // nothing when the file is bad; returns whether it opened.
   bool open_file(const QString& path);
+  // A state a run saved (RUN/states/state_N.cdst): opens the run's scenario
+  // (its summary.json names it) and continues the run from that state, bit
+  // for bit as `caldem run --resume` does; Run goes on to the scenario's end.
+  bool open_state(const QString& path);
   bool save_to(const QString& path);
   void new_scenario();
   const ScenarioDocument& document() const { return doc_; }
@@ -97,7 +101,8 @@ class MainWindow : public QMainWindow {
  private:
   ScenarioDocument doc_;
   std::optional<Scenario> scenario_;          // the document, resolved
-  std::optional<Scenario> generated_;         // with a structure from Generate
+  std::optional<Scenario> generated_;         // with a structure from Generate (or of an opened state)
+  std::string resume_from_;                   // the state the next engine adopts (open_state)
   QThread worker_thread_;
   EngineWorker* worker_ = nullptr;
   // The `render:` pictures of the current engine's run, drawn on their own thread.

@@ -339,6 +339,29 @@ output: {every: 50}
     QCOMPARE(w.scenario()->contacts.front().params.at("friction"), 0.1);
   }
 
+  void OpenStateContinuesTheSavedRunBitForBit() {
+    // A headless run saves its state at step 200 and goes on to 400; the GUI
+    // opens that state, runs to the end and writes the same final state.
+    QTemporaryDir dir;
+    std::string text = read(small_scenario(dir, 400));
+    text.replace(text.find("output: {every: 50}"), 19, "output: {every: 50, state_every: 200}");
+    const QString file = dir.filePath("small.yaml");
+    std::ofstream(file.toStdString()) << text;
+    caldem::RunOptions options;
+    options.out_dir = dir.filePath("headless").toStdString();
+    caldem::run_scenario(caldem::load_scenario_file(file.toStdString()), options);
+    MainWindow w;
+    w.set_ask_on_close(false);
+    w.show();
+    QVERIFY(w.open_state(dir.filePath("headless/states/state_000000200.cdst")));
+    QTRY_COMPARE_WITH_TIMEOUT(w.current_step(), int64_t(200), 20000);
+    w.set_output_dir(dir.filePath("gui"));
+    QSignalSpy written(&w, &MainWindow::outputs_written);
+    w.run();
+    QVERIFY(written.wait(60000));
+    QCOMPARE(read(dir.filePath("gui/particles_final.csv")), read(dir.filePath("headless/particles_final.csv")));
+  }
+
   void RunToTheEndWritesTheFilesOfCaldemRun() {
     QTemporaryDir dir;
     const QString file = small_scenario(dir, 300);

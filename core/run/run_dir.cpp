@@ -1,23 +1,34 @@
-// Run directories and saved states loaded back (app/run_files.h).
-#include "app/run_files.h"
+// Run directories and saved states loaded back (run/run_dir.h).
+#include "core/run/run_dir.h"
 
 #include <fstream>
 #include <set>
 #include <stdexcept>
 
-#include "app/commands.h"
+#include <sstream>
 #include "core/io/particle_files.h"
 #include "core/io/scenario_loader.h"
 #include "core/process/process.h"
 
-namespace caldem::app {
+namespace caldem {
 
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
+namespace {
+std::vector<std::string> split_fields(const std::string& text, char sep) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, sep))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+}  // namespace
+
 bool is_run_dir(const fs::path& p) { return fs::is_directory(p) && fs::exists(p / "particles_final.csv"); }
 
-LoadedState load_run_scenario(const fs::path& dir, const std::string& scenario_file) {
+LoadedState load_run_scenario(const fs::path& dir, const std::string& scenario_file, bool keep_motion) {
   LoadedState st;
   st.name = dir.filename().string();
   if (fs::exists(dir / "summary.json")) {
@@ -39,8 +50,10 @@ LoadedState load_run_scenario(const fs::path& dir, const std::string& scenario_f
   if (st.summary.contains("process") && st.summary["process"].contains("initial_thickness_m"))
     st.initial_height = st.summary["process"]["initial_thickness_m"].get<double>();
   s.electrode.reset();
-  for (WallSpec& w : s.walls) w.stages.clear();
-  for (auto& stages : s.tool_stages) stages.clear();
+  if (!keep_motion) {
+    for (WallSpec& w : s.walls) w.stages.clear();
+    for (auto& stages : s.tool_stages) stages.clear();
+  }
   return st;
 }
 
@@ -58,7 +71,7 @@ LoadedState load_run(const fs::path& dir, const std::string& scenario_file) {
     std::string line;
     std::getline(in, line);
     while (std::getline(in, line)) {
-      const std::vector<std::string> c = split(line, ',');
+      const std::vector<std::string> c = split_fields(line, ',');
       if (c.size() >= 4) broken.insert({std::stoul(c[2]), std::stoul(c[3])});
     }
   }
@@ -73,7 +86,7 @@ LoadedState load_run(const fs::path& dir, const std::string& scenario_file) {
 // A saved state of the run (core/io/state_file.h) in the run's scenario:
 // particles by id (so scenario bond indices stay valid), walls and tools where
 // they were, the bonds still intact.
-LoadedState load_saved(const fs::path& file, const LoadedState& run) {
+LoadedState load_saved(const fs::path& file, const LoadedState& run, bool keep_motion) {
   LoadedState st = run;
   st.name = file.stem().string();
   st.summary = ordered_json();
@@ -94,8 +107,10 @@ LoadedState load_saved(const fs::path& file, const LoadedState& run) {
   // (run/prepare.h): set the process up on the state's particles.
   if (s.tools.size() < saved.state.tools.size()) {
     set_up_process(s.process, s);
-    for (auto& stages : s.tool_stages) stages.clear();
-    for (WallSpec& w : s.walls) w.stages.clear();
+    if (!keep_motion) {
+      for (auto& stages : s.tool_stages) stages.clear();
+      for (WallSpec& w : s.walls) w.stages.clear();
+    }
   }
   for (size_t w = 0; w < s.walls.size() && w < saved.state.walls.size(); ++w) s.walls[w].z = saved.state.walls[w].z;
   for (size_t t = 0; t < s.tools.size() && t < saved.state.tools.size(); ++t) {
@@ -117,4 +132,4 @@ fs::path run_dir_of_state(const fs::path& state_file) {
   return states.filename() == "states" ? states.parent_path() : states;
 }
 
-}  // namespace caldem::app
+}  // namespace caldem

@@ -1,6 +1,6 @@
 // Run directories of `caldem run` and the states they saved, loaded back as a
 // scenario that an Engine can be built from: `caldem analyze` and `caldem
-// render` read them the same way.
+// render` and the GUI's Open State read them the same way.
 #pragma once
 
 #include <filesystem>
@@ -12,7 +12,7 @@
 #include "core/io/scenario.h"
 #include "core/io/state_file.h"
 
-namespace caldem::app {
+namespace caldem {
 
 using nlohmann::ordered_json;
 
@@ -31,16 +31,18 @@ struct LoadedState {
 
 bool is_run_dir(const std::filesystem::path& p);
 
-// The scenario the run's summary.json names (or scenario_file), with no
-// motion left in its walls and tools, without its particles.
-LoadedState load_run_scenario(const std::filesystem::path& dir, const std::string& scenario_file);
+// The scenario the run's summary.json names (or scenario_file), without its
+// particles; with no motion left in its walls and tools unless keep_motion
+// (a state to continue rather than to measure).
+LoadedState load_run_scenario(const std::filesystem::path& dir, const std::string& scenario_file,
+                              bool keep_motion = false);
 // The same with the particles, walls and intact bonds where the run ended.
 LoadedState load_run(const std::filesystem::path& dir, const std::string& scenario_file);
 // A saved state (core/io/state_file.h) in the run's scenario: particles by
 // id, walls and tools where they were, the bonds of the state; a version 2
 // state is kept in `saved` for the engine to adopt.
-LoadedState load_saved(const std::filesystem::path& file, const LoadedState& run);
+LoadedState load_saved(const std::filesystem::path& file, const LoadedState& run, bool keep_motion = false);
 // The run directory a state file belongs to (the parent of its states/).
 std::filesystem::path run_dir_of_state(const std::filesystem::path& state_file);
 
-}  // namespace caldem::app
+}  // namespace caldem
