@@ -26,6 +26,7 @@
 #include "core/analysis/tortuosity.h"
 #include "core/engine/engine.h"
 #include "core/io/atomic_file.h"
+#include "core/io/csv.h"
 #include "core/io/particle_files.h"
 #include "core/io/scenario_loader.h"
 #include "core/io/state_file.h"
@@ -351,7 +352,7 @@ int command_analyze(const Args& args) {
       if (a == "--out") out = value();
       else if (a == "--what") {
         o.what.clear();
-        for (const std::string& w : split(value(), ',')) {
+        for (const std::string& w : split_fields(value(), ',')) {
           if (!std::set<std::string>{"coordination", "stress", "fabric", "force_chains", "porosity", "tortuosity"}.count(w))
             throw std::invalid_argument("--what: unknown analysis '" + w + "'");
           o.what.insert(w);
@@ -362,7 +363,7 @@ int command_analyze(const Args& args) {
         o.binder = value();
         if (o.binder != "none" && o.binder != "particles" && o.binder != "rings")
           throw std::invalid_argument("--binder: none, particles or rings, not '" + o.binder + "'");
-      } else if (a == "--binder-materials") o.binder_materials = split(value(), ',');
+      } else if (a == "--binder-materials") o.binder_materials = split_fields(value(), ',');
       else if (a == "--binder-fraction") o.binder_fraction = std::stod(value());
       else if (a == "--scenario") o.scenario_file = value();
       else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option " + a);

@@ -11,6 +11,7 @@
 #include "app/commands.h"
 #include "app/offscreen.h"
 #include "core/engine/engine.h"
+#include "core/io/csv.h"
 #include "core/io/particle_files.h"
 #include "core/io/scenario_loader.h"
 #include "core/run/run_dir.h"
@@ -211,7 +212,7 @@ int command_render(const Args& args) {
       view.range = std::array<double, 2>{lo, hi};
     }
     if (!layers.empty()) {
-      if (const std::string bad = set_layers_from_list(view.layers, split(layers, ',')); !bad.empty())
+      if (const std::string bad = set_layers_from_list(view.layers, split_fields(layers, ',')); !bad.empty())
         throw std::invalid_argument("unknown layer '" + bad + "'");
     }
     if (!style.empty()) {

@@ -13,15 +13,6 @@
 
 namespace caldem::app {
 
-std::vector<std::string> split(const std::string& text, char sep) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, sep))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 int parse_scenario_args(const Args& args, const char* command, const char* more, ScenarioArgs& parsed) {
   for (size_t k = 0; k < args.size(); ++k) {
     if (args[k] == "--out" && k + 1 < args.size()) parsed.out = args[++k];

@@ -29,6 +29,5 @@ struct ScenarioArgs {
 int parse_scenario_args(const Args& args, const char* command, const char* more, ScenarioArgs& parsed);
 
 // "a,b,,c" -> {"a", "b", "c"}: the comma lists of the options.
-std::vector<std::string> split(const std::string& text, char sep);
 
 }  // namespace caldem::app

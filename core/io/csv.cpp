@@ -28,4 +28,13 @@ std::string csv_table(const std::vector<std::string>& columns, const std::vector
   return out.str();
 }
 
+std::vector<std::string> split_fields(const std::string& text, char sep) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, sep))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
 }  // namespace caldem

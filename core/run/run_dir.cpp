@@ -5,7 +5,7 @@
 #include <set>
 #include <stdexcept>
 
-#include <sstream>
+#include "core/io/csv.h"
 #include "core/io/particle_files.h"
 #include "core/io/scenario_loader.h"
 #include "core/process/process.h"
@@ -15,16 +15,6 @@ namespace caldem {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-namespace {
-std::vector<std::string> split_fields(const std::string& text, char sep) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, sep))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-}  // namespace
 
 bool is_run_dir(const fs::path& p) { return fs::is_directory(p) && fs::exists(p / "particles_final.csv"); }
 
