@@ -52,7 +52,7 @@ displacements are zero (the CSV has no start positions).
 
 struct RunState {
   Scenario scenario;
-  nlohmann::json summary;
+  ordered_json summary;
 };
 
 RunState load_run_state(const std::string& state, const std::string& scenario_file) {
@@ -62,28 +62,16 @@ RunState load_run_state(const std::string& state, const std::string& scenario_fi
     dir = fs::path(state).parent_path();
   }
   if (!fs::exists(csv)) throw std::runtime_error("no particles_final.csv in " + state);
-  RunState rs;
-  const fs::path summary_path = dir / "summary.json";
-  if (fs::exists(summary_path)) {
-    std::ifstream in(summary_path);
-    rs.summary = nlohmann::json::parse(in, nullptr, false);
-    if (rs.summary.is_discarded()) throw std::runtime_error("cannot parse " + summary_path.string());
-  }
-  std::string source = scenario_file;
-  if (source.empty()) {
-    if (!rs.summary.contains("source_file"))
-      throw std::runtime_error("no summary.json beside " + csv.string() + ": give --scenario FILE");
-    source = rs.summary["source_file"].get<std::string>();
-  }
-  rs.scenario = source == "<built-in default>" || source.empty() ? load_default_scenario() : load_scenario_file(source);
+  LoadedState run = load_run_scenario(dir, scenario_file);
+  RunState rs{std::move(run.scenario), std::move(run.summary)};
   rs.scenario.particles = read_run_particles(csv.string(), rs.scenario);
   return rs;
 }
 
 // The summary's record of one wall or tool at the end, or null.
-const nlohmann::json* final_entry(const nlohmann::json& summary, const char* group, const std::string& name) {
+const ordered_json* final_entry(const ordered_json& summary, const char* group, const std::string& name) {
   if (!summary.contains("final") || !summary["final"].contains(group)) return nullptr;
-  const nlohmann::json& entries = summary["final"][group];
+  const ordered_json& entries = summary["final"][group];
   return entries.is_object() && entries.contains(name) ? &entries[name] : nullptr;
 }
 
