@@ -20,6 +20,11 @@ namespace {
 // count; small enough to balance two threads at N = 10^4.
 constexpr size_t kBlock = 256;
 constexpr size_t kBatch = 64;  // touching pairs per vectorised batch of the force loop
+// Verlet pairs per chunk of the pair loop: ~30 chunks at N = 10^4, so a
+// thread delayed by the system leaves its share to the other.
+constexpr size_t kPairChunk = 2048;
+// Particles (and bonds) per chunk of the other per-step loops.
+constexpr size_t kChunk = 1024;
 
 // Deterministic sum of f(k) over k < n: partial sums over fixed blocks in
 // parallel, then the blocks in order.
@@ -56,6 +61,10 @@ void overlap_test(const uint32_t* __restrict pi, const uint32_t* __restrict pj, 
 }
 
 double param(const std::map<std::string, double>& p, const char* name) { return p.at(name); }
+double param_or(const std::map<std::string, double>& p, const char* name, double fallback) {
+  const auto it = p.find(name);
+  return it == p.end() ? fallback : it->second;
+}
 
 HertzMindlinInput hertz_mindlin_input(const ContactSpec& spec) {
   return {param(spec.params, "restitution"), param(spec.params, "friction"),
@@ -87,6 +96,7 @@ BondParams bond_params(const ContactSpec& spec) {
   b.shear_strength = param(p, "shear_strength");
   b.damping = param(p, "damping");
   b.conductivity = param(p, "conductivity");
+  b.disk_radius = param_or(p, "radius", 0.0);
   return b;
 }
 
@@ -323,12 +333,13 @@ void Engine::initialise_bonds() {
     const Vec3 d = scenario_.particles[c].position - scenario_.particles[a].position;
     b.image_shift[k] = {static_cast<int32_t>(-std::round(d.x / scenario_.box_x)),
                         static_cast<int32_t>(-std::round(d.y / scenario_.box_y))};
-    b.radius[k] = init.radius;
     const int ma = scenario_.particles[a].material, mb = scenario_.particles[c].material;
     b.law[k] = static_cast<uint16_t>(law_index(ma, mb));
     if (!bond_law_defined_[b.law[k]])
       throw SimulationError("bonds join " + scenario_.materials[ma].name + " and " + scenario_.materials[mb].name +
                             " but their contact entry has no 'bond' law");
+    const double disk = bond_laws_[b.law[k]].disk_radius;
+    b.radius[k] = disk > 0.0 ? disk : init.radius;
   }
 }
 
@@ -452,7 +463,7 @@ void Engine::half_kick_and_drift() {
   const Vec3* reference = neighbors_.reference_positions().data();
   const double* reference_radius = neighbors_.reference_radii().data();
   double max_d2 = 0.0, max_growth = 0.0;
-#pragma omp parallel for schedule(static) if(n >= kParallelMinimum) reduction(max : max_d2, max_growth)
+#pragma omp parallel for schedule(dynamic, kChunk) if(n >= kParallelMinimum) reduction(max : max_d2, max_growth)
   for (size_t k = 0; k < n; ++k) {
     p.velocity[k] += (h * p.inv_mass[k]) * p.force[k];
     p.angular_velocity[k] += (h * p.inv_inertia[k]) * p.torque[k];
@@ -594,8 +605,8 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
 // The loop over the Verlet pairs; `evaluate_law(kinematics, law index,
 // history)` applies the law (contact/hertz_mindlin.h, contact/eepa.h).
 //
-// Each thread takes a contiguous chunk of pairs and makes two passes over it:
-// the first only tests for overlap (no data-dependent branch but the rare
+// The pairs are cut into fixed chunks that the threads take as they come free;
+// each chunk gets two passes: the first only tests for overlap (no data-dependent branch but the rare
 // release of a contact) and lists the touching pairs; the second evaluates
 // the law on that list. A pair that does not touch and held nothing costs a
 // distance test and writes nothing (PairArrays::touching). Results are per
@@ -609,11 +620,9 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
   touching_scratch_.resize(m);
   touch_flags_.resize(m);
   double max_ratio = 0.0;
+  const size_t chunks = (m + kPairChunk - 1) / kPairChunk;
 #pragma omp parallel if(m >= kParallelMinimum) reduction(max : max_ratio)
   {
-    const size_t t = omp_get_thread_num(), nt = omp_get_num_threads();
-    const size_t begin = m * t / nt, end = m * (t + 1) / nt;
-    uint32_t* const list = touching_scratch_.data() + begin;
     // Raw pointers: the byte stores to `touching` may alias anything, and
     // would otherwise make the compiler reload every vector's data pointer.
     const uint32_t* __restrict pi = pairs.i.data();
@@ -622,20 +631,29 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
     const Vec3* __restrict x = p.position.data();
     const double* __restrict radius = p.radius.data();
     uint8_t* __restrict touching = pairs.touching.data();
-    // The overlap test as a loop without branches (it vectorises, with
-    // gathers of the positions), then the list and the releases.
     uint8_t* __restrict now = touch_flags_.data();
-    overlap_test(pi, pj, &shift[0][0], &x[0].x, radius, now, begin, end, lx, ly);
-    size_t count = 0;
-    for (size_t k = begin; k < end; ++k) {
-      const uint8_t touch = now[k];
-      if (!touch && touching[k]) pairs.clear_slots(k);
-      touching[k] = touch;
-      list[count] = static_cast<uint32_t>(k);
-      count += touch;
+    // Fixed chunks handed out as threads come free: a thread that the system
+    // (the GUI, another process) holds back leaves its chunks to the others
+    // instead of stalling them at the barrier. Each chunk writes only its own
+    // pairs, so the result does not depend on who ran it.
+#pragma omp for schedule(dynamic, 1) nowait
+    for (size_t c = 0; c < chunks; ++c) {
+      const size_t begin = c * kPairChunk, end = std::min(m, begin + kPairChunk);
+      uint32_t* const list = touching_scratch_.data() + begin;
+      // The overlap test as a loop without branches (it vectorises, with
+      // gathers of the positions), then the list and the releases.
+      overlap_test(pi, pj, &shift[0][0], &x[0].x, radius, now, begin, end, lx, ly);
+      size_t count = 0;
+      for (size_t k = begin; k < end; ++k) {
+        const uint8_t touch = now[k];
+        if (!touch && touching[k]) pairs.clear_slots(k);
+        touching[k] = touch;
+        list[count] = static_cast<uint32_t>(k);
+        count += touch;
+      }
+      for (size_t first = 0; first < count; first += kBatch)
+        max_ratio = std::max(max_ratio, pair_batch(list + first, std::min(kBatch, count - first), evaluate_law));
     }
-    for (size_t first = 0; first < count; first += kBatch)
-      max_ratio = std::max(max_ratio, pair_batch(list + first, std::min(kBatch, count - first), evaluate_law));
   }
   max_overlap_ratio_ = max_ratio;
 }
@@ -663,7 +681,7 @@ void Engine::bond_forces() {
   if (m == 0) return;
   const double lx = scenario_.box_x, ly = scenario_.box_y;
   int any_broke = 0;
-#pragma omp parallel for schedule(static) if(m >= kParallelMinimum) reduction(| : any_broke)
+#pragma omp parallel for schedule(dynamic, kChunk) if(m >= kParallelMinimum) reduction(| : any_broke)
   for (size_t k = 0; k < m; ++k) {
     if (!b.intact[k]) continue;
     const uint32_t i = b.i[k], j = b.j[k];
@@ -894,7 +912,7 @@ void Engine::finish_forces(bool kick) {
   const double h = 0.5 * dt_;
   double max_ratio = max_overlap_ratio_;
   bool finite = true;
-#pragma omp parallel for schedule(static) if(n >= kParallelMinimum) reduction(max : max_ratio) reduction(&& : finite)
+#pragma omp parallel for schedule(dynamic, 2) if(n >= kParallelMinimum) reduction(max : max_ratio) reduction(&& : finite)
   for (size_t b = 0; b < blocks; ++b) {
     const size_t begin = b * kBlock, end = std::min(n, begin + kBlock);
     gather_block(begin, end);
