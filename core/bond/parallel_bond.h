@@ -35,6 +35,7 @@ struct BondParams {
   double shear_strength = 0.0;    // sigma_t max, Pa
   double damping = 1.0;           // alpha of gimenez2018 eq. 12, (0, 1]
   double conductivity = 0.0;      // W/(m K), for heat conduction through the bond
+  double disk_radius = 0.0;       // m: every bond of the law this radius (schreiner2023 table 9, R^D); 0: its own
 };
 
 // What a bond carries between steps. 64 bytes.

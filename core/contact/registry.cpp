@@ -65,6 +65,8 @@ const std::vector<ContactModelDesc>& bond_models() {
          "alpha of gimenez2018 eq. 12: 1 is undamped, < 1 dissipates"},
         {"conductivity", dim::conductivity, "W/(m K)", 0.0, 0.0, inf, true, true,
          "thermal conductivity of the bond material"},
+        {"radius", dim::length, "um", 0.0, 0.0, inf, true, true,
+         "bonded disk radius R^D of every bond of this pair (schreiner2023 table 9); 0: the radius each bond was made with"},
     };
   };
   static const std::vector<ContactModelDesc> models = {

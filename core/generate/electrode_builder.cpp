@@ -126,6 +126,13 @@ void measure_classes(const ElectrodeStructure& e, StructureMeasurements& m) {
 
 }  // namespace
 
+int explicit_binder_material(const ElectrodeRecipe& recipe) {
+  int material = -1;
+  for (const PhaseRecipe& p : recipe.phases)
+    if (p.binder && !p.implicit_in_bonds) material = p.material;
+  return material;
+}
+
 void repeat_along_x(std::vector<ParticleInit>& particles, std::vector<BondInit>& bonds, double box_x, int copies) {
   const size_t n = particles.size(), m = bonds.size();
   // The element's particles may lie outside [0, box_x) (the packing moves them
@@ -181,10 +188,7 @@ StructureMeasurements measure_structure(const ElectrodeRecipe& recipe, const std
   m.thickness_max_top = thickness_max_top(particles);
   m.buckets = recipe.thickness_buckets > 0 ? recipe.thickness_buckets
                                            : std::max(1, static_cast<int>(recipe.box_x / (2.0 * d_max)));
-  int binder_material = -1;
-  for (const PhaseRecipe& p : recipe.phases)
-    if (p.binder && !p.implicit_in_bonds) binder_material = p.material;
-  m.thickness_buckets = thickness_buckets(particles, recipe.box_x, m.buckets, binder_material);
+  m.thickness_buckets = thickness_buckets(particles, recipe.box_x, m.buckets, explicit_binder_material(recipe));
   m.contacts = coordination_number(particles, recipe.box_x, recipe.box_y, 1.0);
   m.near_contacts = coordination_number(particles, recipe.box_x, recipe.box_y, 1.01);
   for (size_t ph = 0; ph < recipe.phases.size(); ++ph) {

@@ -80,6 +80,10 @@ struct ElectrodeStructure {
 // (periodic in x over copies * box_x) is bonded as the element was.
 void repeat_along_x(std::vector<ParticleInit>& particles, std::vector<BondInit>& bonds, double box_x, int copies);
 
+// The material of the recipe's binder phase made of particles (explicit
+// carbon-binder domain, schreiner2023), -1 when the binder is implicit or absent.
+int explicit_binder_material(const ElectrodeRecipe& recipe);
+
 // The particle counts the recipe asks for (reported before building).
 CountPlan plan_electrode(const Scenario& scenario);
 

@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/engine/engine.h"
+#include "core/analysis/thickness.h"
+#include "core/generate/electrode_builder.h"
 #include "core/geometry/wall.h"
 #include "core/io/atomic_file.h"
 #include "core/io/csv.h"
@@ -300,8 +302,9 @@ class IndentationRecorder : public ProcessRecorder {
 };
 
 // Calender roll: roll force and line load over time; at the end the
-// thickness profile along x by buckets (schreiner2023 §5.2: the top of each
-// bucket is the mean of its highest particle tops, robust to single outliers).
+// thickness profile along x by the bucket method of schreiner2023 §5.2
+// (analysis/thickness.h: the five highest tops of each strip dropped, the
+// binder's height unless it stands 1.2 x above the active material's).
 class RollRecorder : public ProcessRecorder {
  public:
   RollRecorder(const ProcessSpec& spec, const Engine& e) : spec_(spec.roll) { h0_ = initial_bed_top(e.scenario()); }
@@ -324,24 +327,22 @@ class RollRecorder : public ProcessRecorder {
       const ParticleArrays& p = e.state().particles;
       const double lx = e.scenario().box_x;
       const int nb = std::max(1, spec_.buckets);
-      std::vector<std::vector<double>> tops(nb);
+      std::vector<ParticleInit> tops(p.size());
       for (size_t k = 0; k < p.size(); ++k) {
-        double x = std::fmod(p.position[k].x, lx);
-        if (x < 0) x += lx;
-        tops[std::min(nb - 1, static_cast<int>(x / lx * nb))].push_back(p.position[k].z + p.radius[k]);
+        tops[k].position = p.position[k];
+        tops[k].radius = p.radius[k];
+        tops[k].material = p.material[k];
       }
+      const int binder = e.scenario().electrode ? explicit_binder_material(*e.scenario().electrode) : -1;
+      const BucketThickness strips = thickness_buckets(tops, lx, nb, binder);
       // The evaluation window: buckets the roll has passed and left, away from where it stands.
       const double roll_x = e.state().tools[0].z;
       const double contact = std::sqrt(2.0 * spec_.radius * std::max(h0_ - spec_.gap, 0.0));
       for (int b = 0; b < nb; ++b) {
-        auto& t = tops[b];
-        std::sort(t.begin(), t.end(), std::greater<>());
-        const size_t keep = std::min<size_t>(t.size(), 3);
-        double top = 0.0;
-        for (size_t q = 0; q < keep; ++q) top += t[q] / std::max<size_t>(keep, 1);
+        const double top = strips.per_bucket[b];
         const double x = (b + 0.5) * lx / nb;
-        const bool in_window = x < roll_x - 1.5 * contact && keep > 0;
-        profile.push_back({x, top, in_window ? 1.0 : 0.0});
+        const bool in_window = x < roll_x - 1.5 * contact && !std::isnan(top);
+        profile.push_back({x, std::isnan(top) ? 0.0 : top, in_window ? 1.0 : 0.0});
         if (in_window) {
           mean += top;
           ++used;

@@ -97,8 +97,8 @@ ProcessDesc roll() {
                 {}, {}, {}};
   d.names.push_back(name("material", ProcessName::Of::material, "", "the roll's material", &S::roll,
                          &RollSpec::material));
-  d.numbers.push_back(number({"radius", dim::length, "mm", 0.4, 0.0, inf, false, true,
-                              "roll radius (schreiner2023: 400 mm)"},
+  d.numbers.push_back(number({"radius", dim::length, "mm", 0.2, 0.0, inf, false, true,
+                              "roll radius (schreiner2023: 400 mm diameter)"},
                              true, &S::roll, &RollSpec::radius));
   d.numbers.push_back(number({"gap", dim::length, "um", 40e-6, 0.0, inf, false, true,
                               "roll gap: the lowest point of the roll above the collector"},

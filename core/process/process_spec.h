@@ -28,7 +28,7 @@ struct IndentationSpec {
 };
 
 struct RollSpec {
-  double radius = 0.4;          // m (schreiner2023: 400 mm)
+  double radius = 0.2;          // m (schreiner2023: a roll of 400 mm diameter)
   double gap = 0.0;             // m above the collector
   double line_speed = 0.1;      // m/s along +x
   double angular_velocity = -1.0;  // rad/s about +y; < 0: v / R (rolling without slip)

@@ -113,23 +113,32 @@ Scenario bonded_pair(double alpha, double v) {
   return s;
 }
 
-TEST(BondedPair, AxialOscillationHasTheBeamPeriod) {
-  Engine engine(bonded_pair(1.0, 0.01));
-  const double m = 2200.0 * 4.0 / 3.0 * std::numbers::pi * std::pow(5e-6, 3);
-  const double period = 2 * std::numbers::pi * std::sqrt(0.5 * m / (1e14 * kArea));
-  // The gap grows first; it closes again after half a period.
+// Time until the gap of a bonded pair, opening first, is back where it started.
+double half_axial_period(const Scenario& s) {
+  Engine engine(s);
   const double start = engine.state().particles.position[1].x - engine.state().particles.position[0].x;
-  double t_back = 0.0;
   for (int k = 0; k < 100000; ++k) {
     engine.step();
     const auto& p = engine.state().particles;
-    const double gap = std::abs(p.position[1].x - p.position[0].x);
-    if (k > 10 && gap <= start) {
-      t_back = engine.state().time;
-      break;
-    }
+    if (k > 10 && std::abs(p.position[1].x - p.position[0].x) <= start) return engine.state().time;
   }
-  EXPECT_NEAR(t_back / (0.5 * period), 1.0, 0.01);
+  return 0.0;
+}
+
+TEST(BondedPair, AxialOscillationHasTheBeamPeriod) {
+  const double m = 2200.0 * 4.0 / 3.0 * std::numbers::pi * std::pow(5e-6, 3);
+  const double period = 2 * std::numbers::pi * std::sqrt(0.5 * m / (1e14 * kArea));
+  EXPECT_NEAR(half_axial_period(bonded_pair(1.0, 0.01)) / (0.5 * period), 1.0, 0.01);
+}
+
+TEST(BondedPair, DiskRadiusOfTheLawReplacesTheBondsOwn) {
+  // schreiner2023 table 9 gives one bonded disk radius R^D per pair of
+  // materials: with R^D = 2 r_b the axial stiffness S_n pi R^D^2 is 4 times
+  // larger and the period half as long as the same pair's with its own r_b.
+  Scenario s = bonded_pair(1.0, 0.01);
+  s.contacts[0].bond_params["radius"] = 2 * kRb;
+  EXPECT_EQ(Engine(s).state().bonds.radius[0], 2 * kRb);
+  EXPECT_NEAR(half_axial_period(bonded_pair(1.0, 0.01)) / half_axial_period(s), 2.0, 0.02);
 }
 
 TEST(BondedPair, UndampedBondConservesEnergy) {
