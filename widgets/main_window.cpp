@@ -491,8 +491,8 @@ QWidget* MainWindow::build_view_panel() {
   budget->addItem("view: smooth (50%)", 0.50);
   budget->addItem("view: every snapshot", 1.0);
   budget->setCurrentIndex(0);  // the engine first: the GUI costs it at most about 10% (performance.md)
-  budget->setToolTip("Share of the time the live view may spend drawing while the engine runs. On a software "
-                     "OpenGL renderer drawing takes cores from the engine; on a GPU any choice is cheap.");
+  budget->setToolTip("Share of one core the window (view, plots, labels) may take while the engine runs. On a "
+                     "software OpenGL renderer drawing takes cores from the engine; on a GPU any choice is cheap.");
   row2->addWidget(budget);
   row2->addStretch(1);
   view_ = new VtkView(panel);
@@ -958,6 +958,10 @@ void MainWindow::on_published() {
     if (running_) plots_->mark_edit(last_edit_);
   }
   current_step_ = st.step;
+  // While running, the labels change at 4 Hz: each new text lays out the
+  // status bar on the GUI thread, beside the engine.
+  if (st.running && status_clock_.isValid() && status_clock_.elapsed() < 250) return;
+  status_clock_.start();
   time_label_->setText(QString("t = %1 us").arg(st.time * 1e6, 0, 'g', 5));
   step_label_->setText(QString("step %1 / %2").arg(st.step).arg(st.total_steps));
   rate_label_->setText(st.running ? QString("%1 steps/s  (%2 particle-steps/s)")

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QPointer>
 #include <QThread>
@@ -110,6 +111,7 @@ class MainWindow : public QMainWindow {
   RunPicturesGui* pictures_ = nullptr;
   QStringList run_files_;  // the run's CSV and JSON files, until the pictures are done
   bool running_ = false;
+  QElapsedTimer status_clock_;  // the last status label update
   int64_t current_step_ = 0;
   int64_t edits_seen_ = 0;
   uint64_t epoch_ = 0;  // of the engine the GUI shows

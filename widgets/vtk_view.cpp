@@ -16,7 +16,9 @@
 #include <vtkRenderer.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <cmath>
 #include <cstring>
+#include <ctime>
 
 #include "scenes/camera.h"
 #include "scenes/tools_layer.h"
@@ -99,9 +101,20 @@ RenderView VtkWindow::effective_view() const {
   return v;
 }
 
+namespace {
+// CPU time of the calling thread (the GUI thread for every VtkWindow call).
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+}  // namespace
+
 void VtkWindow::paintGL() {
   std::lock_guard lock(vtk_render_mutex());  // waiting for a picture is not the frame's cost
   frame_clock_.start();
+  frame_start_wall_ms_ = QDateTime::currentMSecsSinceEpoch();
+  frame_start_cpu_ms_ = thread_cpu_ms();
   prepare_scene();
   window_->SetReadyForRendering(true);
   window_->Render();
@@ -115,7 +128,6 @@ void VtkWindow::frame_swapped() {
   frame_clock_.invalidate();
   paint_ms_total_ += last_paint_ms_;
   const qint64 now = QDateTime::currentMSecsSinceEpoch();
-  last_paint_end_ = now;
   if (fps_window_start_ == 0) fps_window_start_ = now;
   ++fps_window_frames_;
   if (now - fps_window_start_ >= 1000) {
@@ -126,10 +138,21 @@ void VtkWindow::frame_swapped() {
   if (running_) ask_for_snapshot();
 }
 
+// The budget is a share of one core for everything the GUI thread does
+// while the engine runs (frames, with llvmpipe rasterizing on this thread,
+// and the charts and labels between them): the next frame waits until the
+// thread's CPU time since the last frame began is within that share of the
+// wall time since then.
+qint64 VtkWindow::budget_wait_ms() const {
+  if (frame_budget_ >= 1.0 || frame_start_wall_ms_ == 0) return 0;
+  const double cpu = thread_cpu_ms() - frame_start_cpu_ms_;
+  const double wall = static_cast<double>(QDateTime::currentMSecsSinceEpoch() - frame_start_wall_ms_);
+  return std::max<qint64>(0, static_cast<qint64>(std::ceil(cpu / frame_budget_ - wall)));
+}
+
 void VtkWindow::ask_for_snapshot() {
   if (want_scheduled_) return;
-  const qint64 gap = frame_budget_ >= 1.0 ? 0 : static_cast<qint64>(last_paint_ms_ * (1.0 / frame_budget_ - 1.0));
-  const qint64 wait = last_paint_end_ + gap - QDateTime::currentMSecsSinceEpoch();
+  const qint64 wait = budget_wait_ms();
   if (wait <= 0) {
     emit snapshot_wanted();
     return;
@@ -137,7 +160,7 @@ void VtkWindow::ask_for_snapshot() {
   want_scheduled_ = true;
   QTimer::singleShot(static_cast<int>(wait), this, [this] {
     want_scheduled_ = false;
-    if (running_) emit snapshot_wanted();
+    if (running_) ask_for_snapshot();  // the thread may have worked meanwhile: ask the budget again
   });
 }
 
@@ -148,17 +171,20 @@ void VtkWindow::show_snapshot(std::shared_ptr<const scenes::SceneSnapshot> s) {
     update();
     return;
   }
-  // Draw when the pause since the last frame makes the drawing share fit
-  // (the snapshot was asked for then; a snapshot that came unasked waits).
-  const qint64 gap = static_cast<qint64>(last_paint_ms_ * (1.0 / frame_budget_ - 1.0));
-  const qint64 wait = last_paint_end_ + gap - QDateTime::currentMSecsSinceEpoch();
-  if (wait <= 0) {
+  schedule_paint();
+}
+
+// Draw when the budget allows (the snapshot was asked for then; one that came
+// unasked waits).
+void VtkWindow::schedule_paint() {
+  const qint64 wait = budget_wait_ms();
+  if (wait <= 0 || !running_) {
     update();
   } else if (!paint_scheduled_) {
     paint_scheduled_ = true;
     QTimer::singleShot(static_cast<int>(wait), this, [this] {
       paint_scheduled_ = false;
-      update();
+      schedule_paint();
     });
   }
 }

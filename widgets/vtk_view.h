@@ -89,7 +89,8 @@ class VtkWindow : public QOpenGLWindow {
   double paint_ms_total_ = 0.0;
   double last_paint_ms_ = 0.0;
   double frame_budget_ = 0.1;
-  qint64 last_paint_end_ = 0;
+  qint64 frame_start_wall_ms_ = 0;   // when the last frame began
+  double frame_start_cpu_ms_ = 0.0;  // the GUI thread's CPU time then
   bool paint_scheduled_ = false;
   qint64 fps_window_start_ = 0;
   int fps_window_frames_ = 0;
@@ -98,6 +99,8 @@ class VtkWindow : public QOpenGLWindow {
   RenderView effective_view() const;
   void frame_swapped();
   void ask_for_snapshot();  // after the pause the budget asks for
+  qint64 budget_wait_ms() const;
+  void schedule_paint();
   void prepare_scene();  // applies a new snapshot or view to the scene
 };
 
