@@ -463,14 +463,21 @@ void Engine::half_kick_and_drift() {
   const Vec3* reference = neighbors_.reference_positions().data();
   const double* reference_radius = neighbors_.reference_radii().data();
   double max_d2 = 0.0, max_growth = 0.0;
-#pragma omp parallel for schedule(dynamic, kChunk) if(n >= kParallelMinimum) reduction(max : max_d2, max_growth)
-  for (size_t k = 0; k < n; ++k) {
-    p.velocity[k] += (h * p.inv_mass[k]) * p.force[k];
-    p.angular_velocity[k] += (h * p.inv_inertia[k]) * p.torque[k];
-    p.position[k] += dt_ * p.velocity[k];
-    if (have_reference) {
-      max_d2 = std::max(max_d2, norm2(p.position[k] - reference[k]));
-      max_growth = std::max(max_growth, p.radius[k] - reference_radius[k]);
+  chunk_queue_.reset((n + kChunk - 1) / kChunk, n >= kParallelMinimum ? omp_get_max_threads() : 1);
+#pragma omp parallel if(n >= kParallelMinimum) reduction(max : max_d2, max_growth)
+  {
+    ChunkQueue::Cursor cursor(omp_get_thread_num());
+    for (size_t c; chunk_queue_.take(cursor, c);) {
+      const size_t end = std::min(n, (c + 1) * kChunk);
+      for (size_t k = c * kChunk; k < end; ++k) {
+        p.velocity[k] += (h * p.inv_mass[k]) * p.force[k];
+        p.angular_velocity[k] += (h * p.inv_inertia[k]) * p.torque[k];
+        p.position[k] += dt_ * p.velocity[k];
+        if (have_reference) {
+          max_d2 = std::max(max_d2, norm2(p.position[k] - reference[k]));
+          max_growth = std::max(max_growth, p.radius[k] - reference_radius[k]);
+        }
+      }
     }
   }
   rebuild_due_ = !have_reference || neighbors_.exceeds_skin(max_d2, max_growth);
@@ -621,6 +628,7 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
   touch_flags_.resize(m);
   double max_ratio = 0.0;
   const size_t chunks = (m + kPairChunk - 1) / kPairChunk;
+  chunk_queue_.reset(chunks, m >= kParallelMinimum ? omp_get_max_threads() : 1);
 #pragma omp parallel if(m >= kParallelMinimum) reduction(max : max_ratio)
   {
     // Raw pointers: the byte stores to `touching` may alias anything, and
@@ -632,12 +640,11 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
     const double* __restrict radius = p.radius.data();
     uint8_t* __restrict touching = pairs.touching.data();
     uint8_t* __restrict now = touch_flags_.data();
-    // Fixed chunks handed out as threads come free: a thread that the system
-    // (the GUI, another process) holds back leaves its chunks to the others
-    // instead of stalling them at the barrier. Each chunk writes only its own
-    // pairs, so the result does not depend on who ran it.
-#pragma omp for schedule(dynamic, 1) nowait
-    for (size_t c = 0; c < chunks; ++c) {
+    // Fixed chunks, each thread its own range first (parallel.h): one that the
+    // system holds back leaves the rest of its range to the others. Each chunk
+    // writes only its own pairs, so the result does not depend on who ran it.
+    ChunkQueue::Cursor cursor(omp_get_thread_num());
+    for (size_t c; chunk_queue_.take(cursor, c);) {
       const size_t begin = c * kPairChunk, end = std::min(m, begin + kPairChunk);
       uint32_t* const list = touching_scratch_.data() + begin;
       // The overlap test as a loop without branches (it vectorises, with
@@ -681,33 +688,40 @@ void Engine::bond_forces() {
   if (m == 0) return;
   const double lx = scenario_.box_x, ly = scenario_.box_y;
   int any_broke = 0;
-#pragma omp parallel for schedule(dynamic, kChunk) if(m >= kParallelMinimum) reduction(| : any_broke)
-  for (size_t k = 0; k < m; ++k) {
-    if (!b.intact[k]) continue;
-    const uint32_t i = b.i[k], j = b.j[k];
-    const Vec3 d{p.position[j].x + b.shift[k][0] * lx - p.position[i].x,
-                 p.position[j].y + b.shift[k][1] * ly - p.position[i].y, p.position[j].z - p.position[i].z};
-    const double dist = norm(d);
-    BondKinematics kin;
-    kin.normal = d * (1.0 / dist);
-    kin.arm_i = dist * p.radius[i] / (p.radius[i] + p.radius[j]);
-    kin.arm_j = dist - kin.arm_i;
-    const Vec3 v_i = p.velocity[i] + cross(p.angular_velocity[i], kin.arm_i * kin.normal);
-    const Vec3 v_j = p.velocity[j] - cross(p.angular_velocity[j], kin.arm_j * kin.normal);
-    kin.velocity = v_j - v_i;
-    kin.relative_spin = p.angular_velocity[j] - p.angular_velocity[i];
-    kin.radius = b.radius[k];
-    kin.dt = dt_;
-    const BondResult r = evaluate_bond(kin, bond_laws_[b.law[k]], b.load[k]);
-    b.force_on_i[k] = r.force_on_i;
-    b.torque_on_i[k] = r.torque_on_i;
-    b.torque_on_j[k] = r.torque_on_j;
-    if (r.broke != BondBreak::none) {
-      // Keep the stresses in the (now useless) load slots for the record.
-      b.load[k].normal_force = r.sigma_n;
-      b.load[k].twist_moment = r.sigma_t;
-      b.intact[k] = 2 + static_cast<uint8_t>(r.broke);  // marked; recorded below
-      any_broke = 1;
+  chunk_queue_.reset((m + kChunk - 1) / kChunk, m >= kParallelMinimum ? omp_get_max_threads() : 1);
+#pragma omp parallel if(m >= kParallelMinimum) reduction(| : any_broke)
+  {
+    ChunkQueue::Cursor cursor(omp_get_thread_num());
+    for (size_t c; chunk_queue_.take(cursor, c);) {
+      const size_t last = std::min(m, (c + 1) * kChunk);
+      for (size_t k = c * kChunk; k < last; ++k) {
+        if (!b.intact[k]) continue;
+        const uint32_t i = b.i[k], j = b.j[k];
+        const Vec3 d{p.position[j].x + b.shift[k][0] * lx - p.position[i].x,
+                     p.position[j].y + b.shift[k][1] * ly - p.position[i].y, p.position[j].z - p.position[i].z};
+        const double dist = norm(d);
+        BondKinematics kin;
+        kin.normal = d * (1.0 / dist);
+        kin.arm_i = dist * p.radius[i] / (p.radius[i] + p.radius[j]);
+        kin.arm_j = dist - kin.arm_i;
+        const Vec3 v_i = p.velocity[i] + cross(p.angular_velocity[i], kin.arm_i * kin.normal);
+        const Vec3 v_j = p.velocity[j] - cross(p.angular_velocity[j], kin.arm_j * kin.normal);
+        kin.velocity = v_j - v_i;
+        kin.relative_spin = p.angular_velocity[j] - p.angular_velocity[i];
+        kin.radius = b.radius[k];
+        kin.dt = dt_;
+        const BondResult r = evaluate_bond(kin, bond_laws_[b.law[k]], b.load[k]);
+        b.force_on_i[k] = r.force_on_i;
+        b.torque_on_i[k] = r.torque_on_i;
+        b.torque_on_j[k] = r.torque_on_j;
+        if (r.broke != BondBreak::none) {
+          // Keep the stresses in the (now useless) load slots for the record.
+          b.load[k].normal_force = r.sigma_n;
+          b.load[k].twist_moment = r.sigma_t;
+          b.intact[k] = 2 + static_cast<uint8_t>(r.broke);  // marked; recorded below
+          any_broke = 1;
+        }
+      }
     }
   }
   if (!any_broke) return;
@@ -912,23 +926,27 @@ void Engine::finish_forces(bool kick) {
   const double h = 0.5 * dt_;
   double max_ratio = max_overlap_ratio_;
   bool finite = true;
-#pragma omp parallel for schedule(dynamic, 2) if(n >= kParallelMinimum) reduction(max : max_ratio) reduction(&& : finite)
-  for (size_t b = 0; b < blocks; ++b) {
-    const size_t begin = b * kBlock, end = std::min(n, begin + kBlock);
-    gather_block(begin, end);
-    for (size_t w = 0; w < n_walls; ++w) {
-      const size_t lo = std::max(begin, wall_visit_[w][0]), hi = std::min(end, wall_visit_[w][1]);
-      if (lo < hi) block_forces_[w * blocks + b] = wall_block(w, lo, hi, law, max_ratio);
-    }
-    for (size_t t = 0; t < n_tools; ++t)
-      block_forces_[(n_walls + t) * blocks + b] = tool_block(t, begin, end, law, max_ratio);
-    if (!kick) continue;
-    for (size_t k = begin; k < end; ++k) {
-      p.velocity[k] += (h * p.inv_mass[k]) * p.force[k];
-      p.angular_velocity[k] += (h * p.inv_inertia[k]) * p.torque[k];
-      const Vec3& x = p.position[k];
-      const Vec3& v = p.velocity[k];
-      finite = finite && std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
+  chunk_queue_.reset(blocks, n >= kParallelMinimum ? omp_get_max_threads() : 1);
+#pragma omp parallel if(n >= kParallelMinimum) reduction(max : max_ratio) reduction(&& : finite)
+  {
+    ChunkQueue::Cursor cursor(omp_get_thread_num());
+    for (size_t b; chunk_queue_.take(cursor, b);) {
+      const size_t begin = b * kBlock, end = std::min(n, begin + kBlock);
+      gather_block(begin, end);
+      for (size_t w = 0; w < n_walls; ++w) {
+        const size_t lo = std::max(begin, wall_visit_[w][0]), hi = std::min(end, wall_visit_[w][1]);
+        if (lo < hi) block_forces_[w * blocks + b] = wall_block(w, lo, hi, law, max_ratio);
+      }
+      for (size_t t = 0; t < n_tools; ++t)
+        block_forces_[(n_walls + t) * blocks + b] = tool_block(t, begin, end, law, max_ratio);
+      if (!kick) continue;
+      for (size_t k = begin; k < end; ++k) {
+        p.velocity[k] += (h * p.inv_mass[k]) * p.force[k];
+        p.angular_velocity[k] += (h * p.inv_inertia[k]) * p.torque[k];
+        const Vec3& x = p.position[k];
+        const Vec3& v = p.velocity[k];
+        finite = finite && std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
+      }
     }
   }
   max_overlap_ratio_ = max_ratio;

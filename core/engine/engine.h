@@ -19,6 +19,7 @@
 #include "core/bond/parallel_bond.h"
 #include "core/contact/eepa.h"
 #include "core/contact/hertz_mindlin.h"
+#include "core/engine/parallel.h"
 #include "core/io/scenario.h"
 #include "core/model/continuation.h"
 #include "core/model/state.h"
@@ -96,6 +97,7 @@ class Engine {
   std::vector<uint8_t> bond_law_defined_;
   std::vector<double> block_scratch_;
   std::vector<uint32_t> touching_scratch_;      // pair_loop's lists of touching pairs
+  ChunkQueue chunk_queue_;                      // the chunks of the loop being run (parallel.h)
   std::vector<uint8_t> touch_flags_;        // pair_loop's overlap test, this step
   std::vector<Vec3> block_forces_;             // wall and tool force per fixed block of particles
   std::vector<std::array<size_t, 2>> wall_range_;  // particles visited by each wall's loop last step
