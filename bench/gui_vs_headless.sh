@@ -10,6 +10,7 @@
 # Defaults: tests/widgets/data/compaction_10000.yaml (10 000 spheres, a plate
 # compacting for 5000 steps, then the bed held), 5 pairs, 25 000 steps.
 # Run it on an otherwise idle machine: the pair shares the cores with nothing.
+# GUI_ARGS adds options to caldem-gui, e.g. GUI_ARGS="--view-budget 0.25".
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -32,7 +33,7 @@ speed() {  # particle-steps/s of the one summary.json under $1
   python3 -c 'import json,sys,glob; print(json.load(open(glob.glob(sys.argv[1] + "/caldem-out/*/summary.json")[0]))["particle_steps_per_second"])' "$1"
 }
 headless() { mkdir -p "$1" && (cd "$1" && "$bin/caldem" run "$work/case.yaml" > run.log 2>&1); }
-gui() { mkdir -p "$1" && (cd "$1" && "$bin/caldem-gui" "$work/case.yaml" --run --quit-when-done > run.log 2>&1); }
+gui() { mkdir -p "$1" && (cd "$1" && "$bin/caldem-gui" "$work/case.yaml" --run --quit-when-done ${GUI_ARGS:-} > run.log 2>&1); }
 
 ratios=()
 printf '%-4s %-14s %-14s %s\n' pair headless GUI GUI/headless

@@ -55,13 +55,13 @@ LivePlots::LivePlots(QWidget* parent) : QWidget(parent) {
   layout->addWidget(process_view_, 1);
   layout->addWidget(energy_view_, 1);
   layout->addWidget(counts_view_, 1);
-  // Curves are redrawn at a steady rate (4 Hz), however fast samples arrive:
+  // Curves are redrawn at a steady rate (2 Hz), however fast samples arrive:
   // each redraw lays out three charts on the GUI thread, beside the engine.
   auto* timer = new QTimer(this);
   connect(timer, &QTimer::timeout, this, [this] {
     if (dirty_) redraw();
   });
-  timer->start(250);
+  timer->start(500);
 }
 
 void LivePlots::make_chart(Chart& c, const QString& title, const QString& x, const QString& y,
@@ -151,9 +151,10 @@ void LivePlots::mark_edit(const QString& what) {
 
 void LivePlots::redraw() {
   dirty_ = false;
-  // At most ~4000 points per curve: a stride over the samples, the last one always in.
+  // At most ~1000 points per curve (a chart is a few hundred pixels wide; each
+  // point is stroked on the GUI thread): a stride over the samples, the last one always in.
   const size_t n = samples_.size();
-  const size_t stride = std::max<size_t>(1, n / 4000);
+  const size_t stride = std::max<size_t>(1, n / 1000);
   QList<QPointF> force, energy, contacts, intact, broken;
   double px_lo = 1e300, px_hi = -1e300, py_lo = 1e300, py_hi = -1e300;
   double e_hi = 0.0, c_hi = 0.0;

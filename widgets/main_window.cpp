@@ -486,11 +486,14 @@ QWidget* MainWindow::build_view_panel() {
   row2->addSpacing(16);
   auto* budget = new QComboBox(controls2);
   budget->setObjectName("view_budget");
-  budget->addItem("view: engine first (10%)", 0.10);
+  budget->addItem("view: engine first (5%)", 0.05);
+  budget->addItem("view: light (10%)", 0.10);
   budget->addItem("view: balanced (25%)", 0.25);
   budget->addItem("view: smooth (50%)", 0.50);
   budget->addItem("view: every snapshot", 1.0);
-  budget->setCurrentIndex(0);  // the engine first: the GUI costs it at most about 10% (performance.md)
+  // The engine first: with two engine threads on two cores a GUI thread at 5%
+  // of a core costs the engine about 10% (performance.md).
+  budget->setCurrentIndex(0);
   budget->setToolTip("Share of one core the window (view, plots, labels) may take while the engine runs. On a "
                      "software OpenGL renderer drawing takes cores from the engine; on a GPU any choice is cheap.");
   row2->addWidget(budget);

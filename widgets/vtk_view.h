@@ -88,7 +88,7 @@ class VtkWindow : public QOpenGLWindow {
   int64_t frames_ = 0;
   double paint_ms_total_ = 0.0;
   double last_paint_ms_ = 0.0;
-  double frame_budget_ = 0.1;
+  double frame_budget_ = 0.05;
   qint64 frame_start_wall_ms_ = 0;   // when the last frame began
   double frame_start_cpu_ms_ = 0.0;  // the GUI thread's CPU time then
   bool paint_scheduled_ = false;
