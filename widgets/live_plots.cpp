@@ -55,13 +55,13 @@ LivePlots::LivePlots(QWidget* parent) : QWidget(parent) {
   layout->addWidget(process_view_, 1);
   layout->addWidget(energy_view_, 1);
   layout->addWidget(counts_view_, 1);
-  // Curves are redrawn at a steady rate (2 Hz), however fast samples arrive:
+  // Curves are redrawn at a steady rate (1 Hz), however fast samples arrive:
   // each redraw lays out three charts on the GUI thread, beside the engine.
   auto* timer = new QTimer(this);
   connect(timer, &QTimer::timeout, this, [this] {
     if (dirty_) redraw();
   });
-  timer->start(500);
+  timer->start(1000);
 }
 
 void LivePlots::make_chart(Chart& c, const QString& title, const QString& x, const QString& y,

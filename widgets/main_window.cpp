@@ -961,9 +961,9 @@ void MainWindow::on_published() {
     if (running_) plots_->mark_edit(last_edit_);
   }
   current_step_ = st.step;
-  // While running, the labels change at 4 Hz: each new text lays out the
+  // While running, the labels change at 2 Hz: each new text lays out the
   // status bar on the GUI thread, beside the engine.
-  if (st.running && status_clock_.isValid() && status_clock_.elapsed() < 250) return;
+  if (st.running && status_clock_.isValid() && status_clock_.elapsed() < 500) return;
   status_clock_.start();
   time_label_->setText(QString("t = %1 us").arg(st.time * 1e6, 0, 'g', 5));
   step_label_->setText(QString("step %1 / %2").arg(st.step).arg(st.total_steps));
