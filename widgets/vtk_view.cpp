@@ -31,6 +31,8 @@ namespace {
 // Splats above this many particles while the engine runs (spheres cost about
 // eight times more on the software renderer).
 constexpr size_t kSplatsWhileRunningAbove = 1000;
+// While running, the longest time between two frames, whatever the budget.
+constexpr qint64 kLongestFrameWaitMs = 10000;
 
 void on_make_current(vtkObject*, unsigned long, void* client, void*) {
   auto* w = static_cast<VtkWindow*>(client);
@@ -142,12 +144,14 @@ void VtkWindow::frame_swapped() {
 // while the engine runs (frames, with llvmpipe rasterizing on this thread,
 // and the charts and labels between them): the next frame waits until the
 // thread's CPU time since the last frame began is within that share of the
-// wall time since then.
+// wall time since then. When the charts and labels alone take the share, a
+// frame still comes every kLongestFrameWaitMs.
 qint64 VtkWindow::budget_wait_ms() const {
   if (frame_budget_ >= 1.0 || frame_start_wall_ms_ == 0) return 0;
   const double cpu = thread_cpu_ms() - frame_start_cpu_ms_;
   const double wall = static_cast<double>(QDateTime::currentMSecsSinceEpoch() - frame_start_wall_ms_);
-  return std::max<qint64>(0, static_cast<qint64>(std::ceil(cpu / frame_budget_ - wall)));
+  const double wait = std::min(cpu / frame_budget_, static_cast<double>(kLongestFrameWaitMs)) - wall;
+  return std::max<qint64>(0, static_cast<qint64>(std::ceil(wait)));
 }
 
 void VtkWindow::ask_for_snapshot() {

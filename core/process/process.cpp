@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/engine/engine.h"
 #include "core/analysis/thickness.h"
+#include "core/engine/engine.h"
 #include "core/generate/electrode_builder.h"
 #include "core/geometry/wall.h"
 #include "core/io/atomic_file.h"
