@@ -453,6 +453,12 @@ void Engine::compute_forces() {
   finish_forces(false);
 }
 
+// The chunk queue for a loop over `items` in chunks of `chunk`, for the team
+// that a `#pragma omp parallel if(items >= kParallelMinimum)` region gets.
+void Engine::reset_chunks(size_t items, size_t chunk) {
+  chunk_queue_.reset((items + chunk - 1) / chunk, items >= kParallelMinimum ? omp_get_max_threads() : 1);
+}
+
 // The first half kick and the drift, and in the same pass the largest
 // displacement and radius growth since the last neighbour rebuild.
 void Engine::half_kick_and_drift() {
@@ -463,7 +469,7 @@ void Engine::half_kick_and_drift() {
   const Vec3* reference = neighbors_.reference_positions().data();
   const double* reference_radius = neighbors_.reference_radii().data();
   double max_d2 = 0.0, max_growth = 0.0;
-  chunk_queue_.reset((n + kChunk - 1) / kChunk, n >= kParallelMinimum ? omp_get_max_threads() : 1);
+  reset_chunks(n, kChunk);
 #pragma omp parallel if(n >= kParallelMinimum) reduction(max : max_d2, max_growth)
   {
     ChunkQueue::Cursor cursor(omp_get_thread_num());
@@ -612,12 +618,13 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
 // The loop over the Verlet pairs; `evaluate_law(kinematics, law index,
 // history)` applies the law (contact/hertz_mindlin.h, contact/eepa.h).
 //
-// The pairs are cut into fixed chunks that the threads take as they come free;
-// each chunk gets two passes: the first only tests for overlap (no data-dependent branch but the rare
-// release of a contact) and lists the touching pairs; the second evaluates
-// the law on that list. A pair that does not touch and held nothing costs a
-// distance test and writes nothing (PairArrays::touching). Results are per
-// pair, so they do not depend on how the pairs are split among threads.
+// The pairs are cut into fixed chunks, each thread taking its own range first
+// (ChunkQueue); each chunk gets two passes: the first only tests for overlap
+// (no data-dependent branch but the rare release of a contact) and lists the
+// touching pairs; the second evaluates the law on that list. A pair that does
+// not touch and held nothing costs a distance test and writes nothing
+// (PairArrays::touching). Results are per pair, so they do not depend on how
+// the pairs are split among threads.
 template <class Evaluate>
 void Engine::pair_loop(Evaluate&& evaluate_law) {
   const ParticleArrays& p = state_.particles;
@@ -627,8 +634,7 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
   touching_scratch_.resize(m);
   touch_flags_.resize(m);
   double max_ratio = 0.0;
-  const size_t chunks = (m + kPairChunk - 1) / kPairChunk;
-  chunk_queue_.reset(chunks, m >= kParallelMinimum ? omp_get_max_threads() : 1);
+  reset_chunks(m, kPairChunk);
 #pragma omp parallel if(m >= kParallelMinimum) reduction(max : max_ratio)
   {
     // Raw pointers: the byte stores to `touching` may alias anything, and
@@ -688,7 +694,7 @@ void Engine::bond_forces() {
   if (m == 0) return;
   const double lx = scenario_.box_x, ly = scenario_.box_y;
   int any_broke = 0;
-  chunk_queue_.reset((m + kChunk - 1) / kChunk, m >= kParallelMinimum ? omp_get_max_threads() : 1);
+  reset_chunks(m, kChunk);
 #pragma omp parallel if(m >= kParallelMinimum) reduction(| : any_broke)
   {
     ChunkQueue::Cursor cursor(omp_get_thread_num());
@@ -926,7 +932,7 @@ void Engine::finish_forces(bool kick) {
   const double h = 0.5 * dt_;
   double max_ratio = max_overlap_ratio_;
   bool finite = true;
-  chunk_queue_.reset(blocks, n >= kParallelMinimum ? omp_get_max_threads() : 1);
+  reset_chunks(n, kBlock);
 #pragma omp parallel if(n >= kParallelMinimum) reduction(max : max_ratio) reduction(&& : finite)
   {
     ChunkQueue::Cursor cursor(omp_get_thread_num());

@@ -98,6 +98,7 @@ class Engine {
   std::vector<double> block_scratch_;
   std::vector<uint32_t> touching_scratch_;      // pair_loop's lists of touching pairs
   ChunkQueue chunk_queue_;                      // the chunks of the loop being run (parallel.h)
+  void reset_chunks(size_t items, size_t chunk);
   std::vector<uint8_t> touch_flags_;        // pair_loop's overlap test, this step
   std::vector<Vec3> block_forces_;             // wall and tool force per fixed block of particles
   std::vector<std::array<size_t, 2>> wall_range_;  // particles visited by each wall's loop last step

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/analysis/contact_network.h"
 #include "core/analysis/thickness.h"
 #include "core/engine/engine.h"
 #include "core/generate/electrode_builder.h"
@@ -324,17 +325,10 @@ class RollRecorder : public ProcessRecorder {
     int used = 0;
     if (last_) {
       const Engine& e = *last_;
-      const ParticleArrays& p = e.state().particles;
       const double lx = e.scenario().box_x;
       const int nb = std::max(1, spec_.buckets);
-      std::vector<ParticleInit> tops(p.size());
-      for (size_t k = 0; k < p.size(); ++k) {
-        tops[k].position = p.position[k];
-        tops[k].radius = p.radius[k];
-        tops[k].material = p.material[k];
-      }
       const int binder = e.scenario().electrode ? explicit_binder_material(*e.scenario().electrode) : -1;
-      const BucketThickness strips = thickness_buckets(tops, lx, nb, binder);
+      const BucketThickness strips = thickness_buckets(spheres_of(e), lx, nb, binder);
       // The evaluation window: buckets the roll has passed and left, away from where it stands.
       const double roll_x = e.state().tools[0].z;
       const double contact = std::sqrt(2.0 * spec_.radius * std::max(h0_ - spec_.gap, 0.0));
