@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <sstream>
 
 #include <omp.h>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 #include "core/engine/parallel.h"
 #include "core/engine/time_step.h"
@@ -20,9 +24,10 @@ namespace {
 // count; small enough to balance two threads at N = 10^4.
 constexpr size_t kBlock = 256;
 constexpr size_t kBatch = 64;  // touching pairs per vectorised batch of the force loop
-// Verlet pairs per chunk of the pair loop: ~30 chunks at N = 10^4, so a
-// thread delayed by the system leaves its share to the other.
-constexpr size_t kPairChunk = 2048;
+// Owner particles per chunk of the pair loop (about 2000 Verlet pairs): ~20
+// chunks at N = 10^4, so a thread delayed by the system leaves its share to
+// the other. A chunk holds every pair of its particles, so their sums are its own.
+constexpr size_t kOwnerChunk = 512;
 // Particles (and bonds) per chunk of the other per-step loops.
 constexpr size_t kChunk = 1024;
 
@@ -46,18 +51,48 @@ double block_sum(size_t n, std::vector<double>& scratch, F&& f) {
 
 // now[k] = 1 when pair k overlaps, for k in [begin, end): a loop without
 // branches that vectorises with gathers of the positions (32-bit indices and
-// plain pointers, so that the compiler sees gathers it can do).
-void overlap_test(const uint32_t* __restrict pi, const uint32_t* __restrict pj, const int8_t* __restrict shift,
-                  const double* __restrict xs, const double* __restrict radius, uint8_t* __restrict now, size_t begin,
-                  size_t end, double lx, double ly) {
+// plain pointers, so that the compiler sees gathers it can do). Returns
+// nonzero when a pair that held a contact (was[k]) no longer touches.
+uint8_t overlap_test(const uint32_t* __restrict pi, const uint32_t* __restrict pj, const int8_t* __restrict shift,
+                     const double* __restrict xs, const double* __restrict radius, const uint8_t* __restrict was,
+                     uint8_t* __restrict now, size_t begin, size_t end, double lx, double ly) {
+  uint8_t released = 0;
   for (size_t k = begin; k < end; ++k) {
     const uint32_t i = 3 * pi[k], j = 3 * pj[k];  // Vec3 is three packed doubles
     const double sx = shift[2 * k], sy = shift[2 * k + 1];
     const double dx = xs[j] + sx * lx - xs[i], dy = xs[j + 1] + sy * ly - xs[i + 1];
     const double dz = xs[j + 2] - xs[i + 2];
     const double r_sum = radius[pi[k]] + radius[pj[k]];
-    now[k] = dx * dx + dy * dy + dz * dz < r_sum * r_sum;
+    const uint8_t touch = dx * dx + dy * dy + dz * dz < r_sum * r_sum;
+    now[k] = touch;
+    released |= was[k] & (touch ^ 1u);
   }
+  return released;
+}
+
+// Writes the k in [begin, end) with flag[k] != 0 to list, in order; returns
+// how many. With AVX-512, sixteen flags at a time by a compress of their
+// indices (a scalar loop of this is a tenth of the step); list must have room
+// for end - begin entries.
+size_t compact_flags(const uint8_t* __restrict flag, size_t begin, size_t end, uint32_t* __restrict list) {
+  size_t count = 0, k = begin;
+#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
+  const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  for (; k + 16 <= end; k += 16) {
+    const __m128i f = _mm_loadu_si128(reinterpret_cast<const __m128i*>(flag + k));
+    const __mmask16 set = _mm_test_epi8_mask(f, f);
+    const __m512i index = _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(k)), lanes);
+    // A full 16-lane store: the lanes past the count are overwritten later or
+    // lie within this call's part of the list.
+    _mm512_storeu_si512(list + count, _mm512_maskz_compress_epi32(set, index));
+    count += static_cast<size_t>(__builtin_popcount(set));
+  }
+#endif
+  for (; k < end; ++k) {
+    list[count] = static_cast<uint32_t>(k);
+    count += flag[k] != 0;
+  }
+  return count;
 }
 
 double param(const std::map<std::string, double>& p, const char* name) { return p.at(name); }
@@ -539,7 +574,7 @@ void Engine::refresh_bonds() {
 // over the smaller radius.
 template <class Evaluate>
 double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate_law) {
-  const ParticleArrays& p = state_.particles;
+  ParticleArrays& p = state_.particles;
   PairArrays& pairs = state_.pairs;
   const double lx = scenario_.box_x, ly = scenario_.box_y;
   struct Lanes {
@@ -601,12 +636,15 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
     L.fn[b] = f.normal_force;
     L.ratio[b] = c.overlap / (ri < rj ? ri : rj);
   }
+  // The owner's sums in list order (the list is in owner order, and its
+  // chunk holds all of the owner's pairs); j's end is gathered later.
   double max_ratio = 0.0;
   for (size_t b = 0; b < count; ++b) {
-    const uint32_t k = list[b];
+    const uint32_t k = list[b], i = pairs.i[k];
     pairs.history[k] = ContactHistory{{L.sx[b], L.sy[b], L.sz[b]}, L.pn[b], L.ka[b]};
     pairs.force_on_i[k] = {L.fx[b], L.fy[b], L.fz[b]};
-    pairs.torque_on_i[k] = {L.tix[b], L.tiy[b], L.tiz[b]};
+    p.force[i] += Vec3{L.fx[b], L.fy[b], L.fz[b]};
+    p.torque[i] += Vec3{L.tix[b], L.tiy[b], L.tiz[b]};
     pairs.torque_on_j[k] = {L.tjx[b], L.tjy[b], L.tjz[b]};
     pairs.overlap[k] = L.overlap[b];
     pairs.normal_force[k] = L.fn[b];
@@ -618,24 +656,28 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
 // The loop over the Verlet pairs; `evaluate_law(kinematics, law index,
 // history)` applies the law (contact/hertz_mindlin.h, contact/eepa.h).
 //
-// The pairs are cut into fixed chunks, each thread taking its own range first
-// (ChunkQueue); each chunk gets two passes: the first only tests for overlap
-// (no data-dependent branch but the rare release of a contact) and lists the
-// touching pairs; the second evaluates the law on that list. A pair that does
-// not touch and held nothing costs a distance test and writes nothing
-// (PairArrays::touching). Results are per pair, so they do not depend on how
-// the pairs are split among threads.
+// The pairs are cut into fixed chunks of owner particles (the pairs are in
+// owner order, neighbor_list.h), each thread taking its own range first
+// (ChunkQueue); each chunk zeroes its particles' force and torque and gets two
+// passes: the first only tests for overlap (no data-dependent branch but the
+// rare release of a contact) and lists the touching pairs; the second
+// evaluates the law on that list and adds each pair's force and torque on i
+// to particle i. A pair that does not touch and held nothing costs a distance
+// test and writes nothing (PairArrays::touching). A chunk writes only its own
+// pairs and particles, in list order, so the results do not depend on how the
+// chunks are split among threads.
 template <class Evaluate>
 void Engine::pair_loop(Evaluate&& evaluate_law) {
-  const ParticleArrays& p = state_.particles;
+  ParticleArrays& p = state_.particles;
   PairArrays& pairs = state_.pairs;
-  const size_t m = pairs.size();
+  const size_t m = pairs.size(), n = p.size();
+  const uint32_t* owned = neighbors_.owned_start().data();
   const double lx = scenario_.box_x, ly = scenario_.box_y;
   touching_scratch_.resize(m);
   touch_flags_.resize(m);
   double max_ratio = 0.0;
-  reset_chunks(m, kPairChunk);
-#pragma omp parallel if(m >= kParallelMinimum) reduction(max : max_ratio)
+  reset_chunks(n, kOwnerChunk);
+#pragma omp parallel if(n >= kParallelMinimum) reduction(max : max_ratio)
   {
     // Raw pointers: the byte stores to `touching` may alias anything, and
     // would otherwise make the compiler reload every vector's data pointer.
@@ -651,19 +693,17 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
     // writes only its own pairs, so the result does not depend on who ran it.
     ChunkQueue::Cursor cursor(omp_get_thread_num());
     for (size_t c; chunk_queue_.take(cursor, c);) {
-      const size_t begin = c * kPairChunk, end = std::min(m, begin + kPairChunk);
+      const size_t first = c * kOwnerChunk, last = std::min(n, first + kOwnerChunk);
+      std::fill(p.force.begin() + first, p.force.begin() + last, Vec3{});
+      std::fill(p.torque.begin() + first, p.torque.begin() + last, Vec3{});
+      const size_t begin = owned[first], end = owned[last];
       uint32_t* const list = touching_scratch_.data() + begin;
-      // The overlap test as a loop without branches (it vectorises, with
-      // gathers of the positions), then the list and the releases.
-      overlap_test(pi, pj, &shift[0][0], &x[0].x, radius, now, begin, end, lx, ly);
-      size_t count = 0;
-      for (size_t k = begin; k < end; ++k) {
-        const uint8_t touch = now[k];
-        if (!touch && touching[k]) pairs.clear_slots(k);
-        touching[k] = touch;
-        list[count] = static_cast<uint32_t>(k);
-        count += touch;
-      }
+      // The overlap test, the releases (rare), then the list of touching pairs.
+      if (overlap_test(pi, pj, &shift[0][0], &x[0].x, radius, touching, now, begin, end, lx, ly))
+        for (size_t k = begin; k < end; ++k)
+          if (touching[k] && !now[k]) pairs.clear_slots(k);
+      std::memcpy(touching + begin, now + begin, end - begin);
+      const size_t count = compact_flags(now, begin, end, list);
       for (size_t first = 0; first < count; first += kBatch)
         max_ratio = std::max(max_ratio, pair_batch(list + first, std::min(kBatch, count - first), evaluate_law));
     }
@@ -753,30 +793,27 @@ void Engine::bond_forces() {
   }
 }
 
-// The gather of particles [begin, end): pair and bond forces and torques
-// summed per particle in incidence order (fixed, so the sums do not depend on
-// the thread count).
+// The gather of particles [begin, end): to the sums of the pairs each
+// particle owns (pair_loop), the other ends of its pairs in pair order, then
+// its bonds in incidence order (fixed, so the sums do not depend on the
+// thread count).
 void Engine::gather_block(size_t begin, size_t end) {
   ParticleArrays& p = state_.particles;
   const PairArrays& pairs = state_.pairs;
   const BondArrays& bonds = state_.bonds;
-  const uint32_t* __restrict start = neighbors_.incidence_start().data();
-  const uint32_t* __restrict entries = neighbors_.incidence().data();
+  const uint32_t* __restrict start = neighbors_.partner_start().data();
+  const uint32_t* __restrict entries = neighbors_.partners().data();
   const Vec3* __restrict pair_force = pairs.force_on_i.data();
-  const Vec3* __restrict pair_torque_i = pairs.torque_on_i.data();
   const Vec3* __restrict pair_torque_j = pairs.torque_on_j.data();
   Vec3* __restrict force = p.force.data();
   Vec3* __restrict torque = p.torque.data();
   const bool with_bonds = bonds.size() > 0;
   for (size_t k = begin; k < end; ++k) {
-    Vec3 f, t;
-    // Branch-free: the side of an entry is a coin toss for the branch
-    // predictor. f - F is f + (-1) F exactly, so the sums are unchanged.
+    Vec3 f = force[k], t = torque[k];
     for (uint32_t e = start[k]; e < start[k + 1]; ++e) {
-      const uint32_t pair = entries[e] >> 1, side = entries[e] & 1u;
-      const Vec3* torques = side ? pair_torque_j : pair_torque_i;
-      f += (side ? -1.0 : 1.0) * pair_force[pair];
-      t += torques[pair];
+      const uint32_t pair = entries[e];
+      f -= pair_force[pair];
+      t += pair_torque_j[pair];
     }
     if (with_bonds)
       for (uint32_t e = bond_start_[k]; e < bond_start_[k + 1]; ++e) {
@@ -1007,14 +1044,15 @@ void Engine::heat_conduction() {
     }
     wall.heat_flow = -block_sum(n, block_scratch_, [&](size_t k) { return wall.heat_on_particle[k]; });
   }
-  const std::vector<uint32_t>& start = neighbors_.incidence_start();
-  const std::vector<uint32_t>& entries = neighbors_.incidence();
+  const std::vector<uint32_t>& owned = neighbors_.owned_start();
+  const std::vector<uint32_t>& start = neighbors_.partner_start();
+  const std::vector<uint32_t>& entries = neighbors_.partners();
 #pragma omp parallel for schedule(static) if(n >= kParallelMinimum)
   for (size_t k = 0; k < n; ++k) {
     if (p.temperature_held[k]) continue;
     double q = 0.0;
-    for (uint32_t e = start[k]; e < start[k + 1]; ++e)
-      q += (entries[e] & 1u) ? -pairs.heat_flow[entries[e] >> 1] : pairs.heat_flow[entries[e] >> 1];
+    for (uint32_t e = owned[k]; e < owned[k + 1]; ++e) q += pairs.heat_flow[e];
+    for (uint32_t e = start[k]; e < start[k + 1]; ++e) q -= pairs.heat_flow[entries[e]];
     if (nb)
       for (uint32_t e = bond_start_[k]; e < bond_start_[k + 1]; ++e)
         q += (bond_incidence_[e] & 1u) ? -bonds.heat_flow[bond_incidence_[e] >> 1]

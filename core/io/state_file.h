@@ -29,8 +29,12 @@
 //   (f64 array), cell starts (u32 array), cells 3 x i32, grid 5 x f64
 //   (hx, hy, hz, z0, largest radius), rebuilds i64, wall ranges (array of
 //   2 x u64), wall range flags (u8 array), rebuild due u8.
+//   version 3 writes the pairs in owner order (neighbor_list.h) and leaves
+//   their torque_on_i array empty (the engine sums it into the particles'
+//   torque as it evaluates the pair).
 // Version 1 files (no continuation) are still read, for analysis and
-// pictures; resuming needs version 2.
+// pictures; resuming needs version 2 or 3 (a version 2 pair list is put in
+// owner order on resuming).
 // A reader checks the magic, the version and every element size, so a file of
 // another layout is refused with a message instead of misread.
 #pragma once
@@ -43,7 +47,7 @@
 
 namespace caldem {
 
-inline constexpr uint32_t kStateFileVersion = 2;
+inline constexpr uint32_t kStateFileVersion = 3;
 
 struct SavedState {
   State state;

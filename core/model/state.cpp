@@ -74,7 +74,6 @@ void PairArrays::resize(size_t n) {
   shift.resize(n);
   history.resize(n);
   force_on_i.resize(n);
-  torque_on_i.resize(n);
   torque_on_j.resize(n);
   overlap.resize(n);
   normal_force.resize(n);
@@ -98,7 +97,6 @@ void WallState::release(size_t k) {
 void PairArrays::clear_slots(size_t k) {
   history[k] = ContactHistory{};
   force_on_i[k] = Vec3{};
-  torque_on_i[k] = Vec3{};
   torque_on_j[k] = Vec3{};
   overlap[k] = 0.0;
   normal_force[k] = 0.0;
@@ -114,8 +112,18 @@ void PairArrays::derive_touching() {
   touching.resize(size());
   for (size_t k = 0; k < size(); ++k) {
     touching[k] = overlap[k] > 0.0 || holds_history(history[k]) || norm2(force_on_i[k]) > 0.0 ||
-                  norm2(torque_on_i[k]) > 0.0 || normal_force[k] != 0.0;
+                  norm2(torque_on_j[k]) > 0.0 || normal_force[k] != 0.0;
   }
+}
+
+void PairArrays::permute(const std::vector<uint32_t>& order) {
+  auto reorder = [&order](auto& v) {
+    if (v.empty()) return;
+    auto old = v;
+    for (size_t k = 0; k < order.size(); ++k) v[k] = old[order[k]];
+  };
+  reorder(i), reorder(j), reorder(shift), reorder(history), reorder(force_on_i), reorder(torque_on_j);
+  reorder(overlap), reorder(normal_force), reorder(heat_flow), reorder(touching);
 }
 
 }  // namespace caldem

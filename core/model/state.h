@@ -53,8 +53,10 @@ struct PairArrays {
   std::vector<uint32_t> i, j;            // particle indices, id[i] < id[j]
   std::vector<std::array<int8_t, 2>> shift;  // image of j relative to i, in box lengths
   std::vector<ContactHistory> history;
-  // Results of the last force evaluation, gathered per particle afterwards.
-  std::vector<Vec3> force_on_i, torque_on_i, torque_on_j;
+  // Results of the last force evaluation: j's force on i, and the torque on j
+  // (gathered per particle afterwards; i's torque is summed as the pair is
+  // evaluated, the pairs being in owner order, neighbor_list.h).
+  std::vector<Vec3> force_on_i, torque_on_j;
   std::vector<double> overlap, normal_force;
   std::vector<double> heat_flow;  // W into i (out of j); sized only with_heat
   // 1 when pair k's slots may hold a contact (it touched at its last
@@ -69,6 +71,8 @@ struct PairArrays {
   void clear_slots(size_t k);
   // Sets `touching` from the slots (a state read from a file).
   void derive_touching();
+  // Reorders every array: new[k] = old[order[k]] (allocates; not in the step loop).
+  void permute(const std::vector<uint32_t>& order);
 };
 
 // Solid bonds (bond/parallel_bond.h). Ends are stored by id; the indices and

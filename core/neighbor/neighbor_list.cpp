@@ -73,8 +73,8 @@ void NeighborList::wrap_and_sort(State& state, double box_x, double box_y) {
   }
   for (size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   order_.resize(n);
-  incidence_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);  // reused as a cursor
-  for (size_t k = 0; k < n; ++k) order_[incidence_fill_[cell_of_[k]]++] = static_cast<uint32_t>(k);
+  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (size_t k = 0; k < n; ++k) order_[fill_[cell_of_[k]]++] = static_cast<uint32_t>(k);
   state.permute_particles(order_);
 }
 
@@ -150,17 +150,21 @@ void NeighborList::find_pairs(State& state, double box_x, double box_y) {
     }
   }
 
-  size_t total = 0;
-  for (const auto& buffer : thread_pairs_) total += buffer.size();
+  // Into owner order: a counting sort by i of the buffers in thread order,
+  // which keeps the order in which each particle's pairs were found.
+  owned_start_.assign(n + 1, 0);
+  for (const auto& buffer : thread_pairs_)
+    for (const Candidate& c : buffer) ++owned_start_[c.i + 1];
+  for (size_t k = 0; k < n; ++k) owned_start_[k + 1] += owned_start_[k];
   PairArrays& pairs = state.pairs;
-  pairs.resize(total);
-  size_t k = 0;
+  pairs.resize(owned_start_[n]);
+  fill_.assign(owned_start_.begin(), owned_start_.end() - 1);
   for (const auto& buffer : thread_pairs_)
     for (const Candidate& c : buffer) {
+      const uint32_t k = fill_[c.i]++;
       pairs.i[k] = c.i;
       pairs.j[k] = c.j;
       pairs.shift[k] = {c.sx, c.sy};
-      ++k;
     }
 }
 
@@ -186,22 +190,22 @@ void NeighborList::restore_contacts(State& state) {
   }
 }
 
-void NeighborList::build_incidence(const State& state) {
+void NeighborList::build_partners(const State& state) {
   const PairArrays& pairs = state.pairs;
-  const size_t n = state.particles.size();
-  incidence_start_.assign(n + 1, 0);
-  for (size_t k = 0; k < pairs.size(); ++k) {
-    ++incidence_start_[pairs.i[k] + 1];
-    ++incidence_start_[pairs.j[k] + 1];
+  const size_t n = state.particles.size(), m = pairs.size();
+  owned_start_.assign(n + 1, 0);
+  partner_start_.assign(n + 1, 0);
+  for (size_t k = 0; k < m; ++k) {
+    ++owned_start_[pairs.i[k] + 1];
+    ++partner_start_[pairs.j[k] + 1];
   }
-  for (size_t k = 0; k < n; ++k) incidence_start_[k + 1] += incidence_start_[k];
-  incidence_.resize(incidence_start_[n]);
-  incidence_fill_.assign(incidence_start_.begin(), incidence_start_.end() - 1);
-  for (size_t k = 0; k < pairs.size(); ++k) {
-    const uint32_t entry = static_cast<uint32_t>(k) << 1;
-    incidence_[incidence_fill_[pairs.i[k]]++] = entry;
-    incidence_[incidence_fill_[pairs.j[k]]++] = entry | 1u;
+  for (size_t k = 0; k < n; ++k) {
+    owned_start_[k + 1] += owned_start_[k];
+    partner_start_[k + 1] += partner_start_[k];
   }
+  partners_.resize(m);
+  fill_.assign(partner_start_.begin(), partner_start_.end() - 1);
+  for (size_t k = 0; k < m; ++k) partners_[fill_[pairs.j[k]]++] = static_cast<uint32_t>(k);
 }
 
 void NeighborList::save(EngineContinuation& out) const {
@@ -213,14 +217,21 @@ void NeighborList::save(EngineContinuation& out) const {
   out.rebuilds = rebuilds_;
 }
 
-void NeighborList::restore(const EngineContinuation& from, const State& state) {
+void NeighborList::restore(const EngineContinuation& from, State& state) {
+  PairArrays& pairs = state.pairs;
+  if (!std::is_sorted(pairs.i.begin(), pairs.i.end())) {
+    std::vector<uint32_t> order(pairs.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return pairs.i[a] < pairs.i[b]; });
+    pairs.permute(order);
+  }
   reference_position_ = from.reference_position;
   reference_radius_ = from.reference_radius;
   cell_start_ = from.cell_start;
   nx_ = from.cells[0], ny_ = from.cells[1], nz_ = from.cells[2];
   hx_ = from.grid[0], hy_ = from.grid[1], hz_ = from.grid[2], z0_ = from.grid[3], r_max_ = from.grid[4];
   rebuilds_ = from.rebuilds;
-  build_incidence(state);
+  build_partners(state);
 }
 
 void NeighborList::rebuild(State& state, double box_x, double box_y) {
@@ -228,7 +239,7 @@ void NeighborList::rebuild(State& state, double box_x, double box_y) {
   wrap_and_sort(state, box_x, box_y);
   find_pairs(state, box_x, box_y);
   restore_contacts(state);
-  build_incidence(state);
+  build_partners(state);
   reference_position_ = state.particles.position;
   reference_radius_ = state.particles.radius;
   ++rebuilds_;

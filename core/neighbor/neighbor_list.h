@@ -19,6 +19,12 @@
 // Determinism: particles are processed in cell order in contiguous chunks per
 // thread and the chunks are concatenated in order, so the pair list is the
 // same for any thread count.
+//
+// Owner order: the pairs are grouped by their particle i (the lower id, the
+// one that gets force_on_i), in the order they were found, so the pairs of
+// particle k are [owned_start()[k], owned_start()[k + 1]). The force pass sums
+// a particle's owned pairs as it evaluates them, in list order, and gathers
+// only the other end of each pair afterwards (partner_start(), partners()).
 #pragma once
 
 #include <array>
@@ -44,16 +50,17 @@ class NeighborList {
   const std::vector<double>& reference_radii() const { return reference_radius_; }
 
   // Wraps positions, sorts particles by cell, rebuilds the pair list and carries
-  // the history of pairs in contact. Builds the per-particle incidence lists.
+  // the history of pairs in contact. Builds the per-particle pair lists.
   void rebuild(State& state, double box_x, double box_y);
 
   int64_t rebuild_count() const { return rebuilds_; }
 
   // The reference state of the last rebuild, and its restoration on the same
   // particle order and pair list (a resumed run, model/continuation.h); the
-  // per-particle incidence lists are rebuilt from the pairs.
+  // per-particle pair lists are rebuilt from the pairs. A pair list that is
+  // not in owner order (a state file of an older caldem) is put in it, stably.
   void save(EngineContinuation& out) const;
-  void restore(const EngineContinuation& from, const State& state);
+  void restore(const EngineContinuation& from, State& state);
 
   // Index range [first, last) of the particles that can be within `reach`
   // above z_lo and below z_hi (particles are sorted by cell layer in z, and
@@ -62,9 +69,11 @@ class NeighborList {
   std::array<size_t, 2> z_range(double z_lo, double z_hi, double reach) const;
   double largest_radius() const { return r_max_; }
 
-  // Pairs of particle k, as (pair index << 1) | side, side 0 when k is pair.i.
-  const std::vector<uint32_t>& incidence_start() const { return incidence_start_; }
-  const std::vector<uint32_t>& incidence() const { return incidence_; }
+  // Pairs whose i is particle k: [owned_start()[k], owned_start()[k + 1]).
+  const std::vector<uint32_t>& owned_start() const { return owned_start_; }
+  // Pairs whose j is particle k, in pair order: partners()[partner_start()[k] ...].
+  const std::vector<uint32_t>& partner_start() const { return partner_start_; }
+  const std::vector<uint32_t>& partners() const { return partners_; }
 
  private:
   struct ContactKey {
@@ -97,13 +106,13 @@ class NeighborList {
   std::vector<ContactHistory> old_history_;
   std::vector<uint32_t> new_index_of_id_;
 
-  std::vector<uint32_t> incidence_start_, incidence_, incidence_fill_;
+  std::vector<uint32_t> owned_start_, partner_start_, partners_, fill_;
 
   void save_contacts(const State& state);
   void wrap_and_sort(State& state, double box_x, double box_y);
   void find_pairs(State& state, double box_x, double box_y);
   void restore_contacts(State& state);
-  void build_incidence(const State& state);
+  void build_partners(const State& state);
 };
 
 }  // namespace caldem
