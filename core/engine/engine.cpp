@@ -690,7 +690,8 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
     uint8_t* __restrict now = touch_flags_.data();
     // Fixed chunks, each thread its own range first (parallel.h): one that the
     // system holds back leaves the rest of its range to the others. Each chunk
-    // writes only its own pairs, so the result does not depend on who ran it.
+    // writes only its own pairs and particles, so the result does not depend
+    // on who ran it.
     ChunkQueue::Cursor cursor(omp_get_thread_num());
     for (size_t c; chunk_queue_.take(cursor, c);) {
       const size_t first = c * kOwnerChunk, last = std::min(n, first + kOwnerChunk);

@@ -1,6 +1,9 @@
 #include "core/engine/parallel.h"
 #include "core/model/state.h"
 
+#include <type_traits>
+
+
 namespace caldem {
 
 void ParticleArrays::resize(size_t n) {
@@ -118,9 +121,8 @@ void PairArrays::derive_touching() {
 
 void PairArrays::permute(const std::vector<uint32_t>& order) {
   auto reorder = [&order](auto& v) {
-    if (v.empty()) return;
-    auto old = v;
-    for (size_t k = 0; k < order.size(); ++k) v[k] = old[order[k]];
+    std::remove_reference_t<decltype(v)> scratch;
+    apply_order(v, order, scratch);
   };
   reorder(i), reorder(j), reorder(shift), reorder(history), reorder(force_on_i), reorder(torque_on_j);
   reorder(overlap), reorder(normal_force), reorder(heat_flow), reorder(touching);

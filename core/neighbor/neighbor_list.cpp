@@ -190,19 +190,18 @@ void NeighborList::restore_contacts(State& state) {
   }
 }
 
+// start[k] = the number of entries of `key` below k, for k <= n.
+static void count_starts(const std::vector<uint32_t>& key, size_t n, std::vector<uint32_t>& start) {
+  start.assign(n + 1, 0);
+  for (const uint32_t k : key) ++start[k + 1];
+  for (size_t k = 0; k < n; ++k) start[k + 1] += start[k];
+}
+
+// The partner lists (owned_start_ is the counting sort's of find_pairs, or restore's).
 void NeighborList::build_partners(const State& state) {
   const PairArrays& pairs = state.pairs;
   const size_t n = state.particles.size(), m = pairs.size();
-  owned_start_.assign(n + 1, 0);
-  partner_start_.assign(n + 1, 0);
-  for (size_t k = 0; k < m; ++k) {
-    ++owned_start_[pairs.i[k] + 1];
-    ++partner_start_[pairs.j[k] + 1];
-  }
-  for (size_t k = 0; k < n; ++k) {
-    owned_start_[k + 1] += owned_start_[k];
-    partner_start_[k + 1] += partner_start_[k];
-  }
+  count_starts(pairs.j, n, partner_start_);
   partners_.resize(m);
   fill_.assign(partner_start_.begin(), partner_start_.end() - 1);
   for (size_t k = 0; k < m; ++k) partners_[fill_[pairs.j[k]]++] = static_cast<uint32_t>(k);
@@ -225,6 +224,7 @@ void NeighborList::restore(const EngineContinuation& from, State& state) {
     std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return pairs.i[a] < pairs.i[b]; });
     pairs.permute(order);
   }
+  count_starts(pairs.i, state.particles.size(), owned_start_);
   reference_position_ = from.reference_position;
   reference_radius_ = from.reference_radius;
   cell_start_ = from.cell_start;
