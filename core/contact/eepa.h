@@ -94,6 +94,8 @@ inline double eepa_hysteretic_force(const EepaParams& p, double R_star, double o
   return p.f0 + std::max(adhesive, std::min(load, unload));
 }
 
+// kRolling = false when rolling_friction is 0 (tangential.h).
+template <bool kRolling = true>
 inline ContactForce evaluate(const ContactKinematics& c, const EepaParams& p, ContactHistory& h) {
   ContactForce out{};
   double k_adh = 0.0;
@@ -108,7 +110,7 @@ inline ContactForce evaluate(const ContactKinematics& c, const EepaParams& p, Co
   const double k_t = p.zeta_tm * (p.n == 1.0 ? k1 : 8.0 * p.G_star * std::sqrt(c.R_star * c.overlap));
   const double adhesive = k_adh * eepa_power(c.overlap, p.X);
   const double f_limit = p.friction * std::abs(f_hys + adhesive - p.f0);
-  add_tangential_and_rolling(c, v_n, k_t, 2.0 * p.zeta * std::sqrt(c.m_star * k_t), f_limit,
+  add_tangential_and_rolling<kRolling>(c, v_n, k_t, 2.0 * p.zeta * std::sqrt(c.m_star * k_t), f_limit,
                              p.rolling_friction * std::abs(f_hys), h, out);
   return out;
 }

@@ -42,6 +42,8 @@ HertzMindlinParams derive_hertz_mindlin(const Material& a, const Material& b,
 // Mindlin tangential spring by increments (ge2022 eqs. 9-14) with the Coulomb
 // limit (ge2022 eq. 15), and constant-torque rolling friction (ge2022 eq. 16,
 // taken on the relative rotation of the pair so that it is frame invariant).
+// kRolling = false when rolling_friction is 0 (tangential.h).
+template <bool kRolling = true>
 inline ContactForce evaluate(const ContactKinematics& c, const HertzMindlinParams& p,
                              ContactHistory& h) {
   ContactForce out{};
@@ -57,7 +59,7 @@ inline ContactForce evaluate(const ContactKinematics& c, const HertzMindlinParam
   const double k_t = 8.0 * p.G_star * sqrt_Rd;
   out.normal_force = f_n;
   out.force_on_i = -f_n * c.normal;
-  add_tangential_and_rolling(c, v_n, k_t, p.damp_t * damp, p.friction * f_n, p.rolling_friction * f_elastic, h, out);
+  add_tangential_and_rolling<kRolling>(c, v_n, k_t, p.damp_t * damp, p.friction * f_n, p.rolling_friction * f_elastic, h, out);
   return out;
 }
 

@@ -15,7 +15,10 @@ namespace caldem {
 //   bound mu |F_n|, N; m_roll: rolling moment magnitude per unit arm, N.
 //
 // Written without data-dependent branches (selects instead), so that the
-// engine's batched force loop vectorises across contacts.
+// engine's batched force loop vectorises across contacts. kRolling = false
+// leaves out the rolling moment, for laws whose rolling friction is zero (the
+// moment is then zero and adding it changes no bit but the sign of a zero).
+template <bool kRolling = true>
 inline void add_tangential_and_rolling(const ContactKinematics& c, double v_n, double k_t, double c_t, double f_limit,
                                        double m_roll, ContactHistory& h, ContactForce& out) {
   const Vec3 v_t = c.velocity - v_n * c.normal;
@@ -46,6 +49,7 @@ inline void add_tangential_and_rolling(const ContactKinematics& c, double v_n, d
 
   // Rolling: a moment m_roll arm against the relative rotation (zero when
   // there is none, or m_roll = 0).
+  if constexpr (!kRolling) return;
   const double w = norm(c.spin);
   const Vec3 w_hat = c.spin * (w > 0.0 ? 1.0 / w : 0.0);
   out.torque_on_i -= (m_roll * c.arm_i) * w_hat;

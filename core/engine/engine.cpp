@@ -572,7 +572,7 @@ void Engine::refresh_bonds() {
 // that the compiler vectorises (the laws are written without data-dependent
 // branches), and the results are scattered back. Returns the largest overlap
 // over the smaller radius.
-template <class Evaluate>
+template <bool kOneLaw, class Evaluate>
 double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate_law) {
   ParticleArrays& p = state_.particles;
   PairArrays& pairs = state_.pairs;
@@ -604,7 +604,7 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
     L.sx[b] = h.tangential_spring.x, L.sy[b] = h.tangential_spring.y, L.sz[b] = h.tangential_spring.z;
     L.pn[b] = h.plastic_overlap_n;
     L.ka[b] = h.adhesive_stiffness;
-    L.law[b] = static_cast<uint32_t>(law_index(p.material[i], p.material[j]));
+    if constexpr (!kOneLaw) L.law[b] = static_cast<uint32_t>(law_index(p.material[i], p.material[j]));
   }
   const double dt = dt_;
   for (size_t b = 0; b < count; ++b) {
@@ -625,7 +625,7 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
     c.m_star = 1.0 / L.inv_m[b];
     c.dt = dt;
     ContactHistory h{{L.sx[b], L.sy[b], L.sz[b]}, L.pn[b], L.ka[b]};
-    const ContactForce f = evaluate_law(c, L.law[b], h);
+    const ContactForce f = evaluate_law(c, kOneLaw ? 0u : L.law[b], h);
     L.sx[b] = h.tangential_spring.x, L.sy[b] = h.tangential_spring.y, L.sz[b] = h.tangential_spring.z;
     L.pn[b] = h.plastic_overlap_n;
     L.ka[b] = h.adhesive_stiffness;
@@ -666,7 +666,7 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
 // test and writes nothing (PairArrays::touching). A chunk writes only its own
 // pairs and particles, in list order, so the results do not depend on how the
 // chunks are split among threads.
-template <class Evaluate>
+template <bool kOneLaw, class Evaluate>
 void Engine::pair_loop(Evaluate&& evaluate_law) {
   ParticleArrays& p = state_.particles;
   PairArrays& pairs = state_.pairs;
@@ -706,24 +706,49 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
       std::memcpy(touching + begin, now + begin, end - begin);
       const size_t count = compact_flags(now, begin, end, list);
       for (size_t first = 0; first < count; first += kBatch)
-        max_ratio = std::max(max_ratio, pair_batch(list + first, std::min(kBatch, count - first), evaluate_law));
+        max_ratio = std::max(max_ratio, pair_batch<kOneLaw>(list + first, std::min(kBatch, count - first), evaluate_law));
     }
   }
   max_overlap_ratio_ = max_ratio;
 }
 
+// The pair loop instantiated for the laws in use: with one material its law's
+// constants are held in the loop (not looked up per pair), and laws without
+// rolling friction leave the rolling moment out (tangential.h). The results
+// are the same bits either way.
 void Engine::pair_forces() {
-  if (single_law_ && law_kind_[0] == LawKind::eepa) {
-    pair_loop([this](const ContactKinematics& c, size_t law, ContactHistory& h) { return evaluate(c, eepa_[law], h); });
-  } else if (single_law_) {
-    pair_loop([this](const ContactKinematics& c, size_t law, ContactHistory& h) {
-      return evaluate(c, hertz_mindlin_[law], h);
-    });
-  } else {
-    pair_loop([this](const ContactKinematics& c, size_t law, ContactHistory& h) {
-      return law_kind_[law] == LawKind::eepa ? evaluate(c, eepa_[law], h) : evaluate(c, hertz_mindlin_[law], h);
-    });
+  bool rolling = false, eepa = false;
+  for (size_t k = 0; k < law_kind_.size(); ++k) {
+    eepa = eepa || law_kind_[k] == LawKind::eepa;
+    rolling = rolling || (law_kind_[k] == LawKind::eepa ? eepa_[k].rolling_friction : hertz_mindlin_[k].rolling_friction) != 0.0;
   }
+  const bool one_law = n_materials_ == 1;
+  auto run = [&]<bool kRolling>() {
+    if (one_law && eepa) {
+      const EepaParams law = eepa_[0];
+      pair_loop<true>([law](const ContactKinematics& c, size_t, ContactHistory& h) { return evaluate<kRolling>(c, law, h); });
+    } else if (one_law) {
+      const HertzMindlinParams law = hertz_mindlin_[0];
+      pair_loop<true>([law](const ContactKinematics& c, size_t, ContactHistory& h) { return evaluate<kRolling>(c, law, h); });
+    } else if (single_law_ && eepa) {
+      pair_loop<false>([this](const ContactKinematics& c, size_t law, ContactHistory& h) {
+        return evaluate<kRolling>(c, eepa_[law], h);
+      });
+    } else if (single_law_) {
+      pair_loop<false>([this](const ContactKinematics& c, size_t law, ContactHistory& h) {
+        return evaluate<kRolling>(c, hertz_mindlin_[law], h);
+      });
+    } else {
+      pair_loop<false>([this](const ContactKinematics& c, size_t law, ContactHistory& h) {
+        return law_kind_[law] == LawKind::eepa ? evaluate<kRolling>(c, eepa_[law], h)
+                                               : evaluate<kRolling>(c, hertz_mindlin_[law], h);
+      });
+    }
+  };
+  if (rolling)
+    run.template operator()<true>();
+  else
+    run.template operator()<false>();
 }
 
 // Bonds (bond/parallel_bond.h): forces per bond in parallel; breakage is

@@ -122,9 +122,11 @@ class Engine {
   void initialise_heat();
   void check_stiff_time_step() const;
 
-  template <class Evaluate>
+  // kOneLaw: one law serves every pair (one material), so the batch neither
+  // looks up the materials nor passes a law index.
+  template <bool kOneLaw, class Evaluate>
   void pair_loop(Evaluate&& evaluate_law);
-  template <class Evaluate>
+  template <bool kOneLaw, class Evaluate>
   double pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate_law);
   template <class Evaluate>
   Vec3 wall_block(size_t w, size_t begin, size_t end, Evaluate& evaluate_law, double& max_ratio);
