@@ -8,26 +8,32 @@
 
 namespace caldem {
 
+// The contacts to carry over, bucketed by the id of their i (a counting sort:
+// two passes, no comparisons), so that restore_contacts finds a pair's old
+// contact among the few of its i instead of by a search over all of them.
 void NeighborList::save_contacts(const State& state) {
   const PairArrays& pairs = state.pairs;
   const ParticleArrays& p = state.particles;
-  old_keys_.clear();
-  old_index_.clear();
-  old_history_.clear();
-  for (size_t k = 0; k < pairs.size(); ++k) {
-    const ContactHistory& h = pairs.history[k];
-    if (h.tangential_spring.x == 0.0 && h.tangential_spring.y == 0.0 && h.tangential_spring.z == 0.0 &&
-        pairs.overlap[k] <= 0.0)
-      continue;
+  const size_t m = pairs.size(), n = p.size();
+  auto holds = [&pairs](size_t k) {
+    const Vec3& s = pairs.history[k].tangential_spring;
+    return s.x != 0.0 || s.y != 0.0 || s.z != 0.0 || pairs.overlap[k] > 0.0;
+  };
+  old_start_.assign(n + 1, 0);
+  for (size_t k = 0; k < m; ++k)
+    if (holds(k)) ++old_start_[p.id[pairs.i[k]] + 1];
+  for (size_t id = 0; id < n; ++id) old_start_[id + 1] += old_start_[id];
+  old_keys_.resize(old_start_[n]);
+  old_history_.resize(old_start_[n]);
+  fill_.assign(old_start_.begin(), old_start_.end() - 1);
+  for (size_t k = 0; k < m; ++k) {
+    if (!holds(k)) continue;
     const uint32_t i = pairs.i[k], j = pairs.j[k];
-    old_keys_.push_back({p.id[i], p.id[j], pairs.shift[k][0] + p.image[i][0] - p.image[j][0],
-                         pairs.shift[k][1] + p.image[i][1] - p.image[j][1]});
-    old_history_.push_back(h);
+    const uint32_t slot = fill_[p.id[i]]++;
+    old_keys_[slot] = {p.id[i], p.id[j], pairs.shift[k][0] + p.image[i][0] - p.image[j][0],
+                       pairs.shift[k][1] + p.image[i][1] - p.image[j][1]};
+    old_history_[slot] = pairs.history[k];
   }
-  old_index_.resize(old_keys_.size());
-  std::iota(old_index_.begin(), old_index_.end(), 0u);
-  std::sort(old_index_.begin(), old_index_.end(),
-            [this](uint32_t a, uint32_t b) { return old_keys_[a] < old_keys_[b]; });
 }
 
 void NeighborList::wrap_and_sort(State& state, double box_x, double box_y) {
@@ -177,16 +183,16 @@ void NeighborList::restore_contacts(State& state) {
     // Every slot zero (PairArrays::touching) until the force pass fills it.
     pairs.clear_slots(k);
     pairs.touching[k] = 0;
-    if (old_index_.empty()) continue;
+    if (old_start_.empty()) continue;
     const uint32_t i = pairs.i[k], j = pairs.j[k];
     const ContactKey key{p.id[i], p.id[j], pairs.shift[k][0] + p.image[i][0] - p.image[j][0],
                          pairs.shift[k][1] + p.image[i][1] - p.image[j][1]};
-    auto it = std::lower_bound(old_index_.begin(), old_index_.end(), key,
-                               [this](uint32_t a, const ContactKey& b) { return old_keys_[a] < b; });
-    if (it != old_index_.end() && old_keys_[*it] == key) {
-      pairs.history[k] = old_history_[*it];
-      pairs.touching[k] = 1;
-    }
+    for (uint32_t s = old_start_[key.a]; s < old_start_[key.a + 1]; ++s)
+      if (old_keys_[s] == key) {
+        pairs.history[k] = old_history_[s];
+        pairs.touching[k] = 1;
+        break;
+      }
   }
 }
 

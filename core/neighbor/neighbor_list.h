@@ -100,11 +100,11 @@ class NeighborList {
   };
   std::vector<std::vector<Candidate>> thread_pairs_;
 
-  // History carried over.
+  // History carried over: the contacts whose i has id a are
+  // [old_start_[a], old_start_[a + 1]) (save_contacts).
   std::vector<ContactKey> old_keys_;
-  std::vector<uint32_t> old_index_;
+  std::vector<uint32_t> old_start_;
   std::vector<ContactHistory> old_history_;
-  std::vector<uint32_t> new_index_of_id_;
 
   std::vector<uint32_t> owned_start_, partner_start_, partners_, fill_;
 
