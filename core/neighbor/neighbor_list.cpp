@@ -118,38 +118,51 @@ void NeighborList::find_pairs(State& state, double box_x, double box_y) {
       const int cx = std::min(nx_ - 1, static_cast<int>(xi.x / hx_));
       const int cy = std::min(ny_ - 1, static_cast<int>(xi.y / hy_));
       const int cz = std::min(nz_ - 1, static_cast<int>((xi.z - z0_) / hz_));
+      // The candidates j in [first, last), all of one image (wx, wy) of i's cell row.
+      auto scan = [&](uint32_t first, uint32_t last, int wx, int wy) {
+        const Vec3 offset{wx * box_x, wy * box_y, 0.0};
+        const bool image_ahead = wx > 0 || (wx == 0 && wy > 0);
+        for (uint32_t j = first; j < last; ++j) {
+          const double rj = p.radius[j];
+          // Each pair once: found from the larger particle, ties by index
+          // and image. Tested together with the distance, without a branch
+          // of its own: about half the candidates are the larger, in no
+          // order a branch predictor could learn.
+          const bool from_here = (rj < ri) | ((rj == ri) & ((j > i) | ((j == i) & image_ahead)));
+          const Vec3 d = p.position[j] + offset - xi;
+          const double range = ri + rj + skin_;
+          if (!(from_here & (norm2(d) < range * range))) continue;
+          Candidate c{static_cast<uint32_t>(i), j, static_cast<int8_t>(wx), static_cast<int8_t>(wy)};
+          if (p.id[j] < p.id[i]) {
+            std::swap(c.i, c.j);
+            c.sx = static_cast<int8_t>(-wx);
+            c.sy = static_cast<int8_t>(-wy);
+          }
+          out.push_back(c);
+        }
+      };
+      // A cell index wrapped into [0, n), and the image it lies in.
+      auto wrap = [](int c, int n, int& w) {
+        w = c >= 0 && c < n ? 0 : static_cast<int>(std::floor(static_cast<double>(c) / n));
+        return c - w * n;
+      };
       for (int dz = -rz; dz <= rz; ++dz) {
         const int z = cz + dz;
         if (z < 0 || z >= nz_) continue;
         for (int dy = -ry; dy <= ry; ++dy) {
-          int y = cy + dy;
-          const int wy = static_cast<int>(std::floor(static_cast<double>(y) / ny_));
-          y -= wy * ny_;
+          int wy;
+          const int y = wrap(cy + dy, ny_, wy);
+          const size_t row = (static_cast<size_t>(z) * ny_ + y) * nx_;
+          // The cells of a row are contiguous: away from the x boundary the
+          // whole stencil row is one range (the same candidates in the same order).
+          if (cx - rx >= 0 && cx + rx < nx_) {
+            scan(cell_start_[row + cx - rx], cell_start_[row + cx + rx + 1], 0, wy);
+            continue;
+          }
           for (int dx = -rx; dx <= rx; ++dx) {
-            int x = cx + dx;
-            const int wx = static_cast<int>(std::floor(static_cast<double>(x) / nx_));
-            x -= wx * nx_;
-            const size_t cell = (static_cast<size_t>(z) * ny_ + y) * nx_ + x;
-            const Vec3 offset{wx * box_x, wy * box_y, 0.0};
-            for (uint32_t j = cell_start_[cell]; j < cell_start_[cell + 1]; ++j) {
-              const double rj = p.radius[j];
-              // Each pair once: found from the larger particle, ties by index and image.
-              if (rj > ri) continue;
-              if (rj == ri) {
-                if (j < i) continue;
-                if (j == i && (wx < 0 || (wx == 0 && wy <= 0))) continue;
-              }
-              const Vec3 d = p.position[j] + offset - xi;
-              const double range = ri + rj + skin_;
-              if (norm2(d) >= range * range) continue;
-              Candidate c{static_cast<uint32_t>(i), j, static_cast<int8_t>(wx), static_cast<int8_t>(wy)};
-              if (p.id[j] < p.id[i]) {
-                std::swap(c.i, c.j);
-                c.sx = static_cast<int8_t>(-wx);
-                c.sy = static_cast<int8_t>(-wy);
-              }
-              out.push_back(c);
-            }
+            int wx;
+            const int x = wrap(cx + dx, nx_, wx);
+            scan(cell_start_[row + x], cell_start_[row + x + 1], wx, wy);
           }
         }
       }
