@@ -642,10 +642,9 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
   for (size_t b = 0; b < count; ++b) {
     const uint32_t k = list[b], i = pairs.i[k];
     pairs.history[k] = ContactHistory{{L.sx[b], L.sy[b], L.sz[b]}, L.pn[b], L.ka[b]};
-    pairs.force_on_i[k] = {L.fx[b], L.fy[b], L.fz[b]};
+    pairs.force[k] = {{L.fx[b], L.fy[b], L.fz[b]}, {L.tjx[b], L.tjy[b], L.tjz[b]}};
     p.force[i] += Vec3{L.fx[b], L.fy[b], L.fz[b]};
     p.torque[i] += Vec3{L.tix[b], L.tiy[b], L.tiz[b]};
-    pairs.torque_on_j[k] = {L.tjx[b], L.tjy[b], L.tjz[b]};
     pairs.overlap[k] = L.overlap[b];
     pairs.normal_force[k] = L.fn[b];
     max_ratio = std::max(max_ratio, L.ratio[b]);
@@ -829,8 +828,7 @@ void Engine::gather_block(size_t begin, size_t end) {
   const BondArrays& bonds = state_.bonds;
   const uint32_t* __restrict start = neighbors_.partner_start().data();
   const uint32_t* __restrict entries = neighbors_.partners().data();
-  const Vec3* __restrict pair_force = pairs.force_on_i.data();
-  const Vec3* __restrict pair_torque_j = pairs.torque_on_j.data();
+  const PairArrays::Force* __restrict pair_force = pairs.force.data();
   Vec3* __restrict force = p.force.data();
   Vec3* __restrict torque = p.torque.data();
   const bool with_bonds = bonds.size() > 0;
@@ -838,8 +836,8 @@ void Engine::gather_block(size_t begin, size_t end) {
     Vec3 f = force[k], t = torque[k];
     for (uint32_t e = start[k]; e < start[k + 1]; ++e) {
       const uint32_t pair = entries[e];
-      f -= pair_force[pair];
-      t += pair_torque_j[pair];
+      f -= pair_force[pair].on_i;
+      t += pair_force[pair].torque_on_j;
     }
     if (with_bonds)
       for (uint32_t e = bond_start_[k]; e < bond_start_[k + 1]; ++e) {

@@ -123,8 +123,10 @@ std::string encode_state(const State& s, double box_x, double box_y, const Engin
   w.array(p.force), w.array(p.torque), w.array(p.start_position), w.array(p.temperature), w.array(p.temperature_held);
   const PairArrays& c = s.pairs;
   // Version 3: the slot of the pairs' torque on i is empty (it is summed per particle).
-  w.array(c.i), w.array(c.j), w.array(c.shift), w.array(c.history), w.array(c.force_on_i), w.array(std::vector<Vec3>{});
-  w.array(c.torque_on_j), w.array(c.overlap), w.array(c.normal_force), w.array(c.heat_flow);
+  std::vector<Vec3> force_on_i(c.size()), torque_on_j(c.size());
+  for (size_t k = 0; k < c.size(); ++k) force_on_i[k] = c.force[k].on_i, torque_on_j[k] = c.force[k].torque_on_j;
+  w.array(c.i), w.array(c.j), w.array(c.shift), w.array(c.history), w.array(force_on_i), w.array(std::vector<Vec3>{});
+  w.array(torque_on_j), w.array(c.overlap), w.array(c.normal_force), w.array(c.heat_flow);
   w.array(std::vector<uint8_t>{static_cast<uint8_t>(c.with_heat)});
   const BondArrays& b = s.bonds;
   w.array(b.id_a), w.array(b.id_b), w.array(b.i), w.array(b.j), w.array(b.image_shift), w.array(b.shift);
@@ -164,8 +166,12 @@ SavedState decode_state(const std::string& bytes, const std::string& label) {
   r.array(p.temperature, "temperature"), r.array(p.temperature_held, "temperature_held");
   PairArrays& c = s.pairs;
   r.array(c.i, "pair i"), r.array(c.j, "pair j"), r.array(c.shift, "pair shift"), r.array(c.history, "pair history");
-  std::vector<Vec3> torque_on_i;  // versions 1 and 2; p.torque holds the sums
-  r.array(c.force_on_i, "pair force"), r.array(torque_on_i, "pair torque i"), r.array(c.torque_on_j, "pair torque j");
+  std::vector<Vec3> force_on_i, torque_on_i, torque_on_j;  // torque on i: versions 1 and 2; p.torque holds the sums
+  r.array(force_on_i, "pair force"), r.array(torque_on_i, "pair torque i"), r.array(torque_on_j, "pair torque j");
+  if (force_on_i.size() != c.i.size() || torque_on_j.size() != c.i.size())
+    throw std::runtime_error(label + ": inconsistent array lengths");
+  c.force.resize(c.i.size());
+  for (size_t k = 0; k < c.i.size(); ++k) c.force[k] = {force_on_i[k], torque_on_j[k]};
   r.array(c.overlap, "pair overlap"), r.array(c.normal_force, "pair normal force"), r.array(c.heat_flow, "pair heat");
   std::vector<uint8_t> with_heat;
   r.array(with_heat, "with_heat");

@@ -76,8 +76,7 @@ void PairArrays::resize(size_t n) {
   j.resize(n);
   shift.resize(n);
   history.resize(n);
-  force_on_i.resize(n);
-  torque_on_j.resize(n);
+  force.resize(n);
   overlap.resize(n);
   normal_force.resize(n);
   heat_flow.resize(with_heat ? n : 0);
@@ -99,8 +98,7 @@ void WallState::release(size_t k) {
 
 void PairArrays::clear_slots(size_t k) {
   history[k] = ContactHistory{};
-  force_on_i[k] = Vec3{};
-  torque_on_j[k] = Vec3{};
+  force[k] = Force{};
   overlap[k] = 0.0;
   normal_force[k] = 0.0;
 }
@@ -114,8 +112,8 @@ void WallState::derive_touching() {
 void PairArrays::derive_touching() {
   touching.resize(size());
   for (size_t k = 0; k < size(); ++k) {
-    touching[k] = overlap[k] > 0.0 || holds_history(history[k]) || norm2(force_on_i[k]) > 0.0 ||
-                  norm2(torque_on_j[k]) > 0.0 || normal_force[k] != 0.0;
+    touching[k] = overlap[k] > 0.0 || holds_history(history[k]) || norm2(force[k].on_i) > 0.0 ||
+                  norm2(force[k].torque_on_j) > 0.0 || normal_force[k] != 0.0;
   }
 }
 
@@ -124,7 +122,7 @@ void PairArrays::permute(const std::vector<uint32_t>& order) {
     std::remove_reference_t<decltype(v)> scratch;
     apply_order(v, order, scratch);
   };
-  reorder(i), reorder(j), reorder(shift), reorder(history), reorder(force_on_i), reorder(torque_on_j);
+  reorder(i), reorder(j), reorder(shift), reorder(history), reorder(force);
   reorder(overlap), reorder(normal_force), reorder(heat_flow), reorder(touching);
 }
 

@@ -55,8 +55,12 @@ struct PairArrays {
   std::vector<ContactHistory> history;
   // Results of the last force evaluation: j's force on i, and the torque on j
   // (gathered per particle afterwards; i's torque is summed as the pair is
-  // evaluated, the pairs being in owner order, neighbor_list.h).
-  std::vector<Vec3> force_on_i, torque_on_j;
+  // evaluated, the pairs being in owner order, neighbor_list.h). Side by side,
+  // so that the gather's reads at j's end are one access each.
+  struct Force {
+    Vec3 on_i, torque_on_j;
+  };
+  std::vector<Force> force;
   std::vector<double> overlap, normal_force;
   std::vector<double> heat_flow;  // W into i (out of j); sized only with_heat
   // 1 when pair k's slots may hold a contact (it touched at its last

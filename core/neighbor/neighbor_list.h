@@ -21,7 +21,7 @@
 // same for any thread count.
 //
 // Owner order: the pairs are grouped by their particle i (the lower id, the
-// one that gets force_on_i), in the order they were found, so the pairs of
+// one that gets force.on_i), in the order they were found, so the pairs of
 // particle k are [owned_start()[k], owned_start()[k + 1]). The force pass sums
 // a particle's owned pairs as it evaluates them, in list order, and gathers
 // only the other end of each pair afterwards (partner_start(), partners()).
