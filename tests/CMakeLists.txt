@@ -10,6 +10,7 @@ add_executable(core_tests
   core/contact/oblique_impact_test.cpp
   core/contact/registry_test.cpp
   core/engine/periodic_contact_test.cpp
+  core/engine/overlap_check_test.cpp
   core/engine/energy_test.cpp
   core/engine/heat_test.cpp
   core/engine/determinism_test.cpp

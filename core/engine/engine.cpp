@@ -571,7 +571,7 @@ void Engine::refresh_bonds() {
 // (structure of arrays on the stack), the law runs in a loop over the lanes
 // that the compiler vectorises (the laws are written without data-dependent
 // branches), and the results are scattered back. Returns the largest overlap
-// over the smaller radius.
+// less the allowed fraction of the smaller radius (check_state).
 template <bool kOneLaw, class Evaluate>
 double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate_law) {
   ParticleArrays& p = state_.particles;
@@ -583,7 +583,7 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
     double wix[kBatch], wiy[kBatch], wiz[kBatch], wjx[kBatch], wjy[kBatch], wjz[kBatch];
     double sx[kBatch], sy[kBatch], sz[kBatch], pn[kBatch], ka[kBatch];  // history
     double fx[kBatch], fy[kBatch], fz[kBatch], tix[kBatch], tiy[kBatch], tiz[kBatch];
-    double tjx[kBatch], tjy[kBatch], tjz[kBatch], overlap[kBatch], fn[kBatch], ratio[kBatch];
+    double tjx[kBatch], tjy[kBatch], tjz[kBatch], overlap[kBatch], fn[kBatch], excess[kBatch];
     uint32_t law[kBatch];
   } L;
   for (size_t b = 0; b < count; ++b) {
@@ -606,7 +606,7 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
     L.ka[b] = h.adhesive_stiffness;
     if constexpr (!kOneLaw) L.law[b] = static_cast<uint32_t>(law_index(p.material[i], p.material[j]));
   }
-  const double dt = dt_;
+  const double dt = dt_, limit = scenario_.checks.max_overlap_fraction;
   for (size_t b = 0; b < count; ++b) {
     const Vec3 d{L.dx[b], L.dy[b], L.dz[b]};
     const double ri = L.ri[b], rj = L.rj[b];
@@ -634,11 +634,11 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
     L.tjx[b] = f.torque_on_j.x, L.tjy[b] = f.torque_on_j.y, L.tjz[b] = f.torque_on_j.z;
     L.overlap[b] = c.overlap;
     L.fn[b] = f.normal_force;
-    L.ratio[b] = c.overlap / (ri < rj ? ri : rj);
+    L.excess[b] = c.overlap - limit * (ri < rj ? ri : rj);
   }
   // The owner's sums in list order (the list is in owner order, and its
   // chunk holds all of the owner's pairs); j's end is gathered later.
-  double max_ratio = 0.0;
+  double max_excess = -INFINITY;
   for (size_t b = 0; b < count; ++b) {
     const uint32_t k = list[b], i = pairs.i[k];
     pairs.history[k] = ContactHistory{{L.sx[b], L.sy[b], L.sz[b]}, L.pn[b], L.ka[b]};
@@ -647,9 +647,9 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
     p.torque[i] += Vec3{L.tix[b], L.tiy[b], L.tiz[b]};
     pairs.overlap[k] = L.overlap[b];
     pairs.normal_force[k] = L.fn[b];
-    max_ratio = std::max(max_ratio, L.ratio[b]);
+    max_excess = std::max(max_excess, L.excess[b]);
   }
-  return max_ratio;
+  return max_excess;
 }
 
 // The loop over the Verlet pairs; `evaluate_law(kinematics, law index,
@@ -674,9 +674,9 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
   const double lx = scenario_.box_x, ly = scenario_.box_y;
   touching_scratch_.resize(m);
   touch_flags_.resize(m);
-  double max_ratio = 0.0;
+  double max_excess = -INFINITY;
   reset_chunks(n, kOwnerChunk);
-#pragma omp parallel if(n >= kParallelMinimum) reduction(max : max_ratio)
+#pragma omp parallel if(n >= kParallelMinimum) reduction(max : max_excess)
   {
     // Raw pointers: the byte stores to `touching` may alias anything, and
     // would otherwise make the compiler reload every vector's data pointer.
@@ -705,10 +705,10 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
       std::memcpy(touching + begin, now + begin, end - begin);
       const size_t count = compact_flags(now, begin, end, list);
       for (size_t first = 0; first < count; first += kBatch)
-        max_ratio = std::max(max_ratio, pair_batch<kOneLaw>(list + first, std::min(kBatch, count - first), evaluate_law));
+        max_excess = std::max(max_excess, pair_batch<kOneLaw>(list + first, std::min(kBatch, count - first), evaluate_law));
     }
   }
-  max_overlap_ratio_ = max_ratio;
+  pair_overlap_excess_ = max_excess;
 }
 
 // The pair loop instantiated for the laws in use: with one material its law's
@@ -991,7 +991,7 @@ void Engine::finish_forces(bool kick) {
     return law_kind_[index] == LawKind::eepa ? evaluate(c, eepa_[index], h) : evaluate(c, hertz_mindlin_[index], h);
   };
   const double h = 0.5 * dt_;
-  double max_ratio = max_overlap_ratio_;
+  double max_ratio = 0.0;
   bool finite = true;
   reset_chunks(n, kBlock);
 #pragma omp parallel if(n >= kParallelMinimum) reduction(max : max_ratio) reduction(&& : finite)
@@ -1093,10 +1093,19 @@ void Engine::check_state() const {
       << " s); the time step " << dt_ << " s may be too large";
     throw SimulationError(s.str());
   }
-  if (max_overlap_ratio_ > scenario_.checks.max_overlap_fraction) {
+  double ratio = max_overlap_ratio_;
+  if (pair_overlap_excess_ > 0.0) {
+    // Some pair exceeds the limit: its ratio, for the message.
+    const ParticleArrays& p = state_.particles;
+    const PairArrays& pairs = state_.pairs;
+    for (size_t k = 0; k < pairs.size(); ++k)
+      if (pairs.touching[k])
+        ratio = std::max(ratio, pairs.overlap[k] / std::min(p.radius[pairs.i[k]], p.radius[pairs.j[k]]));
+  }
+  if (ratio > scenario_.checks.max_overlap_fraction) {
     std::ostringstream s;
     s << "runaway overlap at step " << state_.step << " (t = " << state_.time << " s): an overlap of "
-      << max_overlap_ratio_ << " of the smaller radius exceeds checks.max_overlap_fraction = "
+      << ratio << " of the smaller radius exceeds checks.max_overlap_fraction = "
       << scenario_.checks.max_overlap_fraction
       << "; the time step may be too large, the tool too fast or the load too high";
     throw SimulationError(s.str());

@@ -12,6 +12,7 @@
 // no stage allocates once the arrays have grown to their working size.
 #pragma once
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -108,7 +109,12 @@ class Engine {
   bool rebuild_due_ = false;                       // set by the drift
   std::vector<uint32_t> index_of_id_;
   std::vector<uint32_t> bond_start_, bond_incidence_, bond_fill_;
-  double max_overlap_ratio_ = 0.0;  // largest overlap / smaller radius of the last force pass
+  // The overlap check (check_state) of the last force pass: walls and tools
+  // by their largest overlap / radius; pairs by their largest overlap minus
+  // the allowed fraction of the smaller radius (a product instead of a
+  // division per contact; the ratio is worked out only when it is exceeded).
+  double max_overlap_ratio_ = 0.0;
+  double pair_overlap_excess_ = -INFINITY;
   bool heat_ = false;
   bool profiling_ = false;
   StageSeconds stage_seconds_;
