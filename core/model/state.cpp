@@ -1,6 +1,7 @@
 #include "core/engine/parallel.h"
 #include "core/model/state.h"
 
+#include <cstring>
 #include <type_traits>
 
 
@@ -24,33 +25,42 @@ void ParticleArrays::resize(size_t n) {
 }
 
 namespace {
-// new[k] = old[order[k]], through a scratch vector that keeps its capacity.
+// new[k] = old[order[k]]: gathered into the scratch bytes, then copied back.
+// One scratch buffer serves arrays of every element type (a buffer per type
+// was 120 bytes per particle), for a second, sequential copy.
 template <class T>
-void apply_order(std::vector<T>& v, const std::vector<uint32_t>& order, std::vector<T>& scratch) {
+void apply_order(std::vector<T>& v, const std::vector<uint32_t>& order, std::vector<std::byte>& scratch) {
+  static_assert(std::is_trivially_copyable_v<T>);
   if (v.empty()) return;  // an optional array that is off
-  scratch.resize(v.size());
   const size_t n = order.size();
-#pragma omp parallel for schedule(static) if(n >= kParallelMinimum)
-  for (size_t k = 0; k < n; ++k) scratch[k] = v[order[k]];
-  v.swap(scratch);
+  if (scratch.size() < n * sizeof(T)) scratch.resize(n * sizeof(T));
+  std::byte* const out = scratch.data();
+  T* const data = v.data();
+#pragma omp parallel if(n >= kParallelMinimum)
+  {
+#pragma omp for schedule(static)
+    for (size_t k = 0; k < n; ++k) std::memcpy(out + k * sizeof(T), data + order[k], sizeof(T));
+#pragma omp for schedule(static)
+    for (size_t k = 0; k < n; ++k) std::memcpy(data + k, out + k * sizeof(T), sizeof(T));
+  }
 }
 }  // namespace
 
-void ParticleArrays::permute(const std::vector<uint32_t>& order) {
-  apply_order(id, order, scratch_u32_);
-  apply_order(material, order, scratch_u16_);
-  apply_order(radius, order, scratch_double_);
-  apply_order(inv_mass, order, scratch_double_);
-  apply_order(inv_inertia, order, scratch_double_);
-  apply_order(position, order, scratch_vec3_);
-  apply_order(image, order, scratch_image_);
-  apply_order(velocity, order, scratch_vec3_);
-  apply_order(angular_velocity, order, scratch_vec3_);
-  apply_order(force, order, scratch_vec3_);
-  apply_order(torque, order, scratch_vec3_);
-  apply_order(start_position, order, scratch_vec3_);
-  apply_order(temperature, order, scratch_double_);
-  apply_order(temperature_held, order, scratch_u8_);
+void ParticleArrays::permute(const std::vector<uint32_t>& order, std::vector<std::byte>& scratch) {
+  apply_order(id, order, scratch);
+  apply_order(material, order, scratch);
+  apply_order(radius, order, scratch);
+  apply_order(inv_mass, order, scratch);
+  apply_order(inv_inertia, order, scratch);
+  apply_order(position, order, scratch);
+  apply_order(image, order, scratch);
+  apply_order(velocity, order, scratch);
+  apply_order(angular_velocity, order, scratch);
+  apply_order(force, order, scratch);
+  apply_order(torque, order, scratch);
+  apply_order(start_position, order, scratch);
+  apply_order(temperature, order, scratch);
+  apply_order(temperature_held, order, scratch);
 }
 
 size_t BondArrays::intact_count() const {
@@ -60,14 +70,14 @@ size_t BondArrays::intact_count() const {
 }
 
 void State::permute_particles(const std::vector<uint32_t>& order) {
-  particles.permute(order);
+  particles.permute(order, scratch_);
   for (std::vector<WallState>* group : {&walls, &tools})
   for (WallState& w : *group) {
-    apply_order(w.history, order, scratch_history_);
-    apply_order(w.heat_on_particle, order, scratch_double_);
+    apply_order(w.history, order, scratch_);
+    apply_order(w.heat_on_particle, order, scratch_);
     // The force of a touching particle stays in its slot while it touches.
-    apply_order(w.force_on_particle, order, scratch_vec3_);
-    apply_order(w.touching, order, scratch_u8_);
+    apply_order(w.force_on_particle, order, scratch_);
+    apply_order(w.touching, order, scratch_);
   }
 }
 
@@ -118,10 +128,8 @@ void PairArrays::derive_touching() {
 }
 
 void PairArrays::permute(const std::vector<uint32_t>& order) {
-  auto reorder = [&order](auto& v) {
-    std::remove_reference_t<decltype(v)> scratch;
-    apply_order(v, order, scratch);
-  };
+  std::vector<std::byte> scratch;
+  auto reorder = [&order, &scratch](auto& v) { apply_order(v, order, scratch); };
   reorder(i), reorder(j), reorder(shift), reorder(history), reorder(force);
   reorder(overlap), reorder(normal_force), reorder(heat_flow), reorder(touching);
 }

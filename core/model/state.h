@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -32,20 +33,13 @@ struct ParticleArrays {
 
   size_t size() const { return id.size(); }
   void resize(size_t n);
-  // Reorders every array: new[k] = old[order[k]]. Reuses scratch buffers, so
-  // after the first call it does not allocate.
-  void permute(const std::vector<uint32_t>& order);
+  // Reorders every array: new[k] = old[order[k]], each through `scratch`
+  // (one buffer for all of them, of the largest array's size; it keeps its
+  // capacity, so after the first call this does not allocate).
+  void permute(const std::vector<uint32_t>& order, std::vector<std::byte>& scratch);
   Vec3 unwrapped_position(size_t i, double box_x, double box_y) const {
     return {position[i].x + image[i][0] * box_x, position[i].y + image[i][1] * box_y, position[i].z};
   }
-
- private:
-  std::vector<uint32_t> scratch_u32_;
-  std::vector<uint16_t> scratch_u16_;
-  std::vector<double> scratch_double_;
-  std::vector<Vec3> scratch_vec3_;
-  std::vector<std::array<int32_t, 2>> scratch_image_;
-  std::vector<uint8_t> scratch_u8_;
 };
 
 // The Verlet pair list with per-contact history and per-pair results.
@@ -138,10 +132,7 @@ struct State {
   void permute_particles(const std::vector<uint32_t>& order);
 
  private:
-  std::vector<ContactHistory> scratch_history_;
-  std::vector<double> scratch_double_;
-  std::vector<Vec3> scratch_vec3_;
-  std::vector<uint8_t> scratch_u8_;
+  std::vector<std::byte> scratch_;  // of permute_particles, shared by all arrays
 };
 
 }  // namespace caldem
