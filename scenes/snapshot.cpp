@@ -67,7 +67,7 @@ SceneSnapshot make_snapshot(const Engine& engine) {
 
   const PairArrays& pairs = st.pairs;
   for (size_t k = 0; k < pairs.size(); ++k) {
-    if (pairs.overlap[k] <= 0.0) continue;
+    if (pair_overlap(st, k, sc.box_x, sc.box_y) <= 0.0) continue;
     // The shift was taken for the stored (possibly unwrapped-by-a-bit)
     // positions; wrapping both ends above can change j's image by one cell.
     ContactLine c{pairs.i[k], pairs.j[k], pairs.shift[k], norm(pairs.force[k].on_i)};

@@ -76,7 +76,7 @@ ContactNetwork contact_network(const Engine& engine) {
   };
   const PairArrays& pairs = st.pairs;
   for (size_t c = 0; c < pairs.size(); ++c) {
-    if (!(pairs.overlap[c] > 0.0)) continue;
+    if (!(pair_overlap(st, c, s.box_x, s.box_y) > 0.0)) continue;
     net.interactions.push_back({Interaction::Kind::contact, pairs.i[c], pairs.j[c],
                                 p.position[pairs.i[c]] - image_of(pairs.j[c], pairs.shift[c]), pairs.force[c].on_i});
   }

@@ -583,7 +583,7 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
     double wix[kBatch], wiy[kBatch], wiz[kBatch], wjx[kBatch], wjy[kBatch], wjz[kBatch];
     double sx[kBatch], sy[kBatch], sz[kBatch], pn[kBatch], ka[kBatch];  // history
     double fx[kBatch], fy[kBatch], fz[kBatch], tix[kBatch], tiy[kBatch], tiz[kBatch];
-    double tjx[kBatch], tjy[kBatch], tjz[kBatch], overlap[kBatch], fn[kBatch], excess[kBatch];
+    double tjx[kBatch], tjy[kBatch], tjz[kBatch], excess[kBatch];
     uint32_t law[kBatch];
   } L;
   for (size_t b = 0; b < count; ++b) {
@@ -632,8 +632,6 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
     L.fx[b] = f.force_on_i.x, L.fy[b] = f.force_on_i.y, L.fz[b] = f.force_on_i.z;
     L.tix[b] = f.torque_on_i.x, L.tiy[b] = f.torque_on_i.y, L.tiz[b] = f.torque_on_i.z;
     L.tjx[b] = f.torque_on_j.x, L.tjy[b] = f.torque_on_j.y, L.tjz[b] = f.torque_on_j.z;
-    L.overlap[b] = c.overlap;
-    L.fn[b] = f.normal_force;
     L.excess[b] = c.overlap - limit * (ri < rj ? ri : rj);
   }
   // The owner's sums in list order (the list is in owner order, and its
@@ -645,8 +643,6 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
     pairs.force[k] = {{L.fx[b], L.fy[b], L.fz[b]}, {L.tjx[b], L.tjy[b], L.tjz[b]}};
     p.force[i] += Vec3{L.fx[b], L.fy[b], L.fz[b]};
     p.torque[i] += Vec3{L.tix[b], L.tiy[b], L.tiz[b]};
-    pairs.overlap[k] = L.overlap[b];
-    pairs.normal_force[k] = L.fn[b];
     max_excess = std::max(max_excess, L.excess[b]);
   }
   return max_excess;
@@ -1038,14 +1034,15 @@ void Engine::heat_conduction() {
   const size_t m = pairs.size(), nb = bonds.size(), n = p.size();
 #pragma omp parallel for schedule(static) if(m >= kParallelMinimum)
   for (size_t k = 0; k < m; ++k) {
-    if (pairs.overlap[k] <= 0.0) {
+    const double overlap = pair_overlap(state_, k, scenario_.box_x, scenario_.box_y);
+    if (overlap <= 0.0) {
       pairs.heat_flow[k] = 0.0;
       continue;
     }
     const uint32_t i = pairs.i[k], j = pairs.j[k];
     const double R_star = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
     const double H = contact_conductance(mats[p.material[i]].conductivity, mats[p.material[j]].conductivity,
-                                         std::sqrt(R_star * pairs.overlap[k]));
+                                         std::sqrt(R_star * overlap));
     pairs.heat_flow[k] = H * (p.temperature[j] - p.temperature[i]);
   }
   for (size_t k = 0; k < nb; ++k) {
@@ -1100,7 +1097,8 @@ void Engine::check_state() const {
     const PairArrays& pairs = state_.pairs;
     for (size_t k = 0; k < pairs.size(); ++k)
       if (pairs.touching[k])
-        ratio = std::max(ratio, pairs.overlap[k] / std::min(p.radius[pairs.i[k]], p.radius[pairs.j[k]]));
+        ratio = std::max(ratio, pair_overlap(state_, k, scenario_.box_x, scenario_.box_y) /
+                                    std::min(p.radius[pairs.i[k]], p.radius[pairs.j[k]]));
   }
   if (ratio > scenario_.checks.max_overlap_fraction) {
     std::ostringstream s;
@@ -1121,17 +1119,20 @@ Diagnostics Engine::diagnostics() const {
     return 0.5 * norm2(p.velocity[k]) / p.inv_mass[k] + 0.5 * norm2(p.angular_velocity[k]) / p.inv_inertia[k];
   });
   // Elastic energy of the Hertz springs (for EEPA contacts it is not defined).
+  const double lx = scenario_.box_x, ly = scenario_.box_y;
   d.elastic_energy = block_sum(pairs.size(), scratch, [&](size_t k) {
     const size_t law = law_index(p.material[pairs.i[k]], p.material[pairs.j[k]]);
-    if (pairs.overlap[k] <= 0.0 || law_kind_[law] != LawKind::hertz_mindlin) return 0.0;
+    const double overlap = pair_overlap(state_, k, lx, ly);
+    if (overlap <= 0.0 || law_kind_[law] != LawKind::hertz_mindlin) return 0.0;
     const double ri = p.radius[pairs.i[k]], rj = p.radius[pairs.j[k]];
-    return hertz_elastic_energy(hertz_mindlin_[law].E_star, ri * rj / (ri + rj), pairs.overlap[k]);
+    return hertz_elastic_energy(hertz_mindlin_[law].E_star, ri * rj / (ri + rj), overlap);
   });
   for (size_t k = 0; k < pairs.size(); ++k) {
-    if (pairs.overlap[k] <= 0.0) continue;
+    const double overlap = pair_overlap(state_, k, lx, ly);
+    if (overlap <= 0.0) continue;
     ++d.contact_count;
-    d.max_overlap = std::max(d.max_overlap, pairs.overlap[k]);
-    d.max_normal_force = std::max(d.max_normal_force, pairs.normal_force[k]);
+    d.max_overlap = std::max(d.max_overlap, overlap);
+    d.max_normal_force = std::max(d.max_normal_force, pair_normal_force(state_, k, lx, ly));
   }
   for (size_t w = 0; w < scenario_.walls.size(); ++w) {
     const WallSpec& spec = scenario_.walls[w];

@@ -46,13 +46,15 @@ Scenario relaxation_scenario(const std::vector<Material>& materials, double box_
 
 // Largest overlap as a fraction of the smaller radius of its pair (or of the
 // particle's radius at a wall), the measure of gimenez2018 §3.2.
-double largest_overlap_ratio(const State& state, double height) {
+double largest_overlap_ratio(const Engine& engine, double height) {
+  const State& state = engine.state();
   const ParticleArrays& p = state.particles;
   const PairArrays& pairs = state.pairs;
   double worst = 0.0;
-  for (size_t k = 0; k < pairs.size(); ++k)
-    if (pairs.overlap[k] > 0.0)
-      worst = std::max(worst, pairs.overlap[k] / std::min(p.radius[pairs.i[k]], p.radius[pairs.j[k]]));
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    const double overlap = pair_overlap(state, k, engine.scenario().box_x, engine.scenario().box_y);
+    if (overlap > 0.0) worst = std::max(worst, overlap / std::min(p.radius[pairs.i[k]], p.radius[pairs.j[k]]));
+  }
   for (size_t k = 0; k < p.size(); ++k) {
     const double r = p.radius[k], z = p.position[k].z;
     worst = std::max({worst, (r - z) / r, (z + r - height) / r});
@@ -134,7 +136,7 @@ GrowthResult grow_packing(const std::vector<Material>& materials, double box_x, 
     damp_velocities(engine.mutable_state(), recipe.velocity_damping);
     ++result.growth_steps;
     if (result.growth_steps % kCheckEvery == 0) {
-      const double overlap = largest_overlap_ratio(engine.state(), height);
+      const double overlap = largest_overlap_ratio(engine, height);
       result.max_overlap_during = std::max(result.max_overlap_during, overlap);
       // A spot that stays jammed must not stall the packing: after a long pause
       // the growth goes on and the relaxation after it takes the overlap down.
@@ -151,7 +153,7 @@ GrowthResult grow_packing(const std::vector<Material>& materials, double box_x, 
       throw std::runtime_error("growth packing: the overlaps did not relax (more than " + std::to_string(step_cap) +
                                " steps); the porosity may be too low for this size distribution");
   }
-  double overlap = largest_overlap_ratio(engine.state(), height);
+  double overlap = largest_overlap_ratio(engine, height);
   while (overlap > recipe.final_overlap && result.relax_steps < recipe.max_relax_steps) {
     progress.check();
     report(growth_end + (to - growth_end) * static_cast<double>(result.relax_steps) /
@@ -159,10 +161,10 @@ GrowthResult grow_packing(const std::vector<Material>& materials, double box_x, 
     engine.step();
     damp_velocities(engine.mutable_state(), recipe.velocity_damping);
     ++result.relax_steps;
-    if (result.relax_steps % kCheckEvery == 0) overlap = largest_overlap_ratio(engine.state(), height);
+    if (result.relax_steps % kCheckEvery == 0) overlap = largest_overlap_ratio(engine, height);
   }
   progress.report(to);
-  result.final_max_overlap = largest_overlap_ratio(engine.state(), height);
+  result.final_max_overlap = largest_overlap_ratio(engine, height);
   result.neighbor_rebuilds = engine.neighbor_rebuilds();
 
   const ParticleArrays& p = engine.state().particles;

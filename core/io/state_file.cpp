@@ -123,10 +123,16 @@ std::string encode_state(const State& s, double box_x, double box_y, const Engin
   w.array(p.force), w.array(p.torque), w.array(p.start_position), w.array(p.temperature), w.array(p.temperature_held);
   const PairArrays& c = s.pairs;
   // Version 3: the slot of the pairs' torque on i is empty (it is summed per particle).
+  // The engine keeps neither the overlaps nor the normal forces; the file has them.
   std::vector<Vec3> force_on_i(c.size()), torque_on_j(c.size());
-  for (size_t k = 0; k < c.size(); ++k) force_on_i[k] = c.force[k].on_i, torque_on_j[k] = c.force[k].torque_on_j;
+  std::vector<double> overlap(c.size()), normal_force(c.size());
+  for (size_t k = 0; k < c.size(); ++k) {
+    force_on_i[k] = c.force[k].on_i, torque_on_j[k] = c.force[k].torque_on_j;
+    overlap[k] = pair_overlap(s, k, box_x, box_y);
+    normal_force[k] = pair_normal_force(s, k, box_x, box_y);
+  }
   w.array(c.i), w.array(c.j), w.array(c.shift), w.array(c.history), w.array(force_on_i), w.array(std::vector<Vec3>{});
-  w.array(torque_on_j), w.array(c.overlap), w.array(c.normal_force), w.array(c.heat_flow);
+  w.array(torque_on_j), w.array(overlap), w.array(normal_force), w.array(c.heat_flow);
   w.array(std::vector<uint8_t>{static_cast<uint8_t>(c.with_heat)});
   const BondArrays& b = s.bonds;
   w.array(b.id_a), w.array(b.id_b), w.array(b.i), w.array(b.j), w.array(b.image_shift), w.array(b.shift);
@@ -172,11 +178,12 @@ SavedState decode_state(const std::string& bytes, const std::string& label) {
     throw std::runtime_error(label + ": inconsistent array lengths");
   c.force.resize(c.i.size());
   for (size_t k = 0; k < c.i.size(); ++k) c.force[k] = {force_on_i[k], torque_on_j[k]};
-  r.array(c.overlap, "pair overlap"), r.array(c.normal_force, "pair normal force"), r.array(c.heat_flow, "pair heat");
+  std::vector<double> overlap, normal_force;
+  r.array(overlap, "pair overlap"), r.array(normal_force, "pair normal force"), r.array(c.heat_flow, "pair heat");
   std::vector<uint8_t> with_heat;
   r.array(with_heat, "with_heat");
   c.with_heat = !with_heat.empty() && with_heat[0];
-  c.derive_touching();
+  c.derive_touching(overlap);
   BondArrays& b = s.bonds;
   r.array(b.id_a, "bond id_a"), r.array(b.id_b, "bond id_b"), r.array(b.i, "bond i"), r.array(b.j, "bond j");
   r.array(b.image_shift, "bond image_shift"), r.array(b.shift, "bond shift"), r.array(b.radius, "bond radius");

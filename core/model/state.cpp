@@ -1,6 +1,7 @@
 #include "core/engine/parallel.h"
 #include "core/model/state.h"
 
+#include <cmath>
 #include <cstring>
 #include <type_traits>
 
@@ -87,8 +88,6 @@ void PairArrays::resize(size_t n) {
   shift.resize(n);
   history.resize(n);
   force.resize(n);
-  overlap.resize(n);
-  normal_force.resize(n);
   heat_flow.resize(with_heat ? n : 0);
   touching.resize(n);
 }
@@ -109,8 +108,6 @@ void WallState::release(size_t k) {
 void PairArrays::clear_slots(size_t k) {
   history[k] = ContactHistory{};
   force[k] = Force{};
-  overlap[k] = 0.0;
-  normal_force[k] = 0.0;
 }
 
 void WallState::derive_touching() {
@@ -119,19 +116,33 @@ void WallState::derive_touching() {
     touching[k] = holds_history(history[k]) || (k < force_on_particle.size() && norm2(force_on_particle[k]) > 0.0);
 }
 
-void PairArrays::derive_touching() {
+void PairArrays::derive_touching(const std::vector<double>& overlap) {
   touching.resize(size());
   for (size_t k = 0; k < size(); ++k) {
-    touching[k] = overlap[k] > 0.0 || holds_history(history[k]) || norm2(force[k].on_i) > 0.0 ||
-                  norm2(force[k].torque_on_j) > 0.0 || normal_force[k] != 0.0;
+    touching[k] = (k < overlap.size() && overlap[k] > 0.0) || holds_history(history[k]) ||
+                  norm2(force[k].on_i) > 0.0 || norm2(force[k].torque_on_j) > 0.0;
   }
+}
+
+double pair_overlap(const State& s, size_t k, double box_x, double box_y) {
+  const PairArrays& pairs = s.pairs;
+  if (!pairs.touching[k]) return 0.0;
+  const ParticleArrays& p = s.particles;
+  const double r_sum = p.radius[pairs.i[k]] + p.radius[pairs.j[k]];
+  return r_sum - std::sqrt(norm2(pair_separation(p, pairs, k, box_x, box_y)));
+}
+
+double pair_normal_force(const State& s, size_t k, double box_x, double box_y) {
+  if (!s.pairs.touching[k]) return 0.0;
+  const Vec3 d = pair_separation(s.particles, s.pairs, k, box_x, box_y);
+  return -dot(s.pairs.force[k].on_i, d) / std::sqrt(norm2(d));
 }
 
 void PairArrays::permute(const std::vector<uint32_t>& order) {
   std::vector<std::byte> scratch;
   auto reorder = [&order, &scratch](auto& v) { apply_order(v, order, scratch); };
   reorder(i), reorder(j), reorder(shift), reorder(history), reorder(force);
-  reorder(overlap), reorder(normal_force), reorder(heat_flow), reorder(touching);
+  reorder(heat_flow), reorder(touching);
 }
 
 }  // namespace caldem

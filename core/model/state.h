@@ -55,7 +55,8 @@ struct PairArrays {
     Vec3 on_i, torque_on_j;
   };
   std::vector<Force> force;
-  std::vector<double> overlap, normal_force;
+  // The overlap and normal force are not stored: pair_overlap() and
+  // pair_normal_force() work them out from the positions and force.
   std::vector<double> heat_flow;  // W into i (out of j); sized only with_heat
   // 1 when pair k's slots may hold a contact (it touched at its last
   // evaluation, or its history was carried over at a rebuild); 0 means every
@@ -67,8 +68,8 @@ struct PairArrays {
   void resize(size_t n);
   // Zeroes every slot of pair k (a contact released); the caller sets `touching`.
   void clear_slots(size_t k);
-  // Sets `touching` from the slots (a state read from a file).
-  void derive_touching();
+  // Sets `touching` from the slots and the overlaps of a state read from a file.
+  void derive_touching(const std::vector<double>& overlap);
   // Reorders every array: new[k] = old[order[k]] (allocates; not in the step loop).
   void permute(const std::vector<uint32_t>& order);
 };
@@ -115,6 +116,22 @@ struct WallState {
   void release(size_t k);                    // particle k's contact ends: history, force and flag zeroed
   double heat_flow = 0.0;                    // W from the particles into the wall
 };
+
+// x_j - x_i of pair k across its image, as the force pass takes it.
+inline Vec3 pair_separation(const ParticleArrays& p, const PairArrays& pairs, size_t k, double box_x, double box_y) {
+  const uint32_t i = pairs.i[k], j = pairs.j[k];
+  return {p.position[j].x + pairs.shift[k][0] * box_x - p.position[i].x,
+          p.position[j].y + pairs.shift[k][1] * box_y - p.position[i].y, p.position[j].z - p.position[i].z};
+}
+
+struct State;
+// The overlap r_i + r_j - |x_j - x_i| of pair k at the last force pass (the
+// positions do not change between it and the end of the step), the same bits
+// as the force pass had; 0 for a pair that did not touch.
+double pair_overlap(const State& s, size_t k, double box_x, double box_y);
+// The normal part of pair k's force at the last force pass, -F_on_i . n
+// (repulsion positive; the tangential part is normal to n); 0 if not touching.
+double pair_normal_force(const State& s, size_t k, double box_x, double box_y);
 
 struct State {
   ParticleArrays particles;

@@ -17,7 +17,7 @@ void NeighborList::save_contacts(const State& state) {
   const size_t m = pairs.size(), n = p.size();
   auto holds = [&pairs](size_t k) {
     const Vec3& s = pairs.history[k].tangential_spring;
-    return s.x != 0.0 || s.y != 0.0 || s.z != 0.0 || pairs.overlap[k] > 0.0;
+    return s.x != 0.0 || s.y != 0.0 || s.z != 0.0 || pairs.touching[k];
   };
   old_start_.assign(n + 1, 0);
   for (size_t k = 0; k < m; ++k)

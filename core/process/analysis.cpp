@@ -98,7 +98,7 @@ double solid_volume(const Engine& engine) {
   double v = 0.0;
   for (size_t k = 0; k < p.size(); ++k) v += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[k], 3);
   for (size_t k = 0; k < pairs.size(); ++k) {
-    const double delta = pairs.overlap[k];
+    const double delta = pair_overlap(engine.state(), k, engine.scenario().box_x, engine.scenario().box_y);
     if (delta <= 0.0) continue;
     const double r1 = p.radius[pairs.i[k]], r2 = p.radius[pairs.j[k]];
     const double d = r1 + r2 - delta;

@@ -33,8 +33,8 @@ ImpactTrace trace_impact(Engine& engine, bool wall) {
       overlap = s.particles.radius[0] - (s.particles.position[0].z - s.walls[0].z);
       force = std::abs(s.walls[0].force.z);
     } else if (s.pairs.size() > 0) {
-      overlap = s.pairs.overlap[0];
-      force = s.pairs.normal_force[0];
+      overlap = pair_overlap(s, 0, engine.scenario().box_x, engine.scenario().box_y);
+      force = pair_normal_force(s, 0, engine.scenario().box_x, engine.scenario().box_y);
     }
     if (overlap > 0.0) {
       touched = true;

@@ -74,9 +74,10 @@ TEST(EnergyConservation, ElasticEepaBedOver1e5Steps) {
     const State& st = engine.state();
     double e = engine.diagnostics().kinetic_energy;
     for (size_t k = 0; k < st.pairs.size(); ++k) {
-      if (st.pairs.overlap[k] <= 0.0) continue;
+      const double overlap = pair_overlap(st, k, engine.scenario().box_x, engine.scenario().box_y);
+      if (overlap <= 0.0) continue;
       const double ri = st.particles.radius[st.pairs.i[k]], rj = st.particles.radius[st.pairs.j[k]];
-      e += eepa_k1(law, ri * rj / (ri + rj)) * std::pow(st.pairs.overlap[k], 2.5) / 2.5;
+      e += eepa_k1(law, ri * rj / (ri + rj)) * std::pow(overlap, 2.5) / 2.5;
     }
     return e;
   };
