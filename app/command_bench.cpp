@@ -4,7 +4,9 @@
 // sphere, skin 2 um, top wall from 120 um at 2 m/s for 3000 steps ("compact"),
 // then at 0.02 m/s ("dense", 1.2e8 particle-steps in all). Each configuration
 // runs in its own process so that its peak memory is its own.
+#include <algorithm>
 #include <chrono>
+#include <memory>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -23,7 +25,7 @@ namespace caldem::app {
 namespace {
 
 const char* kBenchHelp = R"(caldem bench [--n 10000,100000] [--threads 1,2] [--reps 1] [--data DIR]
-             [--dense-steps S] [--profile on]
+             [--dense-steps S] [--profile on] [--bonds Z]
 
 Runs the peer calendering benchmark (../shared/peers/in.calender.lmp) on the
 packing files DIR/data.nN written by ../shared/peers/gen_packing.py
@@ -32,7 +34,10 @@ particle-steps per second of both stages, the mean coordination number and the
 top-wall force at the end of each stage (compare ../shared/peers/RESULTS.md),
 and the peak resident memory, pairs per particle and neighbour rebuilds.
 --dense-steps shortens the dense stage (default 1.2e8 / N steps); --profile on
-prints the share of each engine stage in the dense stage.
+prints the share of each engine stage in the dense stage. --bonds Z runs the
+dense stage as a bonded bed: after the compaction the closest pairs get
+parallel bonds, Z / 2 per particle (bond coordination Z), and a new engine
+continues from the compacted state (for the memory and speed of bonded beds).
 )";
 
 std::vector<int> parse_list(const std::string& s) {
@@ -75,17 +80,63 @@ Scenario peer_scenario(const std::string& data_file, int64_t dense_steps) {
   return s;
 }
 
+// The compacted bed of `engine` as a new scenario whose Z n / 2 closest pairs
+// (smallest gap first, touching ones included) carry parallel bonds of
+// ge2022 eqs. 17-26: disk radius half the smaller sphere's, stiffness per area
+// 1e13 N/m3 (omega dt about 0.05 at the peer step), strengths 100 MPa. The
+// top wall goes on at the dense stage's speed for `dense_steps`.
+Scenario bonded_continuation(const Engine& engine, double bond_coordination, int64_t dense_steps) {
+  Scenario s = engine.scenario();
+  const State& st = engine.state();
+  const ParticleArrays& p = st.particles;
+  const PairArrays& pairs = st.pairs;
+  std::vector<std::pair<double, uint32_t>> by_gap(pairs.size());
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    const double r_sum = p.radius[pairs.i[k]] + p.radius[pairs.j[k]];
+    by_gap[k] = {norm(pair_separation(p, pairs, k, s.box_x, s.box_y)) - r_sum, static_cast<uint32_t>(k)};
+  }
+  const size_t count = std::min(by_gap.size(), static_cast<size_t>(0.5 * bond_coordination * p.size()));
+  std::partial_sort(by_gap.begin(), by_gap.begin() + count, by_gap.end());
+  for (size_t k = 0; k < p.size(); ++k) {
+    ParticleInit& init = s.particles[p.id[k]];
+    init.position = p.position[k];
+    init.velocity = p.velocity[k];
+    init.angular_velocity = p.angular_velocity[k];
+  }
+  s.bonds.clear();
+  for (size_t b = 0; b < count; ++b) {
+    const uint32_t k = by_gap[b].second, i = pairs.i[k], j = pairs.j[k];
+    s.bonds.push_back({p.id[i], p.id[j], 0.5 * std::min(p.radius[i], p.radius[j])});
+  }
+  s.contacts[0].bond_model = "parallel_bond";
+  s.contacts[0].bond_params = {{"normal_stiffness", 1e13}, {"shear_stiffness", 1e13}, {"tensile_strength", 1e8},
+                               {"shear_strength", 1e8}, {"damping", 1.0}, {"conductivity", 0.0}};
+  WallSpec& top = s.walls[1];
+  top.z = st.walls[1].z;
+  top.stages = {top.stages[1]};
+  s.run.steps = dense_steps;
+  return s;
+}
+
 struct StageResult {
   double seconds = 0, rate = 0, coordination = 0, wall_force = 0, wall_z = 0;
 };
 
-void run_one(const std::string& data_file, int64_t dense_steps, int threads, bool profile, int fd) {
+void run_one(const std::string& data_file, int64_t dense_steps, int threads, bool profile, double bond_coordination,
+             int fd) {
   omp_set_num_threads(threads);
-  Engine engine(peer_scenario(data_file, dense_steps));
-  const double n = static_cast<double>(engine.state().particles.size());
+  auto compacting = std::make_unique<Engine>(peer_scenario(data_file, dense_steps));
+  const double n = static_cast<double>(compacting->state().particles.size());
   StageResult stages[2];
   const int64_t lengths[2] = {3000, dense_steps};
+  std::unique_ptr<Engine> bonded;
   for (int st = 0; st < 2; ++st) {
+    if (st == 1 && bond_coordination > 0.0) {
+      const Scenario next = bonded_continuation(*compacting, bond_coordination, dense_steps);
+      compacting.reset();  // its memory goes back before the bonded engine is built
+      bonded = std::make_unique<Engine>(next);
+    }
+    Engine& engine = bonded ? *bonded : *compacting;
     if (st == 1) engine.set_profiling(profile);
     const auto t0 = std::chrono::steady_clock::now();
     engine.run(lengths[st]);
@@ -96,6 +147,7 @@ void run_one(const std::string& data_file, int64_t dense_steps, int threads, boo
     stages[st].wall_force = engine.state().walls[1].force.z;
     stages[st].wall_z = engine.state().walls[1].z;
   }
+  const Engine& engine = bonded ? *bonded : *compacting;
   char line[512];
   const int len = std::snprintf(line, sizeof line, "%.4f %.5g %.4f %.5g %.6g %.4f %.5g %.4f %.5g %.6g %lld %.4f\n",
                                 stages[0].seconds, stages[0].rate, stages[0].coordination, stages[0].wall_force,
@@ -126,6 +178,7 @@ int command_bench(const Args& args) {
   int reps = 1;
   int64_t dense_override = 0;
   bool profile = false;
+  double bond_coordination = 0.0;
   std::string dir = "bench/data";
   for (size_t k = 0; k + 1 < args.size(); k += 2) {
     if (args[k] == "--n") sizes = parse_list(args[k + 1]);
@@ -134,6 +187,7 @@ int command_bench(const Args& args) {
     else if (args[k] == "--data") dir = args[k + 1];
     else if (args[k] == "--dense-steps") dense_override = std::stoll(args[k + 1]);
     else if (args[k] == "--profile") profile = args[k + 1] == "on";
+    else if (args[k] == "--bonds") bond_coordination = std::stod(args[k + 1]);
     else {
       std::fprintf(stderr, "caldem bench: unknown option '%s'\n", args[k].c_str());
       return 2;
@@ -157,7 +211,7 @@ int command_bench(const Args& args) {
         if (child == 0) {
           close(pipe_fd[0]);
           try {
-            run_one(file, dense_steps, threads, profile, pipe_fd[1]);
+            run_one(file, dense_steps, threads, profile, bond_coordination, pipe_fd[1]);
           } catch (const std::exception& e) {
             std::fprintf(stderr, "caldem bench: %s\n", e.what());
             _exit(1);

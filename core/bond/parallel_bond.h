@@ -63,11 +63,13 @@ struct BondResult {
   BondBreak broke = BondBreak::none;
 };
 
+// Written without data-dependent branches (selects), so that the engine's
+// batched bond loop vectorises across bonds.
 inline void rotate_into_plane(Vec3& v, const Vec3& n) {
   const double before = norm2(v);
   v -= dot(v, n) * n;
   const double after = norm2(v);
-  if (after > 0.0) v *= std::sqrt(before / after);
+  v *= after > 0.0 ? std::sqrt(before / after) : 1.0;
 }
 
 inline BondResult evaluate_bond(const BondKinematics& b, const BondParams& p, BondLoad& load) {
@@ -95,8 +97,9 @@ inline BondResult evaluate_bond(const BondKinematics& b, const BondParams& p, Bo
   out.torque_on_j = cross(b.arm_j * b.normal, load.shear_force) - moment;
   out.sigma_n = load.normal_force / area + norm(load.bending_moment) * r / inertia;
   out.sigma_t = norm(load.shear_force) / area + std::abs(load.twist_moment) * r / polar;
-  if (out.sigma_n > p.tensile_strength) out.broke = BondBreak::tensile;
-  else if (out.sigma_t > p.shear_strength) out.broke = BondBreak::shear;
+  out.broke = out.sigma_n > p.tensile_strength ? BondBreak::tensile
+              : out.sigma_t > p.shear_strength  ? BondBreak::shear
+                                                : BondBreak::none;
   return out;
 }
 

@@ -746,8 +746,88 @@ void Engine::pair_forces() {
     run.template operator()<false>();
 }
 
-// Bonds (bond/parallel_bond.h): forces per bond in parallel; breakage is
-// recorded afterwards in bond order, so the record is deterministic.
+// Up to kBatch intact bonds: their data gathered into lanes, the law
+// (bond/parallel_bond.h, written without data-dependent branches) in a loop
+// over the lanes that the compiler vectorises, the results scattered back.
+int Engine::bond_batch(const uint32_t* list, size_t count) {
+  BondArrays& b = state_.bonds;
+  const ParticleArrays& p = state_.particles;
+  const double lx = scenario_.box_x, ly = scenario_.box_y;
+  struct Lanes {
+    double dx[kBatch], dy[kBatch], dz[kBatch], ri[kBatch], rj[kBatch], rb[kBatch];
+    double vix[kBatch], viy[kBatch], viz[kBatch], vjx[kBatch], vjy[kBatch], vjz[kBatch];
+    double wix[kBatch], wiy[kBatch], wiz[kBatch], wjx[kBatch], wjy[kBatch], wjz[kBatch];
+    double fn[kBatch], tw[kBatch], sx[kBatch], sy[kBatch], sz[kBatch], mx[kBatch], my[kBatch], mz[kBatch];  // load
+    double fx[kBatch], fy[kBatch], fz[kBatch], tix[kBatch], tiy[kBatch], tiz[kBatch];
+    double tjx[kBatch], tjy[kBatch], tjz[kBatch], sigma_n[kBatch], sigma_t[kBatch];
+    int broke[kBatch];
+    uint32_t law[kBatch];
+  } L;
+  for (size_t q = 0; q < count; ++q) {
+    const uint32_t k = list[q], i = b.i[k], j = b.j[k];
+    L.dx[q] = p.position[j].x + b.shift[k][0] * lx - p.position[i].x;
+    L.dy[q] = p.position[j].y + b.shift[k][1] * ly - p.position[i].y;
+    L.dz[q] = p.position[j].z - p.position[i].z;
+    L.ri[q] = p.radius[i], L.rj[q] = p.radius[j], L.rb[q] = b.radius[k];
+    L.vix[q] = p.velocity[i].x, L.viy[q] = p.velocity[i].y, L.viz[q] = p.velocity[i].z;
+    L.vjx[q] = p.velocity[j].x, L.vjy[q] = p.velocity[j].y, L.vjz[q] = p.velocity[j].z;
+    L.wix[q] = p.angular_velocity[i].x, L.wiy[q] = p.angular_velocity[i].y, L.wiz[q] = p.angular_velocity[i].z;
+    L.wjx[q] = p.angular_velocity[j].x, L.wjy[q] = p.angular_velocity[j].y, L.wjz[q] = p.angular_velocity[j].z;
+    const BondLoad& load = b.load[k];
+    L.fn[q] = load.normal_force, L.tw[q] = load.twist_moment;
+    L.sx[q] = load.shear_force.x, L.sy[q] = load.shear_force.y, L.sz[q] = load.shear_force.z;
+    L.mx[q] = load.bending_moment.x, L.my[q] = load.bending_moment.y, L.mz[q] = load.bending_moment.z;
+    L.law[q] = b.law[k];
+  }
+  const BondParams* laws = bond_laws_.data();
+  const double dt = dt_;
+  for (size_t q = 0; q < count; ++q) {
+    const Vec3 d{L.dx[q], L.dy[q], L.dz[q]};
+    const double dist = norm(d);
+    BondKinematics kin;
+    kin.normal = d * (1.0 / dist);
+    kin.arm_i = dist * L.ri[q] / (L.ri[q] + L.rj[q]);
+    kin.arm_j = dist - kin.arm_i;
+    const Vec3 w_i{L.wix[q], L.wiy[q], L.wiz[q]}, w_j{L.wjx[q], L.wjy[q], L.wjz[q]};
+    const Vec3 v_i = Vec3{L.vix[q], L.viy[q], L.viz[q]} + cross(w_i, kin.arm_i * kin.normal);
+    const Vec3 v_j = Vec3{L.vjx[q], L.vjy[q], L.vjz[q]} - cross(w_j, kin.arm_j * kin.normal);
+    kin.velocity = v_j - v_i;
+    kin.relative_spin = w_j - w_i;
+    kin.radius = L.rb[q];
+    kin.dt = dt;
+    BondLoad load{L.fn[q], L.tw[q], {L.sx[q], L.sy[q], L.sz[q]}, {L.mx[q], L.my[q], L.mz[q]}};
+    const BondResult r = evaluate_bond(kin, laws[L.law[q]], load);
+    L.fn[q] = load.normal_force, L.tw[q] = load.twist_moment;
+    L.sx[q] = load.shear_force.x, L.sy[q] = load.shear_force.y, L.sz[q] = load.shear_force.z;
+    L.mx[q] = load.bending_moment.x, L.my[q] = load.bending_moment.y, L.mz[q] = load.bending_moment.z;
+    L.fx[q] = r.force_on_i.x, L.fy[q] = r.force_on_i.y, L.fz[q] = r.force_on_i.z;
+    L.tix[q] = r.torque_on_i.x, L.tiy[q] = r.torque_on_i.y, L.tiz[q] = r.torque_on_i.z;
+    L.tjx[q] = r.torque_on_j.x, L.tjy[q] = r.torque_on_j.y, L.tjz[q] = r.torque_on_j.z;
+    L.sigma_n[q] = r.sigma_n, L.sigma_t[q] = r.sigma_t;
+    L.broke[q] = static_cast<int>(r.broke);
+  }
+  int any_broke = 0;
+  for (size_t q = 0; q < count; ++q) {
+    const uint32_t k = list[q];
+    b.force_on_i[k] = {L.fx[q], L.fy[q], L.fz[q]};
+    b.torque_on_i[k] = {L.tix[q], L.tiy[q], L.tiz[q]};
+    b.torque_on_j[k] = {L.tjx[q], L.tjy[q], L.tjz[q]};
+    if (L.broke[q] == static_cast<int>(BondBreak::none)) {
+      b.load[k] = {L.fn[q], L.tw[q], {L.sx[q], L.sy[q], L.sz[q]}, {L.mx[q], L.my[q], L.mz[q]}};
+    } else {
+      // Keep the stresses in the (now useless) load slots for the record.
+      b.load[k].normal_force = L.sigma_n[q];
+      b.load[k].twist_moment = L.sigma_t[q];
+      b.intact[k] = static_cast<uint8_t>(2 + L.broke[q]);  // marked; recorded in bond_forces
+      any_broke = 1;
+    }
+  }
+  return any_broke;
+}
+
+// Bonds (bond/parallel_bond.h): forces per bond in parallel, in batches of
+// intact bonds; breakage is recorded afterwards in bond order, so the record
+// is deterministic.
 void Engine::bond_forces() {
   BondArrays& b = state_.bonds;
   const ParticleArrays& p = state_.particles;
@@ -755,40 +835,16 @@ void Engine::bond_forces() {
   if (m == 0) return;
   const double lx = scenario_.box_x, ly = scenario_.box_y;
   int any_broke = 0;
+  intact_scratch_.resize(m);
   reset_chunks(m, kChunk);
 #pragma omp parallel if(m >= kParallelMinimum) reduction(| : any_broke)
   {
     ChunkQueue::Cursor cursor(omp_get_thread_num());
     for (size_t c; chunk_queue_.take(cursor, c);) {
-      const size_t last = std::min(m, (c + 1) * kChunk);
-      for (size_t k = c * kChunk; k < last; ++k) {
-        if (!b.intact[k]) continue;
-        const uint32_t i = b.i[k], j = b.j[k];
-        const Vec3 d{p.position[j].x + b.shift[k][0] * lx - p.position[i].x,
-                     p.position[j].y + b.shift[k][1] * ly - p.position[i].y, p.position[j].z - p.position[i].z};
-        const double dist = norm(d);
-        BondKinematics kin;
-        kin.normal = d * (1.0 / dist);
-        kin.arm_i = dist * p.radius[i] / (p.radius[i] + p.radius[j]);
-        kin.arm_j = dist - kin.arm_i;
-        const Vec3 v_i = p.velocity[i] + cross(p.angular_velocity[i], kin.arm_i * kin.normal);
-        const Vec3 v_j = p.velocity[j] - cross(p.angular_velocity[j], kin.arm_j * kin.normal);
-        kin.velocity = v_j - v_i;
-        kin.relative_spin = p.angular_velocity[j] - p.angular_velocity[i];
-        kin.radius = b.radius[k];
-        kin.dt = dt_;
-        const BondResult r = evaluate_bond(kin, bond_laws_[b.law[k]], b.load[k]);
-        b.force_on_i[k] = r.force_on_i;
-        b.torque_on_i[k] = r.torque_on_i;
-        b.torque_on_j[k] = r.torque_on_j;
-        if (r.broke != BondBreak::none) {
-          // Keep the stresses in the (now useless) load slots for the record.
-          b.load[k].normal_force = r.sigma_n;
-          b.load[k].twist_moment = r.sigma_t;
-          b.intact[k] = 2 + static_cast<uint8_t>(r.broke);  // marked; recorded below
-          any_broke = 1;
-        }
-      }
+      const size_t first = c * kChunk, last = std::min(m, first + kChunk);
+      uint32_t* const list = intact_scratch_.data() + first;
+      const size_t count = compact_flags(b.intact.data(), first, last, list);
+      for (size_t q = 0; q < count; q += kBatch) any_broke |= bond_batch(list + q, std::min(kBatch, count - q));
     }
   }
   if (!any_broke) return;

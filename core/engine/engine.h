@@ -98,6 +98,7 @@ class Engine {
   std::vector<uint8_t> bond_law_defined_;
   std::vector<double> block_scratch_;
   std::vector<uint32_t> touching_scratch_;      // pair_loop's lists of touching pairs
+  std::vector<uint32_t> intact_scratch_;        // bond_forces' lists of intact bonds
   ChunkQueue chunk_queue_;                      // the chunks of the loop being run (parallel.h)
   void reset_chunks(size_t items, size_t chunk);
   std::vector<uint8_t> touch_flags_;        // pair_loop's overlap test, this step
@@ -147,6 +148,9 @@ class Engine {
   void refresh_bonds();
   void pair_forces();
   void bond_forces();
+  // The bond law on up to kBatch intact bonds, as pair_batch does for
+  // contacts; returns nonzero when one of them broke.
+  int bond_batch(const uint32_t* list, size_t count);
   void heat_conduction();
   void check_state() const;
   void compute_forces();
