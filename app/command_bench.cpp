@@ -132,9 +132,9 @@ void run_one(const std::string& data_file, int64_t dense_steps, int threads, boo
   std::unique_ptr<Engine> bonded;
   for (int st = 0; st < 2; ++st) {
     if (st == 1 && bond_coordination > 0.0) {
-      const Scenario next = bonded_continuation(*compacting, bond_coordination, dense_steps);
+      Scenario next = bonded_continuation(*compacting, bond_coordination, dense_steps);
       compacting.reset();  // its memory goes back before the bonded engine is built
-      bonded = std::make_unique<Engine>(next);
+      bonded = std::make_unique<Engine>(std::move(next));
     }
     Engine& engine = bonded ? *bonded : *compacting;
     if (st == 1) engine.set_profiling(profile);

@@ -49,7 +49,7 @@ double block_sum(size_t n, std::vector<double>& scratch, F&& f) {
   return total;
 }
 
-// now[k] = 1 when pair k overlaps, for k in [begin, end): a loop without
+// now[k - begin] = 1 when pair k overlaps, for k in [begin, end): a loop without
 // branches that vectorises with gathers of the positions (32-bit indices and
 // plain pointers, so that the compiler sees gathers it can do). Returns
 // nonzero when a pair that held a contact (was[k]) no longer touches.
@@ -64,24 +64,24 @@ uint8_t overlap_test(const uint32_t* __restrict pi, const uint32_t* __restrict p
     const double dz = xs[j + 2] - xs[i + 2];
     const double r_sum = radius[pi[k]] + radius[pj[k]];
     const uint8_t touch = dx * dx + dy * dy + dz * dz < r_sum * r_sum;
-    now[k] = touch;
+    now[k - begin] = touch;
     released |= was[k] & (touch ^ 1u);
   }
   return released;
 }
 
-// Writes the k in [begin, end) with flag[k] != 0 to list, in order; returns
-// how many. With AVX-512, sixteen flags at a time by a compress of their
-// indices (a scalar loop of this is a tenth of the step); list must have room
-// for end - begin entries.
-size_t compact_flags(const uint8_t* __restrict flag, size_t begin, size_t end, uint32_t* __restrict list) {
-  size_t count = 0, k = begin;
+// Writes base + k for the k < end with flag[k] != 0 to list, in order;
+// returns how many. With AVX-512, sixteen flags at a time by a compress of
+// their indices (a scalar loop of this is a tenth of the step); list must have
+// room for end entries.
+size_t compact_flags(const uint8_t* __restrict flag, size_t end, uint32_t base, uint32_t* __restrict list) {
+  size_t count = 0, k = 0;
 #if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
   const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   for (; k + 16 <= end; k += 16) {
     const __m128i f = _mm_loadu_si128(reinterpret_cast<const __m128i*>(flag + k));
     const __mmask16 set = _mm_test_epi8_mask(f, f);
-    const __m512i index = _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(k)), lanes);
+    const __m512i index = _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(base + k)), lanes);
     // A full 16-lane store: the lanes past the count are overwritten later or
     // lie within this call's part of the list.
     _mm512_storeu_si512(list + count, _mm512_maskz_compress_epi32(set, index));
@@ -89,7 +89,7 @@ size_t compact_flags(const uint8_t* __restrict flag, size_t begin, size_t end, u
   }
 #endif
   for (; k < end; ++k) {
-    list[count] = static_cast<uint32_t>(k);
+    list[count] = base + static_cast<uint32_t>(k);
     count += flag[k] != 0;
   }
   return count;
@@ -488,6 +488,17 @@ void Engine::compute_forces() {
   finish_forces(false);
 }
 
+// Room for `entries` in every thread's list and flag buffers (they only grow,
+// so once the lists have reached their working size nothing is allocated).
+void Engine::reserve_thread_lists(size_t entries) {
+  const size_t team = static_cast<size_t>(omp_get_max_threads());
+  if (thread_lists_.size() < team) thread_lists_.resize(team), thread_flags_.resize(team);
+  for (size_t t = 0; t < team; ++t) {
+    if (thread_lists_[t].size() < entries) thread_lists_[t].resize(entries);
+    if (thread_flags_[t].size() < entries) thread_flags_[t].resize(entries);
+  }
+}
+
 // The chunk queue for a loop over `items` in chunks of `chunk`, for the team
 // that a `#pragma omp parallel if(items >= kParallelMinimum)` region gets.
 void Engine::reset_chunks(size_t items, size_t chunk) {
@@ -668,8 +679,12 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
   const size_t m = pairs.size(), n = p.size();
   const uint32_t* owned = neighbors_.owned_start().data();
   const double lx = scenario_.box_x, ly = scenario_.box_y;
-  touching_scratch_.resize(m);
-  touch_flags_.resize(m);
+  // Each thread lists the touching pairs of its chunk in its own buffers, of
+  // the largest chunk's size (not one slot per pair: memory, issue 9).
+  size_t largest = 0;
+  for (size_t first = 0; first < n; first += kOwnerChunk)
+    largest = std::max<size_t>(largest, owned[std::min(n, first + kOwnerChunk)] - owned[first]);
+  reserve_thread_lists(largest);
   double max_excess = -INFINITY;
   reset_chunks(n, kOwnerChunk);
 #pragma omp parallel if(n >= kParallelMinimum) reduction(max : max_excess)
@@ -682,7 +697,8 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
     const Vec3* __restrict x = p.position.data();
     const double* __restrict radius = p.radius.data();
     uint8_t* __restrict touching = pairs.touching.data();
-    uint8_t* __restrict now = touch_flags_.data();
+    uint8_t* __restrict now = thread_flags_[omp_get_thread_num()].data();
+    uint32_t* __restrict list = thread_lists_[omp_get_thread_num()].data();
     // Fixed chunks, each thread its own range first (parallel.h): one that the
     // system holds back leaves the rest of its range to the others. Each chunk
     // writes only its own pairs and particles, so the result does not depend
@@ -693,13 +709,12 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
       std::fill(p.force.begin() + first, p.force.begin() + last, Vec3{});
       std::fill(p.torque.begin() + first, p.torque.begin() + last, Vec3{});
       const size_t begin = owned[first], end = owned[last];
-      uint32_t* const list = touching_scratch_.data() + begin;
       // The overlap test, the releases (rare), then the list of touching pairs.
       if (overlap_test(pi, pj, &shift[0][0], &x[0].x, radius, touching, now, begin, end, lx, ly))
         for (size_t k = begin; k < end; ++k)
-          if (touching[k] && !now[k]) pairs.clear_slots(k);
-      std::memcpy(touching + begin, now + begin, end - begin);
-      const size_t count = compact_flags(now, begin, end, list);
+          if (touching[k] && !now[k - begin]) pairs.clear_slots(k);
+      std::memcpy(touching + begin, now, end - begin);
+      const size_t count = compact_flags(now, end - begin, static_cast<uint32_t>(begin), list);
       for (size_t first = 0; first < count; first += kBatch)
         max_excess = std::max(max_excess, pair_batch<kOneLaw>(list + first, std::min(kBatch, count - first), evaluate_law));
     }
@@ -835,15 +850,15 @@ void Engine::bond_forces() {
   if (m == 0) return;
   const double lx = scenario_.box_x, ly = scenario_.box_y;
   int any_broke = 0;
-  intact_scratch_.resize(m);
+  reserve_thread_lists(kChunk);
   reset_chunks(m, kChunk);
 #pragma omp parallel if(m >= kParallelMinimum) reduction(| : any_broke)
   {
+    uint32_t* const list = thread_lists_[omp_get_thread_num()].data();
     ChunkQueue::Cursor cursor(omp_get_thread_num());
     for (size_t c; chunk_queue_.take(cursor, c);) {
       const size_t first = c * kChunk, last = std::min(m, first + kChunk);
-      uint32_t* const list = intact_scratch_.data() + first;
-      const size_t count = compact_flags(b.intact.data(), first, last, list);
+      const size_t count = compact_flags(b.intact.data() + first, last - first, static_cast<uint32_t>(first), list);
       for (size_t q = 0; q < count; q += kBatch) any_broke |= bond_batch(list + q, std::min(kBatch, count - q));
     }
   }

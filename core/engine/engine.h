@@ -97,11 +97,13 @@ class Engine {
   std::vector<BondParams> bond_laws_;       // [a * n_materials + b]
   std::vector<uint8_t> bond_law_defined_;
   std::vector<double> block_scratch_;
-  std::vector<uint32_t> touching_scratch_;      // pair_loop's lists of touching pairs
-  std::vector<uint32_t> intact_scratch_;        // bond_forces' lists of intact bonds
+  // Per thread: pair_loop's list of the touching pairs of a chunk and its
+  // overlap flags; bond_forces' list of a chunk's intact bonds.
+  std::vector<std::vector<uint32_t>> thread_lists_;
+  std::vector<std::vector<uint8_t>> thread_flags_;
+  void reserve_thread_lists(size_t entries);
   ChunkQueue chunk_queue_;                      // the chunks of the loop being run (parallel.h)
   void reset_chunks(size_t items, size_t chunk);
-  std::vector<uint8_t> touch_flags_;        // pair_loop's overlap test, this step
   std::vector<Vec3> block_forces_;             // wall and tool force per fixed block of particles
   std::vector<std::array<size_t, 2>> wall_range_;  // particles visited by each wall's loop last step
   std::vector<uint8_t> wall_range_valid_;          // 0 after a rebuild re-sorted them
