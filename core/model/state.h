@@ -98,8 +98,13 @@ struct BrokenBond {
   Vec3 position;  // middle of the bond, unwrapped, m
   BondBreak mode = BondBreak::none;
   uint32_t id_a = 0, id_b = 0;
+  // Explicit, so that the record has no padding: state files copy it as bytes,
+  // and padding would carry whatever the stack held (two runs to the same
+  // state wrote different files).
+  uint32_t unused = 0;
   double sigma_n = 0.0, sigma_t = 0.0;
 };
+static_assert(sizeof(BrokenBond) == 8 + 8 + 24 + 4 + 4 + 4 + 4 + 8 + 8);
 
 struct WallState {
   double z = 0.0;
