@@ -4,6 +4,9 @@
 // order and sums every force in the same order as the run that went on.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <numeric>
+
 #include "core/engine/engine.h"
 #include "core/io/scenario_loader.h"
 #include "core/io/state_file.h"
@@ -70,6 +73,29 @@ TEST(Resume, BondedClusterContinuesBitForBit) {
   const auto [straight, resumed] = run_and_resume(s, 1500, 3000, rebuilds);
   EXPECT_GT(rebuilds, 0);
   EXPECT_TRUE(straight == resumed);
+}
+
+// A state whose pairs are not grouped by their particle i (as versions 1 and
+// 2 wrote them: in the order they were found) is put in owner order when
+// resumed, stably, and then continues bit for bit. The saved pairs are
+// interleaved here (every owner's first pair, then every owner's second, ...),
+// which keeps each owner's pairs in their order, as an old file had them.
+TEST(Resume, PairsNotInOwnerOrderAreSortedAndContinueBitForBit) {
+  const Scenario s = load_scenario_text(default_scenario_text(), "default", ".");
+  Engine straight(s);
+  straight.run(700);
+  SavedState back = decode_state(full_state(straight), "memory");
+  straight.run(300);
+  PairArrays& pairs = back.state.pairs;
+  std::vector<uint32_t> rank(pairs.size()), order(pairs.size());
+  for (size_t k = 0; k < pairs.size(); ++k) rank[k] = k > 0 && pairs.i[k] == pairs.i[k - 1] ? rank[k - 1] + 1 : 0;
+  for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<uint32_t>(k);
+  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return rank[a] < rank[b]; });
+  pairs.permute(order);
+  ASSERT_FALSE(std::is_sorted(pairs.i.begin(), pairs.i.end()));  // the test means something
+  Engine resumed(s, std::move(back.state), *back.continuation);
+  resumed.run(300);
+  EXPECT_TRUE(full_state(straight) == full_state(resumed));
 }
 
 TEST(Resume, StateOfAnotherScenarioIsRefused) {
