@@ -254,6 +254,11 @@ void Engine::derive_contact_tables() {
     }
   }
   single_law_ = !(any_eepa && any_hertz);
+  any_eepa_ = any_eepa;
+  any_rolling_ = false;
+  for (size_t k = 0; k < cells; ++k)
+    any_rolling_ = any_rolling_ ||
+                   (law_kind_[k] == LawKind::eepa ? eepa_[k].rolling_friction : hertz_mindlin_[k].rolling_friction) != 0.0;
   // Every pair of materials that can meet needs a law (the loader says which
   // key; a scenario built in code gets this message).
   std::vector<uint8_t> defined(cells, 0);
@@ -600,9 +605,9 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
   for (size_t b = 0; b < count; ++b) {
     const uint32_t k = list[b];
     const uint32_t i = pairs.i[k], j = pairs.j[k];
-    L.dx[b] = p.position[j].x + pairs.shift[k][0] * lx - p.position[i].x;
-    L.dy[b] = p.position[j].y + pairs.shift[k][1] * ly - p.position[i].y;
-    L.dz[b] = p.position[j].z - p.position[i].z;
+    // The separation as pair_overlap() takes it, so that it gives these bits.
+    const Vec3 d = pair_separation(p, pairs, k, lx, ly);
+    L.dx[b] = d.x, L.dy[b] = d.y, L.dz[b] = d.z;
     L.ri[b] = p.radius[i];
     L.rj[b] = p.radius[j];
     L.inv_m[b] = p.inv_mass[i] + p.inv_mass[j];
@@ -676,7 +681,7 @@ template <bool kOneLaw, class Evaluate>
 void Engine::pair_loop(Evaluate&& evaluate_law) {
   ParticleArrays& p = state_.particles;
   PairArrays& pairs = state_.pairs;
-  const size_t m = pairs.size(), n = p.size();
+  const size_t n = p.size();
   const uint32_t* owned = neighbors_.owned_start().data();
   const double lx = scenario_.box_x, ly = scenario_.box_y;
   // Each thread lists the touching pairs of its chunk in its own buffers, of
@@ -727,12 +732,7 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
 // rolling friction leave the rolling moment out (tangential.h). The results
 // are the same bits either way.
 void Engine::pair_forces() {
-  bool rolling = false, eepa = false;
-  for (size_t k = 0; k < law_kind_.size(); ++k) {
-    eepa = eepa || law_kind_[k] == LawKind::eepa;
-    rolling = rolling || (law_kind_[k] == LawKind::eepa ? eepa_[k].rolling_friction : hertz_mindlin_[k].rolling_friction) != 0.0;
-  }
-  const bool one_law = n_materials_ == 1;
+  const bool one_law = n_materials_ == 1, eepa = any_eepa_;
   auto run = [&]<bool kRolling>() {
     if (one_law && eepa) {
       const EepaParams law = eepa_[0];
@@ -755,7 +755,7 @@ void Engine::pair_forces() {
       });
     }
   };
-  if (rolling)
+  if (any_rolling_)
     run.template operator()<true>();
   else
     run.template operator()<false>();
@@ -780,9 +780,8 @@ int Engine::bond_batch(const uint32_t* list, size_t count) {
   } L;
   for (size_t q = 0; q < count; ++q) {
     const uint32_t k = list[q], i = b.i[k], j = b.j[k];
-    L.dx[q] = p.position[j].x + b.shift[k][0] * lx - p.position[i].x;
-    L.dy[q] = p.position[j].y + b.shift[k][1] * ly - p.position[i].y;
-    L.dz[q] = p.position[j].z - p.position[i].z;
+    const Vec3 d = separation(p.position[i], p.position[j], b.shift[k], lx, ly);
+    L.dx[q] = d.x, L.dy[q] = d.y, L.dz[q] = d.z;
     L.ri[q] = p.radius[i], L.rj[q] = p.radius[j], L.rb[q] = b.radius[k];
     L.vix[q] = p.velocity[i].x, L.viy[q] = p.velocity[i].y, L.viz[q] = p.velocity[i].z;
     L.vjx[q] = p.velocity[j].x, L.vjy[q] = p.velocity[j].y, L.vjz[q] = p.velocity[j].z;
@@ -1162,15 +1161,8 @@ void Engine::check_state() const {
     throw SimulationError(s.str());
   }
   double ratio = max_overlap_ratio_;
-  if (pair_overlap_excess_ > 0.0) {
-    // Some pair exceeds the limit: its ratio, for the message.
-    const ParticleArrays& p = state_.particles;
-    const PairArrays& pairs = state_.pairs;
-    for (size_t k = 0; k < pairs.size(); ++k)
-      if (pairs.touching[k])
-        ratio = std::max(ratio, pair_overlap(state_, k, scenario_.box_x, scenario_.box_y) /
-                                    std::min(p.radius[pairs.i[k]], p.radius[pairs.j[k]]));
-  }
+  if (pair_overlap_excess_ > 0.0)  // some pair exceeds the limit: its ratio, for the message
+    ratio = std::max(ratio, largest_pair_overlap_ratio(state_, scenario_.box_x, scenario_.box_y));
   if (ratio > scenario_.checks.max_overlap_fraction) {
     std::ostringstream s;
     s << "runaway overlap at step " << state_.step << " (t = " << state_.time << " s): an overlap of "

@@ -94,6 +94,7 @@ class Engine {
   std::vector<HertzMindlinParams> hertz_mindlin_;
   std::vector<EepaParams> eepa_;
   bool single_law_ = true;
+  bool any_eepa_ = false, any_rolling_ = false;  // some pair of materials has EEPA / rolling friction
   std::vector<BondParams> bond_laws_;       // [a * n_materials + b]
   std::vector<uint8_t> bond_law_defined_;
   std::vector<double> block_scratch_;

@@ -47,14 +47,8 @@ Scenario relaxation_scenario(const std::vector<Material>& materials, double box_
 // Largest overlap as a fraction of the smaller radius of its pair (or of the
 // particle's radius at a wall), the measure of gimenez2018 §3.2.
 double largest_overlap_ratio(const Engine& engine, double height) {
-  const State& state = engine.state();
-  const ParticleArrays& p = state.particles;
-  const PairArrays& pairs = state.pairs;
-  double worst = 0.0;
-  for (size_t k = 0; k < pairs.size(); ++k) {
-    const double overlap = pair_overlap(state, k, engine.scenario().box_x, engine.scenario().box_y);
-    if (overlap > 0.0) worst = std::max(worst, overlap / std::min(p.radius[pairs.i[k]], p.radius[pairs.j[k]]));
-  }
+  const ParticleArrays& p = engine.state().particles;
+  double worst = largest_pair_overlap_ratio(engine.state(), engine.scenario().box_x, engine.scenario().box_y);
   for (size_t k = 0; k < p.size(); ++k) {
     const double r = p.radius[k], z = p.position[k].z;
     worst = std::max({worst, (r - z) / r, (z + r - height) / r});

@@ -1,10 +1,10 @@
 #include "core/engine/parallel.h"
 #include "core/model/state.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <type_traits>
-
 
 namespace caldem {
 
@@ -136,6 +136,17 @@ double pair_normal_force(const State& s, size_t k, double box_x, double box_y) {
   if (!s.pairs.touching[k]) return 0.0;
   const Vec3 d = pair_separation(s.particles, s.pairs, k, box_x, box_y);
   return -dot(s.pairs.force[k].on_i, d) / std::sqrt(norm2(d));
+}
+
+double largest_pair_overlap_ratio(const State& s, double box_x, double box_y) {
+  const ParticleArrays& p = s.particles;
+  const PairArrays& pairs = s.pairs;
+  double worst = 0.0;
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    const double overlap = pair_overlap(s, k, box_x, box_y);
+    if (overlap > 0.0) worst = std::max(worst, overlap / std::min(p.radius[pairs.i[k]], p.radius[pairs.j[k]]));
+  }
+  return worst;
 }
 
 void PairArrays::permute(const std::vector<uint32_t>& order) {

@@ -122,11 +122,15 @@ struct WallState {
   double heat_flow = 0.0;                    // W from the particles into the wall
 };
 
+// x_j - x_i with j taken in its image `shift` (box lengths in x and y).
+inline Vec3 separation(const Vec3& x_i, const Vec3& x_j, const std::array<int8_t, 2>& shift, double box_x,
+                       double box_y) {
+  return {x_j.x + shift[0] * box_x - x_i.x, x_j.y + shift[1] * box_y - x_i.y, x_j.z - x_i.z};
+}
+
 // x_j - x_i of pair k across its image, as the force pass takes it.
 inline Vec3 pair_separation(const ParticleArrays& p, const PairArrays& pairs, size_t k, double box_x, double box_y) {
-  const uint32_t i = pairs.i[k], j = pairs.j[k];
-  return {p.position[j].x + pairs.shift[k][0] * box_x - p.position[i].x,
-          p.position[j].y + pairs.shift[k][1] * box_y - p.position[i].y, p.position[j].z - p.position[i].z};
+  return separation(p.position[pairs.i[k]], p.position[pairs.j[k]], pairs.shift[k], box_x, box_y);
 }
 
 struct State;
@@ -137,6 +141,9 @@ double pair_overlap(const State& s, size_t k, double box_x, double box_y);
 // The normal part of pair k's force at the last force pass, -F_on_i . n
 // (repulsion positive; the tangential part is normal to n); 0 if not touching.
 double pair_normal_force(const State& s, size_t k, double box_x, double box_y);
+// The largest pair_overlap() as a fraction of the pair's smaller radius; 0
+// when no pair touches.
+double largest_pair_overlap_ratio(const State& s, double box_x, double box_y);
 
 struct State {
   ParticleArrays particles;

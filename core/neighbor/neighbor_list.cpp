@@ -8,6 +8,14 @@
 
 namespace caldem {
 
+// Pair k's key: the ids and the image shift in unwrapped coordinates, which
+// do not change when the particles are re-sorted or wrapped.
+NeighborList::ContactKey NeighborList::contact_key(const ParticleArrays& p, const PairArrays& pairs, size_t k) {
+  const uint32_t i = pairs.i[k], j = pairs.j[k];
+  return {p.id[i], p.id[j], pairs.shift[k][0] + p.image[i][0] - p.image[j][0],
+          pairs.shift[k][1] + p.image[i][1] - p.image[j][1]};
+}
+
 // The contacts to carry over, bucketed by the id of their i (a counting sort:
 // two passes, no comparisons), so that restore_contacts finds a pair's old
 // contact among the few of its i instead of by a search over all of them.
@@ -28,10 +36,8 @@ void NeighborList::save_contacts(const State& state) {
   fill_.assign(old_start_.begin(), old_start_.end() - 1);
   for (size_t k = 0; k < m; ++k) {
     if (!holds(k)) continue;
-    const uint32_t i = pairs.i[k], j = pairs.j[k];
-    const uint32_t slot = fill_[p.id[i]]++;
-    old_keys_[slot] = {p.id[i], p.id[j], pairs.shift[k][0] + p.image[i][0] - p.image[j][0],
-                       pairs.shift[k][1] + p.image[i][1] - p.image[j][1]};
+    const uint32_t slot = fill_[p.id[pairs.i[k]]]++;
+    old_keys_[slot] = contact_key(p, pairs, k);
     old_history_[slot] = pairs.history[k];
   }
 }
@@ -196,10 +202,7 @@ void NeighborList::restore_contacts(State& state) {
     // Every slot zero (PairArrays::touching) until the force pass fills it.
     pairs.clear_slots(k);
     pairs.touching[k] = 0;
-    if (old_start_.empty()) continue;
-    const uint32_t i = pairs.i[k], j = pairs.j[k];
-    const ContactKey key{p.id[i], p.id[j], pairs.shift[k][0] + p.image[i][0] - p.image[j][0],
-                         pairs.shift[k][1] + p.image[i][1] - p.image[j][1]};
+    const ContactKey key = contact_key(p, pairs, k);
     for (uint32_t s = old_start_[key.a]; s < old_start_[key.a + 1]; ++s)
       if (old_keys_[s] == key) {
         pairs.history[k] = old_history_[s];

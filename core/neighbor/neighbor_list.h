@@ -81,6 +81,7 @@ class NeighborList {
     int32_t sx, sy;
     auto operator<=>(const ContactKey&) const = default;
   };
+  static ContactKey contact_key(const ParticleArrays& p, const PairArrays& pairs, size_t k);
 
   double skin_ = 0.0;
   int64_t rebuilds_ = 0;

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <numeric>
 
 #include "core/engine/engine.h"
 #include "core/io/scenario_loader.h"
