@@ -25,7 +25,7 @@ namespace caldem::app {
 namespace {
 
 const char* kBenchHelp = R"(caldem bench [--n 10000,100000] [--threads 1,2] [--reps 1] [--data DIR]
-             [--dense-steps S] [--profile on] [--bonds Z]
+             [--dense-steps S] [--profile on] [--bonds Z] [--memory on]
 
 Runs the peer calendering benchmark (../shared/peers/in.calender.lmp) on the
 packing files DIR/data.nN written by ../shared/peers/gen_packing.py
@@ -38,6 +38,8 @@ prints the share of each engine stage in the dense stage. --bonds Z runs the
 dense stage as a bonded bed: after the compaction the closest pairs get
 parallel bonds, Z / 2 per particle (bond coordination Z), and a new engine
 continues from the compacted state (for the memory and speed of bonded beds).
+--memory on prints the resident memory and its peak during each phase (set-up,
+compaction, bonding, bonded set-up, dense stage) in bytes per particle.
 )";
 
 std::vector<int> parse_list(const std::string& s) {
@@ -97,11 +99,14 @@ Scenario bonded_continuation(const Engine& engine, double bond_coordination, int
   }
   const size_t count = std::min(by_gap.size(), static_cast<size_t>(0.5 * bond_coordination * p.size()));
   std::partial_sort(by_gap.begin(), by_gap.begin() + count, by_gap.end());
+  s.particles.assign(p.size(), ParticleInit{});  // the engine keeps them in its state only
   for (size_t k = 0; k < p.size(); ++k) {
     ParticleInit& init = s.particles[p.id[k]];
     init.position = p.position[k];
     init.velocity = p.velocity[k];
     init.angular_velocity = p.angular_velocity[k];
+    init.radius = p.radius[k];
+    init.material = p.material[k];
   }
   s.bonds.clear();
   for (size_t b = 0; b < count; ++b) {
@@ -118,15 +123,48 @@ Scenario bonded_continuation(const Engine& engine, double bond_coordination, int
   return s;
 }
 
+// Resident memory now and its peak since the last call, from /proc/self/status;
+// the peak is then reset (/proc/self/clear_refs, Linux >= 4.0), so that each
+// phase of a run gets its own.
+struct Resident {
+  long now_kb = 0, peak_kb = 0;
+};
+Resident resident_and_reset_peak() {
+  Resident r;
+  if (FILE* f = std::fopen("/proc/self/status", "r")) {
+    char line[256];
+    while (std::fgets(line, sizeof line, f)) {
+      std::sscanf(line, "VmRSS: %ld", &r.now_kb);
+      std::sscanf(line, "VmHWM: %ld", &r.peak_kb);
+    }
+    std::fclose(f);
+  }
+  if (FILE* f = std::fopen("/proc/self/clear_refs", "w")) {
+    std::fputs("5", f);
+    std::fclose(f);
+  }
+  return r;
+}
+
 struct StageResult {
   double seconds = 0, rate = 0, coordination = 0, wall_force = 0, wall_z = 0;
 };
 
 void run_one(const std::string& data_file, int64_t dense_steps, int threads, bool profile, double bond_coordination,
-             int fd) {
+             bool memory, int fd) {
   omp_set_num_threads(threads);
+  if (memory) resident_and_reset_peak();
   auto compacting = std::make_unique<Engine>(peer_scenario(data_file, dense_steps));
   const double n = static_cast<double>(compacting->state().particles.size());
+  long overall_peak_kb = 0;  // resetting the peak per phase also resets the one wait4 reports
+  auto phase = [&](const char* name) {
+    if (!memory) return;
+    const Resident r = resident_and_reset_peak();
+    overall_peak_kb = std::max(overall_peak_kb, r.peak_kb);
+    std::fprintf(stderr, "  memory after %-14s now %7.0f B/particle, peak during it %7.0f B/particle\n", name,
+                 r.now_kb * 1024.0 / n, r.peak_kb * 1024.0 / n);
+  };
+  phase("set-up");
   StageResult stages[2];
   const int64_t lengths[2] = {3000, dense_steps};
   std::unique_ptr<Engine> bonded;
@@ -134,7 +172,9 @@ void run_one(const std::string& data_file, int64_t dense_steps, int threads, boo
     if (st == 1 && bond_coordination > 0.0) {
       Scenario next = bonded_continuation(*compacting, bond_coordination, dense_steps);
       compacting.reset();  // its memory goes back before the bonded engine is built
+      phase("bonding");
       bonded = std::make_unique<Engine>(std::move(next));
+      phase("bonded set-up");
     }
     Engine& engine = bonded ? *bonded : *compacting;
     if (st == 1) engine.set_profiling(profile);
@@ -146,15 +186,16 @@ void run_one(const std::string& data_file, int64_t dense_steps, int threads, boo
     stages[st].coordination = 2.0 * d.contact_count / n;
     stages[st].wall_force = engine.state().walls[1].force.z;
     stages[st].wall_z = engine.state().walls[1].z;
+    phase(st == 0 ? "compaction" : "dense stage");
   }
   const Engine& engine = bonded ? *bonded : *compacting;
   char line[512];
-  const int len = std::snprintf(line, sizeof line, "%.4f %.5g %.4f %.5g %.6g %.4f %.5g %.4f %.5g %.6g %lld %.4f\n",
+  const int len = std::snprintf(line, sizeof line, "%.4f %.5g %.4f %.5g %.6g %.4f %.5g %.4f %.5g %.6g %lld %.4f %ld\n",
                                 stages[0].seconds, stages[0].rate, stages[0].coordination, stages[0].wall_force,
                                 stages[0].wall_z, stages[1].seconds, stages[1].rate, stages[1].coordination,
                                 stages[1].wall_force, stages[1].wall_z,
                                 static_cast<long long>(engine.neighbor_rebuilds()),
-                                engine.state().pairs.size() / n);
+                                engine.state().pairs.size() / n, overall_peak_kb);
   if (write(fd, line, len) != len) _exit(1);
   if (profile) {
     const Engine::StageSeconds& t = engine.stage_seconds();
@@ -177,7 +218,7 @@ int command_bench(const Args& args) {
   std::vector<int> sizes = {10000, 100000}, thread_counts = {1, 2};
   int reps = 1;
   int64_t dense_override = 0;
-  bool profile = false;
+  bool profile = false, memory = false;
   double bond_coordination = 0.0;
   std::string dir = "bench/data";
   for (size_t k = 0; k + 1 < args.size(); k += 2) {
@@ -187,6 +228,7 @@ int command_bench(const Args& args) {
     else if (args[k] == "--data") dir = args[k + 1];
     else if (args[k] == "--dense-steps") dense_override = std::stoll(args[k + 1]);
     else if (args[k] == "--profile") profile = args[k + 1] == "on";
+    else if (args[k] == "--memory") memory = args[k + 1] == "on";
     else if (args[k] == "--bonds") bond_coordination = std::stod(args[k + 1]);
     else {
       std::fprintf(stderr, "caldem bench: unknown option '%s'\n", args[k].c_str());
@@ -211,7 +253,7 @@ int command_bench(const Args& args) {
         if (child == 0) {
           close(pipe_fd[0]);
           try {
-            run_one(file, dense_steps, threads, profile, bond_coordination, pipe_fd[1]);
+            run_one(file, dense_steps, threads, profile, bond_coordination, memory, pipe_fd[1]);
           } catch (const std::exception& e) {
             std::fprintf(stderr, "caldem bench: %s\n", e.what());
             _exit(1);
@@ -232,11 +274,13 @@ int command_bench(const Args& args) {
         double s1, r1, z1, f1, h1, s2, r2, z2, f2, h2;
         long long rebuilds = 0;
         double pairs_per_particle = 0;
-        std::sscanf(buf, "%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lld %lf", &s1, &r1, &z1, &f1, &h1, &s2, &r2, &z2, &f2,
-                    &h2, &rebuilds, &pairs_per_particle);
-        const double peak_mb = usage.ru_maxrss / 1024.0;
+        long phases_peak_kb = 0;
+        std::sscanf(buf, "%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lld %lf %ld", &s1, &r1, &z1, &f1, &h1, &s2, &r2, &z2,
+                    &f2, &h2, &rebuilds, &pairs_per_particle, &phases_peak_kb);
+        const long peak_kb = std::max<long>(usage.ru_maxrss, phases_peak_kb);
+        const double peak_mb = peak_kb / 1024.0;
         std::printf("%-8d %-7d %-4d | %-8.2f %-10.3g %-5.2f %-8.4f | %-8.2f %-10.3g %-5.2f %-8.4f | %-8.1f %-11.0f %-8.2f %lld\n",
-                    n, threads, rep, s1, r1, z1, f1, s2, r2, z2, f2, peak_mb, usage.ru_maxrss * 1024.0 / n,
+                    n, threads, rep, s1, r1, z1, f1, s2, r2, z2, f2, peak_mb, peak_kb * 1024.0 / n,
                     pairs_per_particle, rebuilds);
         std::fflush(stdout);
       }

@@ -306,7 +306,7 @@ void EngineWorker::write_outputs(const std::string& error) {
     put("timeseries.csv", series_->csv());
     put("particles_final.csv", particles_csv(*engine_));
     put("summary.json", summary_json(*engine_, stats));
-    if (!engine_->scenario().bonds.empty()) put("bonds_broken.csv", broken_bonds_csv(*engine_));
+    if (engine_->state().bonds.size() > 0) put("bonds_broken.csv", broken_bonds_csv(*engine_));
   } catch (const std::exception& e) {
     emit failed(QString("cannot write the outputs: %1").arg(e.what()));
     return;

@@ -147,6 +147,7 @@ inline double contact_conductance(double k_i, double k_j, double contact_radius)
 
 Engine::Engine(Scenario scenario) : scenario_(std::move(scenario)) {
   set_up();
+  release_scenario_lists();
   neighbors_.rebuild(state_, scenario_.box_x, scenario_.box_y);
   refresh_bonds();
   compute_forces();
@@ -154,11 +155,28 @@ Engine::Engine(Scenario scenario) : scenario_(std::move(scenario)) {
 
 Engine::Engine(Scenario scenario, State state, const EngineContinuation& from) : scenario_(std::move(scenario)) {
   set_up();
+  release_scenario_lists();
   adopt(std::move(state), from);
+}
+
+// The particle and bond lists are in the state now; their memory goes back.
+void Engine::release_scenario_lists() {
+  std::vector<ParticleInit>().swap(scenario_.particles);
+  std::vector<BondInit>().swap(scenario_.bonds);
 }
 
 void Engine::set_up() {
   if (scenario_.particles.empty()) throw SimulationError("the scenario has no particles");
+  material_used_.assign(scenario_.materials.size(), 0);
+  initial_bed_top_ = 0.0;
+  for (size_t k = 0; k < scenario_.particles.size(); ++k) {
+    const ParticleInit& p = scenario_.particles[k];
+    if (p.material < 0 || static_cast<size_t>(p.material) >= material_used_.size())
+      throw SimulationError("particle " + std::to_string(k) + " has material " + std::to_string(p.material) +
+                            "; the scenario has " + std::to_string(material_used_.size()) + " materials");
+    material_used_[p.material] = 1;
+    initial_bed_top_ = std::max(initial_bed_top_, p.position.z + p.radius);
+  }
   dt_ = resolve_time_step(scenario_);
   derive_contact_tables();
   initialise_particles();
@@ -264,8 +282,7 @@ void Engine::derive_contact_tables() {
   std::vector<uint8_t> defined(cells, 0);
   for (const ContactSpec& c : scenario_.contacts)
     defined[law_index(c.material_a, c.material_b)] = defined[law_index(c.material_b, c.material_a)] = 1;
-  std::vector<uint8_t> used(n_materials_, 0);
-  for (const ParticleInit& p : scenario_.particles) used[p.material] = 1;
+  const std::vector<uint8_t>& used = material_used_;
   auto require = [&](int a, int b) {
     if (!defined[law_index(a, b)])
       throw SimulationError("no contact law for the pair [" + scenario_.materials[a].name + ", " +

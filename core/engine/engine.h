@@ -56,7 +56,13 @@ class Engine {
   void step();
   void run(int64_t steps) { for (int64_t k = 0; k < steps; ++k) step(); }
 
+  // The scenario without its particle and bond lists: they are the state's
+  // from set-up on, and the engine does not keep a second copy (about 90
+  // bytes per particle and 16 per bond).
   const Scenario& scenario() const { return scenario_; }
+  // The top of the scenario's particles, max(z + r), when it was set up (the
+  // initial bed surface of the processes; the same for a resumed run).
+  double initial_bed_top() const { return initial_bed_top_; }
   const State& state() const { return state_; }
   State& mutable_state() { return state_; }
   double time_step() const { return dt_; }
@@ -85,6 +91,8 @@ class Engine {
  private:
   Scenario scenario_;
   State state_;
+  double initial_bed_top_ = 0.0;
+  std::vector<uint8_t> material_used_;  // some particle is of material a
   NeighborList neighbors_;
   double dt_ = 0.0;
   size_t n_materials_ = 0;
@@ -125,6 +133,7 @@ class Engine {
 
   size_t law_index(int a, int b) const { return static_cast<size_t>(a) * n_materials_ + b; }
   void set_up();
+  void release_scenario_lists();
   void adopt(State state, const EngineContinuation& from);
   void derive_contact_tables();
   void initialise_particles();

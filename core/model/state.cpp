@@ -83,13 +83,13 @@ void State::permute_particles(const std::vector<uint32_t>& order) {
 }
 
 void PairArrays::resize(size_t n) {
-  i.resize(n);
-  j.resize(n);
-  shift.resize(n);
-  history.resize(n);
-  force.resize(n);
-  heat_flow.resize(with_heat ? n : 0);
-  touching.resize(n);
+  resize_with_headroom(i, n);
+  resize_with_headroom(j, n);
+  resize_with_headroom(shift, n);
+  resize_with_headroom(history, n);
+  resize_with_headroom(force, n);
+  resize_with_headroom(heat_flow, with_heat ? n : 0);
+  resize_with_headroom(touching, n);
 }
 
 namespace {

@@ -19,6 +19,16 @@
 
 namespace caldem {
 
+// v.resize(n), and when that needs more room an eighth more than n instead of
+// the library's doubling: the pair lists grow by a few per cent from one
+// neighbour rebuild to the next, and doubling would leave them with up to
+// twice the memory they use (for a million particles, hundreds of MB).
+template <class T>
+void resize_with_headroom(std::vector<T>& v, size_t n) {
+  if (n > v.capacity()) v.reserve(n + n / 8);
+  v.resize(n);
+}
+
 struct ParticleArrays {
   std::vector<uint32_t> id;
   std::vector<uint16_t> material;

@@ -31,8 +31,8 @@ void NeighborList::save_contacts(const State& state) {
   for (size_t k = 0; k < m; ++k)
     if (holds(k)) ++old_start_[p.id[pairs.i[k]] + 1];
   for (size_t id = 0; id < n; ++id) old_start_[id + 1] += old_start_[id];
-  old_keys_.resize(old_start_[n]);
-  old_history_.resize(old_start_[n]);
+  resize_with_headroom(old_keys_, old_start_[n]);
+  resize_with_headroom(old_history_, old_start_[n]);
   fill_.assign(old_start_.begin(), old_start_.end() - 1);
   for (size_t k = 0; k < m; ++k) {
     if (!holds(k)) continue;
@@ -144,6 +144,8 @@ void NeighborList::find_pairs(State& state, double box_x, double box_y) {
             c.sx = static_cast<int8_t>(-wx);
             c.sy = static_cast<int8_t>(-wy);
           }
+          // Grown by an eighth, not doubled (resize_with_headroom).
+          if (out.size() == out.capacity()) out.reserve(out.size() + out.size() / 8 + 256);
           out.push_back(c);
         }
       };
@@ -224,7 +226,7 @@ void NeighborList::build_partners(const State& state) {
   const PairArrays& pairs = state.pairs;
   const size_t n = state.particles.size(), m = pairs.size();
   count_starts(pairs.j, n, partner_start_);
-  partners_.resize(m);
+  resize_with_headroom(partners_, m);
   fill_.assign(partner_start_.begin(), partner_start_.end() - 1);
   for (size_t k = 0; k < m; ++k) partners_[fill_[pairs.j[k]]++] = static_cast<uint32_t>(k);
 }

@@ -180,7 +180,7 @@ class CompactionRecorder : public ProcessRecorder {
   CompactionRecorder(const ProcessSpec& spec, const Engine& e) : limit_(spec.quasi_static_limit) {
     plate_ = wall_index(e.scenario(), spec.compaction.plate);
     collector_ = collector_index(e.scenario());
-    h0_ = initial_bed_top(e.scenario());  // of the scenario's structure: also right for a resumed run
+    h0_ = e.initial_bed_top();  // of the scenario's structure: also right for a resumed run
     d_mean_ = mean_diameter(e);
     rho_ = mean_density(e);
   }
@@ -250,7 +250,7 @@ class CompactionRecorder : public ProcessRecorder {
 class IndentationRecorder : public ProcessRecorder {
  public:
   IndentationRecorder(const ProcessSpec& spec, const Engine& e) : limit_(spec.quasi_static_limit) {
-    surface_ = initial_bed_top(e.scenario());
+    surface_ = e.initial_bed_top();
     d_mean_ = mean_diameter(e);
     rho_ = mean_density(e);
     area_ = 3.14159265358979 * std::pow(e.scenario().tools[0].radius, 2);
@@ -308,7 +308,7 @@ class IndentationRecorder : public ProcessRecorder {
 // binder's height unless it stands 1.2 x above the active material's).
 class RollRecorder : public ProcessRecorder {
  public:
-  RollRecorder(const ProcessSpec& spec, const Engine& e) : spec_(spec.roll) { h0_ = initial_bed_top(e.scenario()); }
+  RollRecorder(const ProcessSpec& spec, const Engine& e) : spec_(spec.roll) { h0_ = e.initial_bed_top(); }
   void sample(const Engine& e) override {
     const WallState& roll = e.state().tools[0];
     const double width = e.scenario().box_y;

@@ -35,7 +35,7 @@ void write_outputs(const Engine& engine, const TimeSeries& series, RunStats stat
   write_file_atomically((fs::path(dir) / "timeseries.csv").string(), series.csv());
   write_file_atomically((fs::path(dir) / "particles_final.csv").string(), particles_csv(engine));
   write_file_atomically((fs::path(dir) / "summary.json").string(), summary_json(engine, stats));
-  if (!engine.scenario().bonds.empty()) {
+  if (engine.state().bonds.size() > 0) {
     write_file_atomically((fs::path(dir) / "bonds_broken.csv").string(), broken_bonds_csv(engine));
     files.push_back("bonds_broken.csv");
   }
