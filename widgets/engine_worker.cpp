@@ -175,7 +175,7 @@ void EngineWorker::reset(const Scenario& scenario, const std::string& out_dir, u
       if (!saved.continuation) throw std::runtime_error(resume_from + ": a version 1 state file cannot be continued");
       engine_ = std::make_unique<Engine>(scenario, std::move(saved.state), *saved.continuation);
     }
-    series_ = std::make_unique<TimeSeries>(engine_->scenario());
+    series_ = std::make_unique<TimeSeries>(*engine_);
     double d = 0.0, rho = 0.0;
     for (const ParticleInit& p : scenario.particles) {
       d += 2.0 * p.radius;

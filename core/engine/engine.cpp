@@ -149,7 +149,7 @@ Engine::Engine(Scenario scenario) : scenario_(std::move(scenario)) {
   set_up();
   release_scenario_lists();
   neighbors_.rebuild(state_, scenario_.box_x, scenario_.box_y);
-  refresh_bonds();
+  refresh_bonds(true);
   compute_forces();
 }
 
@@ -219,7 +219,7 @@ void Engine::adopt(State state, const EngineContinuation& from) {
     refuse("its continuation data are of another size");
   state_ = std::move(state);
   neighbors_.restore(from, state_);
-  refresh_bonds();
+  refresh_bonds(false);
   for (size_t w = 0; w < wall_range_.size(); ++w) {
     wall_range_[w] = {static_cast<size_t>(from.wall_range[w][0]), static_cast<size_t>(from.wall_range[w][1])};
     wall_range_valid_[w] = from.wall_range_valid[w];
@@ -366,8 +366,6 @@ void Engine::initialise_bonds() {
   BondArrays& b = state_.bonds;
   const size_t m = scenario_.bonds.size();
   const size_t n = scenario_.particles.size();
-  b.id_a.resize(m);
-  b.id_b.resize(m);
   b.i.resize(m);
   b.j.resize(m);
   b.image_shift.resize(m);
@@ -377,19 +375,22 @@ void Engine::initialise_bonds() {
   b.intact.assign(m, 1);
   b.load.assign(m, BondLoad{});
   b.force_on_i.assign(m, Vec3{});
-  b.torque_on_i.assign(m, Vec3{});
   b.torque_on_j.assign(m, Vec3{});
   for (size_t k = 0; k < m; ++k) {
     const BondInit& init = scenario_.bonds[k];
     if (init.a >= n || init.b >= n || init.a == init.b)
       throw SimulationError("bond " + std::to_string(k) + " joins particles " + std::to_string(init.a) + " and " +
                             std::to_string(init.b) + ", which do not exist or are the same");
+    // Before the first rebuild a particle's index is its id.
     const uint32_t a = std::min(init.a, init.b), c = std::max(init.a, init.b);
-    b.id_a[k] = a;
-    b.id_b[k] = c;
+    b.i[k] = a;
+    b.j[k] = c;
     const Vec3 d = scenario_.particles[c].position - scenario_.particles[a].position;
-    b.image_shift[k] = {static_cast<int32_t>(-std::round(d.x / scenario_.box_x)),
-                        static_cast<int32_t>(-std::round(d.y / scenario_.box_y))};
+    const double wx = -std::round(d.x / scenario_.box_x), wy = -std::round(d.y / scenario_.box_y);
+    if (std::abs(wx) > 100.0 || std::abs(wy) > 100.0)
+      throw SimulationError("bond " + std::to_string(k) + " joins particles " + std::to_string(a) + " and " +
+                            std::to_string(c) + ", which are more than 100 periodic cells apart");
+    b.image_shift[k] = {static_cast<int8_t>(wx), static_cast<int8_t>(wy)};
     const int ma = scenario_.particles[a].material, mb = scenario_.particles[c].material;
     b.law[k] = static_cast<uint16_t>(law_index(ma, mb));
     if (!bond_law_defined_[b.law[k]])
@@ -436,7 +437,7 @@ void Engine::check_stiff_time_step() const {
   std::vector<double> conductance(heat_ ? p.size() : 0, 0.0);
   for (size_t k = 0; k < b.size(); ++k) {
     // Bonds are stored in scenario order before the first rebuild: index = id.
-    const uint32_t i = b.id_a[k], j = b.id_b[k];
+    const uint32_t i = b.i[k], j = b.j[k];
     const BondParams& law = bond_laws_[b.law[k]];
     const double r = b.radius[k];
     const double area = std::numbers::pi * r * r, inertia = 0.25 * std::numbers::pi * r * r * r * r;
@@ -456,8 +457,8 @@ void Engine::check_stiff_time_step() const {
   }
   if (omega_max * dt_ > 0.5) {
     std::ostringstream s;
-    s << "unstable time step " << dt_ << " s for the bonds: bond " << worst << " (particles " << b.id_a[worst]
-      << " and " << b.id_b[worst] << ") oscillates with omega = " << omega_max << " rad/s; use a time step of at most "
+    s << "unstable time step " << dt_ << " s for the bonds: bond " << worst << " (particles " << b.i[worst]
+      << " and " << b.j[worst] << ") oscillates with omega = " << omega_max << " rad/s; use a time step of at most "
       << 0.5 / omega_max << " s (time_step or a smaller rayleigh_fraction)";
     throw SimulationError(s.str());
   }
@@ -569,35 +570,51 @@ void Engine::update_neighbors() {
   rebuild_due_ = false;
   neighbors_.rebuild(state_, scenario_.box_x, scenario_.box_y);
   std::fill(wall_range_valid_.begin(), wall_range_valid_.end(), 0);
-  refresh_bonds();
+  refresh_bonds(true);
 }
 
-// After the particles were re-sorted: the bonds' current indices, their
-// wrapped image shift (w = s - image_a + image_b, neighbor_list.h) and the
-// per-particle bond incidence for the gather.
-void Engine::refresh_bonds() {
+// After a rebuild re-sorted the particles (`resorted`) or a saved state was
+// adopted: the bonds' ends get their new indices, their wrapped image shift
+// (w = s - image_i + image_j, neighbor_list.h) and owner order (a stable
+// counting sort by i: the bonds of a particle keep their order), and the
+// per-particle ranges of the bond pass (owned) and the gather (partners).
+void Engine::refresh_bonds(bool resorted) {
   BondArrays& b = state_.bonds;
   const ParticleArrays& p = state_.particles;
   const size_t n = p.size(), m = b.size();
   if (m == 0) return;
-  index_of_id_.resize(n);
-  for (size_t k = 0; k < n; ++k) index_of_id_[p.id[k]] = static_cast<uint32_t>(k);
-  bond_start_.assign(n + 1, 0);
-  for (size_t k = 0; k < m; ++k) {
-    b.i[k] = index_of_id_[b.id_a[k]];
-    b.j[k] = index_of_id_[b.id_b[k]];
+  bond_scratch_.resize(n);
+  if (resorted) {
+    const std::vector<uint32_t>& order = neighbors_.last_order();
+    for (size_t k = 0; k < n; ++k) bond_scratch_[order[k]] = static_cast<uint32_t>(k);
+    for (size_t k = 0; k < m; ++k) {
+      b.i[k] = bond_scratch_[b.i[k]];
+      b.j[k] = bond_scratch_[b.j[k]];
+    }
+  }
+  auto count_starts = [n](const std::vector<uint32_t>& end, std::vector<uint32_t>& start) {
+    start.assign(n + 1, 0);
+    for (const uint32_t k : end) ++start[k + 1];
+    for (size_t k = 0; k < n; ++k) start[k + 1] += start[k];
+  };
+  count_starts(b.i, bond_owned_start_);
+  resize_with_headroom(bond_partners_, m);
+  if (!std::is_sorted(b.i.begin(), b.i.end())) {
+    // The order of the sort, in the partner list's memory until it is built.
+    std::copy(bond_owned_start_.begin(), bond_owned_start_.end() - 1, bond_scratch_.begin());
+    for (size_t k = 0; k < m; ++k) bond_partners_[bond_scratch_[b.i[k]]++] = static_cast<uint32_t>(k);
+    state_.permute_bonds(bond_partners_);
+  }
+  for (size_t k = 0; k < m; ++k)
     b.shift[k] = {static_cast<int8_t>(b.image_shift[k][0] - p.image[b.i[k]][0] + p.image[b.j[k]][0]),
                   static_cast<int8_t>(b.image_shift[k][1] - p.image[b.i[k]][1] + p.image[b.j[k]][1])};
-    ++bond_start_[b.i[k] + 1];
-    ++bond_start_[b.j[k] + 1];
-  }
-  for (size_t k = 0; k < n; ++k) bond_start_[k + 1] += bond_start_[k];
-  bond_incidence_.resize(bond_start_[n]);
-  bond_fill_.assign(bond_start_.begin(), bond_start_.end() - 1);
-  for (size_t k = 0; k < m; ++k) {
-    bond_incidence_[bond_fill_[b.i[k]]++] = static_cast<uint32_t>(k) << 1;
-    bond_incidence_[bond_fill_[b.j[k]]++] = (static_cast<uint32_t>(k) << 1) | 1u;
-  }
+  count_starts(b.j, bond_partner_start_);
+  std::copy(bond_partner_start_.begin(), bond_partner_start_.end() - 1, bond_scratch_.begin());
+  for (size_t k = 0; k < m; ++k) bond_partners_[bond_scratch_[b.j[k]]++] = static_cast<uint32_t>(k);
+  bond_chunk_max_ = 0;
+  for (size_t first = 0; first < n; first += kOwnerChunk)
+    bond_chunk_max_ = std::max<size_t>(bond_chunk_max_, bond_owned_start_[std::min(n, first + kOwnerChunk)] -
+                                                            bond_owned_start_[first]);
 }
 
 // The law on up to kBatch touching pairs: their data are gathered into lanes
@@ -783,7 +800,7 @@ void Engine::pair_forces() {
 // over the lanes that the compiler vectorises, the results scattered back.
 int Engine::bond_batch(const uint32_t* list, size_t count) {
   BondArrays& b = state_.bonds;
-  const ParticleArrays& p = state_.particles;
+  ParticleArrays& p = state_.particles;
   const double lx = scenario_.box_x, ly = scenario_.box_y;
   struct Lanes {
     double dx[kBatch], dy[kBatch], dz[kBatch], ri[kBatch], rj[kBatch], rb[kBatch];
@@ -837,15 +854,22 @@ int Engine::bond_batch(const uint32_t* list, size_t count) {
     L.sigma_n[q] = r.sigma_n, L.sigma_t[q] = r.sigma_t;
     L.broke[q] = static_cast<int>(r.broke);
   }
+  // The bonds are in owner order (BondArrays): i's force and torque go to its
+  // sums here, in list order; j's end is kept for the gather. A bond that
+  // breaks in this pass acts on neither end.
   int any_broke = 0;
   for (size_t q = 0; q < count; ++q) {
     const uint32_t k = list[q];
-    b.force_on_i[k] = {L.fx[q], L.fy[q], L.fz[q]};
-    b.torque_on_i[k] = {L.tix[q], L.tiy[q], L.tiz[q]};
-    b.torque_on_j[k] = {L.tjx[q], L.tjy[q], L.tjz[q]};
     if (L.broke[q] == static_cast<int>(BondBreak::none)) {
+      const Vec3 f{L.fx[q], L.fy[q], L.fz[q]};
+      b.force_on_i[k] = f;
+      b.torque_on_j[k] = {L.tjx[q], L.tjy[q], L.tjz[q]};
+      p.force[b.i[k]] += f;
+      p.torque[b.i[k]] += Vec3{L.tix[q], L.tiy[q], L.tiz[q]};
       b.load[k] = {L.fn[q], L.tw[q], {L.sx[q], L.sy[q], L.sz[q]}, {L.mx[q], L.my[q], L.mz[q]}};
     } else {
+      b.force_on_i[k] = Vec3{};
+      b.torque_on_j[k] = Vec3{};
       // Keep the stresses in the (now useless) load slots for the record.
       b.load[k].normal_force = L.sigma_n[q];
       b.load[k].twist_moment = L.sigma_t[q];
@@ -856,24 +880,25 @@ int Engine::bond_batch(const uint32_t* list, size_t count) {
   return any_broke;
 }
 
-// Bonds (bond/parallel_bond.h): forces per bond in parallel, in batches of
-// intact bonds; breakage is recorded afterwards in bond order, so the record
-// is deterministic.
+// Bonds (bond/parallel_bond.h): in chunks of owner particles like the pairs
+// (pair_loop), each chunk's intact bonds in batches; breakage is recorded
+// afterwards in bond order, so the record is deterministic.
 void Engine::bond_forces() {
   BondArrays& b = state_.bonds;
   const ParticleArrays& p = state_.particles;
-  const size_t m = b.size();
+  const size_t m = b.size(), n = p.size();
   if (m == 0) return;
   const double lx = scenario_.box_x, ly = scenario_.box_y;
+  const uint32_t* owned = bond_owned_start_.data();
   int any_broke = 0;
-  reserve_thread_lists(kChunk);
-  reset_chunks(m, kChunk);
-#pragma omp parallel if(m >= kParallelMinimum) reduction(| : any_broke)
+  reserve_thread_lists(bond_chunk_max_);
+  reset_chunks(n, kOwnerChunk);
+#pragma omp parallel if(n >= kParallelMinimum) reduction(| : any_broke)
   {
     uint32_t* const list = thread_lists_[omp_get_thread_num()].data();
     ChunkQueue::Cursor cursor(omp_get_thread_num());
     for (size_t c; chunk_queue_.take(cursor, c);) {
-      const size_t first = c * kChunk, last = std::min(m, first + kChunk);
+      const size_t first = owned[c * kOwnerChunk], last = owned[std::min(n, (c + 1) * kOwnerChunk)];
       const size_t count = compact_flags(b.intact.data() + first, last - first, static_cast<uint32_t>(first), list);
       for (size_t q = 0; q < count; q += kBatch) any_broke |= bond_batch(list + q, std::min(kBatch, count - q));
     }
@@ -885,8 +910,8 @@ void Engine::bond_forces() {
     rec.time = state_.time;
     rec.step = state_.step;
     rec.mode = static_cast<BondBreak>(b.intact[k] - 2);
-    rec.id_a = b.id_a[k];
-    rec.id_b = b.id_b[k];
+    rec.id_a = p.id[b.i[k]];
+    rec.id_b = p.id[b.j[k]];
     rec.sigma_n = b.load[k].normal_force;
     rec.sigma_t = b.load[k].twist_moment;
     const Vec3 xa = p.unwrapped_position(b.i[k], lx, ly), xb = p.unwrapped_position(b.j[k], lx, ly);
@@ -895,16 +920,13 @@ void Engine::bond_forces() {
     state_.broken_bonds.push_back(rec);
     b.intact[k] = 0;
     b.load[k] = BondLoad{};
-    b.force_on_i[k] = Vec3{};
-    b.torque_on_i[k] = Vec3{};
-    b.torque_on_j[k] = Vec3{};
   }
 }
 
-// The gather of particles [begin, end): to the sums of the pairs each
-// particle owns (pair_loop), the other ends of its pairs in pair order, then
-// its bonds in incidence order (fixed, so the sums do not depend on the
-// thread count).
+// The gather of particles [begin, end): to the sums of the pairs and bonds
+// each particle owns (pair_loop, bond_forces), the other ends of its pairs in
+// pair order, then the other ends of its bonds in bond order (fixed, so the
+// sums do not depend on the thread count).
 void Engine::gather_block(size_t begin, size_t end) {
   ParticleArrays& p = state_.particles;
   const PairArrays& pairs = state_.pairs;
@@ -923,15 +945,10 @@ void Engine::gather_block(size_t begin, size_t end) {
       t += pair_force[pair].torque_on_j;
     }
     if (with_bonds)
-      for (uint32_t e = bond_start_[k]; e < bond_start_[k + 1]; ++e) {
-        const uint32_t bond = bond_incidence_[e] >> 1;
-        if ((bond_incidence_[e] & 1u) == 0) {
-          f += bonds.force_on_i[bond];
-          t += bonds.torque_on_i[bond];
-        } else {
-          f -= bonds.force_on_i[bond];
-          t += bonds.torque_on_j[bond];
-        }
+      for (uint32_t e = bond_partner_start_[k]; e < bond_partner_start_[k + 1]; ++e) {
+        const uint32_t bond = bond_partners_[e];
+        f -= bonds.force_on_i[bond];
+        t += bonds.torque_on_j[bond];
       }
     force[k] = f;
     torque[k] = t;
@@ -1161,10 +1178,11 @@ void Engine::heat_conduction() {
     double q = 0.0;
     for (uint32_t e = owned[k]; e < owned[k + 1]; ++e) q += pairs.heat_flow[e];
     for (uint32_t e = start[k]; e < start[k + 1]; ++e) q -= pairs.heat_flow[entries[e]];
-    if (nb)
-      for (uint32_t e = bond_start_[k]; e < bond_start_[k + 1]; ++e)
-        q += (bond_incidence_[e] & 1u) ? -bonds.heat_flow[bond_incidence_[e] >> 1]
-                                       : bonds.heat_flow[bond_incidence_[e] >> 1];
+    if (nb) {
+      for (uint32_t e = bond_owned_start_[k]; e < bond_owned_start_[k + 1]; ++e) q += bonds.heat_flow[e];
+      for (uint32_t e = bond_partner_start_[k]; e < bond_partner_start_[k + 1]; ++e)
+        q -= bonds.heat_flow[bond_partners_[e]];
+    }
     for (const WallState& wall : state_.walls) q += wall.heat_on_particle[k];
     p.temperature[k] += dt_ * q * p.inv_mass[k] / mats[p.material[k]].heat_capacity;
   }

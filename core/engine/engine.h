@@ -119,8 +119,12 @@ class Engine {
   std::vector<std::array<size_t, 2>> wall_visit_;  // this step's
   bool state_finite_ = true;                       // positions and velocities after the last step
   bool rebuild_due_ = false;                       // set by the drift
-  std::vector<uint32_t> index_of_id_;
-  std::vector<uint32_t> bond_start_, bond_incidence_, bond_fill_;
+  // Bonds in owner order (BondArrays): those of particle k are
+  // [bond_owned_start_[k], bond_owned_start_[k + 1]); those whose j is k are
+  // bond_partners_[bond_partner_start_[k] ...], in bond order, for the gather.
+  std::vector<uint32_t> bond_owned_start_, bond_partner_start_, bond_partners_;
+  std::vector<uint32_t> bond_scratch_;  // per particle: new indices, then fill counts
+  size_t bond_chunk_max_ = 0;           // most bonds owned by one chunk of the bond pass
   // The overlap check (check_state) of the last force pass: walls and tools
   // by their largest overlap / radius; pairs by their largest overlap minus
   // the allowed fraction of the smaller radius (a product instead of a
@@ -157,7 +161,7 @@ class Engine {
   void half_kick_and_drift();
   void move_walls();
   void update_neighbors();
-  void refresh_bonds();
+  void refresh_bonds(bool resorted);
   void pair_forces();
   void bond_forces();
   // The bond law on up to kBatch intact bonds, as pair_batch does for

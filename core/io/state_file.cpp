@@ -1,5 +1,6 @@
 #include "core/io/state_file.h"
 
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -135,9 +136,15 @@ std::string encode_state(const State& s, double box_x, double box_y, const Engin
   w.array(torque_on_j), w.array(overlap), w.array(normal_force), w.array(c.heat_flow);
   w.array(std::vector<uint8_t>{static_cast<uint8_t>(c.with_heat)});
   const BondArrays& b = s.bonds;
-  w.array(b.id_a), w.array(b.id_b), w.array(b.i), w.array(b.j), w.array(b.image_shift), w.array(b.shift);
+  std::vector<uint32_t> id_a(b.size()), id_b(b.size());
+  std::vector<std::array<int32_t, 2>> image_shift(b.size());
+  for (size_t k = 0; k < b.size(); ++k) {
+    id_a[k] = p.id[b.i[k]], id_b[k] = p.id[b.j[k]];
+    image_shift[k] = {b.image_shift[k][0], b.image_shift[k][1]};
+  }
+  w.array(id_a), w.array(id_b), w.array(b.i), w.array(b.j), w.array(image_shift), w.array(b.shift);
   w.array(b.radius), w.array(b.law), w.array(b.intact), w.array(b.load), w.array(b.force_on_i);
-  w.array(b.torque_on_i), w.array(b.torque_on_j), w.array(b.heat_flow);
+  w.array(std::vector<Vec3>{}), w.array(b.torque_on_j), w.array(b.heat_flow);
   w.value(static_cast<uint64_t>(s.walls.size()));
   for (const WallState& wall : s.walls) write_wall(w, wall);
   w.value(static_cast<uint64_t>(s.tools.size()));
@@ -185,11 +192,29 @@ SavedState decode_state(const std::string& bytes, const std::string& label) {
   c.with_heat = !with_heat.empty() && with_heat[0];
   c.derive_touching(overlap);
   BondArrays& b = s.bonds;
-  r.array(b.id_a, "bond id_a"), r.array(b.id_b, "bond id_b"), r.array(b.i, "bond i"), r.array(b.j, "bond j");
-  r.array(b.image_shift, "bond image_shift"), r.array(b.shift, "bond shift"), r.array(b.radius, "bond radius");
+  // The ids are the particles' (checked below); the torque on i (versions up
+  // to 3) is in the particles' torque sums.
+  std::vector<uint32_t> id_a, id_b;
+  std::vector<std::array<int32_t, 2>> image_shift;
+  std::vector<Vec3> bond_torque_on_i;
+  r.array(id_a, "bond id_a"), r.array(id_b, "bond id_b"), r.array(b.i, "bond i"), r.array(b.j, "bond j");
+  r.array(image_shift, "bond image_shift"), r.array(b.shift, "bond shift"), r.array(b.radius, "bond radius");
   r.array(b.law, "bond law"), r.array(b.intact, "bond intact"), r.array(b.load, "bond load");
-  r.array(b.force_on_i, "bond force"), r.array(b.torque_on_i, "bond torque i"), r.array(b.torque_on_j, "bond torque j");
+  r.array(b.force_on_i, "bond force"), r.array(bond_torque_on_i, "bond torque i"), r.array(b.torque_on_j, "bond torque j");
   r.array(b.heat_flow, "bond heat");
+  const size_t nb = b.i.size();
+  if (id_a.size() != nb || id_b.size() != nb || b.j.size() != nb || image_shift.size() != nb || b.shift.size() != nb ||
+      b.radius.size() != nb || b.law.size() != nb || b.intact.size() != nb || b.load.size() != nb ||
+      b.force_on_i.size() != nb || b.torque_on_j.size() != nb)
+    throw std::runtime_error(label + ": inconsistent bond array lengths");
+  b.image_shift.resize(nb);
+  for (size_t k = 0; k < nb; ++k) {
+    if (b.i[k] >= p.id.size() || b.j[k] >= p.id.size() || p.id[b.i[k]] != id_a[k] || p.id[b.j[k]] != id_b[k])
+      throw std::runtime_error(label + ": bond " + std::to_string(k) + " does not join the particles its ids name");
+    if (std::abs(image_shift[k][0]) > 100 || std::abs(image_shift[k][1]) > 100)
+      throw std::runtime_error(label + ": bond " + std::to_string(k) + " has an implausible image shift");
+    b.image_shift[k] = {static_cast<int8_t>(image_shift[k][0]), static_cast<int8_t>(image_shift[k][1])};
+  }
   for (auto* list : {&s.walls, &s.tools}) {
     const uint64_t n = r.value<uint64_t>();
     if (n > 1000) throw std::runtime_error(label + ": implausible wall count " + std::to_string(n));

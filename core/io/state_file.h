@@ -32,9 +32,12 @@
 //   version 3 writes the pairs in owner order (neighbor_list.h) and leaves
 //   their torque_on_i array empty (the engine sums it into the particles'
 //   torque as it evaluates the pair).
+//   version 4 does the same for the bonds: owner order, torque_on_i empty.
+//   The bond ids are written from the particles' ids (the engine keeps the
+//   ends by index), the image shift as i32 (the engine holds it in i8).
 // Version 1 files (no continuation) are still read, for analysis and
-// pictures; resuming needs version 2 or 3 (a version 2 pair list is put in
-// owner order on resuming).
+// pictures; resuming needs version 2 or later (a pair or bond list of an older
+// version is put in owner order on resuming).
 // A reader checks the magic, the version and every element size, so a file of
 // another layout is refused with a message instead of misread.
 #pragma once
@@ -47,7 +50,7 @@
 
 namespace caldem {
 
-inline constexpr uint32_t kStateFileVersion = 3;
+inline constexpr uint32_t kStateFileVersion = 4;
 
 struct SavedState {
   State state;

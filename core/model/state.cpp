@@ -64,6 +64,20 @@ void ParticleArrays::permute(const std::vector<uint32_t>& order, std::vector<std
   apply_order(temperature_held, order, scratch);
 }
 
+void BondArrays::permute(const std::vector<uint32_t>& order, std::vector<std::byte>& scratch) {
+  apply_order(i, order, scratch);
+  apply_order(j, order, scratch);
+  apply_order(image_shift, order, scratch);
+  apply_order(shift, order, scratch);
+  apply_order(radius, order, scratch);
+  apply_order(law, order, scratch);
+  apply_order(intact, order, scratch);
+  apply_order(load, order, scratch);
+  apply_order(force_on_i, order, scratch);
+  apply_order(torque_on_j, order, scratch);
+  apply_order(heat_flow, order, scratch);
+}
+
 size_t BondArrays::intact_count() const {
   size_t n = 0;
   for (uint8_t v : intact) n += v;

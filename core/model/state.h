@@ -84,22 +84,29 @@ struct PairArrays {
   void permute(const std::vector<uint32_t>& order);
 };
 
-// Solid bonds (bond/parallel_bond.h). Ends are stored by id; the indices and
-// the wrapped image shift are refreshed at every neighbour rebuild.
+// Solid bonds (bond/parallel_bond.h), in owner order like the pairs: grouped
+// by i, the end of the lower id, in a stable order (sorted again at every
+// neighbour rebuild, when the particles are re-sorted and the ends get new
+// indices). The bond pass adds each bond's force and torque on i to particle
+// i as it evaluates it, so only j's end is stored for the gather. The ends'
+// ids are particles.id[i] and particles.id[j].
 struct BondArrays {
-  std::vector<uint32_t> id_a, id_b;
-  std::vector<uint32_t> i, j;                      // current indices of id_a, id_b
-  std::vector<std::array<int32_t, 2>> image_shift; // image of b relative to a, unwrapped (constant)
+  std::vector<uint32_t> i, j;                      // current particle indices, id[i] < id[j]
+  std::vector<std::array<int8_t, 2>> image_shift;  // image of j relative to i, unwrapped (constant)
   std::vector<std::array<int8_t, 2>> shift;        // the same in wrapped coordinates, now
   std::vector<double> radius;
   std::vector<uint16_t> law;                        // index into the engine's bond laws
   std::vector<uint8_t> intact;
   std::vector<BondLoad> load;
-  std::vector<Vec3> force_on_i, torque_on_i, torque_on_j;
-  std::vector<double> heat_flow;
+  // Of the last bond pass, for j's end: the force on i (j gets the opposite)
+  // and the torque on j. i's torque is in its particle's sum only.
+  std::vector<Vec3> force_on_i, torque_on_j;
+  std::vector<double> heat_flow;  // W into i (out of j); sized only with heat conduction
 
-  size_t size() const { return id_a.size(); }
+  size_t size() const { return i.size(); }
   size_t intact_count() const;
+  // Reorders every array: new[k] = old[order[k]], through `scratch`.
+  void permute(const std::vector<uint32_t>& order, std::vector<std::byte>& scratch);
 };
 
 struct BrokenBond {
@@ -169,6 +176,8 @@ struct State {
 
   // Reorders the particles and everything stored per particle (wall history).
   void permute_particles(const std::vector<uint32_t>& order);
+  // Reorders the bonds: new[k] = old[order[k]].
+  void permute_bonds(const std::vector<uint32_t>& order) { bonds.permute(order, scratch_); }
 
  private:
   std::vector<std::byte> scratch_;  // of permute_particles, shared by all arrays

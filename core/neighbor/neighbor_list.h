@@ -54,6 +54,8 @@ class NeighborList {
   void rebuild(State& state, double box_x, double box_y);
 
   int64_t rebuild_count() const { return rebuilds_; }
+  // The re-sort of the last rebuild: the particle now at index k was at last_order()[k].
+  const std::vector<uint32_t>& last_order() const { return order_; }
 
   // The reference state of the last rebuild, and its restoration on the same
   // particle order and pair list (a resumed run, model/continuation.h); the

@@ -13,14 +13,15 @@ namespace {
 const auto& number = csv_number;
 }  // namespace
 
-TimeSeries::TimeSeries(const Scenario& s) {
+TimeSeries::TimeSeries(const Engine& engine) {
+  const Scenario& s = engine.scenario();
   columns_ = {"time [s]", "step", "kinetic_energy [J]", "contacts", "wall_contacts",
               "max_overlap [m]", "max_normal_force [N]"};
   for (const WallSpec& w : s.walls) {
     columns_.push_back(w.name + "_z [m]");
     columns_.push_back(w.name + "_force_z [N]");
   }
-  with_bonds_ = !s.bonds.empty();
+  with_bonds_ = engine.state().bonds.size() > 0;  // the engine's scenario has no bond list (engine.h)
   with_heat_ = s.thermal.enabled;
   if (with_bonds_) {
     columns_.push_back("bonds_intact");
@@ -125,7 +126,7 @@ std::string summary_json(const Engine& engine, const RunStats& stats) {
   fin["max_overlap_m"] = d.max_overlap;
   fin["max_normal_force_N"] = d.max_normal_force;
   fin["mean_coordination"] = st.particles.size() ? 2.0 * d.contact_count / st.particles.size() : 0.0;
-  if (!s.bonds.empty()) {
+  if (st.bonds.size() > 0) {
     fin["bonds_intact"] = d.bonds_intact;
     fin["bonds_broken"] = d.bonds_broken;
   }

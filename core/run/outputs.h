@@ -11,7 +11,8 @@ namespace caldem {
 
 class TimeSeries {
  public:
-  explicit TimeSeries(const Scenario& s);
+  // The columns of the engine's scenario: its walls, bonds and heat.
+  explicit TimeSeries(const Engine& engine);
   void record(const Engine& engine);
   std::string csv() const;
   size_t rows() const { return rows_.size(); }

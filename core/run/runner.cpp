@@ -100,7 +100,7 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   result.stats.first_step = engine.state().step;
   result.stats.resumed_from = options.resume_from;
   result.stats.warnings = bond_damping_warnings(engine.scenario(), engine.time_step(), engine.total_steps());
-  TimeSeries series(engine.scenario());
+  TimeSeries series(engine);
   const int64_t total = engine.total_steps();
   const int64_t every = std::max<int64_t>(1, scenario.output.every);
   std::unique_ptr<ProcessRecorder> process = make_recorder(scenario.process, engine);

@@ -7,6 +7,7 @@
 
 #include "core/bond/parallel_bond.h"
 #include "core/engine/engine.h"
+#include "core/run/outputs.h"
 #include "core/run/runner.h"
 #include "tests/core/test_scenarios.h"
 
@@ -211,6 +212,21 @@ TEST(BondedPair, PerStepDampingRelaxesAHeldStretchAndIsWarnedAbout) {
   EXPECT_NE(warned[0].find("time constant of 20 steps"), std::string::npos) << warned[0];
   EXPECT_TRUE(bond_damping_warnings(s, 1e-9, 1000).empty());  // a run within 100 time constants
   EXPECT_TRUE(bond_damping_warnings(bonded_pair(1.0, 0.01), 1e-9, 100000).empty());
+}
+
+// The engine keeps the particles and bonds in its state only (engine.h): the
+// run outputs must not take the bond count from the engine's scenario.
+TEST(BondedPair, RunOutputsCountTheBondsOfTheState) {
+  const Scenario s = bonded_pair(1.0, 0.01);
+  Engine engine(s);
+  EXPECT_TRUE(engine.scenario().bonds.empty() && engine.scenario().particles.empty());
+  double top = 0.0;
+  for (const ParticleInit& p : s.particles) top = std::max(top, p.position.z + p.radius);
+  EXPECT_EQ(engine.initial_bed_top(), top);
+  const TimeSeries series(engine);
+  EXPECT_NE(std::find(series.columns().begin(), series.columns().end(), "bonds_intact"), series.columns().end());
+  const std::string summary = summary_json(engine, RunStats{});
+  EXPECT_NE(summary.find("\"bonds_intact\": 1"), std::string::npos) << summary;
 }
 
 TEST(BondedPair, BreakageIsRecordedAndThePairFallsBackToItsContact) {

@@ -9,6 +9,7 @@
 #include "core/engine/engine.h"
 #include "core/engine/parallel.h"
 #include "core/io/scenario_loader.h"
+#include "tests/core/test_scenarios.h"
 
 namespace caldem {
 namespace {
@@ -27,14 +28,14 @@ Scenario large_bed() {
   return load_scenario_text(text, "large-bed", ".");
 }
 
-std::vector<double> final_state(int threads, int steps) {
+std::vector<double> final_state(int threads, int steps, const Scenario& scenario = large_bed()) {
   omp_set_num_threads(threads);
-  Engine engine(large_bed());
+  Engine engine(scenario);
   EXPECT_GE(engine.state().particles.size(), kParallelMinimum);
   EXPECT_EQ(omp_get_max_threads(), threads);
   engine.run(steps);
   const ParticleArrays& p = engine.state().particles;
-  std::vector<double> out(p.size() * 9 + 2);
+  std::vector<double> out(p.size() * 9 + 3);
   for (size_t k = 0; k < p.size(); ++k) {
     double* row = &out[p.id[k] * 9];
     const Vec3 x = p.unwrapped_position(k, engine.scenario().box_x, engine.scenario().box_y);
@@ -42,8 +43,9 @@ std::vector<double> final_state(int threads, int steps) {
     const double values[9] = {x.x, x.y, x.z, v.x, v.y, v.z, w.x, w.y, w.z};
     std::memcpy(row, values, sizeof values);
   }
-  out[p.size() * 9] = engine.state().walls[1].force.z;
-  out[p.size() * 9 + 1] = engine.diagnostics().kinetic_energy;
+  out[p.size() * 9] = static_cast<double>(engine.state().broken_bonds.size());
+  out[p.size() * 9 + 1] = engine.state().walls.back().force.z;
+  out[p.size() * 9 + 2] = engine.diagnostics().kinetic_energy;
   return out;
 }
 
@@ -53,6 +55,47 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalBits) {
   ASSERT_EQ(one.size(), two.size());
   EXPECT_EQ(std::memcmp(one.data(), two.data(), one.size() * sizeof(double)), 0);
   EXPECT_NE(one.back(), 0.0);  // the bed moved
+}
+
+// A bonded lattice of 16 x 16 x 9 spheres (2304, so the bond pass runs in
+// parallel chunks of owners), spinning as it falls on the floor across the
+// periodic boundary: bonds summed at their owner and gathered at their other
+// end; the spin breaks some (a few hundred in the first 100 steps), the
+// impact most of the rest.
+Scenario bonded_lattice() {
+  Scenario s = test::bare(0.5, 0.3, 170e-6, 0.02);
+  s.contacts[0].bond_model = "parallel_bond";
+  s.contacts[0].bond_params = {{"normal_stiffness", 1e13}, {"shear_stiffness", 1e13}, {"tensile_strength", 3e5},
+                               {"shear_strength", 3e5},    {"damping", 1.0},        {"conductivity", 0.0}};
+  const int nx = 16, ny = 16, nz = 9;
+  const double r = 5e-6, a = 10.2e-6;
+  auto index = [&](int x, int y, int z) { return static_cast<uint32_t>((z * ny + y) * nx + x); };
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x)
+        s.particles.push_back(test::sphere({100e-6 + x * a, 3e-6 + y * a, 8e-6 + z * a}, r, {1.5, 0.3, -2.0},
+                                           {0.0, 0.0, 2e4 * (x - 8)}));
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x) {
+        if (x + 1 < nx) s.bonds.push_back({index(x, y, z), index(x + 1, y, z), 0.5 * r});
+        if (y + 1 < ny) s.bonds.push_back({index(x, y, z), index(x, y + 1, z), 0.5 * r});
+        if (z + 1 < nz) s.bonds.push_back({index(x, y, z), index(x, y, z + 1), 0.5 * r});
+      }
+  s.walls = {test::floor_wall(0.0)};
+  return s;
+}
+
+TEST(Determinism, BondedLatticeOneAndTwoThreadsGiveIdenticalBits) {
+  const Scenario s = bonded_lattice();
+  ASSERT_GE(s.particles.size(), kParallelMinimum);
+  const std::vector<double> one = final_state(1, 1500, s);
+  const std::vector<double> two = final_state(2, 1500, s);
+  ASSERT_EQ(one.size(), two.size());
+  EXPECT_EQ(std::memcmp(one.data(), two.data(), one.size() * sizeof(double)), 0);
+  EXPECT_NE(one.back(), 0.0);
+  EXPECT_GT(one[one.size() - 3], 0.0);  // bonds broke
+  EXPECT_NE(one[one.size() - 2], 0.0);  // the lattice reached the floor
 }
 
 }  // namespace
