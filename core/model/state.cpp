@@ -64,18 +64,45 @@ void ParticleArrays::permute(const std::vector<uint32_t>& order, std::vector<std
   apply_order(temperature_held, order, scratch);
 }
 
-void BondArrays::permute(const std::vector<uint32_t>& order, std::vector<std::byte>& scratch) {
-  apply_order(i, order, scratch);
-  apply_order(j, order, scratch);
-  apply_order(image_shift, order, scratch);
-  apply_order(shift, order, scratch);
-  apply_order(radius, order, scratch);
-  apply_order(law, order, scratch);
-  apply_order(intact, order, scratch);
-  apply_order(load, order, scratch);
-  apply_order(force_on_i, order, scratch);
-  apply_order(torque_on_j, order, scratch);
-  apply_order(heat_flow, order, scratch);
+namespace {
+// new[k] = old[order[k]] in place, cycle by cycle (`done` marks the slots
+// written): no copy of the array, where apply_order's scratch would be as
+// large as the largest (a bond's load is 64 bytes, three bonds per particle
+// 192 bytes per particle, eight times the particle arrays' largest).
+template <class T>
+void apply_order_in_place(std::vector<T>& v, const std::vector<uint32_t>& order, std::vector<uint8_t>& done) {
+  if (v.empty()) return;
+  const size_t n = order.size();
+  done.assign(n, 0);
+  for (size_t start = 0; start < n; ++start) {
+    if (done[start]) continue;
+    const T first = v[start];
+    size_t k = start;
+    for (;;) {
+      done[k] = 1;
+      const size_t from = order[k];
+      if (from == start) {
+        v[k] = first;
+        break;
+      }
+      v[k] = v[from];
+      k = from;
+    }
+  }
+}
+}  // namespace
+
+void BondArrays::permute(const std::vector<uint32_t>& order, std::vector<uint8_t>& done) {
+  for (auto* v : {&i, &j}) apply_order_in_place(*v, order, done);
+  apply_order_in_place(image_shift, order, done);
+  apply_order_in_place(shift, order, done);
+  apply_order_in_place(radius, order, done);
+  apply_order_in_place(law, order, done);
+  apply_order_in_place(intact, order, done);
+  apply_order_in_place(load, order, done);
+  apply_order_in_place(force_on_i, order, done);
+  apply_order_in_place(torque_on_j, order, done);
+  apply_order_in_place(heat_flow, order, done);
 }
 
 size_t BondArrays::intact_count() const {

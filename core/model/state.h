@@ -105,8 +105,9 @@ struct BondArrays {
 
   size_t size() const { return i.size(); }
   size_t intact_count() const;
-  // Reorders every array: new[k] = old[order[k]], through `scratch`.
-  void permute(const std::vector<uint32_t>& order, std::vector<std::byte>& scratch);
+  // Reorders every array in place: new[k] = old[order[k]] (`done`: one flag
+  // per bond, kept by the caller so that a rebuild does not allocate).
+  void permute(const std::vector<uint32_t>& order, std::vector<uint8_t>& done);
 };
 
 struct BrokenBond {
@@ -177,10 +178,11 @@ struct State {
   // Reorders the particles and everything stored per particle (wall history).
   void permute_particles(const std::vector<uint32_t>& order);
   // Reorders the bonds: new[k] = old[order[k]].
-  void permute_bonds(const std::vector<uint32_t>& order) { bonds.permute(order, scratch_); }
+  void permute_bonds(const std::vector<uint32_t>& order) { bonds.permute(order, bond_done_); }
 
  private:
   std::vector<std::byte> scratch_;  // of permute_particles, shared by all arrays
+  std::vector<uint8_t> bond_done_;  // of permute_bonds
 };
 
 }  // namespace caldem
