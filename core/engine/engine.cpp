@@ -218,6 +218,7 @@ void Engine::adopt(State state, const EngineContinuation& from) {
       from.wall_range_valid.size() != fresh.walls.size())
     refuse("its continuation data are of another size");
   state_ = std::move(state);
+  if (any_eepa_) state_.pairs.enable_eepa();  // a file stores it only when some pair has one
   neighbors_.restore(from, state_);
   refresh_bonds(false);
   for (size_t w = 0; w < wall_range_.size(); ++w) {
@@ -273,6 +274,7 @@ void Engine::derive_contact_tables() {
   }
   single_law_ = !(any_eepa && any_hertz);
   any_eepa_ = any_eepa;
+  if (any_eepa_) state_.pairs.enable_eepa();  // EEPA's history part, from now on
   any_rolling_ = false;
   for (size_t k = 0; k < cells; ++k)
     any_rolling_ = any_rolling_ ||
@@ -622,7 +624,7 @@ void Engine::refresh_bonds(bool resorted) {
 // that the compiler vectorises (the laws are written without data-dependent
 // branches), and the results are scattered back. Returns the largest overlap
 // less the allowed fraction of the smaller radius (check_state).
-template <bool kOneLaw, class Evaluate>
+template <bool kOneLaw, bool kEepa, class Evaluate>
 double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate_law) {
   ParticleArrays& p = state_.particles;
   PairArrays& pairs = state_.pairs;
@@ -650,10 +652,14 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
     L.vz[b] = p.velocity[j].z - p.velocity[i].z;
     L.wix[b] = p.angular_velocity[i].x, L.wiy[b] = p.angular_velocity[i].y, L.wiz[b] = p.angular_velocity[i].z;
     L.wjx[b] = p.angular_velocity[j].x, L.wjy[b] = p.angular_velocity[j].y, L.wjz[b] = p.angular_velocity[j].z;
-    const ContactHistory& h = pairs.history[k];
-    L.sx[b] = h.tangential_spring.x, L.sy[b] = h.tangential_spring.y, L.sz[b] = h.tangential_spring.z;
-    L.pn[b] = h.plastic_overlap_n;
-    L.ka[b] = h.adhesive_stiffness;
+    const Vec3& spring = pairs.spring[k];
+    L.sx[b] = spring.x, L.sy[b] = spring.y, L.sz[b] = spring.z;
+    if constexpr (kEepa) {
+      L.pn[b] = pairs.eepa[k].plastic_overlap_n;
+      L.ka[b] = pairs.eepa[k].adhesive_stiffness;
+    } else {
+      L.pn[b] = L.ka[b] = 0.0;
+    }
     if constexpr (!kOneLaw) L.law[b] = static_cast<uint32_t>(law_index(p.material[i], p.material[j]));
   }
   const double dt = dt_, limit = scenario_.checks.max_overlap_fraction;
@@ -689,7 +695,8 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
   double max_excess = -INFINITY;
   for (size_t b = 0; b < count; ++b) {
     const uint32_t k = list[b], i = pairs.i[k];
-    pairs.history[k] = ContactHistory{{L.sx[b], L.sy[b], L.sz[b]}, L.pn[b], L.ka[b]};
+    pairs.spring[k] = {L.sx[b], L.sy[b], L.sz[b]};
+    if constexpr (kEepa) pairs.eepa[k] = {L.pn[b], L.ka[b]};
     pairs.force[k] = {{L.fx[b], L.fy[b], L.fz[b]}, {L.tjx[b], L.tjy[b], L.tjz[b]}};
     p.force[i] += Vec3{L.fx[b], L.fy[b], L.fz[b]};
     p.torque[i] += Vec3{L.tix[b], L.tiy[b], L.tiz[b]};
@@ -711,7 +718,7 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
 // test and writes nothing (PairArrays::touching). A chunk writes only its own
 // pairs and particles, in list order, so the results do not depend on how the
 // chunks are split among threads.
-template <bool kOneLaw, class Evaluate>
+template <bool kOneLaw, bool kEepa, class Evaluate>
 void Engine::pair_loop(Evaluate&& evaluate_law) {
   ParticleArrays& p = state_.particles;
   PairArrays& pairs = state_.pairs;
@@ -755,7 +762,7 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
       std::memcpy(touching + begin, now, end - begin);
       const size_t count = compact_flags(now, end - begin, static_cast<uint32_t>(begin), list);
       for (size_t first = 0; first < count; first += kBatch)
-        max_excess = std::max(max_excess, pair_batch<kOneLaw>(list + first, std::min(kBatch, count - first), evaluate_law));
+        max_excess = std::max(max_excess, pair_batch<kOneLaw, kEepa>(list + first, std::min(kBatch, count - first), evaluate_law));
     }
   }
   pair_overlap_excess_ = max_excess;
@@ -770,20 +777,20 @@ void Engine::pair_forces() {
   auto run = [&]<bool kRolling>() {
     if (one_law && eepa) {
       const EepaParams law = eepa_[0];
-      pair_loop<true>([law](const ContactKinematics& c, size_t, ContactHistory& h) { return evaluate<kRolling>(c, law, h); });
+      pair_loop<true, true>([law](const ContactKinematics& c, size_t, ContactHistory& h) { return evaluate<kRolling>(c, law, h); });
     } else if (one_law) {
       const HertzMindlinParams law = hertz_mindlin_[0];
-      pair_loop<true>([law](const ContactKinematics& c, size_t, ContactHistory& h) { return evaluate<kRolling>(c, law, h); });
+      pair_loop<true, false>([law](const ContactKinematics& c, size_t, ContactHistory& h) { return evaluate<kRolling>(c, law, h); });
     } else if (single_law_ && eepa) {
-      pair_loop<false>([this](const ContactKinematics& c, size_t law, ContactHistory& h) {
+      pair_loop<false, true>([this](const ContactKinematics& c, size_t law, ContactHistory& h) {
         return evaluate<kRolling>(c, eepa_[law], h);
       });
     } else if (single_law_) {
-      pair_loop<false>([this](const ContactKinematics& c, size_t law, ContactHistory& h) {
+      pair_loop<false, false>([this](const ContactKinematics& c, size_t law, ContactHistory& h) {
         return evaluate<kRolling>(c, hertz_mindlin_[law], h);
       });
     } else {
-      pair_loop<false>([this](const ContactKinematics& c, size_t law, ContactHistory& h) {
+      pair_loop<false, true>([this](const ContactKinematics& c, size_t law, ContactHistory& h) {
         return law_kind_[law] == LawKind::eepa ? evaluate<kRolling>(c, eepa_[law], h)
                                                : evaluate<kRolling>(c, hertz_mindlin_[law], h);
       });

@@ -147,9 +147,10 @@ class Engine {
 
   // kOneLaw: one law serves every pair (one material), so the batch neither
   // looks up the materials nor passes a law index.
-  template <bool kOneLaw, class Evaluate>
+  // kEepa: some law is EEPA, so the pairs' history has its EEPA part (PairArrays).
+  template <bool kOneLaw, bool kEepa, class Evaluate>
   void pair_loop(Evaluate&& evaluate_law);
-  template <bool kOneLaw, class Evaluate>
+  template <bool kOneLaw, bool kEepa, class Evaluate>
   double pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate_law);
   template <class Evaluate>
   Vec3 wall_block(size_t w, size_t begin, size_t end, Evaluate& evaluate_law, double& max_ratio);

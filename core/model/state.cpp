@@ -127,7 +127,8 @@ void PairArrays::resize(size_t n) {
   resize_with_headroom(i, n);
   resize_with_headroom(j, n);
   resize_with_headroom(shift, n);
-  resize_with_headroom(history, n);
+  resize_with_headroom(spring, n);
+  resize_with_headroom(eepa, with_eepa ? n : 0);
   resize_with_headroom(force, n);
   resize_with_headroom(heat_flow, with_heat ? n : 0);
   resize_with_headroom(touching, n);
@@ -147,7 +148,8 @@ void WallState::release(size_t k) {
 }
 
 void PairArrays::clear_slots(size_t k) {
-  history[k] = ContactHistory{};
+  spring[k] = Vec3{};
+  if (with_eepa) eepa[k] = EepaHistory{};
   force[k] = Force{};
 }
 
@@ -160,7 +162,7 @@ void WallState::derive_touching() {
 void PairArrays::derive_touching(const std::vector<double>& overlap) {
   touching.resize(size());
   for (size_t k = 0; k < size(); ++k) {
-    touching[k] = (k < overlap.size() && overlap[k] > 0.0) || holds_history(history[k]) ||
+    touching[k] = (k < overlap.size() && overlap[k] > 0.0) || holds_history(history(k)) ||
                   norm2(force[k].on_i) > 0.0 || norm2(force[k].torque_on_j) > 0.0;
   }
 }
@@ -193,7 +195,7 @@ double largest_pair_overlap_ratio(const State& s, double box_x, double box_y) {
 void PairArrays::permute(const std::vector<uint32_t>& order) {
   std::vector<std::byte> scratch;
   auto reorder = [&order, &scratch](auto& v) { apply_order(v, order, scratch); };
-  reorder(i), reorder(j), reorder(shift), reorder(history), reorder(force);
+  reorder(i), reorder(j), reorder(shift), reorder(spring), reorder(eepa), reorder(force);
   reorder(heat_flow), reorder(touching);
 }
 

@@ -56,7 +56,28 @@ struct ParticleArrays {
 struct PairArrays {
   std::vector<uint32_t> i, j;            // particle indices, id[i] < id[j]
   std::vector<std::array<int8_t, 2>> shift;  // image of j relative to i, in box lengths
-  std::vector<ContactHistory> history;
+  // The contact history (ContactHistory) in two parts: the tangential spring,
+  // which every law has, and EEPA's plastic overlap and adhesive stiffness,
+  // stored only when some pair of materials has EEPA (with_eepa): 24 bytes
+  // per pair instead of 40 for Hertz-Mindlin beds.
+  std::vector<Vec3> spring;
+  struct EepaHistory {
+    double plastic_overlap_n = 0.0, adhesive_stiffness = 0.0;
+  };
+  std::vector<EepaHistory> eepa;
+  ContactHistory history(size_t k) const {
+    const EepaHistory e = with_eepa ? eepa[k] : EepaHistory{};
+    return {spring[k], e.plastic_overlap_n, e.adhesive_stiffness};
+  }
+  void set_history(size_t k, const ContactHistory& h) {
+    spring[k] = h.tangential_spring;
+    if (with_eepa) eepa[k] = {h.plastic_overlap_n, h.adhesive_stiffness};
+  }
+  // Turns the EEPA part on (zero for every pair); it stays on.
+  void enable_eepa() {
+    if (!with_eepa) eepa.assign(size(), EepaHistory{});
+    with_eepa = true;
+  }
   // Results of the last force evaluation: j's force on i, and the torque on j
   // (gathered per particle afterwards; i's torque is summed as the pair is
   // evaluated, the pairs being in owner order, neighbor_list.h). Side by side,
@@ -72,7 +93,7 @@ struct PairArrays {
   // evaluation, or its history was carried over at a rebuild); 0 means every
   // slot above is zero, so the force pass skips it without writing.
   std::vector<uint8_t> touching;
-  bool with_heat = false;
+  bool with_heat = false, with_eepa = false;
 
   size_t size() const { return i.size(); }
   void resize(size_t n);
