@@ -408,6 +408,8 @@ void Engine::initialise_heat() {
   state_.pairs.with_heat = heat_;
   if (!heat_) return;
   ParticleArrays& p = state_.particles;
+  p.temperature.assign(p.size(), 0.0);
+  p.temperature_held.assign(p.size(), 0);
   for (size_t k = 0; k < p.size(); ++k) {
     const Material& mat = scenario_.materials[p.material[k]];
     if (!(mat.heat_capacity > 0.0))

@@ -21,8 +21,7 @@ void ParticleArrays::resize(size_t n) {
   force.resize(n);
   torque.resize(n);
   start_position.resize(n);
-  temperature.resize(n);
-  temperature_held.resize(n);
+  // temperature and temperature_held: sized by heat conduction only.
 }
 
 namespace {

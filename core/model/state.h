@@ -38,7 +38,8 @@ struct ParticleArrays {
   std::vector<Vec3> velocity, angular_velocity;
   std::vector<Vec3> force, torque;
   std::vector<Vec3> start_position;    // unwrapped position at t = 0, for displacements
-  std::vector<double> temperature;     // K (heat conduction; 0 when off)
+  // Heat conduction only (empty when it is off; resize() leaves them).
+  std::vector<double> temperature;        // K
   std::vector<uint8_t> temperature_held;  // 1 + index of the ThermalSpec::fixed entry, or 0
 
   size_t size() const { return id.size(); }

@@ -8,11 +8,11 @@
 
 namespace caldem {
 
-// Pair k's key: the ids and the image shift in unwrapped coordinates, which
-// do not change when the particles are re-sorted or wrapped.
+// Pair k's key in its i's bucket: j's id and the image shift in unwrapped
+// coordinates, which do not change when the particles are re-sorted or wrapped.
 NeighborList::ContactKey NeighborList::contact_key(const ParticleArrays& p, const PairArrays& pairs, size_t k) {
   const uint32_t i = pairs.i[k], j = pairs.j[k];
-  return {p.id[i], p.id[j], pairs.shift[k][0] + p.image[i][0] - p.image[j][0],
+  return {p.id[j], pairs.shift[k][0] + p.image[i][0] - p.image[j][0],
           pairs.shift[k][1] + p.image[i][1] - p.image[j][1]};
 }
 
@@ -207,7 +207,8 @@ void NeighborList::restore_contacts(State& state) {
     pairs.clear_slots(k);
     pairs.touching[k] = 0;
     const ContactKey key = contact_key(p, pairs, k);
-    for (uint32_t s = old_start_[key.a]; s < old_start_[key.a + 1]; ++s)
+    const uint32_t a = p.id[pairs.i[k]];
+    for (uint32_t s = old_start_[a]; s < old_start_[a + 1]; ++s)
       if (old_keys_[s] == key) {
         pairs.spring[k] = old_spring_[s];
         if (pairs.with_eepa) pairs.eepa[k] = old_eepa_[s];

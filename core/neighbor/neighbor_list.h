@@ -78,10 +78,12 @@ class NeighborList {
   const std::vector<uint32_t>& partners() const { return partners_; }
 
  private:
+  // A contact's key within the bucket of its i's id (old_start_): the id of j
+  // and the image shift in unwrapped coordinates.
   struct ContactKey {
-    uint32_t a, b;
+    uint32_t b;
     int32_t sx, sy;
-    auto operator<=>(const ContactKey&) const = default;
+    bool operator==(const ContactKey&) const = default;
   };
   static ContactKey contact_key(const ParticleArrays& p, const PairArrays& pairs, size_t k);
 
