@@ -218,7 +218,11 @@ void Engine::adopt(State state, const EngineContinuation& from) {
       from.wall_range_valid.size() != fresh.walls.size())
     refuse("its continuation data are of another size");
   state_ = std::move(state);
-  if (any_eepa_) state_.pairs.enable_eepa();  // a file stores it only when some pair has one
+  if (any_eepa_) {  // a file has it only when some contact has one
+    state_.pairs.history.enable_eepa();
+    for (auto* group : {&state_.walls, &state_.tools})
+      for (WallState& w : *group) w.history.enable_eepa();
+  }
   neighbors_.restore(from, state_);
   refresh_bonds(false);
   for (size_t w = 0; w < wall_range_.size(); ++w) {
@@ -274,7 +278,11 @@ void Engine::derive_contact_tables() {
   }
   single_law_ = !(any_eepa && any_hertz);
   any_eepa_ = any_eepa;
-  if (any_eepa_) state_.pairs.enable_eepa();  // EEPA's history part, from now on
+  if (any_eepa_) {  // EEPA's history part, from now on
+    state_.pairs.history.enable_eepa();
+    for (auto* group : {&state_.walls, &state_.tools})
+      for (WallState& w : *group) w.history.enable_eepa();
+  }
   any_rolling_ = false;
   for (size_t k = 0; k < cells; ++k)
     any_rolling_ = any_rolling_ ||
@@ -345,7 +353,8 @@ void Engine::initialise_particles() {
   state_.walls.resize(scenario_.walls.size());
   for (size_t w = 0; w < scenario_.walls.size(); ++w) {
     state_.walls[w].z = scenario_.walls[w].z;
-    state_.walls[w].history.assign(n, ContactHistory{});
+    state_.walls[w].history.with_eepa = any_eepa_;
+    state_.walls[w].history.resize(n);
     state_.walls[w].force_on_particle.assign(n, Vec3{});
     state_.walls[w].touching.assign(n, 0);
   }
@@ -356,7 +365,8 @@ void Engine::initialise_particles() {
   for (size_t t = 0; t < scenario_.tools.size(); ++t) {
     const ToolSpec& tool = scenario_.tools[t];
     state_.tools[t].z = tool.kind == ToolSpec::Kind::roll ? tool.axis_x : tool.z;
-    state_.tools[t].history.assign(n, ContactHistory{});
+    state_.tools[t].history.with_eepa = any_eepa_;
+    state_.tools[t].history.resize(n);
     state_.tools[t].force_on_particle.assign(n, Vec3{});
     state_.tools[t].touching.assign(n, 0);
   }
@@ -654,11 +664,11 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
     L.vz[b] = p.velocity[j].z - p.velocity[i].z;
     L.wix[b] = p.angular_velocity[i].x, L.wiy[b] = p.angular_velocity[i].y, L.wiz[b] = p.angular_velocity[i].z;
     L.wjx[b] = p.angular_velocity[j].x, L.wjy[b] = p.angular_velocity[j].y, L.wjz[b] = p.angular_velocity[j].z;
-    const Vec3& spring = pairs.spring[k];
+    const Vec3& spring = pairs.history.spring[k];
     L.sx[b] = spring.x, L.sy[b] = spring.y, L.sz[b] = spring.z;
     if constexpr (kEepa) {
-      L.pn[b] = pairs.eepa[k].plastic_overlap_n;
-      L.ka[b] = pairs.eepa[k].adhesive_stiffness;
+      L.pn[b] = pairs.history.eepa[k].plastic_overlap_n;
+      L.ka[b] = pairs.history.eepa[k].adhesive_stiffness;
     } else {
       L.pn[b] = L.ka[b] = 0.0;
     }
@@ -697,8 +707,8 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
   double max_excess = -INFINITY;
   for (size_t b = 0; b < count; ++b) {
     const uint32_t k = list[b], i = pairs.i[k];
-    pairs.spring[k] = {L.sx[b], L.sy[b], L.sz[b]};
-    if constexpr (kEepa) pairs.eepa[k] = {L.pn[b], L.ka[b]};
+    pairs.history.spring[k] = {L.sx[b], L.sy[b], L.sz[b]};
+    if constexpr (kEepa) pairs.history.eepa[k] = {L.pn[b], L.ka[b]};
     pairs.force[k] = {{L.fx[b], L.fy[b], L.fz[b]}, {L.tjx[b], L.tjy[b], L.tjz[b]}};
     p.force[i] += Vec3{L.fx[b], L.fy[b], L.fz[b]};
     p.torque[i] += Vec3{L.tix[b], L.tiy[b], L.tiz[b]};
@@ -993,7 +1003,9 @@ Vec3 Engine::wall_block(size_t w, size_t begin, size_t end, Evaluate& evaluate_l
     c.R_star = r;
     c.m_star = 1.0 / p.inv_mass[k];
     c.dt = dt_;
-    const ContactForce f = evaluate_law(c, law_index(p.material[k], spec.material), wall.history[k]);
+    ContactHistory h = wall.history.get(k);
+    const ContactForce f = evaluate_law(c, law_index(p.material[k], spec.material), h);
+    wall.history.set(k, h);
     p.force[k] += f.force_on_i;
     p.torque[k] += f.torque_on_i;
     wall.force_on_particle[k] = f.force_on_i;
@@ -1059,7 +1071,9 @@ Vec3 Engine::tool_block(size_t t, size_t begin, size_t end, Evaluate& evaluate_l
     c.R_star = r;
     c.m_star = 1.0 / p.inv_mass[k];
     c.dt = dt_;
-    const ContactForce f = evaluate_law(c, law_index(p.material[k], spec.material), motion.history[k]);
+    ContactHistory h = motion.history.get(k);
+    const ContactForce f = evaluate_law(c, law_index(p.material[k], spec.material), h);
+    motion.history.set(k, h);
     p.force[k] += f.force_on_i;
     p.torque[k] += f.torque_on_i;
     motion.force_on_particle[k] = f.force_on_i;

@@ -67,7 +67,7 @@ void write_wall(Writer& w, const WallState& s) {
   w.value(s.stage_start_step);
   w.value(s.stage_start_time);
   w.value(s.force);
-  w.array(s.history);
+  w.array(s.history.records());
   w.array(s.force_on_particle);
   w.array(s.heat_on_particle);
   w.value(s.heat_flow);
@@ -81,7 +81,9 @@ WallState read_wall(Reader& r) {
   s.stage_start_step = r.value<int64_t>();
   s.stage_start_time = r.value<double>();
   s.force = r.value<Vec3>();
-  r.array(s.history, "wall history");
+  std::vector<ContactHistory> history;
+  r.array(history, "wall history");
+  s.history.assign(history);
   r.array(s.force_on_particle, "wall forces");
   r.array(s.heat_on_particle, "wall heat");
   s.heat_flow = r.value<double>();
@@ -132,9 +134,7 @@ std::string encode_state(const State& s, double box_x, double box_y, const Engin
     overlap[k] = pair_overlap(s, k, box_x, box_y);
     normal_force[k] = pair_normal_force(s, k, box_x, box_y);
   }
-  std::vector<ContactHistory> history(c.size());
-  for (size_t k = 0; k < c.size(); ++k) history[k] = c.history(k);
-  w.array(c.i), w.array(c.j), w.array(c.shift), w.array(history), w.array(force_on_i), w.array(std::vector<Vec3>{});
+  w.array(c.i), w.array(c.j), w.array(c.shift), w.array(c.history.records()), w.array(force_on_i), w.array(std::vector<Vec3>{});
   w.array(torque_on_j), w.array(overlap), w.array(normal_force), w.array(c.heat_flow);
   w.array(std::vector<uint8_t>{static_cast<uint8_t>(c.with_heat)});
   const BondArrays& b = s.bonds;
@@ -183,17 +183,7 @@ SavedState decode_state(const std::string& bytes, const std::string& label) {
   std::vector<ContactHistory> history;
   r.array(c.i, "pair i"), r.array(c.j, "pair j"), r.array(c.shift, "pair shift"), r.array(history, "pair history");
   if (history.size() != c.i.size()) throw std::runtime_error(label + ": inconsistent array lengths");
-  // The EEPA part only when a pair has one (the engine turns it on for its laws).
-  c.spring.resize(history.size());
-  for (size_t k = 0; k < history.size(); ++k) {
-    c.spring[k] = history[k].tangential_spring;
-    if (history[k].plastic_overlap_n != 0.0 || history[k].adhesive_stiffness != 0.0) c.with_eepa = true;
-  }
-  if (c.with_eepa) {
-    c.eepa.resize(history.size());
-    for (size_t k = 0; k < history.size(); ++k)
-      c.eepa[k] = {history[k].plastic_overlap_n, history[k].adhesive_stiffness};
-  }
+  c.history.assign(history);  // the EEPA part only when a pair has one (the engine turns it on for its laws)
   std::vector<Vec3> force_on_i, torque_on_i, torque_on_j;  // torque on i: versions 1 and 2; p.torque holds the sums
   r.array(force_on_i, "pair force"), r.array(torque_on_i, "pair torque i"), r.array(torque_on_j, "pair torque j");
   if (force_on_i.size() != c.i.size() || torque_on_j.size() != c.i.size())

@@ -114,7 +114,7 @@ void State::permute_particles(const std::vector<uint32_t>& order) {
   particles.permute(order, scratch_);
   for (std::vector<WallState>* group : {&walls, &tools})
   for (WallState& w : *group) {
-    apply_order(w.history, order, scratch_);
+    w.history.permute(order, scratch_);
     apply_order(w.heat_on_particle, order, scratch_);
     // The force of a touching particle stays in its slot while it touches.
     apply_order(w.force_on_particle, order, scratch_);
@@ -126,42 +126,68 @@ void PairArrays::resize(size_t n) {
   resize_with_headroom(i, n);
   resize_with_headroom(j, n);
   resize_with_headroom(shift, n);
-  resize_with_headroom(spring, n);
-  resize_with_headroom(eepa, with_eepa ? n : 0);
+  history.resize(n);
   resize_with_headroom(force, n);
   resize_with_headroom(heat_flow, with_heat ? n : 0);
   resize_with_headroom(touching, n);
 }
 
-namespace {
-bool holds_history(const ContactHistory& h) {
-  const Vec3& s = h.tangential_spring;
-  return s.x != 0.0 || s.y != 0.0 || s.z != 0.0 || h.plastic_overlap_n != 0.0 || h.adhesive_stiffness != 0.0;
+bool HistoryArrays::holds(size_t k) const {
+  const Vec3& s = spring[k];
+  if (s.x != 0.0 || s.y != 0.0 || s.z != 0.0) return true;
+  return with_eepa && (eepa[k].plastic_overlap_n != 0.0 || eepa[k].adhesive_stiffness != 0.0);
 }
-}  // namespace
+
+void HistoryArrays::resize(size_t n) {
+  resize_with_headroom(spring, n);
+  resize_with_headroom(eepa, with_eepa ? n : 0);
+}
+
+void HistoryArrays::enable_eepa() {
+  if (!with_eepa) eepa.assign(size(), Eepa{});
+  with_eepa = true;
+}
+
+std::vector<ContactHistory> HistoryArrays::records() const {
+  std::vector<ContactHistory> out(size());
+  for (size_t k = 0; k < size(); ++k) out[k] = get(k);
+  return out;
+}
+
+void HistoryArrays::assign(const std::vector<ContactHistory>& records) {
+  with_eepa = false;
+  for (const ContactHistory& h : records) with_eepa = with_eepa || h.plastic_overlap_n != 0.0 || h.adhesive_stiffness != 0.0;
+  spring.resize(records.size());
+  eepa.resize(with_eepa ? records.size() : 0);
+  for (size_t k = 0; k < records.size(); ++k) set(k, records[k]);
+}
+
+void HistoryArrays::permute(const std::vector<uint32_t>& order, std::vector<std::byte>& scratch) {
+  apply_order(spring, order, scratch);
+  apply_order(eepa, order, scratch);
+}
 
 void WallState::release(size_t k) {
-  history[k] = ContactHistory{};
+  history.clear(k);
   force_on_particle[k] = Vec3{};
   touching[k] = 0;
 }
 
 void PairArrays::clear_slots(size_t k) {
-  spring[k] = Vec3{};
-  if (with_eepa) eepa[k] = EepaHistory{};
+  history.clear(k);
   force[k] = Force{};
 }
 
 void WallState::derive_touching() {
   touching.resize(history.size());
   for (size_t k = 0; k < history.size(); ++k)
-    touching[k] = holds_history(history[k]) || (k < force_on_particle.size() && norm2(force_on_particle[k]) > 0.0);
+    touching[k] = history.holds(k) || (k < force_on_particle.size() && norm2(force_on_particle[k]) > 0.0);
 }
 
 void PairArrays::derive_touching(const std::vector<double>& overlap) {
   touching.resize(size());
   for (size_t k = 0; k < size(); ++k) {
-    touching[k] = (k < overlap.size() && overlap[k] > 0.0) || holds_history(history(k)) ||
+    touching[k] = (k < overlap.size() && overlap[k] > 0.0) || history.holds(k) ||
                   norm2(force[k].on_i) > 0.0 || norm2(force[k].torque_on_j) > 0.0;
   }
 }
@@ -194,7 +220,8 @@ double largest_pair_overlap_ratio(const State& s, double box_x, double box_y) {
 void PairArrays::permute(const std::vector<uint32_t>& order) {
   std::vector<std::byte> scratch;
   auto reorder = [&order, &scratch](auto& v) { apply_order(v, order, scratch); };
-  reorder(i), reorder(j), reorder(shift), reorder(spring), reorder(eepa), reorder(force);
+  reorder(i), reorder(j), reorder(shift), reorder(force);
+  history.permute(order, scratch);
   reorder(heat_flow), reorder(touching);
 }
 

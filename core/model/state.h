@@ -53,32 +53,44 @@ struct ParticleArrays {
   }
 };
 
+// Contact histories (ContactHistory) of a list of contacts, in two parts: the
+// tangential spring, which every law has, and EEPA's plastic overlap and
+// adhesive stiffness, stored only once some law is EEPA (with_eepa): 24 bytes
+// per contact instead of 40 in Hertz-Mindlin beds.
+struct HistoryArrays {
+  struct Eepa {
+    double plastic_overlap_n = 0.0, adhesive_stiffness = 0.0;
+  };
+  std::vector<Vec3> spring;
+  std::vector<Eepa> eepa;  // empty unless with_eepa
+  bool with_eepa = false;
+
+  size_t size() const { return spring.size(); }
+  ContactHistory get(size_t k) const {
+    const Eepa e = with_eepa ? eepa[k] : Eepa{};
+    return {spring[k], e.plastic_overlap_n, e.adhesive_stiffness};
+  }
+  void set(size_t k, const ContactHistory& h) {
+    spring[k] = h.tangential_spring;
+    if (with_eepa) eepa[k] = {h.plastic_overlap_n, h.adhesive_stiffness};
+  }
+  void clear(size_t k) { set(k, ContactHistory{}); }
+  bool holds(size_t k) const;  // some part is nonzero
+  void resize(size_t n);       // with headroom (resize_with_headroom)
+  // Turns the EEPA part on (zero for every contact); it stays on.
+  void enable_eepa();
+  // The whole records, as state files store them; assign() keeps the EEPA
+  // part only when some record has one.
+  std::vector<ContactHistory> records() const;
+  void assign(const std::vector<ContactHistory>& records);
+  void permute(const std::vector<uint32_t>& order, std::vector<std::byte>& scratch);
+};
+
 // The Verlet pair list with per-contact history and per-pair results.
 struct PairArrays {
   std::vector<uint32_t> i, j;            // particle indices, id[i] < id[j]
   std::vector<std::array<int8_t, 2>> shift;  // image of j relative to i, in box lengths
-  // The contact history (ContactHistory) in two parts: the tangential spring,
-  // which every law has, and EEPA's plastic overlap and adhesive stiffness,
-  // stored only when some pair of materials has EEPA (with_eepa): 24 bytes
-  // per pair instead of 40 for Hertz-Mindlin beds.
-  std::vector<Vec3> spring;
-  struct EepaHistory {
-    double plastic_overlap_n = 0.0, adhesive_stiffness = 0.0;
-  };
-  std::vector<EepaHistory> eepa;
-  ContactHistory history(size_t k) const {
-    const EepaHistory e = with_eepa ? eepa[k] : EepaHistory{};
-    return {spring[k], e.plastic_overlap_n, e.adhesive_stiffness};
-  }
-  void set_history(size_t k, const ContactHistory& h) {
-    spring[k] = h.tangential_spring;
-    if (with_eepa) eepa[k] = {h.plastic_overlap_n, h.adhesive_stiffness};
-  }
-  // Turns the EEPA part on (zero for every pair); it stays on.
-  void enable_eepa() {
-    if (!with_eepa) eepa.assign(size(), EepaHistory{});
-    with_eepa = true;
-  }
+  HistoryArrays history;
   // Results of the last force evaluation: j's force on i, and the torque on j
   // (gathered per particle afterwards; i's torque is summed as the pair is
   // evaluated, the pairs being in owner order, neighbor_list.h). Side by side,
@@ -94,7 +106,7 @@ struct PairArrays {
   // evaluation, or its history was carried over at a rebuild); 0 means every
   // slot above is zero, so the force pass skips it without writing.
   std::vector<uint8_t> touching;
-  bool with_heat = false, with_eepa = false;
+  bool with_heat = false;
 
   size_t size() const { return i.size(); }
   void resize(size_t n);
@@ -153,7 +165,7 @@ struct WallState {
   int64_t stage_start_step = 0;
   double stage_start_time = 0.0;
   Vec3 force;  // force of the particles on the wall, N
-  std::vector<ContactHistory> history;  // one per particle (by index)
+  HistoryArrays history;                     // one per particle (by index)
   std::vector<Vec3> force_on_particle;       // per particle, for the deterministic sum
   std::vector<double> heat_on_particle;      // W, per particle (heat conduction)
   std::vector<uint8_t> touching;             // per particle, as PairArrays::touching

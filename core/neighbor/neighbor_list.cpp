@@ -24,7 +24,7 @@ void NeighborList::save_contacts(const State& state) {
   const ParticleArrays& p = state.particles;
   const size_t m = pairs.size(), n = p.size();
   auto holds = [&pairs](size_t k) {
-    const Vec3& s = pairs.spring[k];
+    const Vec3& s = pairs.history.spring[k];
     return s.x != 0.0 || s.y != 0.0 || s.z != 0.0 || pairs.touching[k];
   };
   old_start_.assign(n + 1, 0);
@@ -32,15 +32,14 @@ void NeighborList::save_contacts(const State& state) {
     if (holds(k)) ++old_start_[p.id[pairs.i[k]] + 1];
   for (size_t id = 0; id < n; ++id) old_start_[id + 1] += old_start_[id];
   resize_with_headroom(old_keys_, old_start_[n]);
-  resize_with_headroom(old_spring_, old_start_[n]);
-  resize_with_headroom(old_eepa_, pairs.with_eepa ? old_start_[n] : 0);
+  old_history_.with_eepa = pairs.history.with_eepa;
+  old_history_.resize(old_start_[n]);
   fill_.assign(old_start_.begin(), old_start_.end() - 1);
   for (size_t k = 0; k < m; ++k) {
     if (!holds(k)) continue;
     const uint32_t slot = fill_[p.id[pairs.i[k]]]++;
     old_keys_[slot] = contact_key(p, pairs, k);
-    old_spring_[slot] = pairs.spring[k];
-    if (pairs.with_eepa) old_eepa_[slot] = pairs.eepa[k];
+    old_history_.set(slot, pairs.history.get(k));
   }
 }
 
@@ -210,8 +209,7 @@ void NeighborList::restore_contacts(State& state) {
     const uint32_t a = p.id[pairs.i[k]];
     for (uint32_t s = old_start_[a]; s < old_start_[a + 1]; ++s)
       if (old_keys_[s] == key) {
-        pairs.spring[k] = old_spring_[s];
-        if (pairs.with_eepa) pairs.eepa[k] = old_eepa_[s];
+        pairs.history.set(k, old_history_.get(s));
         pairs.touching[k] = 1;
         break;
       }

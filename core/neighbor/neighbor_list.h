@@ -109,8 +109,7 @@ class NeighborList {
   // [old_start_[a], old_start_[a + 1]) (save_contacts).
   std::vector<ContactKey> old_keys_;
   std::vector<uint32_t> old_start_;
-  std::vector<Vec3> old_spring_;
-  std::vector<PairArrays::EepaHistory> old_eepa_;  // with_eepa only
+  HistoryArrays old_history_;
 
   std::vector<uint32_t> owned_start_, partner_start_, partners_, fill_;
 
