@@ -65,9 +65,10 @@ void ParticleArrays::permute(const std::vector<uint32_t>& order, std::vector<std
 
 namespace {
 // new[k] = old[order[k]] in place, cycle by cycle (`done` marks the slots
-// written): no copy of the array, where apply_order's scratch would be as
-// large as the largest (a bond's load is 64 bytes, three bonds per particle
-// 192 bytes per particle, eight times the particle arrays' largest).
+// written): no copy of the array, where apply_order's scratch would have its
+// size (a bond's load is 64 bytes: at three bonds per particle 192 bytes per
+// particle, eight times the particle arrays' largest). Serial, and its reads
+// are scattered: for the one array of large records only.
 template <class T>
 void apply_order_in_place(std::vector<T>& v, const std::vector<uint32_t>& order, std::vector<uint8_t>& done) {
   if (v.empty()) return;
@@ -91,17 +92,21 @@ void apply_order_in_place(std::vector<T>& v, const std::vector<uint32_t>& order,
 }
 }  // namespace
 
-void BondArrays::permute(const std::vector<uint32_t>& order, std::vector<uint8_t>& done) {
-  for (auto* v : {&i, &j}) apply_order_in_place(*v, order, done);
-  apply_order_in_place(image_shift, order, done);
-  apply_order_in_place(shift, order, done);
-  apply_order_in_place(radius, order, done);
-  apply_order_in_place(law, order, done);
-  apply_order_in_place(intact, order, done);
+void BondArrays::permute(const std::vector<uint32_t>& order, std::vector<std::byte>& scratch,
+                         std::vector<uint8_t>& done) {
+  apply_order(i, order, scratch);
+  apply_order(j, order, scratch);
+  apply_order(image_shift, order, scratch);
+  apply_order(shift, order, scratch);
+  apply_order(radius, order, scratch);
+  apply_order(law, order, scratch);
+  apply_order(intact, order, scratch);
+  apply_order(heat_flow, order, scratch);
   apply_order_in_place(load, order, done);
-  apply_order_in_place(force_on_i, order, done);
-  apply_order_in_place(torque_on_j, order, done);
-  apply_order_in_place(heat_flow, order, done);
+  // The last pass's results are not carried: the bond pass that follows a
+  // rebuild writes every intact bond's before the gather reads them.
+  std::fill(force_on_i.begin(), force_on_i.end(), Vec3{});
+  std::fill(torque_on_j.begin(), torque_on_j.end(), Vec3{});
 }
 
 size_t BondArrays::intact_count() const {

@@ -139,9 +139,11 @@ struct BondArrays {
 
   size_t size() const { return i.size(); }
   size_t intact_count() const;
-  // Reorders every array in place: new[k] = old[order[k]] (`done`: one flag
-  // per bond, kept by the caller so that a rebuild does not allocate).
-  void permute(const std::vector<uint32_t>& order, std::vector<uint8_t>& done);
+  // Reorders the bonds: new[k] = old[order[k]]; the arrays of small elements
+  // through `scratch` (at most 8 bytes per bond: within the particles' 24 per
+  // particle up to three bonds each), the loads in place (`done`, one flag per
+  // bond); the results of the last pass are zeroed (not needed again).
+  void permute(const std::vector<uint32_t>& order, std::vector<std::byte>& scratch, std::vector<uint8_t>& done);
 };
 
 struct BrokenBond {
@@ -212,7 +214,7 @@ struct State {
   // Reorders the particles and everything stored per particle (wall history).
   void permute_particles(const std::vector<uint32_t>& order);
   // Reorders the bonds: new[k] = old[order[k]].
-  void permute_bonds(const std::vector<uint32_t>& order) { bonds.permute(order, bond_done_); }
+  void permute_bonds(const std::vector<uint32_t>& order) { bonds.permute(order, scratch_, bond_done_); }
 
  private:
   std::vector<std::byte> scratch_;  // of permute_particles, shared by all arrays
