@@ -25,10 +25,12 @@
 
 #include <vtkGenericOpenGLRenderWindow.h>
 
+#include "app/allocator.h"
 #include "widgets/main_window.h"
 #include "widgets/vtk_view.h"
 
 int main(int argc, char** argv) {
+  caldem::app::map_large_arrays_directly();
   // The engine's OpenMP threads share the cores with the GUI and the renderer
   // (software OpenGL on a machine without a GPU): waiting threads must not
   // spin without bound, or a spinning thread takes the core its partner needs

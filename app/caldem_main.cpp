@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/allocator.h"
 #include "app/commands.h"
 
 namespace {
@@ -53,6 +54,7 @@ void bound_openmp_spinning(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   bound_openmp_spinning(argc, argv);
+  caldem::app::map_large_arrays_directly();
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
     std::fputs(kUsage, stdout);
     return argc < 2 ? 2 : 0;
