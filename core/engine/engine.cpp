@@ -159,6 +159,15 @@ Engine::Engine(Scenario scenario, State state, const EngineContinuation& from) :
   adopt(std::move(state), from);
 }
 
+// With an EEPA law the contact histories carry EEPA's part (HistoryArrays),
+// from then on.
+void Engine::enable_eepa_histories() {
+  if (!any_eepa_) return;
+  state_.pairs.history.enable_eepa();
+  for (auto* group : {&state_.walls, &state_.tools})
+    for (WallState& w : *group) w.history.enable_eepa();
+}
+
 // The particle and bond lists are in the state now; their memory goes back.
 void Engine::release_scenario_lists() {
   std::vector<ParticleInit>().swap(scenario_.particles);
@@ -218,11 +227,7 @@ void Engine::adopt(State state, const EngineContinuation& from) {
       from.wall_range_valid.size() != fresh.walls.size())
     refuse("its continuation data are of another size");
   state_ = std::move(state);
-  if (any_eepa_) {  // a file has it only when some contact has one
-    state_.pairs.history.enable_eepa();
-    for (auto* group : {&state_.walls, &state_.tools})
-      for (WallState& w : *group) w.history.enable_eepa();
-  }
+  enable_eepa_histories();  // a file has EEPA's part only when some contact has one
   neighbors_.restore(from, state_);
   refresh_bonds(false);
   for (size_t w = 0; w < wall_range_.size(); ++w) {
@@ -278,11 +283,7 @@ void Engine::derive_contact_tables() {
   }
   single_law_ = !(any_eepa && any_hertz);
   any_eepa_ = any_eepa;
-  if (any_eepa_) {  // EEPA's history part, from now on
-    state_.pairs.history.enable_eepa();
-    for (auto* group : {&state_.walls, &state_.tools})
-      for (WallState& w : *group) w.history.enable_eepa();
-  }
+  enable_eepa_histories();
   any_rolling_ = false;
   for (size_t k = 0; k < cells; ++k)
     any_rolling_ = any_rolling_ ||

@@ -138,6 +138,7 @@ class Engine {
   size_t law_index(int a, int b) const { return static_cast<size_t>(a) * n_materials_ + b; }
   void set_up();
   void release_scenario_lists();
+  void enable_eepa_histories();
   void adopt(State state, const EngineContinuation& from);
   void derive_contact_tables();
   void initialise_particles();
