@@ -137,6 +137,16 @@ void PairArrays::resize(size_t n) {
   resize_with_headroom(touching, n);
 }
 
+void PairArrays::resize_discarding(size_t n) {
+  caldem::resize_discarding(i, n);
+  caldem::resize_discarding(j, n);
+  caldem::resize_discarding(shift, n);
+  history.resize_discarding(n);
+  caldem::resize_discarding(force, n);
+  caldem::resize_discarding(heat_flow, with_heat ? n : 0);
+  caldem::resize_discarding(touching, n);
+}
+
 bool HistoryArrays::holds(size_t k) const {
   const Vec3& s = spring[k];
   if (s.x != 0.0 || s.y != 0.0 || s.z != 0.0) return true;
@@ -146,6 +156,11 @@ bool HistoryArrays::holds(size_t k) const {
 void HistoryArrays::resize(size_t n) {
   resize_with_headroom(spring, n);
   resize_with_headroom(eepa, with_eepa ? n : 0);
+}
+
+void HistoryArrays::resize_discarding(size_t n) {
+  caldem::resize_discarding(spring, n);
+  caldem::resize_discarding(eepa, with_eepa ? n : 0);
 }
 
 void HistoryArrays::enable_eepa() {

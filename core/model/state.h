@@ -29,6 +29,16 @@ void resize_with_headroom(std::vector<T>& v, size_t n) {
   v.resize(n);
 }
 
+// v resized to n when its old elements are not needed (the caller writes
+// every one): a vector that must grow gets its new storage without a copy
+// of the old, so the two are never resident at once (a copy of a pair list's
+// results at 10^6 particles is ~200 MB on top of the peak).
+template <class T>
+void resize_discarding(std::vector<T>& v, size_t n) {
+  if (n > v.capacity()) v.clear();
+  resize_with_headroom(v, n);
+}
+
 struct ParticleArrays {
   std::vector<uint32_t> id;
   std::vector<uint16_t> material;
@@ -77,6 +87,7 @@ struct HistoryArrays {
   void clear(size_t k) { set(k, ContactHistory{}); }
   bool holds(size_t k) const;  // some part is nonzero
   void resize(size_t n);       // with headroom (resize_with_headroom)
+  void resize_discarding(size_t n);
   // Turns the EEPA part on (zero for every contact); it stays on.
   void enable_eepa();
   // The whole records, as state files store them; assign() keeps the EEPA
@@ -110,6 +121,8 @@ struct PairArrays {
 
   size_t size() const { return i.size(); }
   void resize(size_t n);
+  // resize() for a new list whose every slot the caller sets (a rebuild).
+  void resize_discarding(size_t n);
   // Zeroes every slot of pair k (a contact released); the caller sets `touching`.
   void clear_slots(size_t k);
   // Sets `touching` from the slots and the overlaps of a state read from a file.

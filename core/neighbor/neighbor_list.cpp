@@ -31,9 +31,9 @@ void NeighborList::save_contacts(const State& state) {
   for (size_t k = 0; k < m; ++k)
     if (holds(k)) ++old_start_[p.id[pairs.i[k]] + 1];
   for (size_t id = 0; id < n; ++id) old_start_[id + 1] += old_start_[id];
-  resize_with_headroom(old_keys_, old_start_[n]);
+  resize_discarding(old_keys_, old_start_[n]);
   old_history_.with_eepa = pairs.history.with_eepa;
-  old_history_.resize(old_start_[n]);
+  old_history_.resize_discarding(old_start_[n]);
   fill_.assign(old_start_.begin(), old_start_.end() - 1);
   for (size_t k = 0; k < m; ++k) {
     if (!holds(k)) continue;
@@ -185,7 +185,7 @@ void NeighborList::find_pairs(State& state, double box_x, double box_y) {
     for (const Candidate& c : buffer) ++owned_start_[c.i + 1];
   for (size_t k = 0; k < n; ++k) owned_start_[k + 1] += owned_start_[k];
   PairArrays& pairs = state.pairs;
-  pairs.resize(owned_start_[n]);
+  pairs.resize_discarding(owned_start_[n]);  // every slot is set here and by restore_contacts
   fill_.assign(owned_start_.begin(), owned_start_.end() - 1);
   for (const auto& buffer : thread_pairs_)
     for (const Candidate& c : buffer) {
@@ -228,7 +228,7 @@ void NeighborList::build_partners(const State& state) {
   const PairArrays& pairs = state.pairs;
   const size_t n = state.particles.size(), m = pairs.size();
   count_starts(pairs.j, n, partner_start_);
-  resize_with_headroom(partners_, m);
+  resize_discarding(partners_, m);
   fill_.assign(partner_start_.begin(), partner_start_.end() - 1);
   for (size_t k = 0; k < m; ++k) partners_[fill_[pairs.j[k]]++] = static_cast<uint32_t>(k);
 }
