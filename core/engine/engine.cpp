@@ -607,12 +607,7 @@ void Engine::refresh_bonds(bool resorted) {
       b.j[k] = bond_scratch_[b.j[k]];
     }
   }
-  auto count_starts = [n](const std::vector<uint32_t>& end, std::vector<uint32_t>& start) {
-    start.assign(n + 1, 0);
-    for (const uint32_t k : end) ++start[k + 1];
-    for (size_t k = 0; k < n; ++k) start[k + 1] += start[k];
-  };
-  count_starts(b.i, bond_owned_start_);
+  count_starts(b.i, n, bond_owned_start_);
   resize_with_headroom(bond_partners_, m);
   if (!std::is_sorted(b.i.begin(), b.i.end())) {
     // The order of the sort, in the partner list's memory until it is built.
@@ -623,7 +618,7 @@ void Engine::refresh_bonds(bool resorted) {
   for (size_t k = 0; k < m; ++k)
     b.shift[k] = {static_cast<int8_t>(b.image_shift[k][0] - p.image[b.i[k]][0] + p.image[b.j[k]][0]),
                   static_cast<int8_t>(b.image_shift[k][1] - p.image[b.i[k]][1] + p.image[b.j[k]][1])};
-  count_starts(b.j, bond_partner_start_);
+  count_starts(b.j, n, bond_partner_start_);
   std::copy(bond_partner_start_.begin(), bond_partner_start_.end() - 1, bond_scratch_.begin());
   for (size_t k = 0; k < m; ++k) bond_partners_[bond_scratch_[b.j[k]]++] = static_cast<uint32_t>(k);
   bond_chunk_max_ = 0;

@@ -127,16 +127,6 @@ void State::permute_particles(const std::vector<uint32_t>& order) {
   }
 }
 
-void PairArrays::resize(size_t n) {
-  resize_with_headroom(i, n);
-  resize_with_headroom(j, n);
-  resize_with_headroom(shift, n);
-  history.resize(n);
-  resize_with_headroom(force, n);
-  resize_with_headroom(heat_flow, with_heat ? n : 0);
-  resize_with_headroom(touching, n);
-}
-
 void PairArrays::resize_discarding(size_t n) {
   caldem::resize_discarding(i, n);
   caldem::resize_discarding(j, n);

@@ -39,6 +39,14 @@ void resize_discarding(std::vector<T>& v, size_t n) {
   resize_with_headroom(v, n);
 }
 
+// start[k] = the number of entries of `key` below k, for k <= n: the starts
+// of a counting sort by key (pairs and bonds by their ends).
+inline void count_starts(const std::vector<uint32_t>& key, size_t n, std::vector<uint32_t>& start) {
+  start.assign(n + 1, 0);
+  for (const uint32_t k : key) ++start[k + 1];
+  for (size_t k = 0; k < n; ++k) start[k + 1] += start[k];
+}
+
 struct ParticleArrays {
   std::vector<uint32_t> id;
   std::vector<uint16_t> material;
@@ -120,8 +128,8 @@ struct PairArrays {
   bool with_heat = false;
 
   size_t size() const { return i.size(); }
-  void resize(size_t n);
-  // resize() for a new list whose every slot the caller sets (a rebuild).
+  // Sized for a new list whose every slot the caller sets (a rebuild); the
+  // old slots are not kept (resize_discarding).
   void resize_discarding(size_t n);
   // Zeroes every slot of pair k (a contact released); the caller sets `touching`.
   void clear_slots(size_t k);

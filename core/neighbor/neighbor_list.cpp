@@ -216,13 +216,6 @@ void NeighborList::restore_contacts(State& state) {
   }
 }
 
-// start[k] = the number of entries of `key` below k, for k <= n.
-static void count_starts(const std::vector<uint32_t>& key, size_t n, std::vector<uint32_t>& start) {
-  start.assign(n + 1, 0);
-  for (const uint32_t k : key) ++start[k + 1];
-  for (size_t k = 0; k < n; ++k) start[k + 1] += start[k];
-}
-
 // The partner lists (owned_start_ is the counting sort's of find_pairs, or restore's).
 void NeighborList::build_partners(const State& state) {
   const PairArrays& pairs = state.pairs;
