@@ -83,9 +83,9 @@ ContactNetwork contact_network(const Engine& engine) {
   const BondArrays& bonds = st.bonds;
   for (size_t b = 0; b < bonds.size(); ++b) {
     if (!bonds.intact[b]) continue;
-    const Vec3 force = b < bonds.force_on_i.size() ? bonds.force_on_i[b] : Vec3{};
     net.interactions.push_back({Interaction::Kind::bond, bonds.i[b], bonds.j[b],
-                                p.position[bonds.i[b]] - image_of(bonds.j[b], bonds.shift[b]), force});
+                                p.position[bonds.i[b]] - image_of(bonds.j[b], bonds.shift[b]),
+                                bond_ends(p, bonds, b, s.box_x, s.box_y).force_on_i});
   }
   add_boundaries(engine, net);
 

@@ -57,6 +57,35 @@ struct BondKinematics {
 
 enum class BondBreak : int { none = 0, tensile = 1, shear = 2 };
 
+// Where a bond's middle lies, from the separation d = x_j - x_i: it divides
+// the centre distance in the ratio of the radii (arm_i / arm_j = r_i / r_j).
+struct BondGeometry {
+  Vec3 normal;          // unit, centre of i to centre of j
+  double arm_i, arm_j;  // centre to the bond's middle, m
+};
+
+inline BondGeometry bond_geometry(const Vec3& d, double r_i, double r_j) {
+  const double dist = norm(d);
+  const double arm_i = dist * r_i / (r_i + r_j);
+  return {d * (1.0 / dist), arm_i, dist - arm_i};
+}
+
+// The force on i and the torques on both ends of a bond carrying `load`
+// (gimenez2018 eqs. 8-11 summed: F = F_n n + F_t on i, j gets -F; the
+// moments M = M_twist n + M_bend on i, -M on j, plus each end's arm times the
+// shear force). evaluate_bond takes its result from here, and so does anyone
+// who needs a bond's force after the pass (the gather at j's end, outputs):
+// the engine does not store it, the load and positions give the same bits.
+struct BondEnds {
+  Vec3 force_on_i, torque_on_i, torque_on_j;
+};
+
+inline BondEnds bond_ends(const Vec3& normal, double arm_i, double arm_j, const BondLoad& load) {
+  const Vec3 moment = load.twist_moment * normal + load.bending_moment;
+  return {load.normal_force * normal + load.shear_force, cross(arm_i * normal, load.shear_force) + moment,
+          cross(arm_j * normal, load.shear_force) - moment};
+}
+
 struct BondResult {
   Vec3 force_on_i, torque_on_i, torque_on_j;
   double sigma_n = 0.0, sigma_t = 0.0;  // Pa
@@ -91,10 +120,10 @@ inline BondResult evaluate_bond(const BondKinematics& b, const BondParams& p, Bo
   load.bending_moment = a * load.bending_moment + (p.normal_stiffness * inertia * b.dt) * w_t;
 
   BondResult out;
-  out.force_on_i = load.normal_force * b.normal + load.shear_force;
-  const Vec3 moment = load.twist_moment * b.normal + load.bending_moment;
-  out.torque_on_i = cross(b.arm_i * b.normal, load.shear_force) + moment;
-  out.torque_on_j = cross(b.arm_j * b.normal, load.shear_force) - moment;
+  const BondEnds ends = bond_ends(b.normal, b.arm_i, b.arm_j, load);
+  out.force_on_i = ends.force_on_i;
+  out.torque_on_i = ends.torque_on_i;
+  out.torque_on_j = ends.torque_on_j;
   out.sigma_n = load.normal_force / area + norm(load.bending_moment) * r / inertia;
   out.sigma_t = norm(load.shear_force) / area + std::abs(load.twist_moment) * r / polar;
   out.broke = out.sigma_n > p.tensile_strength ? BondBreak::tensile

@@ -387,8 +387,6 @@ void Engine::initialise_bonds() {
   b.law.resize(m);
   b.intact.assign(m, 1);
   b.load.assign(m, BondLoad{});
-  b.force_on_i.assign(m, Vec3{});
-  b.torque_on_j.assign(m, Vec3{});
   for (size_t k = 0; k < m; ++k) {
     const BondInit& init = scenario_.bonds[k];
     if (init.a >= n || init.b >= n || init.a == init.b)
@@ -613,7 +611,7 @@ void Engine::refresh_bonds(bool resorted) {
     // The order of the sort, in the partner list's memory until it is built.
     std::copy(bond_owned_start_.begin(), bond_owned_start_.end() - 1, bond_scratch_.begin());
     for (size_t k = 0; k < m; ++k) bond_partners_[bond_scratch_[b.i[k]]++] = static_cast<uint32_t>(k);
-    state_.permute_bonds(bond_partners_);
+    state_.permute_bonds(bond_partners_, resorted);
   }
   for (size_t k = 0; k < m; ++k)
     b.shift[k] = {static_cast<int8_t>(b.image_shift[k][0] - p.image[b.i[k]][0] + p.image[b.j[k]][0]),
@@ -823,7 +821,7 @@ int Engine::bond_batch(const uint32_t* list, size_t count) {
     double wix[kBatch], wiy[kBatch], wiz[kBatch], wjx[kBatch], wjy[kBatch], wjz[kBatch];
     double fn[kBatch], tw[kBatch], sx[kBatch], sy[kBatch], sz[kBatch], mx[kBatch], my[kBatch], mz[kBatch];  // load
     double fx[kBatch], fy[kBatch], fz[kBatch], tix[kBatch], tiy[kBatch], tiz[kBatch];
-    double tjx[kBatch], tjy[kBatch], tjz[kBatch], sigma_n[kBatch], sigma_t[kBatch];
+    double sigma_n[kBatch], sigma_t[kBatch];
     int broke[kBatch];
     uint32_t law[kBatch];
   } L;
@@ -845,12 +843,12 @@ int Engine::bond_batch(const uint32_t* list, size_t count) {
   const BondParams* laws = bond_laws_.data();
   const double dt = dt_;
   for (size_t q = 0; q < count; ++q) {
-    const Vec3 d{L.dx[q], L.dy[q], L.dz[q]};
-    const double dist = norm(d);
+    // The geometry as bond_ends() (model/state.h) takes it for the gather.
+    const BondGeometry g = bond_geometry({L.dx[q], L.dy[q], L.dz[q]}, L.ri[q], L.rj[q]);
     BondKinematics kin;
-    kin.normal = d * (1.0 / dist);
-    kin.arm_i = dist * L.ri[q] / (L.ri[q] + L.rj[q]);
-    kin.arm_j = dist - kin.arm_i;
+    kin.normal = g.normal;
+    kin.arm_i = g.arm_i;
+    kin.arm_j = g.arm_j;
     const Vec3 w_i{L.wix[q], L.wiy[q], L.wiz[q]}, w_j{L.wjx[q], L.wjy[q], L.wjz[q]};
     const Vec3 v_i = Vec3{L.vix[q], L.viy[q], L.viz[q]} + cross(w_i, kin.arm_i * kin.normal);
     const Vec3 v_j = Vec3{L.vjx[q], L.vjy[q], L.vjz[q]} - cross(w_j, kin.arm_j * kin.normal);
@@ -865,26 +863,20 @@ int Engine::bond_batch(const uint32_t* list, size_t count) {
     L.mx[q] = load.bending_moment.x, L.my[q] = load.bending_moment.y, L.mz[q] = load.bending_moment.z;
     L.fx[q] = r.force_on_i.x, L.fy[q] = r.force_on_i.y, L.fz[q] = r.force_on_i.z;
     L.tix[q] = r.torque_on_i.x, L.tiy[q] = r.torque_on_i.y, L.tiz[q] = r.torque_on_i.z;
-    L.tjx[q] = r.torque_on_j.x, L.tjy[q] = r.torque_on_j.y, L.tjz[q] = r.torque_on_j.z;
     L.sigma_n[q] = r.sigma_n, L.sigma_t[q] = r.sigma_t;
     L.broke[q] = static_cast<int>(r.broke);
   }
   // The bonds are in owner order (BondArrays): i's force and torque go to its
-  // sums here, in list order; j's end is kept for the gather. A bond that
-  // breaks in this pass acts on neither end.
+  // sums here, in list order; the gather works j's end out from the load. A
+  // bond that breaks in this pass acts on neither end.
   int any_broke = 0;
   for (size_t q = 0; q < count; ++q) {
     const uint32_t k = list[q];
     if (L.broke[q] == static_cast<int>(BondBreak::none)) {
-      const Vec3 f{L.fx[q], L.fy[q], L.fz[q]};
-      b.force_on_i[k] = f;
-      b.torque_on_j[k] = {L.tjx[q], L.tjy[q], L.tjz[q]};
-      p.force[b.i[k]] += f;
+      p.force[b.i[k]] += Vec3{L.fx[q], L.fy[q], L.fz[q]};
       p.torque[b.i[k]] += Vec3{L.tix[q], L.tiy[q], L.tiz[q]};
       b.load[k] = {L.fn[q], L.tw[q], {L.sx[q], L.sy[q], L.sz[q]}, {L.mx[q], L.my[q], L.mz[q]}};
     } else {
-      b.force_on_i[k] = Vec3{};
-      b.torque_on_j[k] = Vec3{};
       // Keep the stresses in the (now useless) load slots for the record.
       b.load[k].normal_force = L.sigma_n[q];
       b.load[k].twist_moment = L.sigma_t[q];
@@ -941,9 +933,11 @@ void Engine::bond_forces() {
 // The gather of particles [begin, end): to the sums of the pairs and bonds
 // each particle owns (pair_loop, bond_forces), the other ends of its pairs in
 // pair order, then the other ends of its bonds in bond order (fixed, so the
-// sums do not depend on the thread count).
+// sums do not depend on the thread count), worked out from their loads
+// (bond_ends: not stored, memory, issue 9).
 void Engine::gather_block(size_t begin, size_t end) {
   ParticleArrays& p = state_.particles;
+  const double lx = scenario_.box_x, ly = scenario_.box_y;
   const PairArrays& pairs = state_.pairs;
   const BondArrays& bonds = state_.bonds;
   const uint32_t* __restrict start = neighbors_.partner_start().data();
@@ -962,8 +956,10 @@ void Engine::gather_block(size_t begin, size_t end) {
     if (with_bonds)
       for (uint32_t e = bond_partner_start_[k]; e < bond_partner_start_[k + 1]; ++e) {
         const uint32_t bond = bond_partners_[e];
-        f -= bonds.force_on_i[bond];
-        t += bonds.torque_on_j[bond];
+        if (!bonds.intact[bond]) continue;
+        const BondEnds ends = bond_ends(p, bonds, bond, lx, ly);
+        f -= ends.force_on_i;
+        t += ends.torque_on_j;
       }
     force[k] = f;
     torque[k] = t;

@@ -144,9 +144,15 @@ std::string encode_state(const State& s, double box_x, double box_y, const Engin
     id_a[k] = p.id[b.i[k]], id_b[k] = p.id[b.j[k]];
     image_shift[k] = {b.image_shift[k][0], b.image_shift[k][1]};
   }
+  // The engine keeps no bond results (bond_ends works them out); the file has them.
+  std::vector<Vec3> bond_force(b.size()), bond_torque_on_j(b.size());
+  for (size_t k = 0; k < b.size(); ++k) {
+    const BondEnds ends = bond_ends(p, b, k, box_x, box_y);
+    bond_force[k] = ends.force_on_i, bond_torque_on_j[k] = ends.torque_on_j;
+  }
   w.array(id_a), w.array(id_b), w.array(b.i), w.array(b.j), w.array(image_shift), w.array(b.shift);
-  w.array(b.radius), w.array(b.law), w.array(b.intact), w.array(b.load), w.array(b.force_on_i);
-  w.array(std::vector<Vec3>{}), w.array(b.torque_on_j), w.array(b.heat_flow);
+  w.array(b.radius), w.array(b.law), w.array(b.intact), w.array(b.load), w.array(bond_force);
+  w.array(std::vector<Vec3>{}), w.array(bond_torque_on_j), w.array(b.heat_flow);
   w.value(static_cast<uint64_t>(s.walls.size()));
   for (const WallState& wall : s.walls) write_wall(w, wall);
   w.value(static_cast<uint64_t>(s.tools.size()));
@@ -201,16 +207,17 @@ SavedState decode_state(const std::string& bytes, const std::string& label) {
   // to 3) is in the particles' torque sums.
   std::vector<uint32_t> id_a, id_b;
   std::vector<std::array<int32_t, 2>> image_shift;
-  std::vector<Vec3> bond_torque_on_i;
+  // The results are worked out from the loads (bond_ends); the file's are checked for length only.
+  std::vector<Vec3> bond_force, bond_torque_on_i, bond_torque_on_j;
   r.array(id_a, "bond id_a"), r.array(id_b, "bond id_b"), r.array(b.i, "bond i"), r.array(b.j, "bond j");
   r.array(image_shift, "bond image_shift"), r.array(b.shift, "bond shift"), r.array(b.radius, "bond radius");
   r.array(b.law, "bond law"), r.array(b.intact, "bond intact"), r.array(b.load, "bond load");
-  r.array(b.force_on_i, "bond force"), r.array(bond_torque_on_i, "bond torque i"), r.array(b.torque_on_j, "bond torque j");
+  r.array(bond_force, "bond force"), r.array(bond_torque_on_i, "bond torque i"), r.array(bond_torque_on_j, "bond torque j");
   r.array(b.heat_flow, "bond heat");
   const size_t nb = b.i.size();
   if (id_a.size() != nb || id_b.size() != nb || b.j.size() != nb || image_shift.size() != nb || b.shift.size() != nb ||
       b.radius.size() != nb || b.law.size() != nb || b.intact.size() != nb || b.load.size() != nb ||
-      b.force_on_i.size() != nb || b.torque_on_j.size() != nb)
+      bond_force.size() != nb || bond_torque_on_j.size() != nb)
     throw std::runtime_error(label + ": inconsistent bond array lengths");
   b.image_shift.resize(nb);
   for (size_t k = 0; k < nb; ++k) {

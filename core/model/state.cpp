@@ -25,28 +25,30 @@ void ParticleArrays::resize(size_t n) {
 }
 
 namespace {
-// new[k] = old[order[k]]: gathered into the scratch bytes, then copied back.
-// One scratch buffer serves arrays of every element type (a buffer per type
-// was 120 bytes per particle), for a second, sequential copy.
+// new[k] = old[order[k]]: gathered into the scratch bytes (at least
+// order.size() x sizeof(T)), then copied back. One scratch serves arrays of
+// every element type (a buffer per type was 120 bytes per particle), for a
+// second, sequential copy.
 template <class T>
-void apply_order(std::vector<T>& v, const std::vector<uint32_t>& order, std::vector<std::byte>& scratch) {
+void apply_order(std::vector<T>& v, const std::vector<uint32_t>& order, std::byte* scratch) {
   static_assert(std::is_trivially_copyable_v<T>);
   if (v.empty()) return;  // an optional array that is off
   const size_t n = order.size();
-  if (scratch.size() < n * sizeof(T)) scratch.resize(n * sizeof(T));
-  std::byte* const out = scratch.data();
   T* const data = v.data();
 #pragma omp parallel if(n >= kParallelMinimum)
   {
 #pragma omp for schedule(static)
-    for (size_t k = 0; k < n; ++k) std::memcpy(out + k * sizeof(T), data + order[k], sizeof(T));
+    for (size_t k = 0; k < n; ++k) std::memcpy(scratch + k * sizeof(T), data + order[k], sizeof(T));
 #pragma omp for schedule(static)
-    for (size_t k = 0; k < n; ++k) std::memcpy(data + k, out + k * sizeof(T), sizeof(T));
+    for (size_t k = 0; k < n; ++k) std::memcpy(data + k, scratch + k * sizeof(T), sizeof(T));
   }
 }
+
+// The storage of a particle array of Vec3 as scratch bytes (24 per particle).
+std::byte* bytes_of(std::vector<Vec3>& v) { return reinterpret_cast<std::byte*>(v.data()); }
 }  // namespace
 
-void ParticleArrays::permute(const std::vector<uint32_t>& order, std::vector<std::byte>& scratch) {
+void ParticleArrays::permute_all_but_forces(const std::vector<uint32_t>& order, std::byte* scratch) {
   apply_order(id, order, scratch);
   apply_order(material, order, scratch);
   apply_order(radius, order, scratch);
@@ -56,8 +58,6 @@ void ParticleArrays::permute(const std::vector<uint32_t>& order, std::vector<std
   apply_order(image, order, scratch);
   apply_order(velocity, order, scratch);
   apply_order(angular_velocity, order, scratch);
-  apply_order(force, order, scratch);
-  apply_order(torque, order, scratch);
   apply_order(start_position, order, scratch);
   apply_order(temperature, order, scratch);
   apply_order(temperature_held, order, scratch);
@@ -92,8 +92,9 @@ void apply_order_in_place(std::vector<T>& v, const std::vector<uint32_t>& order,
 }
 }  // namespace
 
-void BondArrays::permute(const std::vector<uint32_t>& order, std::vector<std::byte>& scratch,
-                         std::vector<uint8_t>& done) {
+void BondArrays::permute(const std::vector<uint32_t>& order, std::byte* scratch, std::vector<uint8_t>& done) {
+  static_assert(sizeof(double) <= kLargestSmallElement && sizeof(uint32_t) <= kLargestSmallElement &&
+                sizeof(image_shift[0]) <= kLargestSmallElement);
   apply_order(i, order, scratch);
   apply_order(j, order, scratch);
   apply_order(image_shift, order, scratch);
@@ -103,10 +104,6 @@ void BondArrays::permute(const std::vector<uint32_t>& order, std::vector<std::by
   apply_order(intact, order, scratch);
   apply_order(heat_flow, order, scratch);
   apply_order_in_place(load, order, done);
-  // The last pass's results are not carried: the bond pass that follows a
-  // rebuild writes every intact bond's before the gather reads them.
-  std::fill(force_on_i.begin(), force_on_i.end(), Vec3{});
-  std::fill(torque_on_j.begin(), torque_on_j.end(), Vec3{});
 }
 
 size_t BondArrays::intact_count() const {
@@ -116,15 +113,32 @@ size_t BondArrays::intact_count() const {
 }
 
 void State::permute_particles(const std::vector<uint32_t>& order) {
-  particles.permute(order, scratch_);
+  // Every array below has elements of at most 24 bytes, a Vec3's.
+  std::byte* const scratch = bytes_of(particles.force);
+  particles.permute_all_but_forces(order, scratch);
   for (std::vector<WallState>* group : {&walls, &tools})
   for (WallState& w : *group) {
-    w.history.permute(order, scratch_);
-    apply_order(w.heat_on_particle, order, scratch_);
+    w.history.permute(order, scratch);
+    apply_order(w.heat_on_particle, order, scratch);
     // The force of a touching particle stays in its slot while it touches.
-    apply_order(w.force_on_particle, order, scratch_);
-    apply_order(w.touching, order, scratch_);
+    apply_order(w.force_on_particle, order, scratch);
+    apply_order(w.touching, order, scratch);
   }
+  std::fill(particles.force.begin(), particles.force.end(), Vec3{});
+  std::fill(particles.torque.begin(), particles.torque.end(), Vec3{});
+}
+
+void State::permute_bonds(const std::vector<uint32_t>& order, bool forces_spent) {
+  const size_t need = bonds.size() * BondArrays::kLargestSmallElement;
+  std::byte* scratch = nullptr;
+  if (forces_spent && need <= particles.force.size() * sizeof(Vec3)) {
+    scratch = bytes_of(particles.force);
+  } else {
+    if (bond_scratch_.size() < need) bond_scratch_.resize(need);
+    scratch = bond_scratch_.data();
+  }
+  bonds.permute(order, scratch, bond_done_);
+  if (forces_spent) std::fill(particles.force.begin(), particles.force.end(), Vec3{});
 }
 
 void PairArrays::resize_discarding(size_t n) {
@@ -132,9 +146,16 @@ void PairArrays::resize_discarding(size_t n) {
   caldem::resize_discarding(j, n);
   caldem::resize_discarding(shift, n);
   history.resize_discarding(n);
-  caldem::resize_discarding(force, n);
   caldem::resize_discarding(heat_flow, with_heat ? n : 0);
   caldem::resize_discarding(touching, n);
+}
+
+void PairArrays::clear_results() {
+  const size_t m = size();
+  caldem::resize_discarding(force, m);
+  Force* const out = force.data();
+#pragma omp parallel for schedule(static) if(m >= kParallelMinimum)
+  for (size_t k = 0; k < m; ++k) out[k] = Force{};
 }
 
 bool HistoryArrays::holds(size_t k) const {
@@ -172,7 +193,7 @@ void HistoryArrays::assign(const std::vector<ContactHistory>& records) {
   for (size_t k = 0; k < records.size(); ++k) set(k, records[k]);
 }
 
-void HistoryArrays::permute(const std::vector<uint32_t>& order, std::vector<std::byte>& scratch) {
+void HistoryArrays::permute(const std::vector<uint32_t>& order, std::byte* scratch) {
   apply_order(spring, order, scratch);
   apply_order(eepa, order, scratch);
 }
@@ -228,8 +249,9 @@ double largest_pair_overlap_ratio(const State& s, double box_x, double box_y) {
 }
 
 void PairArrays::permute(const std::vector<uint32_t>& order) {
-  std::vector<std::byte> scratch;
-  auto reorder = [&order, &scratch](auto& v) { apply_order(v, order, scratch); };
+  std::vector<std::byte> bytes(order.size() * sizeof(Force));  // the largest element
+  std::byte* const scratch = bytes.data();
+  auto reorder = [&order, scratch](auto& v) { apply_order(v, order, scratch); };
   reorder(i), reorder(j), reorder(shift), reorder(force);
   history.permute(order, scratch);
   reorder(heat_flow), reorder(touching);

@@ -62,10 +62,9 @@ struct ParticleArrays {
 
   size_t size() const { return id.size(); }
   void resize(size_t n);
-  // Reorders every array: new[k] = old[order[k]], each through `scratch`
-  // (one buffer for all of them, of the largest array's size; it keeps its
-  // capacity, so after the first call this does not allocate).
-  void permute(const std::vector<uint32_t>& order, std::vector<std::byte>& scratch);
+  // Reorders every array but force and torque: new[k] = old[order[k]], each
+  // through `scratch` (n x 24 bytes, the largest element; State::permute_particles).
+  void permute_all_but_forces(const std::vector<uint32_t>& order, std::byte* scratch);
   Vec3 unwrapped_position(size_t i, double box_x, double box_y) const {
     return {position[i].x + image[i][0] * box_x, position[i].y + image[i][1] * box_y, position[i].z};
   }
@@ -102,7 +101,7 @@ struct HistoryArrays {
   // part only when some record has one.
   std::vector<ContactHistory> records() const;
   void assign(const std::vector<ContactHistory>& records);
-  void permute(const std::vector<uint32_t>& order, std::vector<std::byte>& scratch);
+  void permute(const std::vector<uint32_t>& order, std::byte* scratch);  // scratch: n x 24 bytes
 };
 
 // The Verlet pair list with per-contact history and per-pair results.
@@ -129,8 +128,11 @@ struct PairArrays {
 
   size_t size() const { return i.size(); }
   // Sized for a new list whose every slot the caller sets (a rebuild); the
-  // old slots are not kept (resize_discarding).
+  // old slots are not kept (resize_discarding). The results are left as they
+  // are (a rebuild keeps its carried contacts in their storage) until
+  // clear_results() sizes them to the list and zeroes them.
   void resize_discarding(size_t n);
+  void clear_results();
   // Zeroes every slot of pair k (a contact released); the caller sets `touching`.
   void clear_slots(size_t k);
   // Sets `touching` from the slots and the overlaps of a state read from a file.
@@ -143,8 +145,10 @@ struct PairArrays {
 // by i, the end of the lower id, in a stable order (sorted again at every
 // neighbour rebuild, when the particles are re-sorted and the ends get new
 // indices). The bond pass adds each bond's force and torque on i to particle
-// i as it evaluates it, so only j's end is stored for the gather. The ends'
-// ids are particles.id[i] and particles.id[j].
+// i as it evaluates it; the gather works out j's end again from the load
+// (bond_ends below), so no result is stored: 48 bytes per bond, 144 per
+// particle at a bond coordination of 6 (issue 9). The ends' ids are
+// particles.id[i] and particles.id[j].
 struct BondArrays {
   std::vector<uint32_t> i, j;                      // current particle indices, id[i] < id[j]
   std::vector<std::array<int8_t, 2>> image_shift;  // image of j relative to i, unwrapped (constant)
@@ -152,19 +156,16 @@ struct BondArrays {
   std::vector<double> radius;
   std::vector<uint16_t> law;                        // index into the engine's bond laws
   std::vector<uint8_t> intact;
-  std::vector<BondLoad> load;
-  // Of the last bond pass, for j's end: the force on i (j gets the opposite)
-  // and the torque on j. i's torque is in its particle's sum only.
-  std::vector<Vec3> force_on_i, torque_on_j;
+  std::vector<BondLoad> load;  // after the last bond pass
   std::vector<double> heat_flow;  // W into i (out of j); sized only with heat conduction
 
   size_t size() const { return i.size(); }
   size_t intact_count() const;
   // Reorders the bonds: new[k] = old[order[k]]; the arrays of small elements
-  // through `scratch` (at most 8 bytes per bond: within the particles' 24 per
-  // particle up to three bonds each), the loads in place (`done`, one flag per
-  // bond); the results of the last pass are zeroed (not needed again).
-  void permute(const std::vector<uint32_t>& order, std::vector<std::byte>& scratch, std::vector<uint8_t>& done);
+  // through `scratch` (kLargestSmallElement bytes per bond), the loads in
+  // place (`done`, one flag per bond).
+  static constexpr size_t kLargestSmallElement = 8;
+  void permute(const std::vector<uint32_t>& order, std::byte* scratch, std::vector<uint8_t>& done);
 };
 
 struct BrokenBond {
@@ -203,6 +204,18 @@ inline Vec3 separation(const Vec3& x_i, const Vec3& x_j, const std::array<int8_t
   return {x_j.x + shift[0] * box_x - x_i.x, x_j.y + shift[1] * box_y - x_i.y, x_j.z - x_i.z};
 }
 
+// Bond k's force on i and torques on its ends at the last bond pass, from its
+// load and the particles' positions (which do not change between the pass and
+// the end of the step): the same operations as the pass, so the same bits
+// (the engine builds with -ffp-contract=off). Zero for a broken bond.
+inline BondEnds bond_ends(const ParticleArrays& p, const BondArrays& b, size_t k, double box_x, double box_y) {
+  if (!b.intact[k]) return {};
+  const uint32_t i = b.i[k], j = b.j[k];
+  const BondGeometry g = bond_geometry(separation(p.position[i], p.position[j], b.shift[k], box_x, box_y),
+                                       p.radius[i], p.radius[j]);
+  return bond_ends(g.normal, g.arm_i, g.arm_j, b.load[k]);
+}
+
 // x_j - x_i of pair k across its image, as the force pass takes it.
 inline Vec3 pair_separation(const ParticleArrays& p, const PairArrays& pairs, size_t k, double box_x, double box_y) {
   return separation(p.position[pairs.i[k]], p.position[pairs.j[k]], pairs.shift[k], box_x, box_y);
@@ -232,14 +245,22 @@ struct State {
   double time = 0.0;
   int64_t step = 0;
 
-  // Reorders the particles and everything stored per particle (wall history).
+  // Reorders the particles and everything stored per particle (wall history),
+  // but not their forces and torques: the one caller is a neighbour rebuild,
+  // which comes after the step's first half kick has used them and before the
+  // force pass sums them anew. Their storage is the scratch of the reordering
+  // (no buffer of its own: 24 bytes per particle, issue 9), and they are zeroed.
   void permute_particles(const std::vector<uint32_t>& order);
-  // Reorders the bonds: new[k] = old[order[k]].
-  void permute_bonds(const std::vector<uint32_t>& order) { bonds.permute(order, scratch_, bond_done_); }
+  // Reorders the bonds: new[k] = old[order[k]]. With `forces_spent` (a
+  // rebuild, after permute_particles) the particles' forces are zero and not
+  // yet summed, so their storage is the scratch when large enough, and they
+  // are zeroed again; otherwise (a resumed state, whose forces start the next
+  // step) a buffer of its own.
+  void permute_bonds(const std::vector<uint32_t>& order, bool forces_spent);
 
  private:
-  std::vector<std::byte> scratch_;  // of permute_particles, shared by all arrays
-  std::vector<uint8_t> bond_done_;  // of permute_bonds
+  std::vector<std::byte> bond_scratch_;  // of permute_bonds, when the forces are not spent
+  std::vector<uint8_t> bond_done_;       // of permute_bonds
 };
 
 }  // namespace caldem

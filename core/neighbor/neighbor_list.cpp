@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numeric>
+#include <type_traits>
 #include <omp.h>
 
 namespace caldem {
@@ -19,8 +21,8 @@ NeighborList::ContactKey NeighborList::contact_key(const ParticleArrays& p, cons
 // The contacts to carry over, bucketed by the id of their i (a counting sort:
 // two passes, no comparisons), so that restore_contacts finds a pair's old
 // contact among the few of its i instead of by a search over all of them.
-void NeighborList::save_contacts(const State& state) {
-  const PairArrays& pairs = state.pairs;
+void NeighborList::save_contacts(State& state) {
+  PairArrays& pairs = state.pairs;
   const ParticleArrays& p = state.particles;
   const size_t m = pairs.size(), n = p.size();
   auto holds = [&pairs](size_t k) {
@@ -31,16 +33,46 @@ void NeighborList::save_contacts(const State& state) {
   for (size_t k = 0; k < m; ++k)
     if (holds(k)) ++old_start_[p.id[pairs.i[k]] + 1];
   for (size_t id = 0; id < n; ++id) old_start_[id + 1] += old_start_[id];
-  resize_discarding(old_keys_, old_start_[n]);
-  old_history_.with_eepa = pairs.history.with_eepa;
-  old_history_.resize_discarding(old_start_[n]);
+  carried_eepa_ = pairs.history.with_eepa;
+  carried_bytes_ = kKeyBytes + kSpringBytes + (carried_eepa_ ? kEepaBytes : 0);
+  const size_t need = old_start_[n] * carried_bytes_;
+  // The results are plain data, so their storage may hold other bytes until
+  // restore_contacts zeroes it.
+  static_assert(std::is_trivially_copyable_v<PairArrays::Force>);
+  if (need <= pairs.force.size() * sizeof(PairArrays::Force)) {
+    carried_ = reinterpret_cast<std::byte*>(pairs.force.data());
+  } else {
+    resize_discarding(carry_spill_, need);
+    carried_ = carry_spill_.data();
+  }
   fill_.assign(old_start_.begin(), old_start_.end() - 1);
   for (size_t k = 0; k < m; ++k) {
     if (!holds(k)) continue;
-    const uint32_t slot = fill_[p.id[pairs.i[k]]]++;
-    old_keys_[slot] = contact_key(p, pairs, k);
-    old_history_.set(slot, pairs.history.get(k));
+    std::byte* const record = carried_ + fill_[p.id[pairs.i[k]]]++ * carried_bytes_;
+    const ContactKey key = contact_key(p, pairs, k);
+    std::memcpy(record, &key, kKeyBytes);
+    std::memcpy(record + kKeyBytes, &pairs.history.spring[k], kSpringBytes);
+    if (carried_eepa_) std::memcpy(record + kKeyBytes + kSpringBytes, &pairs.history.eepa[k], kEepaBytes);
   }
+}
+
+NeighborList::ContactKey NeighborList::carried_key(size_t s) const {
+  ContactKey key;
+  std::memcpy(&key, carried_ + s * carried_bytes_, kKeyBytes);
+  return key;
+}
+
+ContactHistory NeighborList::carried_history(size_t s) const {
+  const std::byte* const record = carried_ + s * carried_bytes_;
+  ContactHistory h;
+  std::memcpy(&h.tangential_spring, record + kKeyBytes, kSpringBytes);
+  if (carried_eepa_) {
+    HistoryArrays::Eepa e;
+    std::memcpy(&e, record + kKeyBytes + kSpringBytes, kEepaBytes);
+    h.plastic_overlap_n = e.plastic_overlap_n;
+    h.adhesive_stiffness = e.adhesive_stiffness;
+  }
+  return h;
 }
 
 void NeighborList::wrap_and_sort(State& state, double box_x, double box_y) {
@@ -185,7 +217,7 @@ void NeighborList::find_pairs(State& state, double box_x, double box_y) {
     for (const Candidate& c : buffer) ++owned_start_[c.i + 1];
   for (size_t k = 0; k < n; ++k) owned_start_[k + 1] += owned_start_[k];
   PairArrays& pairs = state.pairs;
-  pairs.resize_discarding(owned_start_[n]);  // every slot is set here and by restore_contacts
+  pairs.resize_discarding(owned_start_[n]);  // every slot is set here and by restore_contacts; not the results
   fill_.assign(owned_start_.begin(), owned_start_.end() - 1);
   for (const auto& buffer : thread_pairs_)
     for (const Candidate& c : buffer) {
@@ -202,18 +234,21 @@ void NeighborList::restore_contacts(State& state) {
   const size_t m = pairs.size();
 #pragma omp parallel for schedule(static) if(m >= kParallelMinimum)
   for (size_t k = 0; k < m; ++k) {
-    // Every slot zero (PairArrays::touching) until the force pass fills it.
-    pairs.clear_slots(k);
+    pairs.history.clear(k);
     pairs.touching[k] = 0;
     const ContactKey key = contact_key(p, pairs, k);
     const uint32_t a = p.id[pairs.i[k]];
     for (uint32_t s = old_start_[a]; s < old_start_[a + 1]; ++s)
-      if (old_keys_[s] == key) {
-        pairs.history.set(k, old_history_.get(s));
+      if (carried_key(s) == key) {
+        pairs.history.set(k, carried_history(s));
         pairs.touching[k] = 1;
         break;
       }
   }
+  // The carried records are read: the results' storage is theirs again, and
+  // every result zero (PairArrays::touching) until the force pass fills it.
+  carried_ = nullptr;
+  pairs.clear_results();
 }
 
 // The partner lists (owned_start_ is the counting sort's of find_pairs, or restore's).

@@ -105,15 +105,26 @@ class NeighborList {
   };
   std::vector<std::vector<Candidate>> thread_pairs_;
 
-  // History carried over: the contacts whose i has id a are
-  // [old_start_[a], old_start_[a + 1]) (save_contacts).
-  std::vector<ContactKey> old_keys_;
+  // History carried over: the contacts whose i has id a are records
+  // [old_start_[a], old_start_[a + 1]) (save_contacts), packed as bytes: the
+  // key, the tangential spring and, with EEPA, its part (carried_bytes_ each).
+  // They lie in the storage of the pair list's results, which a rebuild does
+  // not need (the force pass after it writes every result), so carrying costs
+  // no memory of its own (at 10^6 particles ~90 MB, issue 9); in carry_spill_
+  // only when they do not fit there (EEPA beds where nearly every pair touches).
+  static constexpr size_t kKeyBytes = sizeof(ContactKey), kSpringBytes = sizeof(Vec3),
+                          kEepaBytes = sizeof(HistoryArrays::Eepa);
   std::vector<uint32_t> old_start_;
-  HistoryArrays old_history_;
+  std::byte* carried_ = nullptr;
+  size_t carried_bytes_ = 0;
+  bool carried_eepa_ = false;
+  std::vector<std::byte> carry_spill_;
+  ContactKey carried_key(size_t s) const;
+  ContactHistory carried_history(size_t s) const;
 
   std::vector<uint32_t> owned_start_, partner_start_, partners_, fill_;
 
-  void save_contacts(const State& state);
+  void save_contacts(State& state);  // into the storage of state.pairs.force
   void wrap_and_sort(State& state, double box_x, double box_y);
   void find_pairs(State& state, double box_x, double box_y);
   void restore_contacts(State& state);
