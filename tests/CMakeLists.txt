@@ -17,6 +17,7 @@ add_executable(core_tests
   core/engine/resume_test.cpp
   core/engine/neighbor_test.cpp
   core/engine/wall_motion_test.cpp
+  core/model/state_test.cpp
   core/io/units_test.cpp
   core/process/process_test.cpp
   core/process/process_registry_test.cpp

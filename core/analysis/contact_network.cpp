@@ -33,7 +33,7 @@ void add_boundaries(const Engine& engine, ContactNetwork& net) {
   const ParticleArrays& p = st.particles;
   for (size_t w = 0; w < st.walls.size(); ++w)
     for (size_t k = 0; k < p.size(); ++k) {
-      const Vec3& f = st.walls[w].force_on_particle[k];
+      const Vec3 f = st.walls[w].force_on(k);
       if (f.x == 0.0 && f.y == 0.0 && f.z == 0.0) continue;
       net.interactions.push_back({Interaction::Kind::boundary, static_cast<uint32_t>(k), static_cast<uint32_t>(w),
                                   Vec3{0.0, 0.0, p.position[k].z - st.walls[w].z}, f});
@@ -45,7 +45,7 @@ void add_boundaries(const Engine& engine, ContactNetwork& net) {
     tool.x = roll ? st.tools[t].z : spec.axis_x;
     tool.z = roll ? spec.z : st.tools[t].z;
     for (size_t k = 0; k < p.size(); ++k) {
-      const Vec3& f = st.tools[t].force_on_particle[k];
+      const Vec3 f = st.tools[t].force_on(k);
       if (f.x == 0.0 && f.y == 0.0 && f.z == 0.0) continue;
       const Vec3& x = p.position[k];
       double dx = x.x - tool.x;

@@ -354,10 +354,7 @@ void Engine::initialise_particles() {
   state_.walls.resize(scenario_.walls.size());
   for (size_t w = 0; w < scenario_.walls.size(); ++w) {
     state_.walls[w].z = scenario_.walls[w].z;
-    state_.walls[w].history.with_eepa = any_eepa_;
-    state_.walls[w].history.resize(n);
-    state_.walls[w].force_on_particle.assign(n, Vec3{});
-    state_.walls[w].touching.assign(n, 0);
+    state_.walls[w].history.with_eepa = any_eepa_;  // slots only once a pass covers them (finish_forces)
   }
   wall_range_.assign(scenario_.walls.size(), {0, 0});
   wall_range_valid_.assign(scenario_.walls.size(), 0);
@@ -367,9 +364,6 @@ void Engine::initialise_particles() {
     const ToolSpec& tool = scenario_.tools[t];
     state_.tools[t].z = tool.kind == ToolSpec::Kind::roll ? tool.axis_x : tool.z;
     state_.tools[t].history.with_eepa = any_eepa_;
-    state_.tools[t].history.resize(n);
-    state_.tools[t].force_on_particle.assign(n, Vec3{});
-    state_.tools[t].touching.assign(n, 0);
   }
 }
 
@@ -435,7 +429,10 @@ void Engine::initialise_heat() {
     }
   }
   state_.bonds.heat_flow.assign(state_.bonds.size(), 0.0);
-  for (WallState& w : state_.walls) w.heat_on_particle.assign(p.size(), 0.0);
+  for (WallState& w : state_.walls) {
+    w.with_heat = true;
+    w.heat_on_particle.assign(w.slot_count(), 0.0);
+  }
 }
 
 // The Rayleigh step covers Hertz contacts; stiff bonds and conductive bonds
@@ -979,10 +976,11 @@ Vec3 Engine::wall_block(size_t w, size_t begin, size_t end, Evaluate& evaluate_l
   const Vec3 wall_velocity{0.0, 0.0, wall.velocity};
   Vec3 sum;
   for (size_t k = begin; k < end; ++k) {
+    const size_t slot = k - wall.first;  // the window covers [begin, end) (finish_forces)
     const double r = p.radius[k];
     const double overlap = r - s * (p.position[k].z - wall.z);
     if (overlap <= 0.0) {
-      if (wall.touching[k]) wall.release(k);
+      if (wall.touching[slot]) wall.release(slot);
       continue;
     }
     ContactKinematics c;
@@ -995,13 +993,13 @@ Vec3 Engine::wall_block(size_t w, size_t begin, size_t end, Evaluate& evaluate_l
     c.R_star = r;
     c.m_star = 1.0 / p.inv_mass[k];
     c.dt = dt_;
-    ContactHistory h = wall.history.get(k);
+    ContactHistory h = wall.history.get(slot);
     const ContactForce f = evaluate_law(c, law_index(p.material[k], spec.material), h);
-    wall.history.set(k, h);
+    wall.history.set(slot, h);
     p.force[k] += f.force_on_i;
     p.torque[k] += f.torque_on_i;
-    wall.force_on_particle[k] = f.force_on_i;
-    wall.touching[k] = 1;
+    wall.force_on_particle[slot] = f.force_on_i;
+    wall.touching[slot] = 1;
     sum += f.force_on_i;
     max_ratio = std::max(max_ratio, overlap / r);
   }
@@ -1024,6 +1022,7 @@ Vec3 Engine::tool_block(size_t t, size_t begin, size_t end, Evaluate& evaluate_l
   const double lx = scenario_.box_x, ly = scenario_.box_y;
   Vec3 sum;
   for (size_t k = begin; k < end; ++k) {
+    const size_t slot = k - motion.first;  // the window holds every particle (finish_forces)
     const Vec3& x = p.position[k];
     const double r = p.radius[k];
     // The punch is centred in the cell and narrower than it, so particles
@@ -1045,7 +1044,7 @@ Vec3 Engine::tool_block(size_t t, size_t begin, size_t end, Evaluate& evaluate_l
       tc = punch_contact(spec, tool, x, r, dx, dy);
     }
     if (tc.overlap <= 0.0) {
-      if (motion.touching[k]) motion.release(k);
+      if (motion.touching[slot]) motion.release(slot);
       continue;
     }
     Vec3 surface_velocity{0.0, 0.0, motion.velocity};
@@ -1063,13 +1062,13 @@ Vec3 Engine::tool_block(size_t t, size_t begin, size_t end, Evaluate& evaluate_l
     c.R_star = r;
     c.m_star = 1.0 / p.inv_mass[k];
     c.dt = dt_;
-    ContactHistory h = motion.history.get(k);
+    ContactHistory h = motion.history.get(slot);
     const ContactForce f = evaluate_law(c, law_index(p.material[k], spec.material), h);
-    motion.history.set(k, h);
+    motion.history.set(slot, h);
     p.force[k] += f.force_on_i;
     p.torque[k] += f.torque_on_i;
-    motion.force_on_particle[k] = f.force_on_i;
-    motion.touching[k] = 1;
+    motion.force_on_particle[slot] = f.force_on_i;
+    motion.touching[slot] = 1;
     sum += f.force_on_i;
     max_ratio = std::max(max_ratio, tc.overlap / r);
   }
@@ -1089,17 +1088,24 @@ void Engine::finish_forces(bool kick) {
   const size_t n_walls = scenario_.walls.size(), n_tools = scenario_.tools.size();
   // Walls visit only the particles that can reach them (NeighborList::z_range)
   // and those of the last step's range, which may hold a contact to release;
-  // all of them after a rebuild re-sorted the particles.
+  // after a rebuild re-sorted the particles, those of the window, which holds
+  // every particle with a contact (State::permute_particles). The window is
+  // widened to the visit first (serially: it may allocate). Tools visit all.
   for (size_t w = 0; w < n_walls; ++w) {
-    const double z = state_.walls[w].z, reach = neighbors_.largest_radius();
-    const std::array<size_t, 2> range = scenario_.walls[w].normal_sign > 0 ? neighbors_.z_range(-INFINITY, z, reach)
-                                                                          : neighbors_.z_range(z, INFINITY, reach);
-    wall_visit_[w] = wall_range_valid_[w] ? std::array<size_t, 2>{std::min(range[0], wall_range_[w][0]),
-                                                                  std::max(range[1], wall_range_[w][1])}
-                                          : std::array<size_t, 2>{0, n};
+    WallState& wall = state_.walls[w];
+    const double reach = neighbors_.largest_radius();
+    const std::array<size_t, 2> range = scenario_.walls[w].normal_sign > 0
+                                            ? neighbors_.z_range(-INFINITY, wall.z, reach)
+                                            : neighbors_.z_range(wall.z, INFINITY, reach);
+    const std::array<size_t, 2> held = wall_range_valid_[w] ? wall_range_[w]
+                                                            : std::array<size_t, 2>{wall.first, wall.first + wall.slot_count()};
+    wall_visit_[w] = held[0] < held[1] ? std::array<size_t, 2>{std::min(range[0], held[0]), std::max(range[1], held[1])}
+                                       : range;
+    wall.cover(wall_visit_[w][0], wall_visit_[w][1]);
     wall_range_[w] = range;
     wall_range_valid_[w] = 1;
   }
+  for (WallState& tool : state_.tools) tool.cover_all(n);
   const size_t blocks = (n + kBlock - 1) / kBlock;
   block_forces_.assign((n_walls + n_tools) * blocks, Vec3{});
   auto law = [this](const ContactKinematics& c, size_t index, ContactHistory& h) {
@@ -1173,16 +1179,17 @@ void Engine::heat_conduction() {
   for (size_t w = 0; w < scenario_.walls.size(); ++w) {
     const WallSpec& spec = scenario_.walls[w];
     WallState& wall = state_.walls[w];
-    for (size_t k = 0; k < n; ++k) {
+    // The window holds every particle the wall can touch (finish_forces).
+    for (size_t k = wall.first; k < wall.first + wall.slot_count(); ++k) {
       const double overlap = p.radius[k] - spec.normal_sign * (p.position[k].z - wall.z);
       double q = 0.0;
       if (spec.temperature >= 0.0 && overlap > 0.0)
         q = contact_conductance(mats[p.material[k]].conductivity, mats[spec.material].conductivity,
                                 std::sqrt(p.radius[k] * overlap)) *
             (spec.temperature - p.temperature[k]);
-      wall.heat_on_particle[k] = q;
+      wall.heat_on_particle[k - wall.first] = q;
     }
-    wall.heat_flow = -block_sum(n, block_scratch_, [&](size_t k) { return wall.heat_on_particle[k]; });
+    wall.heat_flow = -block_sum(n, block_scratch_, [&](size_t k) { return wall.heat_on(k); });
   }
   const std::vector<uint32_t>& owned = neighbors_.owned_start();
   const std::vector<uint32_t>& start = neighbors_.partner_start();
@@ -1198,7 +1205,7 @@ void Engine::heat_conduction() {
       for (uint32_t e = bond_partner_start_[k]; e < bond_partner_start_[k + 1]; ++e)
         q -= bonds.heat_flow[bond_partners_[e]];
     }
-    for (const WallState& wall : state_.walls) q += wall.heat_on_particle[k];
+    for (const WallState& wall : state_.walls) q += wall.heat_on(k);
     p.temperature[k] += dt_ * q * p.inv_mass[k] / mats[p.material[k]].heat_capacity;
   }
 }
@@ -1255,7 +1262,7 @@ Diagnostics Engine::diagnostics() const {
       if (overlap <= 0.0) continue;
       ++d.wall_contact_count;
       d.max_overlap = std::max(d.max_overlap, overlap);
-      d.max_normal_force = std::max(d.max_normal_force, std::abs(wall.force_on_particle[k].z));
+      d.max_normal_force = std::max(d.max_normal_force, std::abs(wall.force_on(k).z));
       const size_t law = law_index(p.material[k], spec.material);
       if (law_kind_[law] == LawKind::hertz_mindlin)
         d.elastic_energy += hertz_elastic_energy(hertz_mindlin_[law].E_star, p.radius[k], overlap);

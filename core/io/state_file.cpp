@@ -60,16 +60,19 @@ struct Reader {
   }
 };
 
-void write_wall(Writer& w, const WallState& s) {
+// The file has a slot per particle (n); the engine, a window of them (WallState).
+void write_wall(Writer& w, const WallState& s, size_t n) {
+  WallState all = s;
+  all.cover_all(n);
   w.value(s.z);
   w.value(s.velocity);
   w.value(static_cast<uint64_t>(s.stage));
   w.value(s.stage_start_step);
   w.value(s.stage_start_time);
   w.value(s.force);
-  w.array(s.history.records());
-  w.array(s.force_on_particle);
-  w.array(s.heat_on_particle);
+  w.array(all.history.records());
+  w.array(all.force_on_particle);
+  w.array(all.heat_on_particle);
   w.value(s.heat_flow);
 }
 
@@ -86,7 +89,10 @@ WallState read_wall(Reader& r) {
   s.history.assign(history);
   r.array(s.force_on_particle, "wall forces");
   r.array(s.heat_on_particle, "wall heat");
+  s.with_heat = !s.heat_on_particle.empty();
   s.heat_flow = r.value<double>();
+  if (s.force_on_particle.size() != s.history.size() || (s.with_heat && s.heat_on_particle.size() != s.history.size()))
+    throw std::runtime_error(r.label + ": inconsistent wall array lengths");
   s.derive_touching();
   return s;
 }
@@ -154,9 +160,9 @@ std::string encode_state(const State& s, double box_x, double box_y, const Engin
   w.array(b.radius), w.array(b.law), w.array(b.intact), w.array(b.load), w.array(bond_force);
   w.array(std::vector<Vec3>{}), w.array(bond_torque_on_j), w.array(b.heat_flow);
   w.value(static_cast<uint64_t>(s.walls.size()));
-  for (const WallState& wall : s.walls) write_wall(w, wall);
+  for (const WallState& wall : s.walls) write_wall(w, wall, p.size());
   w.value(static_cast<uint64_t>(s.tools.size()));
-  for (const WallState& tool : s.tools) write_wall(w, tool);
+  for (const WallState& tool : s.tools) write_wall(w, tool, p.size());
   w.array(s.broken_bonds);
   w.value(static_cast<uint8_t>(continuation ? 1 : 0));
   if (continuation) write_continuation(w, *continuation);
@@ -230,7 +236,10 @@ SavedState decode_state(const std::string& bytes, const std::string& label) {
   for (auto* list : {&s.walls, &s.tools}) {
     const uint64_t n = r.value<uint64_t>();
     if (n > 1000) throw std::runtime_error(label + ": implausible wall count " + std::to_string(n));
-    for (uint64_t k = 0; k < n; ++k) list->push_back(read_wall(r));
+    for (uint64_t k = 0; k < n; ++k) {
+      list->push_back(read_wall(r));
+      if (list->back().slot_count() != p.size()) throw std::runtime_error(label + ": a wall's arrays are not one per particle");
+    }
   }
   r.array(s.broken_bonds, "broken bonds");
   if (version >= 2 && r.value<uint8_t>() == 1) out.continuation = read_continuation(r);

@@ -112,18 +112,70 @@ size_t BondArrays::intact_count() const {
   return n;
 }
 
+namespace {
+// A wall's slots follow their particles into the new order (new[k] =
+// old[order[k]]), and the window narrows to the particles that hold a contact
+// (every other slot is zero: WallState::touching). Through `scratch` (n x 24
+// bytes, the largest slot).
+void follow_order(WallState& w, const std::vector<uint32_t>& order, std::byte* scratch) {
+  const size_t n = order.size();
+  size_t lo = n, hi = 0;
+  for (size_t k = 0; k < n; ++k) {
+    const size_t o = order[k];
+    if (w.in_window(o) && w.touching[o - w.first]) lo = std::min(lo, k), hi = k + 1;
+  }
+  if (lo >= hi) lo = hi = 0;
+  const size_t old_first = w.first, old_slots = w.slot_count();
+  auto remap = [&]<class T>(std::vector<T>& v) {
+    static_assert(std::is_trivially_copyable_v<T> && sizeof(T) <= sizeof(Vec3));
+    if (v.size() != old_slots) return;  // an optional part that is off
+    for (size_t k = lo; k < hi; ++k) {
+      const size_t o = order[k];
+      const T value = o >= old_first && o - old_first < old_slots ? v[o - old_first] : T{};
+      std::memcpy(scratch + (k - lo) * sizeof(T), &value, sizeof(T));
+    }
+    resize_discarding(v, hi - lo);
+    if (hi > lo) std::memcpy(v.data(), scratch, (hi - lo) * sizeof(T));
+  };
+  remap(w.history.spring);
+  if (w.history.with_eepa) remap(w.history.eepa);
+  remap(w.force_on_particle);
+  if (w.with_heat) remap(w.heat_on_particle);
+  remap(w.touching);
+  w.first = lo;
+}
+
+// v's slots moved `shift` places up into a window of n slots, the new ones zero.
+template <class T>
+void widen(std::vector<T>& v, size_t shift, size_t n) {
+  const size_t old_n = v.size();
+  resize_with_headroom(v, n);
+  if (shift == 0) return;
+  std::copy_backward(v.begin(), v.begin() + old_n, v.begin() + old_n + shift);
+  std::fill(v.begin(), v.begin() + shift, T{});
+}
+}  // namespace
+
+void WallState::cover(size_t lo, size_t hi) {
+  if (lo >= hi) return;
+  if (slot_count() == 0) first = lo;
+  const size_t new_first = std::min(first, lo), new_end = std::max(first + slot_count(), hi);
+  if (new_first == first && new_end == first + slot_count()) return;
+  const size_t shift = first - new_first, n = new_end - new_first;
+  widen(history.spring, shift, n);
+  if (history.with_eepa) widen(history.eepa, shift, n);
+  widen(force_on_particle, shift, n);
+  if (with_heat) widen(heat_on_particle, shift, n);
+  widen(touching, shift, n);
+  first = new_first;
+}
+
 void State::permute_particles(const std::vector<uint32_t>& order) {
   // Every array below has elements of at most 24 bytes, a Vec3's.
   std::byte* const scratch = bytes_of(particles.force);
   particles.permute_all_but_forces(order, scratch);
   for (std::vector<WallState>* group : {&walls, &tools})
-  for (WallState& w : *group) {
-    w.history.permute(order, scratch);
-    apply_order(w.heat_on_particle, order, scratch);
-    // The force of a touching particle stays in its slot while it touches.
-    apply_order(w.force_on_particle, order, scratch);
-    apply_order(w.touching, order, scratch);
-  }
+    for (WallState& w : *group) follow_order(w, order, scratch);
   std::fill(particles.force.begin(), particles.force.end(), Vec3{});
   std::fill(particles.torque.begin(), particles.torque.end(), Vec3{});
 }
@@ -198,10 +250,10 @@ void HistoryArrays::permute(const std::vector<uint32_t>& order, std::byte* scrat
   apply_order(eepa, order, scratch);
 }
 
-void WallState::release(size_t k) {
-  history.clear(k);
-  force_on_particle[k] = Vec3{};
-  touching[k] = 0;
+void WallState::release(size_t s) {
+  history.clear(s);
+  force_on_particle[s] = Vec3{};
+  touching[s] = 0;
 }
 
 void PairArrays::clear_slots(size_t k) {
@@ -211,8 +263,8 @@ void PairArrays::clear_slots(size_t k) {
 
 void WallState::derive_touching() {
   touching.resize(history.size());
-  for (size_t k = 0; k < history.size(); ++k)
-    touching[k] = history.holds(k) || (k < force_on_particle.size() && norm2(force_on_particle[k]) > 0.0);
+  for (size_t s = 0; s < history.size(); ++s)
+    touching[s] = history.holds(s) || (s < force_on_particle.size() && norm2(force_on_particle[s]) > 0.0);
 }
 
 void PairArrays::derive_touching(const std::vector<double>& overlap) {

@@ -189,13 +189,35 @@ struct WallState {
   int64_t stage_start_step = 0;
   double stage_start_time = 0.0;
   Vec3 force;  // force of the particles on the wall, N
-  HistoryArrays history;                     // one per particle (by index)
-  std::vector<Vec3> force_on_particle;       // per particle, for the deterministic sum
-  std::vector<double> heat_on_particle;      // W, per particle (heat conduction)
-  std::vector<uint8_t> touching;             // per particle, as PairArrays::touching
-  void derive_touching();                    // from the slots (a state read from a file)
-  void release(size_t k);                    // particle k's contact ends: history, force and flag zeroed
-  double heat_flow = 0.0;                    // W from the particles into the wall
+  double heat_flow = 0.0;  // W from the particles into the wall
+
+  // Contact slots for a window of the particle order only, particles
+  // [first, first + slot_count()): slot s is particle first + s. A plane wall
+  // reaches only the particles near it (NeighborList::z_range), and slots for
+  // every particle would be 49 bytes per particle per wall (issue 9). The
+  // engine widens the window to the particles a pass will visit (cover), and
+  // each rebuild narrows it to the particles that hold a contact
+  // (State::permute_particles); outside it every slot is zero.
+  size_t first = 0;
+  HistoryArrays history;
+  std::vector<Vec3> force_on_particle;   // for the deterministic sum and outputs
+  std::vector<double> heat_on_particle;  // W (heat conduction only: with_heat)
+  std::vector<uint8_t> touching;         // as PairArrays::touching
+  bool with_heat = false;
+
+  size_t slot_count() const { return touching.size(); }
+  bool in_window(size_t k) const { return k >= first && k - first < slot_count(); }
+  // Particle k's values, zero outside the window.
+  Vec3 force_on(size_t k) const { return in_window(k) ? force_on_particle[k - first] : Vec3{}; }
+  double heat_on(size_t k) const { return in_window(k) && with_heat ? heat_on_particle[k - first] : 0.0; }
+  ContactHistory history_of(size_t k) const { return in_window(k) ? history.get(k - first) : ContactHistory{}; }
+  // Widens the window to hold particles [lo, hi) as well (new slots zero;
+  // with headroom, so a window that creeps along with the wall seldom allocates).
+  void cover(size_t lo, size_t hi);
+  // Slots for particles [0, n), as state files hold them: n x each array.
+  void cover_all(size_t n) { cover(0, n); }
+  void derive_touching();   // from the slots (a state read from a file)
+  void release(size_t s);   // slot s's contact ends: history, force and flag zeroed
 };
 
 // x_j - x_i with j taken in its image `shift` (box lengths in x and y).

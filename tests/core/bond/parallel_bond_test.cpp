@@ -268,3 +268,47 @@ TEST(BondedPair, TooStiffABondForTheTimeStepIsAnError) {
 
 }  // namespace
 }  // namespace caldem
+
+namespace caldem {
+namespace {
+
+// The engine keeps no bond results: the gather works j's end out from the
+// load with the pass's own operations (bond_ends). For a lone bonded pair
+// (no contact: a gap of 1 um) the ends' forces must then cancel bit for bit,
+// and each end's force and torque be what bond_ends gives, while the bond
+// stretches, shears, bends and twists.
+TEST(BondedPair, EndsGetTheBondsForceAndTorqueBitForBit) {
+  Scenario s = bonded_pair(1.0, 0.01);
+  s.particles[0].angular_velocity = {300, -200, 100};
+  s.particles[1].angular_velocity = {-100, 50, 400};
+  s.particles[1].velocity.y = 0.003;
+  s.particles[0].velocity.z = -0.002;
+  Engine engine(s);
+  const double lx = s.box_x, ly = s.box_y;
+  int checked = 0;
+  for (int k = 0; k < 2000; ++k) {
+    engine.step();
+    const State& st = engine.state();
+    ASSERT_TRUE(st.pairs.size() == 0 || !st.pairs.touching[0]);  // no contact
+    const ParticleArrays& p = st.particles;
+    const uint32_t i = st.bonds.i[0], j = st.bonds.j[0];
+    const BondEnds ends = bond_ends(p, st.bonds, 0, lx, ly);
+    ASSERT_GT(norm2(ends.force_on_i), 0.0);
+    ASSERT_EQ(p.force[i].x, ends.force_on_i.x);
+    ASSERT_EQ(p.force[i].y, ends.force_on_i.y);
+    ASSERT_EQ(p.force[i].z, ends.force_on_i.z);
+    ASSERT_EQ(p.force[j].x, -p.force[i].x);
+    ASSERT_EQ(p.force[j].y, -p.force[i].y);
+    ASSERT_EQ(p.force[j].z, -p.force[i].z);
+    ASSERT_EQ(p.torque[i].x, ends.torque_on_i.x);
+    ASSERT_EQ(p.torque[i].z, ends.torque_on_i.z);
+    ASSERT_EQ(p.torque[j].x, ends.torque_on_j.x);
+    ASSERT_EQ(p.torque[j].y, ends.torque_on_j.y);
+    ASSERT_EQ(p.torque[j].z, ends.torque_on_j.z);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2000);
+}
+
+}  // namespace
+}  // namespace caldem

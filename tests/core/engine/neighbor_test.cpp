@@ -105,3 +105,62 @@ TEST(NeighborList, StaysCorrectAfterRebuildsInMotion) {
 
 }  // namespace
 }  // namespace caldem
+
+namespace caldem {
+namespace {
+
+// A bed 20 layers deep on a floor, its particles moving at random, pressed
+// by a plate moving down onto it: each wall keeps contact slots only for the
+// particles near it (WallState's window), not for all, and still sees every
+// contact it makes, across the rebuilds that re-sort the particles. The
+// bottom layer starts 0.1 um into the floor; the plate starts 1 um above the
+// top layer and moves 0.2 m/s down.
+TEST(WallWindow, WallsHoldSlotsOnlyNearThemAndSeeEveryContact) {
+  constexpr int kSide = 6, kLayers = 20;
+  constexpr double r = 5e-6, pitch = 10.2e-6;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  Scenario s = test::bare(0.5, 0.3, kSide * pitch);
+  for (int z = 0; z < kLayers; ++z)
+    for (int y = 0; y < kSide; ++y)
+      for (int x = 0; x < kSide; ++x)
+        s.particles.push_back(test::sphere({(x + 0.5) * pitch, (y + 0.5) * pitch, r - 0.1e-6 + z * pitch}, r,
+                                           {u(rng), u(rng), u(rng)}));
+  const double top = r - 0.1e-6 + (kLayers - 1) * pitch + r + 1e-6;
+  WallStage down;
+  down.kind = WallStage::Kind::velocity;
+  down.velocity = -0.2;
+  s.walls = {test::floor_wall(), WallSpec{"plate", top, 0, -1, {down}}};
+  Engine engine(s);
+  const size_t n = engine.state().particles.size();
+  int64_t plate_contacts = 0;
+  for (int step = 0; step < 4000; ++step) {
+    engine.step();
+    if (step % 200 != 199) continue;
+    const State& st = engine.state();
+    for (size_t w = 0; w < 2; ++w) {
+      const WallState& wall = st.walls[w];
+      EXPECT_LT(wall.slot_count(), n / 4) << "wall " << w << " at step " << step;
+      Vec3 sum;
+      for (size_t k = 0; k < n; ++k) {
+        const double overlap = st.particles.radius[k] - s.walls[w].normal_sign * (st.particles.position[k].z - wall.z);
+        if (overlap > 0.0) {
+          ASSERT_TRUE(wall.in_window(k)) << "wall " << w << " particle " << k;
+          // (Its force may be zero: damping cancels the elastic force of a contact parting fast.)
+          EXPECT_TRUE(wall.touching[k - wall.first]) << "wall " << w << " particle " << k;
+          plate_contacts += w == 1;
+        } else {
+          EXPECT_EQ(norm2(wall.force_on(k)), 0.0) << "wall " << w << " particle " << k;
+          if (wall.in_window(k)) EXPECT_FALSE(wall.touching[k - wall.first]) << "wall " << w << " particle " << k;
+        }
+        sum += wall.force_on(k);
+      }
+      EXPECT_NEAR(sum.z, -wall.force.z, 1e-9 * std::abs(wall.force.z) + 1e-300) << "wall " << w;
+    }
+  }
+  EXPECT_GT(plate_contacts, 0);  // the plate reached the bed
+  EXPECT_GT(engine.neighbor_rebuilds(), 1);  // and the particles were re-sorted on the way
+}
+
+}  // namespace
+}  // namespace caldem
