@@ -70,7 +70,7 @@ SceneSnapshot make_snapshot(const Engine& engine) {
     if (pair_overlap(st, k, sc.box_x, sc.box_y) <= 0.0) continue;
     // The shift was taken for the stored (possibly unwrapped-by-a-bit)
     // positions; wrapping both ends above can change j's image by one cell.
-    ContactLine c{pairs.i[k], pairs.j[k], pairs.shift[k], norm(pairs.force[k].on_i)};
+    ContactLine c{pairs.i[k], pairs.j[k], pairs.shift[k], norm(pairs.result(k).on_i)};
     const Vec3 d_stored = p.position[c.j] + Vec3{c.shift[0] * sc.box_x, c.shift[1] * sc.box_y, 0.0} - p.position[c.i];
     const Vec3 d_wrapped = s.position[c.j] - s.position[c.i];
     c.shift[0] = static_cast<int8_t>(std::lround((d_stored.x - d_wrapped.x) / sc.box_x));

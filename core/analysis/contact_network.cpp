@@ -78,7 +78,7 @@ ContactNetwork contact_network(const Engine& engine) {
   for (size_t c = 0; c < pairs.size(); ++c) {
     if (!(pair_overlap(st, c, s.box_x, s.box_y) > 0.0)) continue;
     net.interactions.push_back({Interaction::Kind::contact, pairs.i[c], pairs.j[c],
-                                p.position[pairs.i[c]] - image_of(pairs.j[c], pairs.shift[c]), pairs.force[c].on_i});
+                                p.position[pairs.i[c]] - image_of(pairs.j[c], pairs.shift[c]), pairs.result(c).on_i});
   }
   const BondArrays& bonds = st.bonds;
   for (size_t b = 0; b < bonds.size(); ++b) {

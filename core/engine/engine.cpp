@@ -700,7 +700,7 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
     const uint32_t k = list[b], i = pairs.i[k];
     pairs.history.spring[k] = {L.sx[b], L.sy[b], L.sz[b]};
     if constexpr (kEepa) pairs.history.eepa[k] = {L.pn[b], L.ka[b]};
-    pairs.force[k] = {{L.fx[b], L.fy[b], L.fz[b]}, {L.tjx[b], L.tjy[b], L.tjz[b]}};
+    pairs.force[pairs.result_slot[k]] = {{L.fx[b], L.fy[b], L.fz[b]}, {L.tjx[b], L.tjy[b], L.tjz[b]}};
     p.force[i] += Vec3{L.fx[b], L.fy[b], L.fz[b]};
     p.torque[i] += Vec3{L.tix[b], L.tiy[b], L.tiz[b]};
     max_excess = std::max(max_excess, L.excess[b]);
@@ -938,17 +938,15 @@ void Engine::gather_block(size_t begin, size_t end) {
   const PairArrays& pairs = state_.pairs;
   const BondArrays& bonds = state_.bonds;
   const uint32_t* __restrict start = neighbors_.partner_start().data();
-  const uint32_t* __restrict entries = neighbors_.partners().data();
-  const PairArrays::Force* __restrict pair_force = pairs.force.data();
+  const PairArrays::Force* __restrict pair_force = pairs.force.data();  // in slot order: j's in a row
   Vec3* __restrict force = p.force.data();
   Vec3* __restrict torque = p.torque.data();
   const bool with_bonds = bonds.size() > 0;
   for (size_t k = begin; k < end; ++k) {
     Vec3 f = force[k], t = torque[k];
     for (uint32_t e = start[k]; e < start[k + 1]; ++e) {
-      const uint32_t pair = entries[e];
-      f -= pair_force[pair].on_i;
-      t += pair_force[pair].torque_on_j;
+      f -= pair_force[e].on_i;
+      t += pair_force[e].torque_on_j;
     }
     if (with_bonds)
       for (uint32_t e = bond_partner_start_[k]; e < bond_partner_start_[k + 1]; ++e) {

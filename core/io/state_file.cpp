@@ -136,7 +136,7 @@ std::string encode_state(const State& s, double box_x, double box_y, const Engin
   std::vector<Vec3> force_on_i(c.size()), torque_on_j(c.size());
   std::vector<double> overlap(c.size()), normal_force(c.size());
   for (size_t k = 0; k < c.size(); ++k) {
-    force_on_i[k] = c.force[k].on_i, torque_on_j[k] = c.force[k].torque_on_j;
+    force_on_i[k] = c.result(k).on_i, torque_on_j[k] = c.result(k).torque_on_j;
     overlap[k] = pair_overlap(s, k, box_x, box_y);
     normal_force[k] = pair_normal_force(s, k, box_x, box_y);
   }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <type_traits>
 
 namespace caldem {
@@ -258,7 +259,7 @@ void WallState::release(size_t s) {
 
 void PairArrays::clear_slots(size_t k) {
   history.clear(k);
-  force[k] = Force{};
+  result(k) = Force{};
 }
 
 void WallState::derive_touching() {
@@ -271,7 +272,7 @@ void PairArrays::derive_touching(const std::vector<double>& overlap) {
   touching.resize(size());
   for (size_t k = 0; k < size(); ++k) {
     touching[k] = (k < overlap.size() && overlap[k] > 0.0) || history.holds(k) ||
-                  norm2(force[k].on_i) > 0.0 || norm2(force[k].torque_on_j) > 0.0;
+                  norm2(result(k).on_i) > 0.0 || norm2(result(k).torque_on_j) > 0.0;
   }
 }
 
@@ -286,7 +287,7 @@ double pair_overlap(const State& s, size_t k, double box_x, double box_y) {
 double pair_normal_force(const State& s, size_t k, double box_x, double box_y) {
   if (!s.pairs.touching[k]) return 0.0;
   const Vec3 d = pair_separation(s.particles, s.pairs, k, box_x, box_y);
-  return -dot(s.pairs.force[k].on_i, d) / std::sqrt(norm2(d));
+  return -dot(s.pairs.result(k).on_i, d) / std::sqrt(norm2(d));
 }
 
 double largest_pair_overlap_ratio(const State& s, double box_x, double box_y) {
@@ -301,6 +302,7 @@ double largest_pair_overlap_ratio(const State& s, double box_x, double box_y) {
 }
 
 void PairArrays::permute(const std::vector<uint32_t>& order) {
+  if (!result_slot.empty()) throw std::logic_error("PairArrays::permute: the results are in slot order");
   std::vector<std::byte> bytes(order.size() * sizeof(Force));  // the largest element
   std::byte* const scratch = bytes.data();
   auto reorder = [&order, scratch](auto& v) { apply_order(v, order, scratch); };

@@ -111,12 +111,19 @@ struct PairArrays {
   HistoryArrays history;
   // Results of the last force evaluation: j's force on i, and the torque on j
   // (gathered per particle afterwards; i's torque is summed as the pair is
-  // evaluated, the pairs being in owner order, neighbor_list.h). Side by side,
-  // so that the gather's reads at j's end are one access each.
+  // evaluated, the pairs being in owner order, neighbor_list.h). Kept in the
+  // gather's order, grouped by j (pair k's at force[result_slot[k]], the
+  // slots set by the neighbour list), so that the gather reads them in one
+  // sweep instead of one scattered access per pair (at 10^5 particles those
+  // cache misses were a fifth of the step). A state read from a file has no
+  // slots: its results are in pair order. Use result(k).
   struct Force {
     Vec3 on_i, torque_on_j;
   };
   std::vector<Force> force;
+  std::vector<uint32_t> result_slot;
+  Force& result(size_t k) { return force[result_slot.empty() ? k : result_slot[k]]; }
+  const Force& result(size_t k) const { return force[result_slot.empty() ? k : result_slot[k]]; }
   // The overlap and normal force are not stored: pair_overlap() and
   // pair_normal_force() work them out from the positions and force.
   std::vector<double> heat_flow;  // W into i (out of j); sized only with_heat
@@ -137,7 +144,8 @@ struct PairArrays {
   void clear_slots(size_t k);
   // Sets `touching` from the slots and the overlaps of a state read from a file.
   void derive_touching(const std::vector<double>& overlap);
-  // Reorders every array: new[k] = old[order[k]] (allocates; not in the step loop).
+  // Reorders every array: new[k] = old[order[k]] (allocates; not in the step
+  // loop). For a list without result slots (a state read from a file).
   void permute(const std::vector<uint32_t>& order);
 };
 

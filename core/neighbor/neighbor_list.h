@@ -73,7 +73,10 @@ class NeighborList {
 
   // Pairs whose i is particle k: [owned_start()[k], owned_start()[k + 1]).
   const std::vector<uint32_t>& owned_start() const { return owned_start_; }
-  // Pairs whose j is particle k, in pair order: partners()[partner_start()[k] ...].
+  // Pairs whose j is particle k, in pair order: their results are
+  // pairs.force[partner_start()[k] ...  partner_start()[k + 1]) (the rebuild
+  // sets pairs.result_slot), and with heat conduction (pairs.with_heat) their
+  // indices are partners()[partner_start()[k] ...] (empty without).
   const std::vector<uint32_t>& partner_start() const { return partner_start_; }
   const std::vector<uint32_t>& partners() const { return partners_; }
 
@@ -128,7 +131,7 @@ class NeighborList {
   void wrap_and_sort(State& state, double box_x, double box_y);
   void find_pairs(State& state, double box_x, double box_y);
   void restore_contacts(State& state);
-  void build_partners(const State& state);
+  void build_partners(State& state);  // and state.pairs.result_slot
 };
 
 }  // namespace caldem

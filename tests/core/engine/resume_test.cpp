@@ -97,6 +97,20 @@ TEST(Resume, PairsNotInOwnerOrderAreSortedAndContinueBitForBit) {
   EXPECT_TRUE(full_state(straight) == full_state(resumed));
 }
 
+// An engine's own state (not a file's) keeps the pair results in its slot
+// order (PairArrays::result_slot); adopted by a second engine, the run still
+// continues bit for bit.
+TEST(Resume, AnEnginesStateAdoptedDirectlyContinuesBitForBit) {
+  const Scenario s = load_scenario_text(default_scenario_text(), "default", ".");
+  Engine straight(s);
+  straight.run(700);
+  ASSERT_FALSE(straight.state().pairs.result_slot.empty());
+  Engine adopted(s, straight.state(), straight.continuation());
+  straight.run(300);
+  adopted.run(300);
+  EXPECT_TRUE(full_state(straight) == full_state(adopted));
+}
+
 TEST(Resume, StateOfAnotherScenarioIsRefused) {
   Scenario s = test::bare(0.5, 0.3, 60e-6);
   for (int k = 0; k < 10; ++k) s.particles.push_back(test::sphere({(k + 0.5) * 6e-6, 30e-6, 10e-6}, 2.5e-6));
