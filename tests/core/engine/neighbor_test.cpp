@@ -151,7 +151,9 @@ TEST(WallWindow, WallsHoldSlotsOnlyNearThemAndSeeEveryContact) {
           plate_contacts += w == 1;
         } else {
           EXPECT_EQ(norm2(wall.force_on(k)), 0.0) << "wall " << w << " particle " << k;
-          if (wall.in_window(k)) EXPECT_FALSE(wall.touching[k - wall.first]) << "wall " << w << " particle " << k;
+          if (wall.in_window(k)) {
+            EXPECT_FALSE(wall.touching[k - wall.first]) << "wall " << w << " particle " << k;
+          }
         }
         sum += wall.force_on(k);
       }

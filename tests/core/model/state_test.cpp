@@ -37,7 +37,9 @@ TEST(WallWindow, WideningKeepsEverySlotWithItsParticle) {
     if (k == 12) continue;
     EXPECT_EQ(norm2(w.force_on(k)), 0.0) << k;
     EXPECT_EQ(norm2(w.history_of(k).tangential_spring), 0.0) << k;
-    if (w.in_window(k)) EXPECT_FALSE(w.touching[k - w.first]) << k;
+    if (w.in_window(k)) {
+      EXPECT_FALSE(w.touching[k - w.first]) << k;
+    }
   }
   EXPECT_FALSE(w.in_window(4));
   EXPECT_FALSE(w.in_window(20));
