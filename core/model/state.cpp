@@ -217,11 +217,6 @@ bool HistoryArrays::holds(size_t k) const {
   return with_eepa && (eepa[k].plastic_overlap_n != 0.0 || eepa[k].adhesive_stiffness != 0.0);
 }
 
-void HistoryArrays::resize(size_t n) {
-  resize_with_headroom(spring, n);
-  resize_with_headroom(eepa, with_eepa ? n : 0);
-}
-
 void HistoryArrays::resize_discarding(size_t n) {
   caldem::resize_discarding(spring, n);
   caldem::resize_discarding(eepa, with_eepa ? n : 0);

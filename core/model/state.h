@@ -93,7 +93,6 @@ struct HistoryArrays {
   }
   void clear(size_t k) { set(k, ContactHistory{}); }
   bool holds(size_t k) const;  // some part is nonzero
-  void resize(size_t n);       // with headroom (resize_with_headroom)
   void resize_discarding(size_t n);
   // Turns the EEPA part on (zero for every contact); it stays on.
   void enable_eepa();
