@@ -230,17 +230,20 @@ void Engine::adopt(State state, const EngineContinuation& from) {
   enable_eepa_histories();  // a file has EEPA's part only when some contact has one
   neighbors_.restore(from, state_);
   refresh_bonds(false);
-  for (size_t w = 0; w < wall_range_.size(); ++w) {
+  for (size_t w = 0; w < state_.walls.size(); ++w) {
     wall_range_[w] = {static_cast<size_t>(from.wall_range[w][0]), static_cast<size_t>(from.wall_range[w][1])};
     wall_range_valid_[w] = from.wall_range_valid[w];
   }
+  // Tools keep no range in the continuation: their first pass visits their
+  // window (a state file's holds every particle), a superset of the last range.
+  std::fill(wall_range_valid_.begin() + static_cast<std::ptrdiff_t>(state_.walls.size()), wall_range_valid_.end(), 0);
   rebuild_due_ = from.rebuild_due != 0;
 }
 
 EngineContinuation Engine::continuation() const {
   EngineContinuation out;
   neighbors_.save(out);
-  for (size_t w = 0; w < wall_range_.size(); ++w) {
+  for (size_t w = 0; w < state_.walls.size(); ++w) {
     out.wall_range.push_back({wall_range_[w][0], wall_range_[w][1]});
     out.wall_range_valid.push_back(wall_range_valid_[w]);
   }
@@ -356,9 +359,10 @@ void Engine::initialise_particles() {
     state_.walls[w].z = scenario_.walls[w].z;
     state_.walls[w].history.with_eepa = any_eepa_;  // slots only once a pass covers them (finish_forces)
   }
-  wall_range_.assign(scenario_.walls.size(), {0, 0});
-  wall_range_valid_.assign(scenario_.walls.size(), 0);
-  wall_visit_.assign(scenario_.walls.size(), {0, 0});
+  const size_t surfaces = scenario_.walls.size() + scenario_.tools.size();
+  wall_range_.assign(surfaces, {0, 0});
+  wall_range_valid_.assign(surfaces, 0);
+  wall_visit_.assign(surfaces, {0, 0});
   state_.tools.resize(scenario_.tools.size());
   for (size_t t = 0; t < scenario_.tools.size(); ++t) {
     const ToolSpec& tool = scenario_.tools[t];
@@ -1020,7 +1024,7 @@ Vec3 Engine::tool_block(size_t t, size_t begin, size_t end, Evaluate& evaluate_l
   const double lx = scenario_.box_x, ly = scenario_.box_y;
   Vec3 sum;
   for (size_t k = begin; k < end; ++k) {
-    const size_t slot = k - motion.first;  // the window holds every particle (finish_forces)
+    const size_t slot = k - motion.first;  // the window covers [begin, end) (finish_forces)
     const Vec3& x = p.position[k];
     const double r = p.radius[k];
     // The punch is centred in the cell and narrower than it, so particles
@@ -1084,26 +1088,32 @@ void Engine::finish_forces(bool kick) {
   ParticleArrays& p = state_.particles;
   const size_t n = p.size();
   const size_t n_walls = scenario_.walls.size(), n_tools = scenario_.tools.size();
-  // Walls visit only the particles that can reach them (NeighborList::z_range)
-  // and those of the last step's range, which may hold a contact to release;
-  // after a rebuild re-sorted the particles, those of the window, which holds
-  // every particle with a contact (State::permute_particles). The window is
-  // widened to the visit first (serially: it may allocate). Tools visit all.
-  for (size_t w = 0; w < n_walls; ++w) {
-    WallState& wall = state_.walls[w];
-    const double reach = neighbors_.largest_radius();
-    const std::array<size_t, 2> range = scenario_.walls[w].normal_sign > 0
-                                            ? neighbors_.z_range(-INFINITY, wall.z, reach)
-                                            : neighbors_.z_range(wall.z, INFINITY, reach);
-    const std::array<size_t, 2> held = wall_range_valid_[w] ? wall_range_[w]
-                                                            : std::array<size_t, 2>{wall.first, wall.first + wall.slot_count()};
-    wall_visit_[w] = held[0] < held[1] ? std::array<size_t, 2>{std::min(range[0], held[0]), std::max(range[1], held[1])}
+  // Walls and tools (surface g: wall g, then tool g - n_walls) visit only the
+  // particles that can reach them (NeighborList::z_range) and those of the
+  // last step's range, which may hold a contact to release; after a rebuild
+  // re-sorted the particles, those of the window, which holds every particle
+  // with a contact (State::permute_particles). The window is widened to the
+  // visit first (serially: it may allocate). A tool is reached from above
+  // its lowest point only: the punch's face, the roll's gap (geometry/tools.h).
+  const double reach = neighbors_.largest_radius();
+  for (size_t g = 0; g < n_walls + n_tools; ++g) {
+    WallState& surface = g < n_walls ? state_.walls[g] : state_.tools[g - n_walls];
+    std::array<size_t, 2> range;
+    if (g < n_walls) {
+      range = scenario_.walls[g].normal_sign > 0 ? neighbors_.z_range(-INFINITY, surface.z, reach)
+                                                 : neighbors_.z_range(surface.z, INFINITY, reach);
+    } else {
+      const ToolSpec& spec = scenario_.tools[g - n_walls];
+      range = neighbors_.z_range(spec.kind == ToolSpec::Kind::roll ? spec.z : surface.z, INFINITY, reach);
+    }
+    const std::array<size_t, 2> held =
+        wall_range_valid_[g] ? wall_range_[g] : std::array<size_t, 2>{surface.first, surface.first + surface.slot_count()};
+    wall_visit_[g] = held[0] < held[1] ? std::array<size_t, 2>{std::min(range[0], held[0]), std::max(range[1], held[1])}
                                        : range;
-    wall.cover(wall_visit_[w][0], wall_visit_[w][1]);
-    wall_range_[w] = range;
-    wall_range_valid_[w] = 1;
+    surface.cover(wall_visit_[g][0], wall_visit_[g][1]);
+    wall_range_[g] = range;
+    wall_range_valid_[g] = 1;
   }
-  for (WallState& tool : state_.tools) tool.cover_all(n);
   const size_t blocks = (n + kBlock - 1) / kBlock;
   block_forces_.assign((n_walls + n_tools) * blocks, Vec3{});
   auto law = [this](const ContactKinematics& c, size_t index, ContactHistory& h) {
@@ -1123,8 +1133,10 @@ void Engine::finish_forces(bool kick) {
         const size_t lo = std::max(begin, wall_visit_[w][0]), hi = std::min(end, wall_visit_[w][1]);
         if (lo < hi) block_forces_[w * blocks + b] = wall_block(w, lo, hi, law, max_ratio);
       }
-      for (size_t t = 0; t < n_tools; ++t)
-        block_forces_[(n_walls + t) * blocks + b] = tool_block(t, begin, end, law, max_ratio);
+      for (size_t t = 0; t < n_tools; ++t) {
+        const size_t lo = std::max(begin, wall_visit_[n_walls + t][0]), hi = std::min(end, wall_visit_[n_walls + t][1]);
+        if (lo < hi) block_forces_[(n_walls + t) * blocks + b] = tool_block(t, lo, hi, law, max_ratio);
+      }
       if (!kick) continue;
       for (size_t k = begin; k < end; ++k) {
         p.velocity[k] += (h * p.inv_mass[k]) * p.force[k];

@@ -114,9 +114,11 @@ class Engine {
   ChunkQueue chunk_queue_;                      // the chunks of the loop being run (parallel.h)
   void reset_chunks(size_t items, size_t chunk);
   std::vector<Vec3> block_forces_;             // wall and tool force per fixed block of particles
-  std::vector<std::array<size_t, 2>> wall_range_;  // particles visited by each wall's loop last step
-  std::vector<uint8_t> wall_range_valid_;          // 0 after a rebuild re-sorted them
-  std::vector<std::array<size_t, 2>> wall_visit_;  // this step's
+  // Per wall, then per tool: the particles in its reach at the last step, 0
+  // after a rebuild re-sorted them, the particles its loop visits this step.
+  std::vector<std::array<size_t, 2>> wall_range_;
+  std::vector<uint8_t> wall_range_valid_;
+  std::vector<std::array<size_t, 2>> wall_visit_;
   bool state_finite_ = true;                       // positions and velocities after the last step
   bool rebuild_due_ = false;                       // set by the drift
   // Bonds in owner order (BondArrays): those of particle k are

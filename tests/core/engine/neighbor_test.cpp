@@ -164,5 +164,94 @@ TEST(WallWindow, WallsHoldSlotsOnlyNearThemAndSeeEveryContact) {
   EXPECT_GT(engine.neighbor_rebuilds(), 1);  // and the particles were re-sorted on the way
 }
 
+// The same bed under a punch moving down onto it and under a roll moving
+// across it, both from above: a tool keeps contact slots only for the
+// particles that can reach its lowest point (the punch's face, the roll's
+// gap) and sees every contact it makes, checked against the closest-point
+// overlap of every particle.
+void check_tool_window(ToolSpec tool, WallStage motion, int steps) {
+  constexpr int kSide = 6, kLayers = 20;
+  constexpr double r = 5e-6, pitch = 10.2e-6;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  Scenario s = test::bare(0.5, 0.3, kSide * pitch);
+  for (int z = 0; z < kLayers; ++z)
+    for (int y = 0; y < kSide; ++y)
+      for (int x = 0; x < kSide; ++x)
+        s.particles.push_back(test::sphere({(x + 0.5) * pitch, (y + 0.5) * pitch, r - 0.1e-6 + z * pitch}, r,
+                                           {u(rng), u(rng), u(rng)}));
+  s.walls = {test::floor_wall()};
+  s.tools = {tool};
+  s.tool_stages = {{motion}};
+  Engine engine(s);
+  const size_t n = engine.state().particles.size();
+  const double lx = s.box_x, ly = s.box_y;
+  int64_t contacts = 0;
+  for (int step = 0; step < steps; ++step) {
+    engine.step();
+    if (step % 100 != 99) continue;
+    const State& st = engine.state();
+    const WallState& motion_state = st.tools[0];
+    EXPECT_LT(motion_state.slot_count(), n / 4) << "at step " << step;
+    ToolState now;
+    const bool roll = tool.kind == ToolSpec::Kind::roll;
+    now.x = roll ? motion_state.z : tool.axis_x;
+    now.z = roll ? tool.z : motion_state.z;
+    Vec3 sum;
+    for (size_t k = 0; k < n; ++k) {
+      const Vec3& x = st.particles.position[k];
+      double dx = x.x - now.x;
+      ToolContact c;
+      if (roll) {
+        c = roll_contact(tool, now, x, r, dx + st.particles.image[k][0] * lx);
+      } else {
+        dx -= lx * std::round(dx / lx);
+        double dy = x.y - tool.axis_y;
+        dy -= ly * std::round(dy / ly);
+        c = punch_contact(tool, now, x, r, dx, dy);
+      }
+      if (c.overlap > 0.0) {
+        ASSERT_TRUE(motion_state.in_window(k)) << "particle " << k << " at step " << step;
+        EXPECT_TRUE(motion_state.touching[k - motion_state.first]) << "particle " << k;
+        ++contacts;
+      } else if (motion_state.in_window(k)) {
+        EXPECT_FALSE(motion_state.touching[k - motion_state.first]) << "particle " << k;
+      }
+      sum += motion_state.force_on(k);
+    }
+    EXPECT_NEAR(sum.z, -motion_state.force.z, 1e-9 * std::abs(motion_state.force.z) + 1e-300);
+  }
+  EXPECT_GT(contacts, 0) << "t = " << engine.state().time << " s, tool at " << engine.state().tools[0].z;  // it reached the bed
+  EXPECT_GT(engine.neighbor_rebuilds(), 1);  // and the particles were re-sorted meanwhile
+}
+
+TEST(ToolWindow, PunchHoldsSlotsOnlyNearItsFaceAndSeesEveryContact) {
+  constexpr double top = 5e-6 - 0.1e-6 + 19 * 10.2e-6 + 5e-6;
+  ToolSpec punch;
+  punch.kind = ToolSpec::Kind::punch;
+  punch.radius = 20e-6;
+  punch.axis_x = punch.axis_y = 3 * 10.2e-6;
+  punch.z = top + 1e-6;
+  WallStage down;
+  down.kind = WallStage::Kind::velocity;
+  down.velocity = -0.2;
+  check_tool_window(punch, down, 4000);
+}
+
+TEST(ToolWindow, RollHoldsSlotsOnlyNearItsGapAndSeesEveryContact) {
+  constexpr double top = 5e-6 - 0.1e-6 + 19 * 10.2e-6 + 5e-6;
+  ToolSpec roll;
+  roll.kind = ToolSpec::Kind::roll;
+  roll.radius = 100e-6;  // nip sqrt(2 R 3 um) = 24 um, less than the 61 um cell
+  roll.z = top - 3e-6;
+  roll.axis_x = -30e-6;  // just clear of the bed
+  roll.angular_velocity = 5.0 / roll.radius;
+  WallStage across;  // as the roll process sets it up (process/process.cpp)
+  across.kind = WallStage::Kind::move_to;
+  across.target = 50e-6;
+  across.speed = 5.0;
+  check_tool_window(roll, across, 3000);
+}
+
 }  // namespace
 }  // namespace caldem
