@@ -54,3 +54,19 @@ time_step: {rayleigh_fraction: 0.2}
 run: {steps: 6000}
 output: {every: 200}
 neighbor: {skin: 2 um}
+
+# Offscreen PNG snapshots (OSMesa, no display needed) at the start, after the
+# fast compaction and at the end, from two views: the particles coloured by
+# their displacement, and the strong force-chain network.
+render:
+  snapshot_every: 3000
+  size: [1200, 800]
+  views:
+    - name: iso
+      camera: iso
+      color_by: displacement
+      color_map: viridis
+    - name: chains
+      camera: front
+      layers: [force_chains, box, annotation]
+      chain_threshold: 1.0

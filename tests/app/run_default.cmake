@@ -1,4 +1,5 @@
-# End-to-end: `caldem run` on the built-in default writes its three files, and
+# End-to-end: `caldem run` on the built-in default writes its three files and
+# its snapshots, and
 # a bad scenario exits non-zero, names the line and writes nothing.
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${CALDEM} run --out ${OUT}/good --threads 2 RESULT_VARIABLE rc ERROR_VARIABLE err)
@@ -9,6 +10,27 @@ foreach(f timeseries.csv particles_final.csv summary.json)
   if(NOT EXISTS ${OUT}/good/${f})
     message(FATAL_ERROR "missing ${f}")
   endif()
+endforeach()
+# Its offscreen snapshots: two views at steps 0, 3000 and 6000, each a PNG
+# (signature) of a rendered scene: the particles (iso, ~0.5 MB each) or at
+# least the box and the annotation (chains: no chains yet at step 0, 15 kB).
+foreach(view iso chains)
+  if(view STREQUAL "iso")
+    set(least 100000)
+  else()
+    set(least 8000)
+  endif()
+  foreach(k 0000 0001 0002)
+    set(png ${OUT}/good/snapshots/${view}_${k}.png)
+    if(NOT EXISTS ${png})
+      message(FATAL_ERROR "missing snapshot ${png}")
+    endif()
+    file(READ ${png} head LIMIT 4 HEX)
+    file(SIZE ${png} bytes)
+    if(NOT head STREQUAL "89504e47" OR bytes LESS least)
+      message(FATAL_ERROR "${png} is not a rendered PNG (${head}, ${bytes} bytes)")
+    endif()
+  endforeach()
 endforeach()
 file(READ ${OUT}/good/summary.json summary)
 string(JSON status GET "${summary}" status)
