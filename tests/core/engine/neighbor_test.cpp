@@ -115,18 +115,29 @@ namespace {
 // contact it makes, across the rebuilds that re-sort the particles. The
 // bottom layer starts 0.1 um into the floor; the plate starts 1 um above the
 // top layer and moves 0.2 m/s down.
-TEST(WallWindow, WallsHoldSlotsOnlyNearThemAndSeeEveryContact) {
-  constexpr int kSide = 6, kLayers = 20;
-  constexpr double r = 5e-6, pitch = 10.2e-6;
-  std::mt19937_64 rng(3);
+constexpr int kBedSide = 6, kBedLayers = 20;
+constexpr double kBedRadius = 5e-6, kBedPitch = 10.2e-6;
+constexpr double kBedTop = kBedRadius - 0.1e-6 + (kBedLayers - 1) * kBedPitch + kBedRadius;
+
+// kBedSide^2 x kBedLayers spheres on a grid in a periodic cell kBedSide
+// pitches wide, the bottom layer 0.1 um into the floor, each moving at a
+// random velocity of up to 0.3 m/s per component.
+Scenario jittered_bed(uint64_t seed) {
+  std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-0.3, 0.3);
-  Scenario s = test::bare(0.5, 0.3, kSide * pitch);
-  for (int z = 0; z < kLayers; ++z)
-    for (int y = 0; y < kSide; ++y)
-      for (int x = 0; x < kSide; ++x)
-        s.particles.push_back(test::sphere({(x + 0.5) * pitch, (y + 0.5) * pitch, r - 0.1e-6 + z * pitch}, r,
-                                           {u(rng), u(rng), u(rng)}));
-  const double top = r - 0.1e-6 + (kLayers - 1) * pitch + r + 1e-6;
+  Scenario s = test::bare(0.5, 0.3, kBedSide * kBedPitch);
+  for (int z = 0; z < kBedLayers; ++z)
+    for (int y = 0; y < kBedSide; ++y)
+      for (int x = 0; x < kBedSide; ++x)
+        s.particles.push_back(test::sphere(
+            {(x + 0.5) * kBedPitch, (y + 0.5) * kBedPitch, kBedRadius - 0.1e-6 + z * kBedPitch}, kBedRadius,
+            {u(rng), u(rng), u(rng)}));
+  return s;
+}
+
+TEST(WallWindow, WallsHoldSlotsOnlyNearThemAndSeeEveryContact) {
+  Scenario s = jittered_bed(3);
+  const double top = kBedTop + 1e-6;
   WallStage down;
   down.kind = WallStage::Kind::velocity;
   down.velocity = -0.2;
@@ -170,16 +181,8 @@ TEST(WallWindow, WallsHoldSlotsOnlyNearThemAndSeeEveryContact) {
 // gap) and sees every contact it makes, checked against the closest-point
 // overlap of every particle.
 void check_tool_window(ToolSpec tool, WallStage motion, int steps) {
-  constexpr int kSide = 6, kLayers = 20;
-  constexpr double r = 5e-6, pitch = 10.2e-6;
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(-0.3, 0.3);
-  Scenario s = test::bare(0.5, 0.3, kSide * pitch);
-  for (int z = 0; z < kLayers; ++z)
-    for (int y = 0; y < kSide; ++y)
-      for (int x = 0; x < kSide; ++x)
-        s.particles.push_back(test::sphere({(x + 0.5) * pitch, (y + 0.5) * pitch, r - 0.1e-6 + z * pitch}, r,
-                                           {u(rng), u(rng), u(rng)}));
+  constexpr double r = kBedRadius;
+  Scenario s = jittered_bed(5);
   s.walls = {test::floor_wall()};
   s.tools = {tool};
   s.tool_stages = {{motion}};
@@ -226,11 +229,11 @@ void check_tool_window(ToolSpec tool, WallStage motion, int steps) {
 }
 
 TEST(ToolWindow, PunchHoldsSlotsOnlyNearItsFaceAndSeesEveryContact) {
-  constexpr double top = 5e-6 - 0.1e-6 + 19 * 10.2e-6 + 5e-6;
+  constexpr double top = kBedTop;
   ToolSpec punch;
   punch.kind = ToolSpec::Kind::punch;
   punch.radius = 20e-6;
-  punch.axis_x = punch.axis_y = 3 * 10.2e-6;
+  punch.axis_x = punch.axis_y = 0.5 * kBedSide * kBedPitch;
   punch.z = top + 1e-6;
   WallStage down;
   down.kind = WallStage::Kind::velocity;
@@ -239,7 +242,7 @@ TEST(ToolWindow, PunchHoldsSlotsOnlyNearItsFaceAndSeesEveryContact) {
 }
 
 TEST(ToolWindow, RollHoldsSlotsOnlyNearItsGapAndSeesEveryContact) {
-  constexpr double top = 5e-6 - 0.1e-6 + 19 * 10.2e-6 + 5e-6;
+  constexpr double top = kBedTop;
   ToolSpec roll;
   roll.kind = ToolSpec::Kind::roll;
   roll.radius = 100e-6;  // nip sqrt(2 R 3 um) = 24 um, less than the 61 um cell
