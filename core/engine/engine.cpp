@@ -231,12 +231,12 @@ void Engine::adopt(State state, const EngineContinuation& from) {
   neighbors_.restore(from, state_);
   refresh_bonds(false);
   for (size_t w = 0; w < state_.walls.size(); ++w) {
-    wall_range_[w] = {static_cast<size_t>(from.wall_range[w][0]), static_cast<size_t>(from.wall_range[w][1])};
-    wall_range_valid_[w] = from.wall_range_valid[w];
+    surface_range_[w] = {static_cast<size_t>(from.wall_range[w][0]), static_cast<size_t>(from.wall_range[w][1])};
+    surface_range_valid_[w] = from.wall_range_valid[w];
   }
   // Tools keep no range in the continuation: their first pass visits their
   // window (a state file's holds every particle), a superset of the last range.
-  std::fill(wall_range_valid_.begin() + static_cast<std::ptrdiff_t>(state_.walls.size()), wall_range_valid_.end(), 0);
+  std::fill(surface_range_valid_.begin() + static_cast<std::ptrdiff_t>(state_.walls.size()), surface_range_valid_.end(), 0);
   rebuild_due_ = from.rebuild_due != 0;
 }
 
@@ -244,8 +244,8 @@ EngineContinuation Engine::continuation() const {
   EngineContinuation out;
   neighbors_.save(out);
   for (size_t w = 0; w < state_.walls.size(); ++w) {
-    out.wall_range.push_back({wall_range_[w][0], wall_range_[w][1]});
-    out.wall_range_valid.push_back(wall_range_valid_[w]);
+    out.wall_range.push_back({surface_range_[w][0], surface_range_[w][1]});
+    out.wall_range_valid.push_back(surface_range_valid_[w]);
   }
   out.rebuild_due = rebuild_due_ ? 1 : 0;
   return out;
@@ -360,9 +360,9 @@ void Engine::initialise_particles() {
     state_.walls[w].history.with_eepa = any_eepa_;  // slots only once a pass covers them (finish_forces)
   }
   const size_t surfaces = scenario_.walls.size() + scenario_.tools.size();
-  wall_range_.assign(surfaces, {0, 0});
-  wall_range_valid_.assign(surfaces, 0);
-  wall_visit_.assign(surfaces, {0, 0});
+  surface_range_.assign(surfaces, {0, 0});
+  surface_range_valid_.assign(surfaces, 0);
+  surface_visit_.assign(surfaces, {0, 0});
   state_.tools.resize(scenario_.tools.size());
   for (size_t t = 0; t < scenario_.tools.size(); ++t) {
     const ToolSpec& tool = scenario_.tools[t];
@@ -583,7 +583,7 @@ void Engine::update_neighbors() {
   if (!rebuild_due_) return;
   rebuild_due_ = false;
   neighbors_.rebuild(state_, scenario_.box_x, scenario_.box_y);
-  std::fill(wall_range_valid_.begin(), wall_range_valid_.end(), 0);
+  std::fill(surface_range_valid_.begin(), surface_range_valid_.end(), 0);
   refresh_bonds(true);
 }
 
@@ -1107,12 +1107,12 @@ void Engine::finish_forces(bool kick) {
       range = neighbors_.z_range(spec.kind == ToolSpec::Kind::roll ? spec.z : surface.z, INFINITY, reach);
     }
     const std::array<size_t, 2> held =
-        wall_range_valid_[g] ? wall_range_[g] : std::array<size_t, 2>{surface.first, surface.first + surface.slot_count()};
-    wall_visit_[g] = held[0] < held[1] ? std::array<size_t, 2>{std::min(range[0], held[0]), std::max(range[1], held[1])}
+        surface_range_valid_[g] ? surface_range_[g] : std::array<size_t, 2>{surface.first, surface.first + surface.slot_count()};
+    surface_visit_[g] = held[0] < held[1] ? std::array<size_t, 2>{std::min(range[0], held[0]), std::max(range[1], held[1])}
                                        : range;
-    surface.cover(wall_visit_[g][0], wall_visit_[g][1]);
-    wall_range_[g] = range;
-    wall_range_valid_[g] = 1;
+    surface.cover(surface_visit_[g][0], surface_visit_[g][1]);
+    surface_range_[g] = range;
+    surface_range_valid_[g] = 1;
   }
   const size_t blocks = (n + kBlock - 1) / kBlock;
   block_forces_.assign((n_walls + n_tools) * blocks, Vec3{});
@@ -1129,13 +1129,11 @@ void Engine::finish_forces(bool kick) {
     for (size_t b; chunk_queue_.take(cursor, b);) {
       const size_t begin = b * kBlock, end = std::min(n, begin + kBlock);
       gather_block(begin, end);
-      for (size_t w = 0; w < n_walls; ++w) {
-        const size_t lo = std::max(begin, wall_visit_[w][0]), hi = std::min(end, wall_visit_[w][1]);
-        if (lo < hi) block_forces_[w * blocks + b] = wall_block(w, lo, hi, law, max_ratio);
-      }
-      for (size_t t = 0; t < n_tools; ++t) {
-        const size_t lo = std::max(begin, wall_visit_[n_walls + t][0]), hi = std::min(end, wall_visit_[n_walls + t][1]);
-        if (lo < hi) block_forces_[(n_walls + t) * blocks + b] = tool_block(t, lo, hi, law, max_ratio);
+      for (size_t g = 0; g < n_walls + n_tools; ++g) {  // walls, then tools
+        const size_t lo = std::max(begin, surface_visit_[g][0]), hi = std::min(end, surface_visit_[g][1]);
+        if (lo >= hi) continue;
+        block_forces_[g * blocks + b] = g < n_walls ? wall_block(g, lo, hi, law, max_ratio)
+                                                    : tool_block(g - n_walls, lo, hi, law, max_ratio);
       }
       if (!kick) continue;
       for (size_t k = begin; k < end; ++k) {

@@ -116,9 +116,9 @@ class Engine {
   std::vector<Vec3> block_forces_;             // wall and tool force per fixed block of particles
   // Per wall, then per tool: the particles in its reach at the last step, 0
   // after a rebuild re-sorted them, the particles its loop visits this step.
-  std::vector<std::array<size_t, 2>> wall_range_;
-  std::vector<uint8_t> wall_range_valid_;
-  std::vector<std::array<size_t, 2>> wall_visit_;
+  std::vector<std::array<size_t, 2>> surface_range_;
+  std::vector<uint8_t> surface_range_valid_;
+  std::vector<std::array<size_t, 2>> surface_visit_;
   bool state_finite_ = true;                       // positions and velocities after the last step
   bool rebuild_due_ = false;                       // set by the drift
   // Bonds in owner order (BondArrays): those of particle k are
