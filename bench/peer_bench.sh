@@ -4,12 +4,18 @@
 #
 #   bash bench/peer_bench.sh                 # N = 10^4 and 10^5, 1 and 2 cores, 3 repetitions
 #   NS="10000" REPS=5 bash bench/peer_bench.sh
+#   CEILING=1 bash bench/peer_bench.sh       # and each code's two-core ceiling
 #
 # Each repetition runs, one after the other: caldem on 1 and 2 threads
 # (`caldem bench`), LAMMPS gran/hertz/history (its fastest granular kernel)
 # on 1 rank and on 2 ranks (`mpirun -np 2`: Debian's LAMMPS has no OpenMP),
 # so slow phases of a noisy machine hit both codes alike. The dense stage's
 # particle-steps per second are compared (../shared/peers/RESULTS.md).
+# With CEILING=1 each repetition also runs each code twice at once, one
+# single-threaded process pinned to each core, and reports the sum ("2x1"):
+# what two cores give that code when nothing is shared but the machine (its
+# caches, memory and whatever else the host runs), the ceiling of its
+# 2-thread or 2-rank speed on that machine.
 # Installs lammps and openmpi-bin (Debian, --no-install-recommends) if missing.
 # Raw logs in ${OUT:-bench/results}/.
 set -euo pipefail
@@ -17,6 +23,7 @@ cd "$(dirname "$0")/.."
 peers="${CALDEM_PEERS:-../shared/peers}"
 NS=${NS:-"10000 100000"}
 REPS=${REPS:-3}
+CEILING=${CEILING:-0}
 OUT=${OUT:-bench/results}
 CALDEM=${CALDEM:-build/app/caldem}
 
@@ -36,11 +43,12 @@ peers_dir=$(cd "$peers" && pwd)
 # The calibrated gran/hertz/history constants of the peers (calib_hertzhist.py, RESULTS.md).
 KN=7.326007e+08 KT=9.049774e+08 GN=3.802013e+13 GT=1.901006e+13
 
-run_lammps() {  # n ranks rep
-  local n=$1 np=$2 rep=$3 log
-  log="$out_dir/lmp_hertzhist_n${n}_np${np}_r${rep}.log"
+run_lammps() {  # n ranks rep [cpu: one rank pinned there, log tagged with it]
+  local n=$1 np=$2 rep=$3 cpu=${4:-} log
+  log="$out_dir/lmp_hertzhist_n${n}_np${np}_r${rep}${cpu:+_cpu$cpu}.log"
   local -a pre=()
   [ "$np" = 2 ] && pre=(mpirun --allow-run-as-root --bind-to core -np 2)
+  [ -n "$cpu" ] && pre=(taskset -c "$cpu")
   (cd "$data_dir" && OMP_NUM_THREADS=1 "${pre[@]}" lmp -in "$peers_dir/in.calender.lmp" \
      -var data "data.n$n" -var model hertzhist -var s2 $((120000000 / n)) \
      -var kn $KN -var kt $KT -var gn $GN -var gt $GT -log "$log" -screen none)
@@ -48,11 +56,24 @@ run_lammps() {  # n ranks rep
   awk -v n="$n" '/^Loop time/ {k++; if (k == 2) printf "%.4g\n", n * $9 / $4}' "$log"
 }
 
-run_caldem() {  # n threads rep
-  local n=$1 t=$2 rep=$3 log
-  log="$out_dir/caldem_n${n}_t${t}_r${rep}.log"
-  "$CALDEM" bench --n "$n" --threads "$t" --data "$data_dir" > "$log" 2>&1
+run_caldem() {  # n threads rep [cpu: pinned there, log tagged with it]
+  local n=$1 t=$2 rep=$3 cpu=${4:-} log
+  log="$out_dir/caldem_n${n}_t${t}_r${rep}${cpu:+_cpu$cpu}.log"
+  local -a pre=()
+  [ -n "$cpu" ] && pre=(taskset -c "$cpu")
+  "${pre[@]}" "$CALDEM" bench --n "$n" --threads "$t" --data "$data_dir" > "$log" 2>&1
   awk -v n="$n" '$1 == n {print $11}' "$log"
+}
+
+# Two single-threaded runs at once, one on each core: the sum of their speeds.
+run_pair() {  # run_caldem|run_lammps n rep
+  local run=$1 n=$2 rep=$3 a b
+  a=$(mktemp) b=$(mktemp)
+  "$run" "$n" 1 "$rep" 0 > "$a" & local pid=$!
+  "$run" "$n" 1 "$rep" 1 > "$b"
+  wait "$pid"
+  awk '{s += $1} END {printf "%.4g\n", s}' "$a" "$b"
+  rm -f "$a" "$b"
 }
 
 median() { sort -g | awk '{a[NR] = $1} END {if (NR % 2) print a[(NR + 1) / 2]; else print (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
@@ -66,11 +87,18 @@ for n in $NS; do
       rl=$(run_lammps "$n" "$c" "$rep"); got[lammps_$c]+="$rl "
       echo "  N = $n rep $rep cores $c: caldem $rc  lammps $rl"
     done
+    if [ "$CEILING" = 1 ]; then
+      rc=$(run_pair run_caldem "$n" "$rep"); got[caldem_2x1]+="$rc "
+      rl=$(run_pair run_lammps "$n" "$rep"); got[lammps_2x1]+="$rl "
+      echo "  N = $n rep $rep cores 2x1: caldem $rc  lammps $rl"
+    fi
   done
-  for c in 1 2; do
+  cases="1 2"
+  [ "$CEILING" = 1 ] && cases="1 2 2x1"
+  for c in $cases; do
     mc=$(echo "${got[caldem_$c]}" | tr ' ' '\n' | grep . | median)
     ml=$(echo "${got[lammps_$c]}" | tr ' ' '\n' | grep . | median)
-    printf "N = %-7s cores = %s  caldem median %.3g (%s)  lammps median %.3g (%s)  ratio %.2f\n" "$n" "$c" "$mc" \
+    printf "N = %-7s cores = %-3s  caldem median %.3g (%s)  lammps median %.3g (%s)  ratio %.2f\n" "$n" "$c" "$mc" \
       "$(echo ${got[caldem_$c]})" "$ml" "$(echo ${got[lammps_$c]})" "$(awk -v a="$mc" -v b="$ml" 'BEGIN {print a / b}')"
   done
   unset got
