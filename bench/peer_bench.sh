@@ -72,7 +72,8 @@ run_pair() {  # run_caldem|run_lammps n rep
   "$run" "$n" 1 "$rep" 0 > "$a" & local pid=$!
   "$run" "$n" 1 "$rep" 1 > "$b"
   wait "$pid"
-  awk '{s += $1} END {printf "%.4g\n", s}' "$a" "$b"
+  # Both runs must have reported, or the sum is no ceiling.
+  awk '$1 + 0 > 0 {s += $1; k++} END {if (k == 2) printf "%.4g\n", s; else print "nan"}' "$a" "$b"
   rm -f "$a" "$b"
 }
 
