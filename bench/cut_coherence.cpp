@@ -31,8 +31,9 @@ struct Bed {
   std::vector<double> x, v, w, f, t, ref, inv_m, inv_i, r, ref_r;
 };
 
-// One pass of the half kick and drift over [begin, end); returns the largest
-// squared displacement (the rebuild test the engine does in the same pass).
+// One pass of the half kick and drift over [begin, end), with the loads of
+// the engine's rebuild test (displacement and radius growth since the last
+// rebuild); returns the largest of those, only so that they are kept.
 double drift(Bed& b, size_t begin, size_t end, double h, double dt) {
   double worst = 0.0;
   for (size_t k = begin; k < end; ++k) {

@@ -109,14 +109,9 @@ TEST(NeighborList, StaysCorrectAfterRebuildsInMotion) {
 namespace caldem {
 namespace {
 
-// A bed 20 layers deep on a floor, its particles moving at random, pressed
-// by a plate moving down onto it: each wall keeps contact slots only for the
-// particles near it (WallState's window), not for all, and still sees every
-// contact it makes, across the rebuilds that re-sort the particles. The
-// bottom layer starts 0.1 um into the floor; the plate starts 1 um above the
-// top layer and moves 0.2 m/s down.
 constexpr int kBedSide = 6, kBedLayers = 20;
 constexpr double kBedRadius = 5e-6, kBedPitch = 10.2e-6;
+// The top of the bed's top layer, as built.
 constexpr double kBedTop = kBedRadius - 0.1e-6 + (kBedLayers - 1) * kBedPitch + kBedRadius;
 
 // kBedSide^2 x kBedLayers spheres on a grid in a periodic cell kBedSide
@@ -135,6 +130,11 @@ Scenario jittered_bed(uint64_t seed) {
   return s;
 }
 
+// The bed on a floor, pressed by a plate moving down onto it: each wall
+// keeps contact slots only for the particles near it (WallState's window),
+// not for all, and still sees every contact it makes, across the rebuilds
+// that re-sort the particles. The plate starts 1 um above the top layer and
+// moves 0.2 m/s down.
 TEST(WallWindow, WallsHoldSlotsOnlyNearThemAndSeeEveryContact) {
   Scenario s = jittered_bed(3);
   const double top = kBedTop + 1e-6;
@@ -229,12 +229,11 @@ void check_tool_window(ToolSpec tool, WallStage motion, int steps) {
 }
 
 TEST(ToolWindow, PunchHoldsSlotsOnlyNearItsFaceAndSeesEveryContact) {
-  constexpr double top = kBedTop;
   ToolSpec punch;
   punch.kind = ToolSpec::Kind::punch;
   punch.radius = 20e-6;
   punch.axis_x = punch.axis_y = 0.5 * kBedSide * kBedPitch;
-  punch.z = top + 1e-6;
+  punch.z = kBedTop + 1e-6;
   WallStage down;
   down.kind = WallStage::Kind::velocity;
   down.velocity = -0.2;
@@ -242,11 +241,10 @@ TEST(ToolWindow, PunchHoldsSlotsOnlyNearItsFaceAndSeesEveryContact) {
 }
 
 TEST(ToolWindow, RollHoldsSlotsOnlyNearItsGapAndSeesEveryContact) {
-  constexpr double top = kBedTop;
   ToolSpec roll;
   roll.kind = ToolSpec::Kind::roll;
   roll.radius = 100e-6;  // nip sqrt(2 R 3 um) = 24 um, less than the 61 um cell
-  roll.z = top - 3e-6;
+  roll.z = kBedTop - 3e-6;
   roll.axis_x = -30e-6;  // just clear of the bed
   roll.angular_velocity = 5.0 / roll.radius;
   WallStage across;  // as the roll process sets it up (process/process.cpp)
