@@ -1,6 +1,7 @@
 #include "core/engine/engine.h"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -47,6 +48,27 @@ double block_sum(size_t n, std::vector<double>& scratch, F&& f) {
   double total = 0.0;
   for (size_t b = 0; b < blocks; ++b) total += scratch[b];
   return total;
+}
+
+// Calls release(k), in order, for each pair k in [begin, end) that held a
+// contact (was[k]) and no longer touches (now[k - begin] == 0). The flags are
+// bytes 0 or 1, so eight pairs are tested at once: was & ~now has bit 0 of a
+// byte set exactly for a release. A byte-by-byte test of two unpredictable
+// flags cost about 5 % of a step (perf, N = 10^4) in the chunks that release.
+template <class Release>
+void for_each_release(const uint8_t* __restrict was, const uint8_t* __restrict now, size_t begin, size_t end,
+                      Release&& release) {
+  static_assert(std::endian::native == std::endian::little, "byte k of a word is its k-th lowest byte");
+  size_t k = begin;
+  for (; k + 8 <= end; k += 8) {
+    uint64_t held, touch;
+    std::memcpy(&held, was + k, 8);
+    std::memcpy(&touch, now + (k - begin), 8);
+    for (uint64_t gone = held & ~touch; gone != 0; gone &= gone - 1)
+      release(k + static_cast<size_t>(std::countr_zero(gone) >> 3));
+  }
+  for (; k < end; ++k)
+    if (was[k] && !now[k - begin]) release(k);
 }
 
 // now[k - begin] = 1 when pair k overlaps, for k in [begin, end): a loop without
@@ -764,8 +786,7 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
       const size_t begin = owned[first], end = owned[last];
       // The overlap test, the releases (rare), then the list of touching pairs.
       if (overlap_test(pi, pj, &shift[0][0], &x[0].x, radius, touching, now, begin, end, lx, ly))
-        for (size_t k = begin; k < end; ++k)
-          if (touching[k] && !now[k - begin]) pairs.clear_slots(k);
+        for_each_release(touching, now, begin, end, [&pairs](size_t k) { pairs.clear_slots(k); });
       std::memcpy(touching + begin, now, end - begin);
       const size_t count = compact_flags(now, end - begin, static_cast<uint32_t>(begin), list);
       for (size_t first = 0; first < count; first += kBatch)
