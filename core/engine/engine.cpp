@@ -21,16 +21,16 @@ namespace caldem {
 
 namespace {
 
-// Fixed blocks of particles: sums over them do not depend on the thread
-// count; small enough to balance two threads at N = 10^4.
+// Fixed blocks of particles, the unit of every per-step loop over the
+// particles (the drift, the pairs and bonds they own, the gather and kick):
+// sums over them do not depend on the thread count, and each thread's share
+// of the bed is a list of blocks (derive_shares), the same in every loop, so
+// a particle's data stay with one core. A block owns about 1000 Verlet pairs;
+// ~40 blocks at N = 10^4, so a thread delayed by the system leaves its share
+// to the other, and a block holds every pair of its particles, so their sums
+// are its own.
 constexpr size_t kBlock = 256;
 constexpr size_t kBatch = 64;  // touching pairs per vectorised batch of the force loop
-// Owner particles per chunk of the pair loop (about 2000 Verlet pairs): ~20
-// chunks at N = 10^4, so a thread delayed by the system leaves its share to
-// the other. A chunk holds every pair of its particles, so their sums are its own.
-constexpr size_t kOwnerChunk = 512;
-// Particles (and bonds) per chunk of the other per-step loops.
-constexpr size_t kChunk = 1024;
 
 // Deterministic sum of f(k) over k < n: partial sums over fixed blocks in
 // parallel, then the blocks in order.
@@ -252,6 +252,7 @@ void Engine::adopt(State state, const EngineContinuation& from) {
   enable_eepa_histories();  // a file has EEPA's part only when some contact has one
   neighbors_.restore(from, state_);
   refresh_bonds(false);
+  shares_stale_ = true;
   for (size_t w = 0; w < state_.walls.size(); ++w) {
     surface_range_[w] = {static_cast<size_t>(from.wall_range[w][0]), static_cast<size_t>(from.wall_range[w][1])};
     surface_range_valid_[w] = from.wall_range_valid[w];
@@ -559,9 +560,52 @@ void Engine::reserve_thread_lists(size_t entries) {
 }
 
 // The chunk queue for a loop over `items` in chunks of `chunk`, for the team
-// that a `#pragma omp parallel if(items >= kParallelMinimum)` region gets.
+// that a `#pragma omp parallel if(items >= kParallelMinimum)` region gets. A
+// loop over the particles' blocks gives each thread its share (derive_shares).
 void Engine::reset_chunks(size_t items, size_t chunk) {
-  chunk_queue_.reset((items + chunk - 1) / chunk, items >= kParallelMinimum ? omp_get_max_threads() : 1);
+  const int threads = items >= kParallelMinimum ? omp_get_max_threads() : 1;
+  if (threads > 1 && chunk == kBlock && items == state_.particles.size()) {
+    if (shares_stale_ || share_start_.size() != static_cast<size_t>(threads) + 1) derive_shares(threads);
+    chunk_queue_.reset(share_order_.data(), share_start_.data(), threads);
+    return;
+  }
+  chunk_queue_.reset((items + chunk - 1) / chunk, threads);
+}
+
+// Each thread's share of the bed: the blocks whose particles' mean y lies in
+// its slab of the periodic cell's width, y in [t, t + 1) * L_y / threads, in
+// block order. The particles are in cell order with z slowest and y next
+// (neighbor_list.h), so a cell layer is a run of blocks and every layer is cut
+// into the same slabs. Shares of whole layers (the first half of the blocks
+// for thread 0) meet at a horizontal cut, and a particle's partners reach a
+// cell layer up and down (a layer is about 2200 particles at N = 10^4 and
+// 19 000 at 10^5), so 24 % of the particles have a partner in the other share
+// at either size: their lines move between the cores every step
+// (bench/cut_coherence). Slabs meet at two vertical planes: 15 % at 10^4 and
+// 4 % at 10^5. On two threads of the project machine a step took 6-7 % less
+// time at both sizes while its two cores were slow to share lines, and within
+// 2 % of the same while they were quick to (docs/performance.md, session 11).
+// After a rebuild (the order changed) or a change of the team; allocates only
+// when the team grows.
+void Engine::derive_shares(int threads) {
+  const ParticleArrays& p = state_.particles;
+  const size_t n = p.size(), blocks = (n + kBlock - 1) / kBlock;
+  const double ly = scenario_.box_y;
+  block_share_.resize(blocks);
+  share_start_.assign(static_cast<size_t>(threads) + 1, 0);
+  for (size_t b = 0; b < blocks; ++b) {
+    const size_t begin = b * kBlock, end = std::min(n, begin + kBlock);
+    double y = 0.0;
+    for (size_t k = begin; k < end; ++k) y += p.position[k].y;
+    const double slab = std::floor(y / static_cast<double>(end - begin) / ly * threads);
+    block_share_[b] = static_cast<uint32_t>(std::clamp(slab, 0.0, threads - 1.0));
+    ++share_start_[block_share_[b] + 1];
+  }
+  for (int t = 0; t < threads; ++t) share_start_[t + 1] += share_start_[t];
+  share_order_.resize(blocks);
+  share_fill_.assign(share_start_.begin(), share_start_.end() - 1);
+  for (size_t b = 0; b < blocks; ++b) share_order_[share_fill_[block_share_[b]]++] = static_cast<uint32_t>(b);
+  shares_stale_ = false;
 }
 
 // The first half kick and the drift, and in the same pass the largest
@@ -574,13 +618,13 @@ void Engine::half_kick_and_drift() {
   const Vec3* reference = neighbors_.reference_positions().data();
   const double* reference_radius = neighbors_.reference_radii().data();
   double max_d2 = 0.0, max_growth = 0.0;
-  reset_chunks(n, kChunk);
+  reset_chunks(n, kBlock);
 #pragma omp parallel if(n >= kParallelMinimum) reduction(max : max_d2, max_growth)
   {
     ChunkQueue::Cursor cursor(omp_get_thread_num());
     for (size_t c; chunk_queue_.take(cursor, c);) {
-      const size_t end = std::min(n, (c + 1) * kChunk);
-      for (size_t k = c * kChunk; k < end; ++k) {
+      const size_t end = std::min(n, (c + 1) * kBlock);
+      for (size_t k = c * kBlock; k < end; ++k) {
         p.velocity[k] += (h * p.inv_mass[k]) * p.force[k];
         p.angular_velocity[k] += (h * p.inv_inertia[k]) * p.torque[k];
         p.position[k] += dt_ * p.velocity[k];
@@ -606,6 +650,7 @@ void Engine::update_neighbors() {
   rebuild_due_ = false;
   neighbors_.rebuild(state_, scenario_.box_x, scenario_.box_y);
   std::fill(surface_range_valid_.begin(), surface_range_valid_.end(), 0);
+  shares_stale_ = true;
   refresh_bonds(true);
 }
 
@@ -643,8 +688,8 @@ void Engine::refresh_bonds(bool resorted) {
   std::copy(bond_partner_start_.begin(), bond_partner_start_.end() - 1, bond_scratch_.begin());
   for (size_t k = 0; k < m; ++k) bond_partners_[bond_scratch_[b.j[k]]++] = static_cast<uint32_t>(k);
   bond_chunk_max_ = 0;
-  for (size_t first = 0; first < n; first += kOwnerChunk)
-    bond_chunk_max_ = std::max<size_t>(bond_chunk_max_, bond_owned_start_[std::min(n, first + kOwnerChunk)] -
+  for (size_t first = 0; first < n; first += kBlock)
+    bond_chunk_max_ = std::max<size_t>(bond_chunk_max_, bond_owned_start_[std::min(n, first + kBlock)] -
                                                             bond_owned_start_[first]);
 }
 
@@ -757,11 +802,11 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
   // Each thread lists the touching pairs of its chunk in its own buffers, of
   // the largest chunk's size (not one slot per pair: memory, issue 9).
   size_t largest = 0;
-  for (size_t first = 0; first < n; first += kOwnerChunk)
-    largest = std::max<size_t>(largest, owned[std::min(n, first + kOwnerChunk)] - owned[first]);
+  for (size_t first = 0; first < n; first += kBlock)
+    largest = std::max<size_t>(largest, owned[std::min(n, first + kBlock)] - owned[first]);
   reserve_thread_lists(largest);
   double max_excess = -INFINITY;
-  reset_chunks(n, kOwnerChunk);
+  reset_chunks(n, kBlock);
 #pragma omp parallel if(n >= kParallelMinimum) reduction(max : max_excess)
   {
     // Raw pointers: the byte stores to `touching` may alias anything, and
@@ -780,7 +825,7 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
     // on who ran it.
     ChunkQueue::Cursor cursor(omp_get_thread_num());
     for (size_t c; chunk_queue_.take(cursor, c);) {
-      const size_t first = c * kOwnerChunk, last = std::min(n, first + kOwnerChunk);
+      const size_t first = c * kBlock, last = std::min(n, first + kBlock);
       std::fill(p.force.begin() + first, p.force.begin() + last, Vec3{});
       std::fill(p.torque.begin() + first, p.torque.begin() + last, Vec3{});
       const size_t begin = owned[first], end = owned[last];
@@ -921,13 +966,13 @@ void Engine::bond_forces() {
   const uint32_t* owned = bond_owned_start_.data();
   int any_broke = 0;
   reserve_thread_lists(bond_chunk_max_);
-  reset_chunks(n, kOwnerChunk);
+  reset_chunks(n, kBlock);
 #pragma omp parallel if(n >= kParallelMinimum) reduction(| : any_broke)
   {
     uint32_t* const list = thread_lists_[omp_get_thread_num()].data();
     ChunkQueue::Cursor cursor(omp_get_thread_num());
     for (size_t c; chunk_queue_.take(cursor, c);) {
-      const size_t first = owned[c * kOwnerChunk], last = owned[std::min(n, (c + 1) * kOwnerChunk)];
+      const size_t first = owned[c * kBlock], last = owned[std::min(n, (c + 1) * kBlock)];
       const size_t count = compact_flags(b.intact.data() + first, last - first, static_cast<uint32_t>(first), list);
       for (size_t q = 0; q < count; q += kBatch) any_broke |= bond_batch(list + q, std::min(kBatch, count - q));
     }

@@ -113,6 +113,12 @@ class Engine {
   void reserve_thread_lists(size_t entries);
   ChunkQueue chunk_queue_;                      // the chunks of the loop being run (parallel.h)
   void reset_chunks(size_t items, size_t chunk);
+  // The threads' shares of the particles' blocks (derive_shares): thread t's
+  // are share_order_[share_start_[t] ...  share_start_[t + 1]).
+  std::vector<uint32_t> share_order_, block_share_;
+  std::vector<size_t> share_start_, share_fill_;
+  bool shares_stale_ = true;  // the particles were re-sorted since
+  void derive_shares(int threads);
   std::vector<Vec3> block_forces_;             // wall and tool force per fixed block of particles
   // Per wall, then per tool: the particles in its reach at the last step, 0
   // after a rebuild re-sorted them, the particles its loop visits this step.

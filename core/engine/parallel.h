@@ -6,14 +6,16 @@
 
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace caldem {
 inline constexpr std::size_t kParallelMinimum = 2048;
 
-// Chunks of a loop for a team of threads: each thread owns a contiguous range
-// of chunks (what schedule(static) would give it, so its data stays in its
-// core's cache) and takes them from the front; a thread done with its own
+// Chunks of a loop for a team of threads: each thread owns a range of chunks
+// (a contiguous one, what schedule(static) would give it, or its part of a
+// given order of the chunks: the same share in every loop keeps its data in
+// its core's cache) and takes them from the front; a thread done with its own
 // takes what is left of the others'. A thread the system holds back (the
 // GUI, another process) thus does not stall the team at the loop's end.
 // Every chunk is taken exactly once; a loop whose chunks write only their
@@ -36,9 +38,22 @@ class ChunkQueue {
     if (threads < 1) threads = 1;
     if (static_cast<int>(ranges_.size()) < threads) ranges_ = std::vector<Range>(threads);
     threads_ = threads;
+    order_ = nullptr;
     for (int t = 0; t < threads; ++t) {
       ranges_[t].next.store(chunks * t / threads, std::memory_order_relaxed);
       ranges_[t].end = chunks * (t + 1) / threads;
+    }
+  }
+
+  // Thread t owns chunks order[starts[t]], ..., order[starts[t + 1] - 1];
+  // `order` lists every chunk once and must outlive the loop.
+  void reset(const std::uint32_t* order, const std::size_t* starts, int threads) {
+    if (static_cast<int>(ranges_.size()) < threads) ranges_ = std::vector<Range>(threads);
+    threads_ = threads;
+    order_ = order;
+    for (int t = 0; t < threads; ++t) {
+      ranges_[t].next.store(starts[t], std::memory_order_relaxed);
+      ranges_[t].end = starts[t + 1];
     }
   }
 
@@ -48,7 +63,7 @@ class ChunkQueue {
       if (r.next.load(std::memory_order_relaxed) < r.end) {
         const std::size_t c = r.next.fetch_add(1, std::memory_order_relaxed);
         if (c < r.end) {
-          chunk = c;
+          chunk = order_ ? order_[c] : c;
           return true;
         }
       }
@@ -64,6 +79,7 @@ class ChunkQueue {
   };
   std::vector<Range> ranges_;
   int threads_ = 1;
+  const std::uint32_t* order_ = nullptr;  // null: chunk c is the c-th
 };
 
 }  // namespace caldem
