@@ -565,7 +565,11 @@ void Engine::reserve_thread_lists(size_t entries) {
 void Engine::reset_chunks(size_t items, size_t chunk) {
   const int threads = items >= kParallelMinimum ? omp_get_max_threads() : 1;
   if (threads > 1 && chunk == kBlock && items == state_.particles.size()) {
-    if (shares_stale_ || share_start_.size() != static_cast<size_t>(threads) + 1) derive_shares(threads);
+    // Derived again after a re-sort, for another team, or for another number
+    // of blocks: the order must list every block once.
+    if (shares_stale_ || share_start_.size() != static_cast<size_t>(threads) + 1 ||
+        share_order_.size() != (items + kBlock - 1) / kBlock)
+      derive_shares(threads);
     chunk_queue_.reset(share_order_.data(), share_start_.data(), threads);
     return;
   }
