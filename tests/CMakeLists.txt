@@ -14,7 +14,7 @@ add_executable(core_tests
   core/engine/energy_test.cpp
   core/engine/heat_test.cpp
   core/engine/determinism_test.cpp
-  core/engine/chunk_queue_test.cpp
+  core/engine/parallel_test.cpp
   core/engine/resume_test.cpp
   core/engine/neighbor_test.cpp
   core/engine/wall_motion_test.cpp

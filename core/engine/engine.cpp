@@ -21,14 +21,14 @@ namespace caldem {
 
 namespace {
 
-// Fixed blocks of particles, the unit of every per-step loop over the
-// particles (the drift, the pairs and bonds they own, the gather and kick):
-// sums over them do not depend on the thread count, and each thread's share
-// of the bed is a list of blocks (derive_shares), the same in every loop, so
-// a particle's data stay with one core. A block owns about 1000 Verlet pairs;
-// ~40 blocks at N = 10^4, so a thread delayed by the system leaves its share
-// to the other, and a block holds every pair of its particles, so their sums
-// are its own.
+// Fixed blocks of particles, the unit of the per-step loops of the step's
+// mechanics (the drift, the pairs and bonds the particles own, the gather and
+// kick): sums over them do not depend on the thread count, and each thread's
+// share of the bed is a list of blocks (derive_shares), the same in each of
+// these loops, so a particle's data stay with one core. A block owns about
+// 1000 Verlet pairs; ~40 blocks at N = 10^4, so a thread delayed by the
+// system leaves its share to the other, and a block holds every pair its
+// particles own, so their sums are its own.
 constexpr size_t kBlock = 256;
 constexpr size_t kBatch = 64;  // touching pairs per vectorised batch of the force loop
 
@@ -578,9 +578,10 @@ void Engine::reset_chunks(size_t items, size_t chunk) {
 
 // Each thread's share of the bed: the blocks whose particles' mean y lies in
 // its slab of the periodic cell's width, y in [t, t + 1) * L_y / threads, in
-// block order. The particles are in cell order with z slowest and y next
-// (neighbor_list.h), so a cell layer is a run of blocks and every layer is cut
-// into the same slabs. Shares of whole layers (the first half of the blocks
+// block order (a block whose mean is not a number goes to thread 0). The
+// particles are in cell order with z slowest and y next (wrap_and_sort,
+// neighbor_list.cpp), so a cell layer is a run of blocks and every layer is
+// cut into the same slabs. Shares of whole layers (the first half of the blocks
 // for thread 0) meet at a horizontal cut, and a particle's partners reach a
 // cell layer up and down (a layer is about 2200 particles at N = 10^4 and
 // 19 000 at 10^5), so 24 % of the particles have a partner in the other share
@@ -589,8 +590,8 @@ void Engine::reset_chunks(size_t items, size_t chunk) {
 // 4 % at 10^5. On two threads of the project machine a step took 6-7 % less
 // time at both sizes while its two cores were slow to share lines, and within
 // 2 % of the same while they were quick to (docs/performance.md, session 11).
-// After a rebuild (the order changed) or a change of the team; allocates only
-// when the team grows.
+// Derived after a rebuild re-sorted the particles or a state was adopted, and
+// for another team or number of blocks; allocates only when one of these grows.
 void Engine::derive_shares(int threads) {
   const ParticleArrays& p = state_.particles;
   const size_t n = p.size(), blocks = (n + kBlock - 1) / kBlock;
@@ -602,7 +603,7 @@ void Engine::derive_shares(int threads) {
     double y = 0.0;
     for (size_t k = begin; k < end; ++k) y += p.position[k].y;
     const double slab = std::floor(y / static_cast<double>(end - begin) / ly * threads);
-    block_share_[b] = static_cast<uint32_t>(std::clamp(slab, 0.0, threads - 1.0));
+    block_share_[b] = slab >= 1.0 ? static_cast<uint32_t>(std::min(slab, threads - 1.0)) : 0;  // NaN: 0
     ++share_start_[block_share_[b] + 1];
   }
   for (int t = 0; t < threads; ++t) share_start_[t + 1] += share_start_[t];
@@ -787,8 +788,8 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
 // history)` applies the law (contact/hertz_mindlin.h, contact/eepa.h).
 //
 // The pairs are cut into fixed chunks of owner particles (the pairs are in
-// owner order, neighbor_list.h), each thread taking its own range first
-// (ChunkQueue); each chunk zeroes its particles' force and torque and gets two
+// owner order, neighbor_list.h), each thread taking its own share first
+// (ChunkQueue, derive_shares); each chunk zeroes its particles' force and torque and gets two
 // passes: the first only tests for overlap (no data-dependent branch but the
 // rare release of a contact) and lists the touching pairs; the second
 // evaluates the law on that list and adds each pair's force and torque on i
@@ -823,8 +824,8 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
     uint8_t* __restrict touching = pairs.touching.data();
     uint8_t* __restrict now = thread_flags_[omp_get_thread_num()].data();
     uint32_t* __restrict list = thread_lists_[omp_get_thread_num()].data();
-    // Fixed chunks, each thread its own range first (parallel.h): one that the
-    // system holds back leaves the rest of its range to the others. Each chunk
+    // Fixed chunks, each thread its own share first (parallel.h): one that the
+    // system holds back leaves the rest of its share to the others. Each chunk
     // writes only its own pairs and particles, so the result does not depend
     // on who ran it.
     ChunkQueue::Cursor cursor(omp_get_thread_num());

@@ -117,7 +117,7 @@ class Engine {
   // are share_order_[share_start_[t] ...  share_start_[t + 1]).
   std::vector<uint32_t> share_order_, block_share_;
   std::vector<size_t> share_start_, share_fill_;
-  bool shares_stale_ = true;  // the particles were re-sorted since
+  bool shares_stale_ = true;  // re-sorted or adopted since the shares were derived
   void derive_shares(int threads);
   std::vector<Vec3> block_forces_;             // wall and tool force per fixed block of particles
   // Per wall, then per tool: the particles in its reach at the last step, 0

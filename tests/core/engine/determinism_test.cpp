@@ -28,12 +28,19 @@ Scenario large_bed() {
   return load_scenario_text(text, "large-bed", ".");
 }
 
-std::vector<double> final_state(int threads, int steps, const Scenario& scenario = large_bed()) {
+// With `later_threads`, the second half of the steps runs on that many.
+std::vector<double> final_state(int threads, int steps, const Scenario& scenario = large_bed(), int later_threads = 0) {
   omp_set_num_threads(threads);
   Engine engine(scenario);
   EXPECT_GE(engine.state().particles.size(), kParallelMinimum);
   EXPECT_EQ(omp_get_max_threads(), threads);
-  engine.run(steps);
+  if (later_threads > 0) {
+    engine.run(steps / 2);
+    omp_set_num_threads(later_threads);
+    engine.run(steps - steps / 2);
+  } else {
+    engine.run(steps);
+  }
   const ParticleArrays& p = engine.state().particles;
   std::vector<double> out(p.size() * 9 + 3);
   for (size_t k = 0; k < p.size(); ++k) {
@@ -55,6 +62,18 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalBits) {
   ASSERT_EQ(one.size(), two.size());
   EXPECT_EQ(std::memcmp(one.data(), two.data(), one.size() * sizeof(double)), 0);
   EXPECT_NE(one.back(), 0.0);  // the bed moved
+}
+
+// Three threads cut the bed into three slabs (Engine::derive_shares), and a
+// team that changes between steps gets new shares; neither changes a bit.
+TEST(Determinism, ThreeThreadsAndATeamChangedBetweenStepsGiveTheBitsOfOne) {
+  const std::vector<double> one = final_state(1, 600);
+  const std::vector<double> three = final_state(3, 600);
+  const std::vector<double> two_then_three = final_state(2, 600, large_bed(), 3);
+  ASSERT_EQ(one.size(), three.size());
+  EXPECT_EQ(std::memcmp(one.data(), three.data(), one.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(one.data(), two_then_three.data(), one.size() * sizeof(double)), 0);
+  omp_set_num_threads(2);
 }
 
 // A bonded lattice of 16 x 16 x 9 spheres (2304, so the bond pass runs in
