@@ -559,21 +559,21 @@ void Engine::reserve_thread_lists(size_t entries) {
   }
 }
 
-// The chunk queue for a loop over `items` in chunks of `chunk`, for the team
-// that a `#pragma omp parallel if(items >= kParallelMinimum)` region gets. A
-// loop over the particles' blocks gives each thread its share (derive_shares).
-void Engine::reset_chunks(size_t items, size_t chunk) {
-  const int threads = items >= kParallelMinimum ? omp_get_max_threads() : 1;
-  if (threads > 1 && chunk == kBlock && items == state_.particles.size()) {
-    // Derived again after a re-sort, for another team, or for another number
-    // of blocks: the order must list every block once.
-    if (shares_stale_ || share_start_.size() != static_cast<size_t>(threads) + 1 ||
-        share_order_.size() != (items + kBlock - 1) / kBlock)
-      derive_shares(threads);
-    chunk_queue_.reset(share_order_.data(), share_start_.data(), threads);
+// The chunk queue for a loop over the particles' blocks, for the team that a
+// `#pragma omp parallel if(n >= kParallelMinimum)` region gets: each thread
+// its share (derive_shares), or one thread all blocks in order.
+void Engine::reset_blocks() {
+  const size_t n = state_.particles.size(), blocks = (n + kBlock - 1) / kBlock;
+  const int threads = n >= kParallelMinimum ? omp_get_max_threads() : 1;
+  if (threads == 1) {
+    chunk_queue_.reset(blocks, 1);
     return;
   }
-  chunk_queue_.reset((items + chunk - 1) / chunk, threads);
+  // Derived again after a re-sort, for another team, or for another number
+  // of blocks: the order must list every block once.
+  if (shares_stale_ || share_start_.size() != static_cast<size_t>(threads) + 1 || share_order_.size() != blocks)
+    derive_shares(threads);
+  chunk_queue_.reset(share_order_.data(), share_start_.data(), threads);
 }
 
 // Each thread's share of the bed: the blocks whose particles' mean y lies in
@@ -597,16 +597,14 @@ void Engine::derive_shares(int threads) {
   const size_t n = p.size(), blocks = (n + kBlock - 1) / kBlock;
   const double ly = scenario_.box_y;
   block_share_.resize(blocks);
-  share_start_.assign(static_cast<size_t>(threads) + 1, 0);
   for (size_t b = 0; b < blocks; ++b) {
     const size_t begin = b * kBlock, end = std::min(n, begin + kBlock);
     double y = 0.0;
     for (size_t k = begin; k < end; ++k) y += p.position[k].y;
     const double slab = std::floor(y / static_cast<double>(end - begin) / ly * threads);
     block_share_[b] = slab >= 1.0 ? static_cast<uint32_t>(std::min(slab, threads - 1.0)) : 0;  // NaN: 0
-    ++share_start_[block_share_[b] + 1];
   }
-  for (int t = 0; t < threads; ++t) share_start_[t + 1] += share_start_[t];
+  count_starts(block_share_, static_cast<size_t>(threads), share_start_);
   share_order_.resize(blocks);
   share_fill_.assign(share_start_.begin(), share_start_.end() - 1);
   for (size_t b = 0; b < blocks; ++b) share_order_[share_fill_[block_share_[b]]++] = static_cast<uint32_t>(b);
@@ -623,7 +621,7 @@ void Engine::half_kick_and_drift() {
   const Vec3* reference = neighbors_.reference_positions().data();
   const double* reference_radius = neighbors_.reference_radii().data();
   double max_d2 = 0.0, max_growth = 0.0;
-  reset_chunks(n, kBlock);
+  reset_blocks();
 #pragma omp parallel if(n >= kParallelMinimum) reduction(max : max_d2, max_growth)
   {
     ChunkQueue::Cursor cursor(omp_get_thread_num());
@@ -811,7 +809,7 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
     largest = std::max<size_t>(largest, owned[std::min(n, first + kBlock)] - owned[first]);
   reserve_thread_lists(largest);
   double max_excess = -INFINITY;
-  reset_chunks(n, kBlock);
+  reset_blocks();
 #pragma omp parallel if(n >= kParallelMinimum) reduction(max : max_excess)
   {
     // Raw pointers: the byte stores to `touching` may alias anything, and
@@ -971,7 +969,7 @@ void Engine::bond_forces() {
   const uint32_t* owned = bond_owned_start_.data();
   int any_broke = 0;
   reserve_thread_lists(bond_chunk_max_);
-  reset_chunks(n, kBlock);
+  reset_blocks();
 #pragma omp parallel if(n >= kParallelMinimum) reduction(| : any_broke)
   {
     uint32_t* const list = thread_lists_[omp_get_thread_num()].data();
@@ -1193,7 +1191,7 @@ void Engine::finish_forces(bool kick) {
   const double h = 0.5 * dt_;
   double max_ratio = 0.0;
   bool finite = true;
-  reset_chunks(n, kBlock);
+  reset_blocks();
 #pragma omp parallel if(n >= kParallelMinimum) reduction(max : max_ratio) reduction(&& : finite)
   {
     ChunkQueue::Cursor cursor(omp_get_thread_num());

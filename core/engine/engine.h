@@ -112,11 +112,10 @@ class Engine {
   std::vector<std::vector<uint8_t>> thread_flags_;
   void reserve_thread_lists(size_t entries);
   ChunkQueue chunk_queue_;                      // the chunks of the loop being run (parallel.h)
-  void reset_chunks(size_t items, size_t chunk);
+  void reset_blocks();
   // The threads' shares of the particles' blocks (derive_shares): thread t's
   // are share_order_[share_start_[t] ...  share_start_[t + 1]).
-  std::vector<uint32_t> share_order_, block_share_;
-  std::vector<size_t> share_start_, share_fill_;
+  std::vector<uint32_t> share_order_, block_share_, share_start_, share_fill_;
   bool shares_stale_ = true;  // re-sorted or adopted since the shares were derived
   void derive_shares(int threads);
   std::vector<Vec3> block_forces_;             // wall and tool force per fixed block of particles

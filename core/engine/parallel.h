@@ -49,7 +49,7 @@ class ChunkQueue {
   // Thread t owns chunks order[starts[t]], ..., order[starts[t + 1] - 1];
   // `order` lists every chunk once (starts[0] = 0, starts[threads] = the
   // number of chunks) and must outlive the loop.
-  void reset(const std::uint32_t* order, const std::size_t* starts, int threads) {
+  void reset(const std::uint32_t* order, const std::uint32_t* starts, int threads) {
     assert(threads >= 1 && starts[0] == 0);
     if (static_cast<int>(ranges_.size()) < threads) ranges_ = std::vector<Range>(threads);
     threads_ = threads;

@@ -26,7 +26,7 @@ TEST(ChunkQueue, ContiguousRangesGiveEachThreadItsRangeInOrder) {
 TEST(ChunkQueue, AnOrderGivesEachThreadItsShareThenTheOthers) {
   // Thread 0 owns chunks 0, 1, 4, 5; thread 1 owns 2, 3, 6 (slabs of a bed).
   const std::vector<uint32_t> order{0, 1, 4, 5, 2, 3, 6};
-  const std::vector<size_t> starts{0, 4, 7};
+  const std::vector<uint32_t> starts{0, 4, 7};
   ChunkQueue queue;
   queue.reset(order.data(), starts.data(), 2);
   ChunkQueue::Cursor zero(0);
@@ -40,7 +40,7 @@ TEST(ChunkQueue, AnOrderGivesEachThreadItsShareThenTheOthers) {
 
 TEST(ChunkQueue, APlainResetAfterAnOrderCountsTheChunksAgain) {
   const std::vector<uint32_t> order{3, 2, 1, 0};
-  const std::vector<size_t> starts{0, 2, 4};
+  const std::vector<uint32_t> starts{0, 2, 4};
   ChunkQueue queue;
   queue.reset(order.data(), starts.data(), 2);
   EXPECT_EQ(drain(queue, 0), (std::vector<size_t>{3, 2, 1, 0}));
