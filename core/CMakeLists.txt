@@ -35,6 +35,7 @@ add_library(caldem_core STATIC
   io/state_file.cpp
   io/units.cpp
   io/yaml_reader.cpp
+  math/flags.cpp
   model/state.cpp
   neighbor/neighbor_list.cpp
   process/analysis.cpp

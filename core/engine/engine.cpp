@@ -9,13 +9,11 @@
 #include <sstream>
 
 #include <omp.h>
-#if defined(__AVX512F__)
-#include <immintrin.h>
-#endif
 
 #include "core/engine/parallel.h"
 #include "core/engine/time_step.h"
 #include "core/geometry/wall.h"
+#include "core/math/flags.h"
 
 namespace caldem {
 
@@ -90,31 +88,6 @@ uint8_t overlap_test(const uint32_t* __restrict pi, const uint32_t* __restrict p
     released |= was[k] & (touch ^ 1u);
   }
   return released;
-}
-
-// Writes base + k for the k < end with flag[k] != 0 to list, in order;
-// returns how many. With AVX-512, sixteen flags at a time by a compress of
-// their indices (a scalar loop of this is a tenth of the step); list must have
-// room for end entries.
-size_t compact_flags(const uint8_t* __restrict flag, size_t end, uint32_t base, uint32_t* __restrict list) {
-  size_t count = 0, k = 0;
-#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VL__)
-  const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  for (; k + 16 <= end; k += 16) {
-    const __m128i f = _mm_loadu_si128(reinterpret_cast<const __m128i*>(flag + k));
-    const __mmask16 set = _mm_test_epi8_mask(f, f);
-    const __m512i index = _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(base + k)), lanes);
-    // A full 16-lane store: the lanes past the count are overwritten later or
-    // lie within this call's part of the list.
-    _mm512_storeu_si512(list + count, _mm512_maskz_compress_epi32(set, index));
-    count += static_cast<size_t>(__builtin_popcount(set));
-  }
-#endif
-  for (; k < end; ++k) {
-    list[count] = base + static_cast<uint32_t>(k);
-    count += flag[k] != 0;
-  }
-  return count;
 }
 
 double param(const std::map<std::string, double>& p, const char* name) { return p.at(name); }

@@ -1,4 +1,3 @@
-#include "core/engine/parallel.h"
 #include "core/neighbor/neighbor_list.h"
 
 #include <algorithm>
@@ -7,6 +6,9 @@
 #include <numeric>
 #include <type_traits>
 #include <omp.h>
+
+#include "core/engine/parallel.h"
+#include "core/math/flags.h"
 
 namespace caldem {
 
@@ -136,42 +138,119 @@ std::array<size_t, 2> NeighborList::z_range(double z_lo, double z_hi, double rea
   return {cell_start_[lo * per_layer], cell_start_[(hi + 1) * per_layer]};
 }
 
+namespace {
+
+// flag[k] = 1 when candidate k of a cell's stencil (NeighborList::Stencil)
+// makes a pair with particle i of the cell that is found from i and lies
+// closer than r_i + r_j + skin. Each pair is found once, from its larger
+// particle, ties by index and image: tested together with the distance
+// without a branch of its own, since about half the candidates are the
+// larger, in no order a branch predictor could learn. With `reach`, only
+// the candidates within i's own stencil (cell offsets up to reach[axis])
+// count: i is smaller than the cell's largest particle. No branch in the
+// loop, so it vectorises.
+template <bool kReach>
+void flag_candidates(const NeighborList::Stencil& c, size_t count, uint32_t i, const Vec3& xi, double ri,
+                     double skin, const std::array<int, 3>& reach, uint8_t* __restrict flag) {
+  const double* __restrict x = c.x.data();
+  const double* __restrict y = c.y.data();
+  const double* __restrict z = c.z.data();
+  const double* __restrict r = c.r.data();
+  const uint32_t* __restrict jj = c.j.data();
+  const uint8_t* __restrict ahead = c.image_ahead.data();
+  const int8_t* __restrict ox = c.offset[0].data();
+  const int8_t* __restrict oy = c.offset[1].data();
+  const int8_t* __restrict oz = c.offset[2].data();
+  for (size_t k = 0; k < count; ++k) {
+    const double rj = r[k];
+    const uint32_t j = jj[k];
+    const bool from_here = (rj < ri) | ((rj == ri) & ((j > i) | ((j == i) & (ahead[k] != 0))));
+    // The same operations as Vec3 d = (x_j + image offset) - x_i and norm2(d).
+    const double dx = x[k] - xi.x, dy = y[k] - xi.y, dz = z[k] - xi.z;
+    const double range = ri + rj + skin;
+    bool pass = from_here & (dx * dx + dy * dy + dz * dz < range * range);
+    if constexpr (kReach)
+      pass = pass & (std::abs(ox[k]) <= reach[0]) & (std::abs(oy[k]) <= reach[1]) & (std::abs(oz[k]) <= reach[2]);
+    flag[k] = pass;
+  }
+}
+
+}  // namespace
+
+// Per cell: its stencil's candidates are gathered once into one list in the
+// order of the stencil (layers, rows, cells of a row, each cell's particles
+// in index order), with their image shift applied, and each particle of the
+// cell is tested against the whole list in one vectorised loop (a loop over
+// each row of each particle's stencil, about 7 candidates at a time, cost
+// 10 ns a candidate at 10^5 particles). A particle gets the candidates of its
+// own stencil in the same order, so the list is the one a scan of each
+// particle's stencil gives.
 void NeighborList::find_pairs(State& state, double box_x, double box_y) {
   const ParticleArrays& p = state.particles;
   const size_t n = p.size();
   const int threads = omp_get_max_threads();
-  if (static_cast<int>(thread_pairs_.size()) < threads) thread_pairs_.resize(threads);
+  if (static_cast<int>(thread_pairs_.size()) < threads) thread_pairs_.resize(threads), thread_stencil_.resize(threads);
   for (auto& buffer : thread_pairs_) buffer.clear();
+  const size_t cells = static_cast<size_t>(nx_) * ny_ * nz_;
 
 #pragma omp parallel if(n >= kParallelMinimum)
   {
-    std::vector<Candidate>& out = thread_pairs_[omp_get_thread_num()];
+    // Filled through a header of its own, on this thread's stack: the
+    // threads' buffer headers share a cache line, which every push_back
+    // would write (the search ran as long on two threads as on one).
+    std::vector<Candidate> out;
+    out.swap(thread_pairs_[omp_get_thread_num()]);
+    Stencil& stencil = thread_stencil_[omp_get_thread_num()];
+    // The cells a particle of radius r scans, on each axis.
+    auto reach_of = [this](double r) {
+      const double reach = 2.0 * r + skin_;
+      return std::array<int, 3>{static_cast<int>(std::ceil(reach / hx_)), static_cast<int>(std::ceil(reach / hy_)),
+                                static_cast<int>(std::ceil(reach / hz_))};
+    };
+    // A cell index wrapped into [0, n), and the image it lies in.
+    auto wrap = [](int c, int n, int& w) {
+      w = c >= 0 && c < n ? 0 : static_cast<int>(std::floor(static_cast<double>(c) / n));
+      return c - w * n;
+    };
+    // Cells in ascending order per thread: the buffers in thread order list
+    // the pairs in particle order, as a loop over the particles would.
 #pragma omp for schedule(static)
-    for (size_t i = 0; i < n; ++i) {
-      const Vec3 xi = p.position[i];
-      const double ri = p.radius[i];
-      const double reach = 2.0 * ri + skin_;
-      const int rx = static_cast<int>(std::ceil(reach / hx_));
-      const int ry = static_cast<int>(std::ceil(reach / hy_));
-      const int rz = static_cast<int>(std::ceil(reach / hz_));
-      const int cx = std::min(nx_ - 1, static_cast<int>(xi.x / hx_));
-      const int cy = std::min(ny_ - 1, static_cast<int>(xi.y / hy_));
-      const int cz = std::min(nz_ - 1, static_cast<int>((xi.z - z0_) / hz_));
-      // The candidates j in [first, last), all of one image (wx, wy) of i's cell row.
-      auto scan = [&](uint32_t first, uint32_t last, int wx, int wy) {
-        const Vec3 offset{wx * box_x, wy * box_y, 0.0};
-        const bool image_ahead = wx > 0 || (wx == 0 && wy > 0);
-        for (uint32_t j = first; j < last; ++j) {
-          const double rj = p.radius[j];
-          // Each pair once: found from the larger particle, ties by index
-          // and image. Tested together with the distance, without a branch
-          // of its own: about half the candidates are the larger, in no
-          // order a branch predictor could learn.
-          const bool from_here = (rj < ri) | ((rj == ri) & ((j > i) | ((j == i) & image_ahead)));
-          const Vec3 d = p.position[j] + offset - xi;
-          const double range = ri + rj + skin_;
-          if (!(from_here & (norm2(d) < range * range))) continue;
-          Candidate c{static_cast<uint32_t>(i), j, static_cast<int8_t>(wx), static_cast<int8_t>(wy)};
+    for (size_t cell = 0; cell < cells; ++cell) {
+      const uint32_t a = cell_start_[cell], b = cell_start_[cell + 1];
+      if (a == b) continue;
+      const int cx = static_cast<int>(cell % nx_), cy = static_cast<int>(cell / nx_ % ny_),
+                cz = static_cast<int>(cell / (static_cast<size_t>(nx_) * ny_));
+      double r_cell = 0.0;
+      for (uint32_t i = a; i < b; ++i) r_cell = std::max(r_cell, p.radius[i]);
+      const std::array<int, 3> cell_reach = reach_of(r_cell);
+      const auto [rx, ry, rz] = cell_reach;
+      stencil.count = 0;
+      for (int dz = -rz; dz <= rz; ++dz) {
+        const int z = cz + dz;
+        if (z < 0 || z >= nz_) continue;
+        for (int dy = -ry; dy <= ry; ++dy) {
+          int wy;
+          const int y = wrap(cy + dy, ny_, wy);
+          const size_t row = (static_cast<size_t>(z) * ny_ + y) * nx_;
+          for (int dx = -rx; dx <= rx; ++dx) {
+            int wx;
+            const int x = wrap(cx + dx, nx_, wx);
+            stencil.append(p, cell_start_[row + x], cell_start_[row + x + 1], wx, wy, box_x, box_y, {dx, dy, dz});
+          }
+        }
+      }
+      const size_t count = stencil.count;
+      for (uint32_t i = a; i < b; ++i) {
+        const std::array<int, 3> reach = reach_of(p.radius[i]);
+        if (reach == cell_reach)
+          flag_candidates<false>(stencil, count, i, p.position[i], p.radius[i], skin_, reach, stencil.flag.data());
+        else
+          flag_candidates<true>(stencil, count, i, p.position[i], p.radius[i], skin_, reach, stencil.flag.data());
+        const size_t hits = compact_flags(stencil.flag.data(), count, 0, stencil.hit.data());
+        for (size_t h = 0; h < hits; ++h) {
+          const uint32_t k = stencil.hit[h], j = stencil.j[k];
+          const int wx = stencil.image[k][0], wy = stencil.image[k][1];
+          Candidate c{i, j, static_cast<int8_t>(wx), static_cast<int8_t>(wy)};
           if (p.id[j] < p.id[i]) {
             std::swap(c.i, c.j);
             c.sx = static_cast<int8_t>(-wx);
@@ -181,33 +260,9 @@ void NeighborList::find_pairs(State& state, double box_x, double box_y) {
           if (out.size() == out.capacity()) out.reserve(out.size() + out.size() / 8 + 256);
           out.push_back(c);
         }
-      };
-      // A cell index wrapped into [0, n), and the image it lies in.
-      auto wrap = [](int c, int n, int& w) {
-        w = c >= 0 && c < n ? 0 : static_cast<int>(std::floor(static_cast<double>(c) / n));
-        return c - w * n;
-      };
-      for (int dz = -rz; dz <= rz; ++dz) {
-        const int z = cz + dz;
-        if (z < 0 || z >= nz_) continue;
-        for (int dy = -ry; dy <= ry; ++dy) {
-          int wy;
-          const int y = wrap(cy + dy, ny_, wy);
-          const size_t row = (static_cast<size_t>(z) * ny_ + y) * nx_;
-          // The cells of a row are contiguous: away from the x boundary the
-          // whole stencil row is one range (the same candidates in the same order).
-          if (cx - rx >= 0 && cx + rx < nx_) {
-            scan(cell_start_[row + cx - rx], cell_start_[row + cx + rx + 1], 0, wy);
-            continue;
-          }
-          for (int dx = -rx; dx <= rx; ++dx) {
-            int wx;
-            const int x = wrap(cx + dx, nx_, wx);
-            scan(cell_start_[row + x], cell_start_[row + x + 1], wx, wy);
-          }
-        }
       }
     }
+    out.swap(thread_pairs_[omp_get_thread_num()]);
   }
 
   // Into owner order: a counting sort by i of the buffers in thread order,
@@ -297,6 +352,31 @@ void NeighborList::restore(const EngineContinuation& from, State& state) {
   nx_ = from.cells[0], ny_ = from.cells[1], nz_ = from.cells[2];
   hx_ = from.grid[0], hy_ = from.grid[1], hz_ = from.grid[2], z0_ = from.grid[3], r_max_ = from.grid[4];
   rebuilds_ = from.rebuilds;
+}
+
+// Appends the particles [first, last) of one cell of the stencil, in image
+// (wx, wy) of the box, at cell offset `offset` from the stencil's centre.
+void NeighborList::Stencil::append(const ParticleArrays& p, uint32_t first, uint32_t last, int wx, int wy,
+                                   double box_x, double box_y, const std::array<int, 3>& cell_offset) {
+  const size_t need = count + (last - first);
+  if (x.size() < need) {
+    const size_t room = need + need / 2 + 64;
+    for (auto* v : {&x, &y, &z, &r}) v->resize(room);
+    j.resize(room), hit.resize(room), image_ahead.resize(room), flag.resize(room), image.resize(room);
+    for (auto& o : offset) o.resize(room);
+  }
+  // As find_pairs has always formed the separation: Vec3 (x_j + offset) - x_i.
+  const Vec3 shift{wx * box_x, wy * box_y, 0.0};
+  const uint8_t ahead = wx > 0 || (wx == 0 && wy > 0);
+  for (uint32_t k = first; k < last; ++k, ++count) {
+    const Vec3 xj = p.position[k] + shift;
+    x[count] = xj.x, y[count] = xj.y, z[count] = xj.z;
+    r[count] = p.radius[k];
+    j[count] = k;
+    image_ahead[count] = ahead;
+    image[count] = {static_cast<int8_t>(wx), static_cast<int8_t>(wy)};
+    for (int axis = 0; axis < 3; ++axis) offset[axis][count] = static_cast<int8_t>(cell_offset[axis]);
+  }
 }
 
 void NeighborList::rebuild(State& state, double box_x, double box_y) {

@@ -108,6 +108,34 @@ class NeighborList {
   };
   std::vector<std::vector<Candidate>> thread_pairs_;
 
+ public:
+  // The candidates of one cell's stencil (find_pairs): the particles of the
+  // cells within reach of its largest particle, in the order of the scan,
+  // their positions shifted to the image of the stencil's cell. Scratch of
+  // one thread; it only grows. A line of its own: `count` is written often.
+  struct alignas(64) Stencil {
+    size_t count = 0;
+    std::vector<double> x, y, z, r;
+    std::vector<uint32_t> j;
+    std::vector<uint8_t> image_ahead;           // the image lies ahead of i's: ties are found from here
+    std::vector<std::array<int8_t, 2>> image;   // (wx, wy)
+    std::array<std::vector<int8_t>, 3> offset;  // cell offset from the stencil's centre
+    std::vector<uint8_t> flag;                  // per candidate, for the particle being tested
+    std::vector<uint32_t> hit;                  // the candidates that pass
+    void append(const ParticleArrays& p, uint32_t first, uint32_t last, int wx, int wy, double box_x, double box_y,
+                const std::array<int, 3>& cell_offset);
+  };
+
+ private:
+  std::vector<Stencil> thread_stencil_;
+  // Per-thread scratch of the candidate scan: a flag per candidate of one
+  // range of cells and the list of those that pass.
+  struct Scan {
+    std::vector<uint8_t> flag;
+    std::vector<uint32_t> hit;
+  };
+  std::vector<Scan> thread_scan_;
+
   // History carried over: the contacts whose i has id a are records
   // [old_start_[a], old_start_[a + 1]) (save_contacts), packed as bytes: the
   // key, the tangential spring and, with EEPA, its part (carried_bytes_ each).
