@@ -220,9 +220,12 @@ void NeighborList::find_pairs(State& state, double box_x, double box_y) {
       if (a == b) continue;
       const int cx = static_cast<int>(cell % nx_), cy = static_cast<int>(cell / nx_ % ny_),
                 cz = static_cast<int>(cell / (static_cast<size_t>(nx_) * ny_));
-      double r_cell = 0.0;
-      for (uint32_t i = a; i < b; ++i) r_cell = std::max(r_cell, p.radius[i]);
-      const std::array<int, 3> cell_reach = reach_of(r_cell);
+      double r_small = INFINITY, r_large = 0.0;
+      for (uint32_t i = a; i < b; ++i) r_small = std::min(r_small, p.radius[i]), r_large = std::max(r_large, p.radius[i]);
+      const std::array<int, 3> cell_reach = reach_of(r_large);
+      // The candidates' cell offsets are needed only when some particle of
+      // the cell scans fewer cells than its largest.
+      const bool mixed = reach_of(r_small) != cell_reach;
       const auto [rx, ry, rz] = cell_reach;
       stencil.count = 0;
       for (int dz = -rz; dz <= rz; ++dz) {
@@ -232,17 +235,25 @@ void NeighborList::find_pairs(State& state, double box_x, double box_y) {
           int wy;
           const int y = wrap(cy + dy, ny_, wy);
           const size_t row = (static_cast<size_t>(z) * ny_ + y) * nx_;
+          // The cells of a row are contiguous: away from the x boundary the
+          // whole stencil row is one range.
+          if (!mixed && cx - rx >= 0 && cx + rx < nx_) {
+            stencil.append(p, cell_start_[row + cx - rx], cell_start_[row + cx + rx + 1], 0, wy, box_x, box_y);
+            continue;
+          }
           for (int dx = -rx; dx <= rx; ++dx) {
             int wx;
             const int x = wrap(cx + dx, nx_, wx);
-            stencil.append(p, cell_start_[row + x], cell_start_[row + x + 1], wx, wy, box_x, box_y, {dx, dy, dz});
+            const size_t from = stencil.count;
+            stencil.append(p, cell_start_[row + x], cell_start_[row + x + 1], wx, wy, box_x, box_y);
+            if (mixed) stencil.mark(from, {dx, dy, dz});
           }
         }
       }
       const size_t count = stencil.count;
       for (uint32_t i = a; i < b; ++i) {
         const std::array<int, 3> reach = reach_of(p.radius[i]);
-        if (reach == cell_reach)
+        if (!mixed || reach == cell_reach)
           flag_candidates<false>(stencil, count, i, p.position[i], p.radius[i], skin_, reach, stencil.flag.data());
         else
           flag_candidates<true>(stencil, count, i, p.position[i], p.radius[i], skin_, reach, stencil.flag.data());
@@ -354,10 +365,10 @@ void NeighborList::restore(const EngineContinuation& from, State& state) {
   rebuilds_ = from.rebuilds;
 }
 
-// Appends the particles [first, last) of one cell of the stencil, in image
-// (wx, wy) of the box, at cell offset `offset` from the stencil's centre.
+// Appends the particles [first, last) of cells of the stencil, all in image
+// (wx, wy) of the box.
 void NeighborList::Stencil::append(const ParticleArrays& p, uint32_t first, uint32_t last, int wx, int wy,
-                                   double box_x, double box_y, const std::array<int, 3>& cell_offset) {
+                                   double box_x, double box_y) {
   const size_t need = count + (last - first);
   if (x.size() < need) {
     const size_t room = need + need / 2 + 64;
@@ -368,15 +379,22 @@ void NeighborList::Stencil::append(const ParticleArrays& p, uint32_t first, uint
   // As find_pairs has always formed the separation: Vec3 (x_j + offset) - x_i.
   const Vec3 shift{wx * box_x, wy * box_y, 0.0};
   const uint8_t ahead = wx > 0 || (wx == 0 && wy > 0);
+  const std::array<int8_t, 2> w{static_cast<int8_t>(wx), static_cast<int8_t>(wy)};
   for (uint32_t k = first; k < last; ++k, ++count) {
     const Vec3 xj = p.position[k] + shift;
     x[count] = xj.x, y[count] = xj.y, z[count] = xj.z;
     r[count] = p.radius[k];
     j[count] = k;
     image_ahead[count] = ahead;
-    image[count] = {static_cast<int8_t>(wx), static_cast<int8_t>(wy)};
-    for (int axis = 0; axis < 3; ++axis) offset[axis][count] = static_cast<int8_t>(cell_offset[axis]);
+    image[count] = w;
   }
+}
+
+// The candidates from `from` on lie in the cell at `cell_offset` from the
+// stencil's centre.
+void NeighborList::Stencil::mark(size_t from, const std::array<int, 3>& cell_offset) {
+  for (int axis = 0; axis < 3; ++axis)
+    std::fill(offset[axis].begin() + from, offset[axis].begin() + count, static_cast<int8_t>(cell_offset[axis]));
 }
 
 void NeighborList::rebuild(State& state, double box_x, double box_y) {

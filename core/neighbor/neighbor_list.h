@@ -119,11 +119,11 @@ class NeighborList {
     std::vector<uint32_t> j;
     std::vector<uint8_t> image_ahead;           // the image lies ahead of i's: ties are found from here
     std::vector<std::array<int8_t, 2>> image;   // (wx, wy)
-    std::array<std::vector<int8_t>, 3> offset;  // cell offset from the stencil's centre
+    std::array<std::vector<int8_t>, 3> offset;  // cell offset from the stencil's centre (set when mixed)
     std::vector<uint8_t> flag;                  // per candidate, for the particle being tested
     std::vector<uint32_t> hit;                  // the candidates that pass
-    void append(const ParticleArrays& p, uint32_t first, uint32_t last, int wx, int wy, double box_x, double box_y,
-                const std::array<int, 3>& cell_offset);
+    void append(const ParticleArrays& p, uint32_t first, uint32_t last, int wx, int wy, double box_x, double box_y);
+    void mark(size_t from, const std::array<int, 3>& cell_offset);
   };
 
  private:
