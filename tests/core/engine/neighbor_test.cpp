@@ -64,6 +64,15 @@ TEST(NeighborList, SixToOneSizeRatioMatchesBruteForce) {
   EXPECT_EQ(engine_pairs(engine), brute_force_pairs(engine, s.neighbor_skin));
 }
 
+// Dense enough that cells hold a large sphere and small ones together: a
+// small sphere there scans fewer cells than the cell's stencil lists, and
+// must still find every small neighbour in the cells of its own stencil.
+TEST(NeighborList, SmallSpheresBesideLargeOnesInOneCellFindEveryPair) {
+  const Scenario s = random_bed(60e-6, 1200, 1.7e-6, 10.2e-6, 5);
+  Engine engine(s);
+  EXPECT_EQ(engine_pairs(engine), brute_force_pairs(engine, s.neighbor_skin));
+}
+
 TEST(NeighborList, NarrowBoxFindsEveryImage) {
   // 22 um wide for 10 um spheres: a sphere can touch two images of a neighbour.
   Scenario s = random_bed(22e-6, 40, 5e-6, 5e-6, 11);
