@@ -1,6 +1,7 @@
 #include "core/neighbor/neighbor_list.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstring>
 #include <numeric>
@@ -138,20 +139,18 @@ std::array<size_t, 2> NeighborList::z_range(double z_lo, double z_hi, double rea
   return {cell_start_[lo * per_layer], cell_start_[(hi + 1) * per_layer]};
 }
 
-namespace {
-
-// flag[k] = 1 when candidate k of a cell's stencil (NeighborList::Stencil)
+// flag[k] = 1 when candidate k of a cell's stencil (Stencil)
 // makes a pair with particle i of the cell that is found from i and lies
 // closer than r_i + r_j + skin. Each pair is found once, from its larger
 // particle, ties by index and image: tested together with the distance
 // without a branch of its own, since about half the candidates are the
-// larger, in no order a branch predictor could learn. With `reach`, only
+// larger, in no order a branch predictor could learn. With kReach, only
 // the candidates within i's own stencil (cell offsets up to reach[axis])
 // count: i is smaller than the cell's largest particle. No branch in the
 // loop, so it vectorises.
 template <bool kReach>
-void flag_candidates(const NeighborList::Stencil& c, size_t count, uint32_t i, const Vec3& xi, double ri,
-                     double skin, const std::array<int, 3>& reach, uint8_t* __restrict flag) {
+void NeighborList::flag_candidates(const Stencil& c, size_t count, uint32_t i, const Vec3& xi, double ri, double skin,
+                                   const std::array<int, 3>& reach, uint8_t* __restrict flag) {
   const double* __restrict x = c.x.data();
   const double* __restrict y = c.y.data();
   const double* __restrict z = c.z.data();
@@ -175,16 +174,14 @@ void flag_candidates(const NeighborList::Stencil& c, size_t count, uint32_t i, c
   }
 }
 
-}  // namespace
-
 // Per cell: its stencil's candidates are gathered once into one list in the
 // order of the stencil (layers, rows, cells of a row, each cell's particles
 // in index order), with their image shift applied, and each particle of the
-// cell is tested against the whole list in one vectorised loop (a loop over
-// each row of each particle's stencil, about 7 candidates at a time, cost
-// 10 ns a candidate at 10^5 particles). A particle gets the candidates of its
-// own stencil in the same order, so the list is the one a scan of each
-// particle's stencil gives.
+// cell is tested against the whole list in one vectorised loop. (The scan
+// it replaces looped over each row of each particle's stencil, about 7
+// candidates at a time, at 10 ns a candidate at 10^5 particles.) A particle
+// gets the candidates of its own stencil in the same order, so the list is
+// the one a scan of each particle's stencil gives.
 void NeighborList::find_pairs(State& state, double box_x, double box_y) {
   const ParticleArrays& p = state.particles;
   const size_t n = p.size();
@@ -379,6 +376,7 @@ void NeighborList::Stencil::append(const ParticleArrays& p, uint32_t first, uint
   // As find_pairs has always formed the separation: Vec3 (x_j + offset) - x_i.
   const Vec3 shift{wx * box_x, wy * box_y, 0.0};
   const uint8_t ahead = wx > 0 || (wx == 0 && wy > 0);
+  assert(std::abs(wx) <= 127 && std::abs(wy) <= 127);
   const std::array<int8_t, 2> w{static_cast<int8_t>(wx), static_cast<int8_t>(wy)};
   for (uint32_t k = first; k < last; ++k, ++count) {
     const Vec3 xj = p.position[k] + shift;
@@ -393,6 +391,7 @@ void NeighborList::Stencil::append(const ParticleArrays& p, uint32_t first, uint
 // The candidates from `from` on lie in the cell at `cell_offset` from the
 // stencil's centre.
 void NeighborList::Stencil::mark(size_t from, const std::array<int, 3>& cell_offset) {
+  assert(std::abs(cell_offset[0]) <= 127 && std::abs(cell_offset[1]) <= 127 && std::abs(cell_offset[2]) <= 127);
   for (int axis = 0; axis < 3; ++axis)
     std::fill(offset[axis].begin() + from, offset[axis].begin() + count, static_cast<int8_t>(cell_offset[axis]));
 }

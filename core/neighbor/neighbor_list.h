@@ -108,7 +108,6 @@ class NeighborList {
   };
   std::vector<std::vector<Candidate>> thread_pairs_;
 
- public:
   // The candidates of one cell's stencil (find_pairs): the particles of the
   // cells within reach of its largest particle, in the order of the scan,
   // their positions shifted to the image of the stencil's cell. Scratch of
@@ -125,16 +124,10 @@ class NeighborList {
     void append(const ParticleArrays& p, uint32_t first, uint32_t last, int wx, int wy, double box_x, double box_y);
     void mark(size_t from, const std::array<int, 3>& cell_offset);
   };
-
- private:
   std::vector<Stencil> thread_stencil_;
-  // Per-thread scratch of the candidate scan: a flag per candidate of one
-  // range of cells and the list of those that pass.
-  struct Scan {
-    std::vector<uint8_t> flag;
-    std::vector<uint32_t> hit;
-  };
-  std::vector<Scan> thread_scan_;
+  template <bool kReach>
+  static void flag_candidates(const Stencil& c, size_t count, uint32_t i, const Vec3& xi, double ri, double skin,
+                              const std::array<int, 3>& reach, uint8_t* flag);
 
   // History carried over: the contacts whose i has id a are records
   // [old_start_[a], old_start_[a + 1]) (save_contacts), packed as bytes: the

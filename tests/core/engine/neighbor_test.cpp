@@ -7,6 +7,7 @@
 #include <random>
 #include <set>
 #include <tuple>
+#include <utility>
 
 #include "core/engine/engine.h"
 #include "core/generate/random_insertion.h"
@@ -66,11 +67,15 @@ TEST(NeighborList, SixToOneSizeRatioMatchesBruteForce) {
 
 // Dense enough that cells hold a large sphere and small ones together: a
 // small sphere there scans fewer cells than the cell's stencil lists, and
-// must still find every small neighbour in the cells of its own stencil.
+// must still find every small neighbour in the cells of its own stencil. The
+// second box is narrower than a large sphere's stencil, which wraps past
+// the box's width.
 TEST(NeighborList, SmallSpheresBesideLargeOnesInOneCellFindEveryPair) {
-  const Scenario s = random_bed(60e-6, 1200, 1.7e-6, 10.2e-6, 5);
-  Engine engine(s);
-  EXPECT_EQ(engine_pairs(engine), brute_force_pairs(engine, s.neighbor_skin));
+  for (const auto& [box, count] : {std::pair{60e-6, 1200}, std::pair{30e-6, 300}}) {
+    const Scenario s = random_bed(box, count, 1.7e-6, 10.2e-6, 5);
+    Engine engine(s);
+    EXPECT_EQ(engine_pairs(engine), brute_force_pairs(engine, s.neighbor_skin)) << "box " << box;
+  }
 }
 
 TEST(NeighborList, NarrowBoxFindsEveryImage) {
