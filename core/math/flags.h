@@ -1,6 +1,6 @@
 // Lists of the set entries of byte-flag arrays (0 or 1 per item): the inner
 // loops that vectorise write one flag per item without branches, and the
-// rare items that pass are listed afterwards in order.
+// items that pass are listed afterwards in order.
 #pragma once
 
 #include <cstddef>

@@ -249,8 +249,9 @@ void NeighborList::find_pairs(State& state, double box_x, double box_y) {
       }
       const size_t count = stencil.count;
       for (uint32_t i = a; i < b; ++i) {
-        const std::array<int, 3> reach = reach_of(p.radius[i]);
-        if (!mixed || reach == cell_reach)
+        // A particle's own stencil, worked out only where it can be smaller.
+        const std::array<int, 3> reach = mixed ? reach_of(p.radius[i]) : cell_reach;
+        if (reach == cell_reach)
           flag_candidates<false>(stencil, count, i, p.position[i], p.radius[i], skin_, reach, stencil.flag.data());
         else
           flag_candidates<true>(stencil, count, i, p.position[i], p.radius[i], skin_, reach, stencil.flag.data());
