@@ -980,30 +980,70 @@ void Engine::bond_forces() {
 // (bond_ends: not stored, memory, issue 9).
 void Engine::gather_block(size_t begin, size_t end) {
   ParticleArrays& p = state_.particles;
-  const double lx = scenario_.box_x, ly = scenario_.box_y;
   const PairArrays& pairs = state_.pairs;
-  const BondArrays& bonds = state_.bonds;
   const uint32_t* __restrict start = neighbors_.partner_start().data();
   const PairArrays::Force* __restrict pair_force = pairs.force.data();  // in slot order: j's in a row
   Vec3* __restrict force = p.force.data();
   Vec3* __restrict torque = p.torque.data();
-  const bool with_bonds = bonds.size() > 0;
   for (size_t k = begin; k < end; ++k) {
     Vec3 f = force[k], t = torque[k];
     for (uint32_t e = start[k]; e < start[k + 1]; ++e) {
       f -= pair_force[e].on_i;
       t += pair_force[e].torque_on_j;
     }
-    if (with_bonds)
-      for (uint32_t e = bond_partner_start_[k]; e < bond_partner_start_[k + 1]; ++e) {
-        const uint32_t bond = bond_partners_[e];
-        if (!bonds.intact[bond]) continue;
-        const BondEnds ends = bond_ends(p, bonds, bond, lx, ly);
-        f -= ends.force_on_i;
-        t += ends.torque_on_j;
-      }
     force[k] = f;
     torque[k] = t;
+  }
+  if (state_.bonds.size() > 0) gather_bond_ends(begin, end);
+}
+
+// The bonds' ends at particles [begin, end), after their pairs' (gather_block):
+// the bonds whose j is one of them are bond_partners_[bond_partner_start_[begin]
+// ... bond_partner_start_[end]), grouped by j in bond order. Their ends are
+// worked out from the loads as bond_ends() (model/state.h) does, with the
+// same operations and so the same bits, kBatch at a time in lanes that the
+// compiler vectorises (a step of the bonded peer bed takes 3-6 % less time than
+// with one bond at a time, docs/performance.md), and added to their j in that
+// order; a broken bond adds nothing.
+void Engine::gather_bond_ends(size_t begin, size_t end) {
+  ParticleArrays& p = state_.particles;
+  const BondArrays& b = state_.bonds;
+  const double lx = scenario_.box_x, ly = scenario_.box_y;
+  const uint32_t* __restrict partner_start = bond_partner_start_.data();
+  const uint32_t* __restrict partners = bond_partners_.data();
+  struct Lanes {
+    double dx[kBatch], dy[kBatch], dz[kBatch], ri[kBatch], rj[kBatch];
+    double fn[kBatch], tw[kBatch], sx[kBatch], sy[kBatch], sz[kBatch], mx[kBatch], my[kBatch], mz[kBatch];  // load
+    double fx[kBatch], fy[kBatch], fz[kBatch], tx[kBatch], ty[kBatch], tz[kBatch];  // force on i, torque on j
+  } L;
+  size_t k = begin;  // the particle of entry e: partner_start[k] <= e < partner_start[k + 1]
+  const uint32_t last = partner_start[end];
+  for (uint32_t first = partner_start[begin]; first < last; first += kBatch) {
+    const size_t count = std::min<size_t>(kBatch, last - first);
+    for (size_t q = 0; q < count; ++q) {
+      const uint32_t bond = partners[first + q], i = b.i[bond], j = b.j[bond];
+      const Vec3 d = separation(p.position[i], p.position[j], b.shift[bond], lx, ly);
+      L.dx[q] = d.x, L.dy[q] = d.y, L.dz[q] = d.z;
+      L.ri[q] = p.radius[i], L.rj[q] = p.radius[j];
+      const BondLoad& load = b.load[bond];
+      L.fn[q] = load.normal_force, L.tw[q] = load.twist_moment;
+      L.sx[q] = load.shear_force.x, L.sy[q] = load.shear_force.y, L.sz[q] = load.shear_force.z;
+      L.mx[q] = load.bending_moment.x, L.my[q] = load.bending_moment.y, L.mz[q] = load.bending_moment.z;
+    }
+    for (size_t q = 0; q < count; ++q) {
+      const BondGeometry g = bond_geometry({L.dx[q], L.dy[q], L.dz[q]}, L.ri[q], L.rj[q]);
+      const BondLoad load{L.fn[q], L.tw[q], {L.sx[q], L.sy[q], L.sz[q]}, {L.mx[q], L.my[q], L.mz[q]}};
+      const BondEnds ends = bond_ends(g.normal, g.arm_i, g.arm_j, load);
+      L.fx[q] = ends.force_on_i.x, L.fy[q] = ends.force_on_i.y, L.fz[q] = ends.force_on_i.z;
+      L.tx[q] = ends.torque_on_j.x, L.ty[q] = ends.torque_on_j.y, L.tz[q] = ends.torque_on_j.z;
+    }
+    for (size_t q = 0; q < count; ++q) {
+      const uint32_t e = first + static_cast<uint32_t>(q);
+      while (partner_start[k + 1] <= e) ++k;
+      if (!b.intact[partners[e]]) continue;
+      p.force[k] -= Vec3{L.fx[q], L.fy[q], L.fz[q]};
+      p.torque[k] += Vec3{L.tx[q], L.ty[q], L.tz[q]};
+    }
   }
 }
 

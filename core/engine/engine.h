@@ -165,6 +165,7 @@ class Engine {
   template <class Evaluate>
   Vec3 tool_block(size_t t, size_t begin, size_t end, Evaluate& evaluate_law, double& max_ratio);
   void gather_block(size_t begin, size_t end);
+  void gather_bond_ends(size_t begin, size_t end);
   void finish_forces(bool kick);
 
   void half_kick_and_drift();

@@ -117,5 +117,44 @@ TEST(Determinism, BondedLatticeOneAndTwoThreadsGiveIdenticalBits) {
   EXPECT_NE(one[one.size() - 2], 0.0);  // the lattice reached the floor
 }
 
+// The gather adds each bond's far end to its j in bond order, after the
+// bond pass added the near end to i: with no contact anywhere, every
+// particle's force and torque are exactly those sums, in that order, from
+// bond_ends(). The lattice, in mid-air, has 2304 particles and 6480 bonds
+// (blocks of 256 particles with several batches of far ends each), and some
+// bonds broken by its spin, which add nothing.
+TEST(BondGather, EveryBondEndReachesItsParticleInOrder) {
+  omp_set_num_threads(2);
+  Engine engine(bonded_lattice());
+  engine.run(40);
+  const State& st = engine.state();
+  const ParticleArrays& p = st.particles;
+  const BondArrays& b = st.bonds;
+  for (size_t k = 0; k < st.pairs.size(); ++k) ASSERT_FALSE(st.pairs.touching[k]) << "a contact: not the case tested";
+  ASSERT_EQ(engine.diagnostics().wall_contact_count, 0);
+  ASSERT_GT(st.broken_bonds.size(), 0u);
+  ASSERT_GT(b.intact_count(), 0u);
+  const double lx = engine.scenario().box_x, ly = engine.scenario().box_y;
+  std::vector<Vec3> force(p.size()), torque(p.size());
+  for (size_t k = 0; k < b.size(); ++k) {  // near ends, in owner order
+    const BondEnds e = bond_ends(p, b, k, lx, ly);
+    force[b.i[k]] += e.force_on_i;
+    torque[b.i[k]] += e.torque_on_i;
+  }
+  for (size_t k = 0; k < b.size(); ++k) {  // far ends, in bond order (stable in j)
+    if (!b.intact[k]) continue;
+    const BondEnds e = bond_ends(p, b, k, lx, ly);
+    force[b.j[k]] -= e.force_on_i;
+    torque[b.j[k]] += e.torque_on_j;
+  }
+  size_t loaded = 0;
+  for (size_t k = 0; k < p.size(); ++k) {
+    ASSERT_EQ(std::memcmp(&p.force[k], &force[k], sizeof(Vec3)), 0) << "particle " << k;
+    ASSERT_EQ(std::memcmp(&p.torque[k], &torque[k], sizeof(Vec3)), 0) << "particle " << k;
+    loaded += norm2(force[k]) > 0.0;
+  }
+  EXPECT_GT(loaded, p.size() / 2);
+}
+
 }  // namespace
 }  // namespace caldem
