@@ -38,13 +38,18 @@ struct BondParams {
   double disk_radius = 0.0;       // m: every bond of the law this radius (schreiner2023 table 9, R^D); 0: its own
 };
 
-// What a bond carries between steps. 64 bytes.
-struct BondLoad {
+// What a bond carries between steps: 64 bytes, aligned to a cache line. The
+// gather reads the loads of a particle's far ends scattered, and malloc's 16-byte
+// alignment put every record across two lines: two misses per bond instead of
+// one (7-10 % of a bonded bed's step, docs/performance.md). The size, and so
+// the state files' records, are unchanged.
+struct alignas(64) BondLoad {
   double normal_force = 0.0;  // N, > 0 in tension
   double twist_moment = 0.0;  // N m, along the bond axis
   Vec3 shear_force;           // N, on i
   Vec3 bending_moment;        // N m, on i
 };
+static_assert(sizeof(BondLoad) == 64);
 
 struct BondKinematics {
   Vec3 normal;          // unit, centre of i to centre of j
