@@ -24,10 +24,13 @@ namespace {
 // kick): sums over them do not depend on the thread count, and each thread's
 // share of the bed is a list of blocks (derive_shares), the same in each of
 // these loops, so a particle's data stay with one core. A block owns about
-// 1000 Verlet pairs; ~40 blocks at N = 10^4, so a thread delayed by the
-// system leaves its share to the other, and a block holds every pair its
-// particles own, so their sums are its own.
-constexpr size_t kBlock = 256;
+// 550 Verlet pairs in a dense bed; ~80 blocks at N = 10^4, so a thread delayed
+// by the system leaves its share to the other, and a block holds every pair
+// its particles own, so their sums are its own. 128 rather than 256: at the
+// end of each loop one thread waits for the other's last block, and on two
+// threads at 10^4 a step took 3-4 % less time with the smaller blocks (1 %
+// more on one thread; docs/performance.md, session 14).
+constexpr size_t kBlock = 128;
 constexpr size_t kBatch = 64;  // touching pairs per vectorised batch of the force loop
 
 // Deterministic sum of f(k) over k < n: partial sums over fixed blocks in

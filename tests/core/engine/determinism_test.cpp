@@ -121,7 +121,7 @@ TEST(Determinism, BondedLatticeOneAndTwoThreadsGiveIdenticalBits) {
 // bond pass added the near end to i: with no contact anywhere, every
 // particle's force and torque are exactly those sums, in that order, from
 // bond_ends(). The lattice, in mid-air, has 2304 particles and 6480 bonds
-// (blocks of 256 particles with several batches of far ends each), and some
+// (blocks of 128 particles with several batches of far ends each), and some
 // bonds broken by its spin, which add nothing.
 TEST(BondGather, EveryBondEndReachesItsParticleInOrder) {
   omp_set_num_threads(2);
