@@ -33,6 +33,24 @@ namespace {
 constexpr size_t kBlock = 128;
 constexpr size_t kBatch = 64;  // touching pairs per vectorised batch of the force loop
 
+// Beds whose pair arrays outgrow a last-level cache (one CCD's 32 MB L3 on
+// the project machine) stream them from memory each step; there the pair loop
+// asks for the first kPrefetchPairs pairs after its chunk before it starts on
+// the chunk (a block owns about 550). At 10^5 particles (38 MB of pair
+// arrays) a step took 0.96-0.98 of the time on 1 and 2 threads; at 10^4 the
+// same requests cost 1-2 % and at 3 * 10^4 nothing (docs/performance.md,
+// session 14). The bytes each Verlet pair's arrays take: indices 8, image 2,
+// flag 1, spring 24, result slot index 4, result 48.
+constexpr size_t kPrefetchPairs = 512;
+constexpr size_t kPrefetchAboveBytes = size_t{32} << 20;
+constexpr size_t kPairBytes = 87;
+
+// Asks for the cache lines of `bytes` bytes from `begin` on, to be read soon.
+inline void prefetch_lines(const void* begin, size_t bytes) {
+  const auto* const first = static_cast<const char*>(begin);
+  for (size_t offset = 0; offset < bytes; offset += 64) __builtin_prefetch(first + offset);
+}
+
 // Deterministic sum of f(k) over k < n: partial sums over fixed blocks in
 // parallel, then the blocks in order.
 template <class F>
@@ -785,6 +803,8 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
     largest = std::max<size_t>(largest, owned[std::min(n, first + kBlock)] - owned[first]);
   reserve_thread_lists(largest);
   double max_excess = -INFINITY;
+  const size_t m = pairs.size();
+  const bool prefetch = m * kPairBytes > kPrefetchAboveBytes;
   reset_blocks();
 #pragma omp parallel if(n >= kParallelMinimum) reduction(max : max_excess)
   {
@@ -808,6 +828,15 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
       std::fill(p.force.begin() + first, p.force.begin() + last, Vec3{});
       std::fill(p.torque.begin() + first, p.torque.begin() + last, Vec3{});
       const size_t begin = owned[first], end = owned[last];
+      if (prefetch) {  // the next block's pairs, usually this thread's next chunk
+        const size_t ahead = std::min(kPrefetchPairs, m - end);
+        prefetch_lines(pi + end, ahead * sizeof(*pi));
+        prefetch_lines(pj + end, ahead * sizeof(*pj));
+        prefetch_lines(shift + end, ahead * sizeof(*shift));
+        prefetch_lines(touching + end, ahead);
+        prefetch_lines(pairs.history.spring.data() + end, ahead * sizeof(Vec3));
+        prefetch_lines(pairs.result_slot.data() + end, ahead * sizeof(uint32_t));
+      }
       // The overlap test, the releases (rare), then the list of touching pairs.
       if (overlap_test(pi, pj, &shift[0][0], &x[0].x, radius, touching, now, begin, end, lx, ly))
         for_each_release(touching, now, begin, end, [&pairs](size_t k) { pairs.clear_slots(k); });
