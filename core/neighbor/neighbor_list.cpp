@@ -24,6 +24,11 @@ NeighborList::ContactKey NeighborList::contact_key(const ParticleArrays& p, cons
 // The contacts to carry over, bucketed by the id of their i (a counting sort:
 // two passes, no comparisons), so that restore_contacts finds a pair's old
 // contact among the few of its i instead of by a search over all of them.
+// The pairs are in owner order, so the contacts of particle i are its own
+// pairs [owned_start_[i], owned_start_[i + 1]) that hold one, in pair order:
+// both passes run over the particles in parallel, each writing only its own
+// bucket (the serial passes over the pairs took 7 ms of a rebuild's 31 at
+// 10^5 particles on 2 threads).
 void NeighborList::save_contacts(State& state) {
   PairArrays& pairs = state.pairs;
   const ParticleArrays& p = state.particles;
@@ -32,9 +37,20 @@ void NeighborList::save_contacts(State& state) {
     const Vec3& s = pairs.history.spring[k];
     return s.x != 0.0 || s.y != 0.0 || s.z != 0.0 || pairs.touching[k];
   };
+  // The owner ranges of the last rebuild or restore; worked out again for a
+  // list that has none (the pairs of a state being set up).
+  if (owned_start_.size() != n + 1 || owned_start_[n] != m) {
+    assert(std::is_sorted(pairs.i.begin(), pairs.i.end()));
+    count_starts(pairs.i, n, owned_start_);
+  }
+  const uint32_t* const owned = owned_start_.data();
   old_start_.assign(n + 1, 0);
-  for (size_t k = 0; k < m; ++k)
-    if (holds(k)) ++old_start_[p.id[pairs.i[k]] + 1];
+#pragma omp parallel for schedule(static) if(m >= kParallelMinimum)
+  for (size_t i = 0; i < n; ++i) {
+    uint32_t held = 0;
+    for (uint32_t k = owned[i]; k < owned[i + 1]; ++k) held += holds(k);
+    old_start_[p.id[i] + 1] = held;
+  }
   for (size_t id = 0; id < n; ++id) old_start_[id + 1] += old_start_[id];
   carried_eepa_ = pairs.history.with_eepa;
   carried_bytes_ = kKeyBytes + kSpringBytes + (carried_eepa_ ? kEepaBytes : 0);
@@ -48,14 +64,17 @@ void NeighborList::save_contacts(State& state) {
     resize_discarding(carry_spill_, need);
     carried_ = carry_spill_.data();
   }
-  fill_.assign(old_start_.begin(), old_start_.end() - 1);
-  for (size_t k = 0; k < m; ++k) {
-    if (!holds(k)) continue;
-    std::byte* const record = carried_ + fill_[p.id[pairs.i[k]]]++ * carried_bytes_;
-    const ContactKey key = contact_key(p, pairs, k);
-    std::memcpy(record, &key, kKeyBytes);
-    std::memcpy(record + kKeyBytes, &pairs.history.spring[k], kSpringBytes);
-    if (carried_eepa_) std::memcpy(record + kKeyBytes + kSpringBytes, &pairs.history.eepa[k], kEepaBytes);
+#pragma omp parallel for schedule(static) if(m >= kParallelMinimum)
+  for (size_t i = 0; i < n; ++i) {
+    std::byte* record = carried_ + static_cast<size_t>(old_start_[p.id[i]]) * carried_bytes_;
+    for (uint32_t k = owned[i]; k < owned[i + 1]; ++k) {
+      if (!holds(k)) continue;
+      const ContactKey key = contact_key(p, pairs, k);
+      std::memcpy(record, &key, kKeyBytes);
+      std::memcpy(record + kKeyBytes, &pairs.history.spring[k], kSpringBytes);
+      if (carried_eepa_) std::memcpy(record + kKeyBytes + kSpringBytes, &pairs.history.eepa[k], kEepaBytes);
+      record += carried_bytes_;
+    }
   }
 }
 
