@@ -39,11 +39,13 @@ constexpr size_t kBatch = 64;  // touching pairs per vectorised batch of the for
 // the chunk (a block owns about 550). At 10^5 particles (38 MB of pair
 // arrays) a step took 0.96-0.98 of the time on 1 and 2 threads; at 10^4 the
 // same requests cost 1-2 % and at 3 * 10^4 nothing (docs/performance.md,
-// session 14). The bytes each Verlet pair's arrays take: indices 8, image 2,
-// flag 1, spring 24, result slot index 4, result 48.
+// session 14).
 constexpr size_t kPrefetchPairs = 512;
 constexpr size_t kPrefetchAboveBytes = size_t{32} << 20;
-constexpr size_t kPairBytes = 87;
+// The bytes of each Verlet pair's arrays (PairArrays): the indices i and j,
+// the image, the flag, the spring, the result slot's index and the result.
+constexpr size_t kPairBytes = 2 * sizeof(uint32_t) + sizeof(std::array<int8_t, 2>) + sizeof(uint8_t) +
+                              sizeof(Vec3) + sizeof(uint32_t) + sizeof(PairArrays::Force);
 
 // Asks for the cache lines of `bytes` bytes from `begin` on, to be read soon.
 inline void prefetch_lines(const void* begin, size_t bytes) {
