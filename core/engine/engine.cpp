@@ -575,17 +575,19 @@ void Engine::reset_blocks() {
 // Each thread's share of the bed: the blocks whose particles' mean y lies in
 // its slab of the periodic cell's width, y in [t, t + 1) * L_y / threads, in
 // block order (a block whose mean is not a number goes to thread 0). The
-// particles are in cell order with z slowest and y next (wrap_and_sort,
-// neighbor_list.cpp), so a cell layer is a run of blocks and every layer is
-// cut into the same slabs. Shares of whole layers (the first half of the blocks
-// for thread 0) meet at a horizontal cut, and a particle's partners reach a
-// cell layer up and down (a layer is about 2200 particles at N = 10^4 and
-// 19 000 at 10^5), so 24 % of the particles have a partner in the other share
-// at either size: their lines move between the cores every step
-// (bench/cut_coherence). Slabs meet at two vertical planes: 15 % at 10^4 and
-// 4 % at 10^5. On two threads of the project machine a step took 6-7 % less
-// time at both sizes while its two cores were slow to share lines, and within
-// 2 % of the same while they were quick to (docs/performance.md, session 11).
+// particles are in cell order (neighbor_list.h): bands of two cell layers,
+// each band the front half of the width (y < L_y / 2), then the back half. On
+// two threads each thread's share is thus one run of blocks per band; on more,
+// each half of a band holds several slabs, row by row. Shares of whole
+// layers (the first half of the blocks for thread 0) would meet at a
+// horizontal cut, and a particle's partners reach a cell layer up and down (a
+// layer is about 2200 particles at N = 10^4 and 19 000 at 10^5), so 24 % of
+// the particles have a partner in the other share at either size: their lines
+// move between the cores every step (bench/cut_coherence). Slabs meet at two
+// vertical planes: 15 % at 10^4 and 4 % at 10^5. On two threads of the
+// project machine a step took 6-7 % less time at both sizes while its two
+// cores were slow to share lines, and within 2 % of the same while they were
+// quick to (docs/performance.md, session 11).
 // Derived after a rebuild re-sorted the particles or a state was adopted, and
 // for another team or number of blocks; allocates only when one of these grows.
 void Engine::derive_shares(int threads) {

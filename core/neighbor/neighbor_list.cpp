@@ -97,6 +97,34 @@ ContactHistory NeighborList::carried_history(size_t s) const {
   return h;
 }
 
+// Within its band (kBandLayers layers from layer b * kBandLayers on, fewer in
+// the top band), cell (cx, cy, cz) lies in the front half of the rows
+// (cy < ny / 2) or the back half; each half's cells go layer by layer, row
+// by row, x fastest.
+size_t NeighborList::cell_index(int cx, int cy, int cz) const {
+  const size_t per_layer = static_cast<size_t>(nx_) * ny_;
+  const int half = ny_ / 2, first = cz - cz % kBandLayers, layers = std::min(kBandLayers, nz_ - first);
+  const bool back = cy >= half;
+  const int rows = back ? ny_ - half : half;
+  const size_t before = first * per_layer + (back ? static_cast<size_t>(layers) * half * nx_ : 0);
+  return before + (static_cast<size_t>(cz - first) * rows + (cy - (back ? half : 0))) * nx_ + cx;
+}
+
+std::array<int, 3> NeighborList::cell_coords(size_t cell) const {
+  const size_t per_layer = static_cast<size_t>(nx_) * ny_;
+  const int half = ny_ / 2;
+  const int first = static_cast<int>(cell / per_layer) / kBandLayers * kBandLayers;
+  const int layers = std::min(kBandLayers, nz_ - first);
+  size_t rest = cell - first * per_layer;
+  const size_t front_cells = static_cast<size_t>(layers) * half * nx_;
+  const bool back = rest >= front_cells;
+  if (back) rest -= front_cells;
+  const int rows = back ? ny_ - half : half;
+  const size_t row = rest / nx_;
+  return {static_cast<int>(rest % nx_), static_cast<int>(row % rows) + (back ? half : 0),
+          first + static_cast<int>(row / rows)};
+}
+
 void NeighborList::wrap_and_sort(State& state, double box_x, double box_y) {
   ParticleArrays& p = state.particles;
   const size_t n = p.size();
@@ -122,6 +150,7 @@ void NeighborList::wrap_and_sort(State& state, double box_x, double box_y) {
   const double h = (2.0 * r_max + skin_) / k_split;
   nx_ = std::max(1, static_cast<int>(box_x / h));
   ny_ = std::max(1, static_cast<int>(box_y / h));
+  if (ny_ > 1) ny_ -= ny_ % 2;  // two halves of the same rows (cells a little wider in y)
   hx_ = box_x / nx_;
   hy_ = box_y / ny_;
   hz_ = h;
@@ -135,7 +164,7 @@ void NeighborList::wrap_and_sort(State& state, double box_x, double box_y) {
     const int cx = std::min(nx_ - 1, static_cast<int>(p.position[k].x / hx_));
     const int cy = std::min(ny_ - 1, static_cast<int>(p.position[k].y / hy_));
     const int cz = std::min(nz_ - 1, static_cast<int>((p.position[k].z - z0_) / hz_));
-    cell_of_[k] = static_cast<uint32_t>((static_cast<size_t>(cz) * ny_ + cy) * nx_ + cx);
+    cell_of_[k] = static_cast<uint32_t>(cell_index(cx, cy, cz));
     ++cell_start_[cell_of_[k] + 1];
   }
   for (size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
@@ -153,9 +182,11 @@ std::array<size_t, 2> NeighborList::z_range(double z_lo, double z_hi, double rea
   };
   const size_t per_layer = static_cast<size_t>(nx_) * ny_;
   if (z_hi + margin < z0_) return {0, 0};
+  // Whole bands (cell_index): from the first layer of lo's band to the last of hi's.
   const size_t lo = z_lo == -INFINITY ? 0 : layer(z_lo - margin);
   const size_t hi = z_hi == INFINITY ? nz_ - 1 : layer(z_hi + margin);
-  return {cell_start_[lo * per_layer], cell_start_[(hi + 1) * per_layer]};
+  const size_t first = lo - lo % kBandLayers, end = std::min<size_t>(nz_, hi - hi % kBandLayers + kBandLayers);
+  return {cell_start_[first * per_layer], cell_start_[end * per_layer]};
 }
 
 // flag[k] = 1 when candidate k of a cell's stencil (Stencil)
@@ -234,8 +265,7 @@ void NeighborList::find_pairs(State& state, double box_x, double box_y) {
     for (size_t cell = 0; cell < cells; ++cell) {
       const uint32_t a = cell_start_[cell], b = cell_start_[cell + 1];
       if (a == b) continue;
-      const int cx = static_cast<int>(cell % nx_), cy = static_cast<int>(cell / nx_ % ny_),
-                cz = static_cast<int>(cell / (static_cast<size_t>(nx_) * ny_));
+      const auto [cx, cy, cz] = cell_coords(cell);
       double r_small = INFINITY, r_large = 0.0;
       for (uint32_t i = a; i < b; ++i) r_small = std::min(r_small, p.radius[i]), r_large = std::max(r_large, p.radius[i]);
       const std::array<int, 3> cell_reach = reach_of(r_large);
@@ -250,7 +280,7 @@ void NeighborList::find_pairs(State& state, double box_x, double box_y) {
         for (int dy = -ry; dy <= ry; ++dy) {
           int wy;
           const int y = wrap(cy + dy, ny_, wy);
-          const size_t row = (static_cast<size_t>(z) * ny_ + y) * nx_;
+          const size_t row = cell_index(0, y, z);
           // The cells of a row are contiguous: away from the x boundary the
           // whole stencil row is one range.
           if (!mixed && cx - rx >= 0 && cx + rx < nx_) {

@@ -16,6 +16,18 @@
 // history is matched across rebuilds by (id_i, id_j, shift in unwrapped
 // coordinates), which is invariant when particles wrap.
 //
+// Cell order: the particles are sorted by cell, and the cells are ordered in
+// bands of kBandLayers cell layers in z, from the bottom up; within a band,
+// first the cells of the front half of the rows in y (y < L_y / 2), then those
+// of the back half, each half layer by layer, row by row, x fastest. The
+// engine's two threads each take one half of the width (Engine::derive_shares),
+// so each thread's particles lie in one run of memory per band instead of one
+// per cell layer; on two threads at N = 10^4 a step took 3 % less time than in
+// plain layer order, and the same on one thread and at 10^5
+// (docs/performance.md, session 15). The order does not depend on the number
+// of threads. A wall reaches a few layers at the bottom or the top, so its
+// window (z_range) is a run of whole bands.
+//
 // Determinism: particles are processed in cell order in contiguous chunks per
 // thread and the chunks are concatenated in order, so the pair list is the
 // same for any thread count.
@@ -65,9 +77,9 @@ class NeighborList {
   void restore(const EngineContinuation& from, State& state);
 
   // Index range [first, last) of the particles that can be within `reach`
-  // above z_lo and below z_hi (particles are sorted by cell layer in z, and
-  // move and grow less than skin / 2 between rebuilds): a wall loop visits
-  // only these. `reach` should be the largest radius.
+  // above z_lo and below z_hi (particles are sorted by bands of cell layers
+  // in z, and move and grow less than skin / 2 between rebuilds): a wall loop
+  // visits only these. `reach` should be the largest radius.
   std::array<size_t, 2> z_range(double z_lo, double z_hi, double reach) const;
   double largest_radius() const { return r_max_; }
 
@@ -95,11 +107,16 @@ class NeighborList {
   std::vector<Vec3> reference_position_;
   std::vector<double> reference_radius_;
 
-  // Cell grid.
+  // Cell grid (ny_ even, or 1: the two halves of the width have the same rows).
   int nx_ = 1, ny_ = 1, nz_ = 1;
   double hx_ = 0, hy_ = 0, hz_ = 0, z0_ = 0;
   double r_max_ = 0;
   std::vector<uint32_t> cell_of_, cell_start_, order_;
+  // The cell order (see the top): cell (cx, cy, cz) has index cell_index(),
+  // and the cells of a band start at band * kBandLayers * nx * ny.
+  static constexpr int kBandLayers = 2;
+  size_t cell_index(int cx, int cy, int cz) const;
+  std::array<int, 3> cell_coords(size_t cell) const;
 
   // Per-thread pair buffers, concatenated in thread order.
   struct Candidate {

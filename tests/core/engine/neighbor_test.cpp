@@ -4,6 +4,8 @@
 // few diameters wide where a particle meets several images of another.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 #include <tuple>
@@ -90,6 +92,31 @@ TEST(NeighborList, NarrowBoxFindsEveryImage) {
     multiple_images = multiple_images || expected.count({a, b, wx + 1, wy}) || expected.count({a, b, wx, wy + 1});
   ASSERT_TRUE(multiple_images);
   EXPECT_EQ(engine_pairs(engine), expected);
+}
+
+// The cell order (neighbor_list.h): bands of two cell layers, each band the
+// front half of the width (y < L_y / 2), then the back half. Along the
+// particles, the half they lie in thus changes at most twice per band, where
+// layer order would change it twice per layer. The box is 7.2 cells wide, so
+// the grid's rows are rounded to an even number; the pair list stays exact.
+TEST(NeighborList, ParticlesLieInBandsOfTwoLayersEachHalfOfTheWidthInOneRun) {
+  const double box = 90e-6, r = 5e-6;
+  const Scenario s = random_bed(box, 1500, r, r, 17);  // skin r / 2: cells 12.5 um
+  Engine engine(s);
+  const ParticleArrays& p = engine.state().particles;
+  double z_min = INFINITY, z_max = -INFINITY;
+  for (size_t k = 0; k < p.size(); ++k) z_min = std::min(z_min, p.position[k].z), z_max = std::max(z_max, p.position[k].z);
+  const int layers = static_cast<int>((z_max - z_min) / (2 * r + s.neighbor_skin)) + 1;
+  ASSERT_GE(layers, 8);
+  int runs = 1, back = 0;
+  for (size_t k = 0; k < p.size(); ++k) {
+    back += p.position[k].y >= 0.5 * box;
+    if (k > 0 && (p.position[k].y >= 0.5 * box) != (p.position[k - 1].y >= 0.5 * box)) ++runs;
+  }
+  EXPECT_GT(back, 0);
+  EXPECT_LT(back, static_cast<int>(p.size()));
+  EXPECT_LE(runs, 2 * ((layers + 1) / 2)) << layers << " cell layers";
+  EXPECT_EQ(engine_pairs(engine), brute_force_pairs(engine, s.neighbor_skin));
 }
 
 TEST(NeighborList, StaysCorrectAfterRebuildsInMotion) {
