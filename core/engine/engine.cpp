@@ -575,8 +575,8 @@ void Engine::reset_blocks() {
 // Each thread's share of the bed: the blocks whose particles' mean y lies in
 // its slab of the periodic cell's width, y in [t, t + 1) * L_y / threads, in
 // block order (a block whose mean is not a number goes to thread 0). The
-// particles are in cell order (neighbor_list.h): bands of two cell layers,
-// each band the front half of the width (y < L_y / 2), then the back half. On
+// particles are in cell order (neighbor_list.h): bands of cell layers, each
+// band the front half of the width (y < L_y / 2), then the back half. On
 // two threads each thread's share is thus one run of blocks per band; on more,
 // each half of a band holds several slabs, row by row. Shares of whole
 // layers (the first half of the blocks for thread 0) would meet at a

@@ -97,13 +97,17 @@ ContactHistory NeighborList::carried_history(size_t s) const {
   return h;
 }
 
-// Within its band (kBandLayers layers from layer b * kBandLayers on, fewer in
-// the top band), cell (cx, cy, cz) lies in the front half of the rows
+// The bands: the bottom layer alone (a floor's window is then that layer, not
+// two), then kBandLayers layers each, the top band fewer if the layers run out.
+int NeighborList::band_first(int layer) const { return layer == 0 ? 0 : layer - (layer - 1) % kBandLayers; }
+int NeighborList::band_layers(int first) const { return first == 0 ? 1 : std::min(kBandLayers, nz_ - first); }
+
+// Within its band, cell (cx, cy, cz) lies in the front half of the rows
 // (cy < ny / 2) or the back half; each half's cells go layer by layer, row
 // by row, x fastest.
 size_t NeighborList::cell_index(int cx, int cy, int cz) const {
   const size_t per_layer = static_cast<size_t>(nx_) * ny_;
-  const int half = ny_ / 2, first = cz - cz % kBandLayers, layers = std::min(kBandLayers, nz_ - first);
+  const int half = ny_ / 2, first = band_first(cz), layers = band_layers(first);
   const bool back = cy >= half;
   const int rows = back ? ny_ - half : half;
   const size_t before = first * per_layer + (back ? static_cast<size_t>(layers) * half * nx_ : 0);
@@ -112,9 +116,7 @@ size_t NeighborList::cell_index(int cx, int cy, int cz) const {
 
 std::array<int, 3> NeighborList::cell_coords(size_t cell) const {
   const size_t per_layer = static_cast<size_t>(nx_) * ny_;
-  const int half = ny_ / 2;
-  const int first = static_cast<int>(cell / per_layer) / kBandLayers * kBandLayers;
-  const int layers = std::min(kBandLayers, nz_ - first);
+  const int half = ny_ / 2, first = band_first(static_cast<int>(cell / per_layer)), layers = band_layers(first);
   size_t rest = cell - first * per_layer;
   const size_t front_cells = static_cast<size_t>(layers) * half * nx_;
   const bool back = rest >= front_cells;
@@ -180,13 +182,14 @@ std::array<size_t, 2> NeighborList::z_range(double z_lo, double z_hi, double rea
   auto layer = [this](double z) {
     return static_cast<size_t>(std::clamp(std::floor((z - z0_) / hz_), 0.0, static_cast<double>(nz_ - 1)));
   };
-  const size_t per_layer = static_cast<size_t>(nx_) * ny_;
   if (z_hi + margin < z0_) return {0, 0};
-  // Whole bands (cell_index): from the first layer of lo's band to the last of hi's.
-  const size_t lo = z_lo == -INFINITY ? 0 : layer(z_lo - margin);
-  const size_t hi = z_hi == INFINITY ? nz_ - 1 : layer(z_hi + margin);
-  const size_t first = lo - lo % kBandLayers, end = std::min<size_t>(nz_, hi - hi % kBandLayers + kBandLayers);
-  return {cell_start_[first * per_layer], cell_start_[end * per_layer]};
+  // The cells of layers lo to hi (cell_index): from the front half's first
+  // cell of layer lo to the back half's last of layer hi. Within a band this
+  // takes in at most the back half of the layers below lo and the front half
+  // of those above hi.
+  const int lo = z_lo == -INFINITY ? 0 : static_cast<int>(layer(z_lo - margin));
+  const int hi = z_hi == INFINITY ? nz_ - 1 : static_cast<int>(layer(z_hi + margin));
+  return {cell_start_[cell_index(0, 0, lo)], cell_start_[cell_index(nx_ - 1, ny_ - 1, hi) + 1]};
 }
 
 // flag[k] = 1 when candidate k of a cell's stencil (Stencil)

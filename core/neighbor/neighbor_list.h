@@ -17,16 +17,18 @@
 // coordinates), which is invariant when particles wrap.
 //
 // Cell order: the particles are sorted by cell, and the cells are ordered in
-// bands of kBandLayers cell layers in z, from the bottom up; within a band,
-// first the cells of the front half of the rows in y (y < L_y / 2), then those
-// of the back half, each half layer by layer, row by row, x fastest. The
-// engine's two threads each take one half of the width (Engine::derive_shares),
-// so each thread's particles lie in one run of memory per band instead of one
-// per cell layer; on two threads at N = 10^4 a step took 3 % less time than in
-// plain layer order, and the same on one thread and at 10^5
-// (docs/performance.md, session 15). The order does not depend on the number
-// of threads. A wall reaches a few layers at the bottom or the top, so its
-// window (z_range) is a run of whole bands.
+// bands of cell layers in z, from the bottom up: the bottom layer alone, then
+// kBandLayers layers each. Within a band come first the cells of the front
+// half of the rows in y (y < L_y / 2), then those of the back half, each half
+// layer by layer, row by row, x fastest. The engine's two threads each take
+// one half of the width (Engine::derive_shares), so each thread's particles
+// lie in one run of memory per band instead of one per cell layer; on two
+// threads at N = 10^4 a step took 3 % less time than in plain layer order,
+// and the same on one thread and at 10^5 (docs/performance.md, session 15).
+// The order does not depend on the number of threads. A wall reaches a few
+// layers at the bottom or the top; its window (z_range) is one run of
+// particles that holds those layers and at most half of each of their bands'
+// other layers (none for the floor: the bottom layer is a band).
 //
 // Determinism: particles are processed in cell order in contiguous chunks per
 // thread and the chunks are concatenated in order, so the pair list is the
@@ -112,9 +114,12 @@ class NeighborList {
   double hx_ = 0, hy_ = 0, hz_ = 0, z0_ = 0;
   double r_max_ = 0;
   std::vector<uint32_t> cell_of_, cell_start_, order_;
-  // The cell order (see the top): cell (cx, cy, cz) has index cell_index(),
-  // and the cells of a band start at band * kBandLayers * nx * ny.
+  // The cell order (see the top): cell (cx, cy, cz) has index cell_index();
+  // the band of a layer starts at layer band_first() and has band_layers(first)
+  // layers, and its cells start at index band_first() * nx * ny.
   static constexpr int kBandLayers = 2;
+  int band_first(int layer) const;
+  int band_layers(int first) const;
   size_t cell_index(int cx, int cy, int cz) const;
   std::array<int, 3> cell_coords(size_t cell) const;
 

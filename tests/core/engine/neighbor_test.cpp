@@ -94,11 +94,12 @@ TEST(NeighborList, NarrowBoxFindsEveryImage) {
   EXPECT_EQ(engine_pairs(engine), expected);
 }
 
-// The cell order (neighbor_list.h): bands of two cell layers, each band the
-// front half of the width (y < L_y / 2), then the back half. Along the
-// particles, the half they lie in thus changes at most twice per band, where
-// layer order would change it twice per layer. The box is 7.2 cells wide, so
-// the grid's rows are rounded to an even number; the pair list stays exact.
+// The cell order (neighbor_list.h): bands of cell layers (the bottom layer,
+// then two layers each), each band the front half of the width
+// (y < L_y / 2), then the back half. Along the particles, the half they lie
+// in thus changes at most twice per band, where layer order would change it
+// twice per layer. The box is 7.2 cells wide, so the grid's rows are rounded
+// to an even number; the pair list stays exact.
 TEST(NeighborList, ParticlesLieInBandsOfTwoLayersEachHalfOfTheWidthInOneRun) {
   const double box = 90e-6, r = 5e-6;
   const Scenario s = random_bed(box, 1500, r, r, 17);  // skin r / 2: cells 12.5 um
@@ -115,7 +116,7 @@ TEST(NeighborList, ParticlesLieInBandsOfTwoLayersEachHalfOfTheWidthInOneRun) {
   }
   EXPECT_GT(back, 0);
   EXPECT_LT(back, static_cast<int>(p.size()));
-  EXPECT_LE(runs, 2 * ((layers + 1) / 2)) << layers << " cell layers";
+  EXPECT_LE(runs, 2 * (1 + layers / 2)) << layers << " cell layers";
   EXPECT_EQ(engine_pairs(engine), brute_force_pairs(engine, s.neighbor_skin));
 }
 
