@@ -186,7 +186,9 @@ std::array<size_t, 2> NeighborList::z_range(double z_lo, double z_hi, double rea
   // The cells of layers lo to hi (cell_index): from the front half's first
   // cell of layer lo to the back half's last of layer hi. Within a band this
   // takes in at most the back half of the layers below lo and the front half
-  // of those above hi.
+  // of those above hi. On the cells of a state saved in plain layer order (an
+  // earlier caldem, until its first rebuild here) the range starts no later
+  // than layer lo and ends no earlier than layer hi, so it holds them too.
   const int lo = z_lo == -INFINITY ? 0 : static_cast<int>(layer(z_lo - margin));
   const int hi = z_hi == INFINITY ? nz_ - 1 : static_cast<int>(layer(z_hi + margin));
   return {cell_start_[cell_index(0, 0, lo)], cell_start_[cell_index(nx_ - 1, ny_ - 1, hi) + 1]};

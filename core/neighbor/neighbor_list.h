@@ -22,9 +22,11 @@
 // half of the rows in y (y < L_y / 2), then those of the back half, each half
 // layer by layer, row by row, x fastest. The engine's two threads each take
 // one half of the width (Engine::derive_shares), so each thread's particles
-// lie in one run of memory per band instead of one per cell layer; on two
-// threads at N = 10^4 a step took 3 % less time than in plain layer order,
-// and the same on one thread and at 10^5 (docs/performance.md, session 15).
+// lie in one run of memory per band instead of one per cell layer. On two
+// threads at N = 10^4 a step took 3 % less time than in plain layer order
+// while the project machine's cores were slow to share lines, and the same
+// while they were quick to; the same on one thread and at 10^5
+// (docs/performance.md, session 15).
 // The order does not depend on the number of threads. A wall reaches a few
 // layers at the bottom or the top; its window (z_range) is one run of
 // particles that holds those layers and at most half of each of their bands'
