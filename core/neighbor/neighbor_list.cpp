@@ -180,7 +180,7 @@ std::array<size_t, 2> NeighborList::z_range(double z_lo, double z_hi, double rea
   if (cell_start_.empty()) return {0, 0};
   const double margin = reach + skin_;  // radius, displacement and growth since the rebuild
   auto layer = [this](double z) {
-    return static_cast<size_t>(std::clamp(std::floor((z - z0_) / hz_), 0.0, static_cast<double>(nz_ - 1)));
+    return static_cast<int>(std::clamp(std::floor((z - z0_) / hz_), 0.0, static_cast<double>(nz_ - 1)));
   };
   if (z_hi + margin < z0_) return {0, 0};
   // The cells of layers lo to hi (cell_index): from the front half's first
@@ -189,8 +189,8 @@ std::array<size_t, 2> NeighborList::z_range(double z_lo, double z_hi, double rea
   // of those above hi. On the cells of a state saved in plain layer order (an
   // earlier caldem, until its first rebuild here) the range starts no later
   // than layer lo and ends no earlier than layer hi, so it holds them too.
-  const int lo = z_lo == -INFINITY ? 0 : static_cast<int>(layer(z_lo - margin));
-  const int hi = z_hi == INFINITY ? nz_ - 1 : static_cast<int>(layer(z_hi + margin));
+  const int lo = z_lo == -INFINITY ? 0 : layer(z_lo - margin);
+  const int hi = z_hi == INFINITY ? nz_ - 1 : layer(z_hi + margin);
   return {cell_start_[cell_index(0, 0, lo)], cell_start_[cell_index(nx_ - 1, ny_ - 1, hi) + 1]};
 }
 
