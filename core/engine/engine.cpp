@@ -96,7 +96,17 @@ void for_each_release(const uint8_t* __restrict was, const uint8_t* __restrict n
 // branches that vectorises with gathers of the positions (32-bit indices and
 // plain pointers, so that the compiler sees gathers it can do). Returns
 // nonzero when a pair that held a contact (was[k]) no longer touches.
-uint8_t overlap_test(const uint32_t* __restrict pi, const uint32_t* __restrict pj, const int8_t* __restrict shift,
+// Without AVX-512 the loop stays scalar: GCC 12 then builds each vector from
+// scalar loads with inserts and extracts (its tuning for Zen takes AVX2
+// gathers as slow, and forcing them was slower still), and on a Zen 3 a step
+// took 0.956 of the time on 1 thread and 0.968 on 2 with the scalar loop
+// (N = 10^4, docs/performance.md, session 16). The flags are the same either way.
+#if defined(__AVX512F__)
+#define CALDEM_SCALAR_WITHOUT_AVX512
+#else
+#define CALDEM_SCALAR_WITHOUT_AVX512 __attribute__((optimize("no-tree-vectorize")))
+#endif
+CALDEM_SCALAR_WITHOUT_AVX512 uint8_t overlap_test(const uint32_t* __restrict pi, const uint32_t* __restrict pj, const int8_t* __restrict shift,
                      const double* __restrict xs, const double* __restrict radius, const uint8_t* __restrict was,
                      uint8_t* __restrict now, size_t begin, size_t end, double lx, double ly) {
   uint8_t released = 0;
