@@ -18,6 +18,7 @@ add_executable(core_tests
   core/engine/resume_test.cpp
   core/engine/neighbor_test.cpp
   core/engine/wall_motion_test.cpp
+  core/math/flags_test.cpp
   core/model/state_test.cpp
   core/io/units_test.cpp
   core/process/process_test.cpp

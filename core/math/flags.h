@@ -11,7 +11,8 @@ namespace caldem {
 // Writes base + k for the k < end with flag[k] != 0 to list, in order;
 // returns how many. With AVX-512, sixteen flags at a time by a compress of
 // their indices (a scalar loop of this was a tenth of a step of the force
-// loop). list must have room for end entries.
+// loop); with AVX2, eight at a time from a table. list must have room for end
+// entries.
 size_t compact_flags(const uint8_t* flag, size_t end, uint32_t base, uint32_t* list);
 
 }  // namespace caldem
