@@ -93,10 +93,10 @@ void for_each_release(const uint8_t* __restrict was, const uint8_t* __restrict n
 }
 
 // now[k - begin] = 1 when pair k overlaps, for k in [begin, end): a loop without
-// branches that vectorises with gathers of the positions (32-bit indices and
-// plain pointers, so that the compiler sees gathers it can do). Returns
-// nonzero when a pair that held a contact (was[k]) no longer touches.
-// Without AVX-512 the loop stays scalar: GCC 12 then builds each vector from
+// branches that, with AVX-512, vectorises with gathers of the positions (32-bit
+// indices and plain pointers, so that the compiler sees gathers it can do).
+// Returns nonzero when a pair that held a contact (was[k]) no longer touches.
+// Without AVX-512 the loop stays scalar: GCC 12 would build each vector from
 // scalar loads with inserts and extracts (its tuning for Zen takes AVX2
 // gathers as slow, and forcing them was slower still), and on a Zen 3 a step
 // took 0.956 of the time on 1 thread and 0.968 on 2 with the scalar loop
