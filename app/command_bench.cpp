@@ -177,6 +177,7 @@ void run_one(const std::string& data_file, int64_t dense_steps, int threads, boo
       phase("bonded set-up");
     }
     Engine& engine = bonded ? *bonded : *compacting;
+    engine.keep_pair_results(false);  // the bench reads no pair's result (LAMMPS keeps none either)
     if (st == 1) engine.set_profiling(profile);
     const auto t0 = std::chrono::steady_clock::now();
     engine.run(lengths[st]);

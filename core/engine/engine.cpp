@@ -32,6 +32,11 @@ namespace {
 // more on one thread; docs/performance.md, session 14).
 constexpr size_t kBlock = 128;
 constexpr size_t kBatch = 64;  // touching pairs per vectorised batch of the force loop
+// The force pass's zones (Engine::derive_zones): slabs at least this many pair
+// reaches wide, at most this many.
+constexpr double kZoneReaches = 4.0;
+constexpr size_t kMaxZones = 64;
+constexpr uint32_t kNoSlot = UINT32_MAX;  // a pair within one zone has no cross slot
 
 // Beds whose pair arrays outgrow a last-level cache (one CCD's 32 MB L3 on
 // the project machine) stream them from memory each step; there the pair loop
@@ -42,10 +47,9 @@ constexpr size_t kBatch = 64;  // touching pairs per vectorised batch of the for
 // session 14).
 constexpr size_t kPrefetchPairs = 512;
 constexpr size_t kPrefetchAboveBytes = size_t{32} << 20;
-// The bytes of each Verlet pair's arrays (PairArrays): the indices i and j,
-// the image, the flag, the spring, the result slot's index and the result.
-constexpr size_t kPairBytes = 2 * sizeof(uint32_t) + sizeof(std::array<int8_t, 2>) + sizeof(uint8_t) +
-                              sizeof(Vec3) + sizeof(uint32_t) + sizeof(PairArrays::Force);
+// The bytes of each Verlet pair's arrays that the force pass streams
+// (PairArrays): the indices i and j, the image, the flag and the spring.
+constexpr size_t kPairBytes = 2 * sizeof(uint32_t) + sizeof(std::array<int8_t, 2>) + sizeof(uint8_t) + sizeof(Vec3);
 
 // Asks for the cache lines of `bytes` bytes from `begin` on, to be read soon.
 inline void prefetch_lines(const void* begin, size_t bytes) {
@@ -258,7 +262,7 @@ void Engine::adopt(State state, const EngineContinuation& from) {
   enable_eepa_histories();  // a file has EEPA's part only when some contact has one
   neighbors_.restore(from, state_);
   refresh_bonds(false);
-  shares_stale_ = true;
+  zones_stale_ = true;
   for (size_t w = 0; w < state_.walls.size(); ++w) {
     surface_range_[w] = {static_cast<size_t>(from.wall_range[w][0]), static_cast<size_t>(from.wall_range[w][1])};
     surface_range_valid_[w] = from.wall_range_valid[w];
@@ -267,6 +271,11 @@ void Engine::adopt(State state, const EngineContinuation& from) {
   // window (a state file's holds every particle), a superset of the last range.
   std::fill(surface_range_valid_.begin() + static_cast<std::ptrdiff_t>(state_.walls.size()), surface_range_valid_.end(), 0);
   rebuild_due_ = from.rebuild_due != 0;
+  // The state's results are the file's record of its last force pass.
+  pair_max_normal_force_ = 0.0;
+  for (size_t k = 0; k < state_.pairs.size(); ++k)
+    pair_max_normal_force_ =
+        std::max(pair_max_normal_force_, pair_normal_force(state_, k, scenario_.box_x, scenario_.box_y));
 }
 
 EngineContinuation Engine::continuation() const {
@@ -575,48 +584,88 @@ void Engine::reset_blocks() {
     chunk_queue_.reset(blocks, 1);
     return;
   }
-  // Derived again after a re-sort, for another team, or for another number
-  // of blocks: the order must list every block once.
-  if (shares_stale_ || share_start_.size() != static_cast<size_t>(threads) + 1 || share_order_.size() != blocks)
-    derive_shares(threads);
-  chunk_queue_.reset(share_order_.data(), share_start_.data(), threads);
+  if (zones_stale_) derive_zones();
+  if (share_threads_ != threads) derive_shares(threads);
+  chunk_queue_.reset(zone_blocks_.data(), share_start_.data(), threads);
 }
 
-// Each thread's share of the bed: the blocks whose particles' mean y lies in
-// its slab of the periodic cell's width, y in [t, t + 1) * L_y / threads, in
-// block order (a block whose mean is not a number goes to thread 0). The
-// particles are in cell order (neighbor_list.h): bands of cell layers, each
-// band the front half of the width (y < L_y / 2), then the back half. On
-// two threads each thread's share is thus one run of blocks per band; on more,
-// each half of a band holds several slabs, row by row. Shares of whole
-// layers (the first half of the blocks for thread 0) would meet at a
-// horizontal cut, and a particle's partners reach a cell layer up and down (a
-// layer is about 2200 particles at N = 10^4 and 19 000 at 10^5), so 24 % of
-// the particles have a partner in the other share at either size: their lines
-// move between the cores every step (bench/cut_coherence). Slabs meet at two
-// vertical planes: 15 % at 10^4 and 4 % at 10^5. On two threads of the
-// project machine a step took 6-7 % less time at both sizes while its two
-// cores were slow to share lines, and within 2 % of the same while they were
-// quick to (docs/performance.md, session 11).
-// Derived after a rebuild re-sorted the particles or a state was adopted, and
-// for another team or number of blocks; allocates only when one of these grows.
-void Engine::derive_shares(int threads) {
+// The zones of the force pass: slabs of the periodic cell's width, y in
+// [z, z + 1) * L_y / zones, each a list of the blocks whose particles' mean y
+// lies in it, in block order (a block whose mean is not a number goes to zone
+// 0). One thread evaluates a zone's pairs, in pair order, and adds each
+// pair's force and torque to both its particles as it goes, when both are
+// in the zone; a cross pair, whose j is in another zone, leaves j's end in its
+// cross slot, which the gather adds after every zone is done. So every sum has
+// the same order whichever thread runs a zone, and a pair's results are not
+// stored and read back (on one thread at N = 10^5 a step took 0.78 of the
+// time of the results streamed to memory and gathered; docs/performance.md,
+// session 17).
+// The number of zones depends on the bed only, never on the thread count
+// (the bits would): an even number of slabs at least kZoneReaches pair reaches
+// wide, two at the least (one below kParallelMinimum particles, which run on
+// one thread), at most kMaxZones. The particles are in cell order
+// (neighbor_list.h): bands of cell layers, each band the front half of the
+// width (y < L_y / 2), then the back half, so a zone is one run of memory per
+// band. Slabs meet at vertical planes; a particle's partners reach a cell
+// layer up and down (a layer is about 2200 particles at N = 10^4 and 19 000
+// at 10^5), and cuts between layers would make several times as many pairs
+// cross (bench/cut_coherence, docs/performance.md, session 11).
+// Derived after a rebuild re-sorted the particles or a state was adopted;
+// allocates only when the bed's arrays grow.
+void Engine::derive_zones() {
   const ParticleArrays& p = state_.particles;
-  const size_t n = p.size(), blocks = (n + kBlock - 1) / kBlock;
+  const PairArrays& pairs = state_.pairs;
+  const size_t n = p.size(), m = pairs.size(), blocks = (n + kBlock - 1) / kBlock;
   const double ly = scenario_.box_y;
-  block_share_.resize(blocks);
+  zones_ = 1;
+  if (n >= kParallelMinimum) {
+    const double pairs_of_slabs = std::floor(ly / (2.0 * kZoneReaches * neighbors_.pair_reach()));
+    zones_ = 2 * static_cast<size_t>(std::clamp(pairs_of_slabs, 1.0, kMaxZones / 2.0));  // NaN: 2
+  }
+  block_zone_.resize(blocks);
   for (size_t b = 0; b < blocks; ++b) {
     const size_t begin = b * kBlock, end = std::min(n, begin + kBlock);
     double y = 0.0;
     for (size_t k = begin; k < end; ++k) y += p.position[k].y;
-    const double slab = std::floor(y / static_cast<double>(end - begin) / ly * threads);
-    block_share_[b] = slab >= 1.0 ? static_cast<uint32_t>(std::min(slab, threads - 1.0)) : 0;  // NaN: 0
+    const double slab = std::floor(y / static_cast<double>(end - begin) / ly * static_cast<double>(zones_));
+    block_zone_[b] = slab >= 1.0 ? static_cast<uint32_t>(std::min(slab, zones_ - 1.0)) : 0;  // NaN: 0
   }
-  count_starts(block_share_, static_cast<size_t>(threads), share_start_);
-  share_order_.resize(blocks);
-  share_fill_.assign(share_start_.begin(), share_start_.end() - 1);
-  for (size_t b = 0; b < blocks; ++b) share_order_[share_fill_[block_share_[b]]++] = static_cast<uint32_t>(b);
-  shares_stale_ = false;
+  // Blocks by zone, in block order (a counting sort; zone_start_ is moved
+  // on as it fills and then back by one).
+  count_starts(block_zone_, zones_, zone_start_);
+  zone_blocks_.resize(blocks);
+  for (size_t b = 0; b < blocks; ++b) zone_blocks_[zone_start_[block_zone_[b]]++] = static_cast<uint32_t>(b);
+  for (size_t z = zones_; z > 0; --z) zone_start_[z] = zone_start_[z - 1];
+  zone_start_[0] = 0;
+  // The cross pairs' slots, grouped by j in pair order, the same way.
+  resize_with_headroom(cross_slot_, m);
+  cross_start_.assign(n + 1, 0);
+  for (size_t k = 0; k < m; ++k)
+    if (block_zone_[pairs.i[k] / kBlock] != block_zone_[pairs.j[k] / kBlock]) ++cross_start_[pairs.j[k] + 1];
+  for (size_t k = 0; k < n; ++k) cross_start_[k + 1] += cross_start_[k];
+  for (size_t k = 0; k < m; ++k)
+    cross_slot_[k] = block_zone_[pairs.i[k] / kBlock] != block_zone_[pairs.j[k] / kBlock]
+                         ? cross_start_[pairs.j[k]]++ : kNoSlot;
+  for (size_t k = n; k > 0; --k) cross_start_[k] = cross_start_[k - 1];
+  cross_start_[0] = 0;
+  cross_force_.clear();  // every slot zero: a new list, none of whose results is in it yet
+  resize_with_headroom(cross_force_, cross_start_[n]);
+  zones_stale_ = false;
+  share_threads_ = 0;
+}
+
+// Each thread's share of the bed, for the loops over the particles' blocks
+// and the force pass's zones: thread t takes zones [t, t + 1) * zones /
+// threads, a slab of the width, and every loop gives it the same blocks, so
+// its particles' data stay in its core's cache. Shares of whole layers would
+// meet at a horizontal cut, and 24 % of the particles have a partner a layer
+// away; slabs meet at two vertical planes: 15 % at 10^4 and 4 % at 10^5
+// (bench/cut_coherence, docs/performance.md, session 11). With more threads
+// than zones some threads have no share of their own and take what is left.
+void Engine::derive_shares(int threads) {
+  share_start_.resize(static_cast<size_t>(threads) + 1);
+  for (int t = 0; t <= threads; ++t) share_start_[t] = zone_start_[zones_ * static_cast<size_t>(t) / threads];
+  share_threads_ = threads;
 }
 
 // The first half kick and the drift, and in the same pass the largest
@@ -649,11 +698,21 @@ void Engine::half_kick_and_drift() {
   rebuild_due_ = !have_reference || neighbors_.exceeds_skin(max_d2, max_growth);
 }
 
+// A wall or tool whose last stage ends in this step ends a process
+// (process/process.h: process_done), whose outputs are then written: the
+// step keeps its pairs' results whatever keep_pair_results() says.
 void Engine::move_walls() {
-  for (size_t w = 0; w < scenario_.walls.size(); ++w)
+  motion_ended_ = false;
+  for (size_t w = 0; w < scenario_.walls.size(); ++w) {
+    const bool done = wall_motion_done(scenario_.walls[w], state_.walls[w]);
     advance_wall(scenario_.walls[w], state_.walls[w], state_.step, state_.time, dt_);
-  for (size_t t = 0; t < scenario_.tools.size(); ++t)
+    motion_ended_ = motion_ended_ || (!done && wall_motion_done(scenario_.walls[w], state_.walls[w]));
+  }
+  for (size_t t = 0; t < scenario_.tools.size(); ++t) {
+    const bool done = wall_motion_done(scenario_.tool_stages[t], state_.tools[t]);
     advance_wall(scenario_.tool_stages[t], state_.tools[t], state_.step, state_.time, dt_);
+    motion_ended_ = motion_ended_ || (!done && wall_motion_done(scenario_.tool_stages[t], state_.tools[t]));
+  }
 }
 
 void Engine::update_neighbors() {
@@ -661,7 +720,7 @@ void Engine::update_neighbors() {
   rebuild_due_ = false;
   neighbors_.rebuild(state_, scenario_.box_x, scenario_.box_y);
   std::fill(surface_range_valid_.begin(), surface_range_valid_.end(), 0);
-  shares_stale_ = true;
+  zones_stale_ = true;
   refresh_bonds(true);
 }
 
@@ -704,13 +763,15 @@ void Engine::refresh_bonds(bool resorted) {
                                                             bond_owned_start_[first]);
 }
 
-// The law on up to kBatch touching pairs: their data are gathered into lanes
-// (structure of arrays on the stack), the law runs in a loop over the lanes
-// that the compiler vectorises (the laws are written without data-dependent
-// branches), and the results are scattered back. Returns the largest overlap
-// less the allowed fraction of the smaller radius (check_state).
+// The law on up to kBatch touching pairs of zone `zone`: their data are
+// gathered into lanes (structure of arrays on the stack), the law runs in a
+// loop over the lanes that the compiler vectorises (the laws are written
+// without data-dependent branches), and the results are added to the
+// particles (derive_zones). Returns the largest overlap less the allowed
+// fraction of the smaller radius (check_state); raises max_fn to the largest
+// normal force, -F_on_i . n (Diagnostics).
 template <bool kOneLaw, bool kEepa, class Evaluate>
-double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate_law) {
+double Engine::pair_batch(const uint32_t* list, size_t count, uint32_t zone, Evaluate& evaluate_law, double& max_fn) {
   ParticleArrays& p = state_.particles;
   PairArrays& pairs = state_.pairs;
   const double lx = scenario_.box_x, ly = scenario_.box_y;
@@ -720,7 +781,7 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
     double wix[kBatch], wiy[kBatch], wiz[kBatch], wjx[kBatch], wjy[kBatch], wjz[kBatch];
     double sx[kBatch], sy[kBatch], sz[kBatch], pn[kBatch], ka[kBatch];  // history
     double fx[kBatch], fy[kBatch], fz[kBatch], tix[kBatch], tiy[kBatch], tiz[kBatch];
-    double tjx[kBatch], tjy[kBatch], tjz[kBatch], excess[kBatch];
+    double tjx[kBatch], tjy[kBatch], tjz[kBatch], excess[kBatch], fn[kBatch];
     uint32_t law[kBatch];
   } L;
   for (size_t b = 0; b < count; ++b) {
@@ -774,18 +835,29 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
     L.tix[b] = f.torque_on_i.x, L.tiy[b] = f.torque_on_i.y, L.tiz[b] = f.torque_on_i.z;
     L.tjx[b] = f.torque_on_j.x, L.tjy[b] = f.torque_on_j.y, L.tjz[b] = f.torque_on_j.z;
     L.excess[b] = c.overlap - limit * (ri < rj ? ri : rj);
+    L.fn[b] = -dot(f.force_on_i, c.normal);
   }
-  // The owner's sums in list order (the list is in owner order, and its
-  // chunk holds all of the owner's pairs); j's end is gathered later.
+  // Both ends' sums in list order (a zone's pairs are all evaluated by one
+  // thread, in pair order); j's end in its cross slot when j is in another zone.
   double max_excess = -INFINITY;
+  const bool keep = keeping_results_;
+  const uint32_t* __restrict zone_of = block_zone_.data();
   for (size_t b = 0; b < count; ++b) {
-    const uint32_t k = list[b], i = pairs.i[k];
+    const uint32_t k = list[b], i = pairs.i[k], j = pairs.j[k];
     pairs.history.spring[k] = {L.sx[b], L.sy[b], L.sz[b]};
     if constexpr (kEepa) pairs.history.eepa[k] = {L.pn[b], L.ka[b]};
-    pairs.force[pairs.result_slot[k]] = {{L.fx[b], L.fy[b], L.fz[b]}, {L.tjx[b], L.tjy[b], L.tjz[b]}};
-    p.force[i] += Vec3{L.fx[b], L.fy[b], L.fz[b]};
+    const Vec3 f{L.fx[b], L.fy[b], L.fz[b]}, t_j{L.tjx[b], L.tjy[b], L.tjz[b]};
+    if (keep) pairs.force[k] = {f, t_j};
+    p.force[i] += f;
     p.torque[i] += Vec3{L.tix[b], L.tiy[b], L.tiz[b]};
+    if (zone_of[j / kBlock] == zone) {
+      p.force[j] -= f;
+      p.torque[j] += t_j;
+    } else {
+      cross_force_[cross_slot_[k]] = {f, t_j};
+    }
     max_excess = std::max(max_excess, L.excess[b]);
+    max_fn = std::max(max_fn, L.fn[b]);
   }
   return max_excess;
 }
@@ -793,16 +865,17 @@ double Engine::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate
 // The loop over the Verlet pairs; `evaluate_law(kinematics, law index,
 // history)` applies the law (contact/hertz_mindlin.h, contact/eepa.h).
 //
-// The pairs are cut into fixed chunks of owner particles (the pairs are in
-// owner order, neighbor_list.h), each thread taking its own share first
-// (ChunkQueue, derive_shares); each chunk zeroes its particles' force and torque and gets two
-// passes: the first only tests for overlap (no data-dependent branch but the
-// rare release of a contact) and lists the touching pairs; the second
-// evaluates the law on that list and adds each pair's force and torque on i
-// to particle i. A pair that does not touch and held nothing costs a distance
-// test and writes nothing (PairArrays::touching). A chunk writes only its own
-// pairs and particles, in list order, so the results do not depend on how the
-// chunks are split among threads.
+// The pairs are taken zone by zone (derive_zones), each thread its own run of
+// zones first (ChunkQueue, derive_shares), a zone by one thread: it zeroes its
+// particles' force and torque, then takes its blocks in order, the pairs that
+// each block's particles own (the pairs are in owner order, neighbor_list.h)
+// in two passes: the first only tests for overlap (no data-dependent branch
+// but the rare release of a contact) and lists the touching pairs; the second
+// evaluates the law on that list and adds each pair's force and torque to
+// its ends. A pair that does not touch and held nothing costs a distance
+// test and writes nothing (PairArrays::touching). A zone writes only its own
+// pairs, particles and cross slots, in list order, so the results do not
+// depend on which thread ran it.
 template <bool kOneLaw, bool kEepa, class Evaluate>
 void Engine::pair_loop(Evaluate&& evaluate_law) {
   ParticleArrays& p = state_.particles;
@@ -810,17 +883,26 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
   const size_t n = p.size();
   const uint32_t* owned = neighbors_.owned_start().data();
   const double lx = scenario_.box_x, ly = scenario_.box_y;
+  if (zones_stale_) derive_zones();
+  keeping_results_ = keep_pair_results_ || motion_ended_;
+  motion_ended_ = false;
+  if (keeping_results_)
+    pairs.clear_results();
+  else
+    pairs.drop_results();
   // Each thread lists the touching pairs of its chunk in its own buffers, of
   // the largest chunk's size (not one slot per pair: memory, issue 9).
   size_t largest = 0;
   for (size_t first = 0; first < n; first += kBlock)
     largest = std::max<size_t>(largest, owned[std::min(n, first + kBlock)] - owned[first]);
   reserve_thread_lists(largest);
-  double max_excess = -INFINITY;
+  double max_excess = -INFINITY, max_fn = 0.0;
   const size_t m = pairs.size();
   const bool prefetch = m * kPairBytes > kPrefetchAboveBytes;
-  reset_blocks();
-#pragma omp parallel if(n >= kParallelMinimum) reduction(max : max_excess)
+  const int threads = n >= kParallelMinimum ? omp_get_max_threads() : 1;
+  if (threads > 1 && share_threads_ != threads) derive_shares(threads);
+  zone_queue_.reset(zones_, threads);
+#pragma omp parallel if(n >= kParallelMinimum) reduction(max : max_excess, max_fn)
   {
     // Raw pointers: the byte stores to `touching` may alias anything, and
     // would otherwise make the compiler reload every vector's data pointer.
@@ -832,35 +914,46 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
     uint8_t* __restrict touching = pairs.touching.data();
     uint8_t* __restrict now = thread_flags_[omp_get_thread_num()].data();
     uint32_t* __restrict list = thread_lists_[omp_get_thread_num()].data();
-    // Fixed chunks, each thread its own share first (parallel.h): one that the
-    // system holds back leaves the rest of its share to the others. Each chunk
-    // writes only its own pairs and particles, so the result does not depend
-    // on who ran it.
+    const uint32_t* __restrict slot = cross_slot_.data();
+    PairArrays::Force* __restrict cross = cross_force_.data();
+    // Whole zones, each thread its own run first (parallel.h): one that the
+    // system holds back leaves the zones it has not begun to the others.
     ChunkQueue::Cursor cursor(omp_get_thread_num());
-    for (size_t c; chunk_queue_.take(cursor, c);) {
-      const size_t first = c * kBlock, last = std::min(n, first + kBlock);
-      std::fill(p.force.begin() + first, p.force.begin() + last, Vec3{});
-      std::fill(p.torque.begin() + first, p.torque.begin() + last, Vec3{});
-      const size_t begin = owned[first], end = owned[last];
-      if (prefetch) {  // the next block's pairs, usually this thread's next chunk
-        const size_t ahead = std::min(kPrefetchPairs, m - end);
-        prefetch_lines(pi + end, ahead * sizeof(*pi));
-        prefetch_lines(pj + end, ahead * sizeof(*pj));
-        prefetch_lines(shift + end, ahead * sizeof(*shift));
-        prefetch_lines(touching + end, ahead);
-        prefetch_lines(pairs.history.spring.data() + end, ahead * sizeof(Vec3));
-        prefetch_lines(pairs.result_slot.data() + end, ahead * sizeof(uint32_t));
+    for (size_t z; zone_queue_.take(cursor, z);) {
+      const uint32_t* const blocks = zone_blocks_.data() + zone_start_[z];
+      const size_t count_blocks = zone_start_[z + 1] - zone_start_[z];
+      for (size_t q = 0; q < count_blocks; ++q) {
+        const size_t first = blocks[q] * kBlock, last = std::min(n, first + kBlock);
+        std::fill(p.force.begin() + first, p.force.begin() + last, Vec3{});
+        std::fill(p.torque.begin() + first, p.torque.begin() + last, Vec3{});
       }
-      // The overlap test, the releases (rare), then the list of touching pairs.
-      if (overlap_test(pi, pj, &shift[0][0], &x[0].x, radius, touching, now, begin, end, lx, ly))
-        for_each_release(touching, now, begin, end, [&pairs](size_t k) { pairs.clear_slots(k); });
-      std::memcpy(touching + begin, now, end - begin);
-      const size_t count = compact_flags(now, end - begin, static_cast<uint32_t>(begin), list);
-      for (size_t first = 0; first < count; first += kBatch)
-        max_excess = std::max(max_excess, pair_batch<kOneLaw, kEepa>(list + first, std::min(kBatch, count - first), evaluate_law));
+      for (size_t q = 0; q < count_blocks; ++q) {
+        const size_t first = blocks[q] * kBlock, last = std::min(n, first + kBlock);
+        const size_t begin = owned[first], end = owned[last];
+        if (prefetch && q + 1 < count_blocks) {  // the zone's next block's pairs
+          const size_t next = owned[blocks[q + 1] * kBlock], ahead = std::min(kPrefetchPairs, m - next);
+          prefetch_lines(pi + next, ahead * sizeof(*pi));
+          prefetch_lines(pj + next, ahead * sizeof(*pj));
+          prefetch_lines(shift + next, ahead * sizeof(*shift));
+          prefetch_lines(touching + next, ahead);
+          prefetch_lines(pairs.history.spring.data() + next, ahead * sizeof(Vec3));
+        }
+        // The overlap test, the releases (rare), then the list of touching pairs.
+        if (overlap_test(pi, pj, &shift[0][0], &x[0].x, radius, touching, now, begin, end, lx, ly))
+          for_each_release(touching, now, begin, end, [&pairs, slot, cross](size_t k) {
+            pairs.clear_slots(k);
+            if (slot[k] != kNoSlot) cross[slot[k]] = PairArrays::Force{};
+          });
+        std::memcpy(touching + begin, now, end - begin);
+        const size_t count = compact_flags(now, end - begin, static_cast<uint32_t>(begin), list);
+        for (size_t from = 0; from < count; from += kBatch)
+          max_excess = std::max(max_excess, pair_batch<kOneLaw, kEepa>(list + from, std::min(kBatch, count - from),
+                                                                        static_cast<uint32_t>(z), evaluate_law, max_fn));
+      }
     }
   }
   pair_overlap_excess_ = max_excess;
+  pair_max_normal_force_ = max_fn;
 }
 
 // The pair loop instantiated for the laws in use: with one material its law's
@@ -1019,16 +1112,15 @@ void Engine::bond_forces() {
   }
 }
 
-// The gather of particles [begin, end): to the sums of the pairs and bonds
-// each particle owns (pair_loop, bond_forces), the other ends of its pairs in
-// pair order, then the other ends of its bonds in bond order (fixed, so the
-// sums do not depend on the thread count), worked out from their loads
-// (bond_ends: not stored, memory, issue 9).
+// The gather of particles [begin, end): to the sums of the pairs of each
+// particle's zone and of the bonds it owns (pair_loop, bond_forces), the other
+// ends of its cross pairs in pair order, then the other ends of its bonds in
+// bond order (fixed, so the sums do not depend on the thread count), worked
+// out from their loads (bond_ends: not stored, memory, issue 9).
 void Engine::gather_block(size_t begin, size_t end) {
   ParticleArrays& p = state_.particles;
-  const PairArrays& pairs = state_.pairs;
-  const uint32_t* __restrict start = neighbors_.partner_start().data();
-  const PairArrays::Force* __restrict pair_force = pairs.force.data();  // in slot order: j's in a row
+  const uint32_t* __restrict start = cross_start_.data();
+  const PairArrays::Force* __restrict pair_force = cross_force_.data();  // the cross pairs' ends, j's in a row
   Vec3* __restrict force = p.force.data();
   Vec3* __restrict torque = p.torque.data();
   for (size_t k = begin; k < end; ++k) {
@@ -1388,8 +1480,8 @@ Diagnostics Engine::diagnostics() const {
     if (overlap <= 0.0) continue;
     ++d.contact_count;
     d.max_overlap = std::max(d.max_overlap, overlap);
-    d.max_normal_force = std::max(d.max_normal_force, pair_normal_force(state_, k, lx, ly));
   }
+  d.max_normal_force = pair_max_normal_force_;
   for (size_t w = 0; w < scenario_.walls.size(); ++w) {
     const WallSpec& spec = scenario_.walls[w];
     const WallState& wall = state_.walls[w];

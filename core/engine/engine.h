@@ -80,6 +80,16 @@ class Engine {
 
   Diagnostics diagnostics() const;
 
+  // Whether each force pass keeps every pair's result (PairArrays::force) for
+  // the outputs; on unless turned off. A run that writes its outputs every so
+  // many steps keeps them at those steps only (core/run/runner.cpp): the pass
+  // is faster without (docs/performance.md, session 17). A step in which a
+  // wall's or tool's motion ends (a process's last, process_done) keeps them
+  // anyway. The particles' forces, the diagnostics and the bits of the run
+  // are the same either way.
+  void keep_pair_results(bool on) { keep_pair_results_ = on; }
+  bool keeps_pair_results() const { return keep_pair_results_; }
+
   // Replaces the contact parameters of a pair of materials between steps.
   void set_contact(const ContactSpec& spec);
 
@@ -113,11 +123,29 @@ class Engine {
   void reserve_thread_lists(size_t entries);
   ChunkQueue chunk_queue_;                      // the chunks of the loop being run (parallel.h)
   void reset_blocks();
-  // The threads' shares of the particles' blocks (derive_shares): thread t's
-  // are share_order_[share_start_[t] ...  share_start_[t + 1]).
-  std::vector<uint32_t> share_order_, block_share_, share_start_, share_fill_;
-  bool shares_stale_ = true;  // re-sorted or adopted since the shares were derived
+  // The zones of the force pass (derive_zones): zone z's blocks are
+  // zone_blocks_[zone_start_[z] ... zone_start_[z + 1]), in block order, and
+  // block b is in zone block_zone_[b]. Pairs whose ends lie in two zones
+  // ("cross" pairs) leave j's end in cross_force_[cross_slot_[k]] (kNoSlot
+  // for the others), grouped by j: particle k's are cross_force_[cross_start_[k]
+  // ... cross_start_[k + 1]), in pair order, zero for a pair not touching.
+  std::vector<uint32_t> block_zone_, zone_blocks_, zone_start_;
+  std::vector<uint32_t> cross_slot_, cross_start_;
+  std::vector<PairArrays::Force> cross_force_;
+  size_t zones_ = 1;
+  bool zones_stale_ = true;  // re-sorted or adopted since the zones were derived
+  void derive_zones();
+  ChunkQueue zone_queue_;  // the zones of the force pass
+  // The threads' shares of the particles' blocks: thread t's are
+  // zone_blocks_[share_start_[t] ...  share_start_[t + 1]), the blocks of
+  // its run of zones (derive_shares).
+  std::vector<uint32_t> share_start_;
+  int share_threads_ = 0;
   void derive_shares(int threads);
+  bool keep_pair_results_ = true;
+  bool motion_ended_ = false;     // a wall's or tool's last stage ended in this step (move_walls)
+  bool keeping_results_ = true;   // the pass being run keeps its pairs' results
+  double pair_max_normal_force_ = 0.0;  // of the last force pass, N (Diagnostics)
   std::vector<Vec3> block_forces_;             // wall and tool force per fixed block of particles
   // Per wall, then per tool: the particles in its reach at the last step, 0
   // after a rebuild re-sorted them, the particles its loop visits this step.
@@ -159,7 +187,7 @@ class Engine {
   template <bool kOneLaw, bool kEepa, class Evaluate>
   void pair_loop(Evaluate&& evaluate_law);
   template <bool kOneLaw, bool kEepa, class Evaluate>
-  double pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate_law);
+  double pair_batch(const uint32_t* list, size_t count, uint32_t zone, Evaluate& evaluate_law, double& max_fn);
   template <class Evaluate>
   Vec3 wall_block(size_t w, size_t begin, size_t end, Evaluate& evaluate_law, double& max_ratio);
   template <class Evaluate>

@@ -254,7 +254,7 @@ void WallState::release(size_t s) {
 
 void PairArrays::clear_slots(size_t k) {
   history.clear(k);
-  result(k) = Force{};
+  if (k < force.size()) force[k] = Force{};
 }
 
 void WallState::derive_touching() {
@@ -297,11 +297,11 @@ double largest_pair_overlap_ratio(const State& s, double box_x, double box_y) {
 }
 
 void PairArrays::permute(const std::vector<uint32_t>& order) {
-  if (!result_slot.empty()) throw std::logic_error("PairArrays::permute: the results are in slot order");
   std::vector<std::byte> bytes(order.size() * sizeof(Force));  // the largest element
   std::byte* const scratch = bytes.data();
   auto reorder = [&order, scratch](auto& v) { apply_order(v, order, scratch); };
-  reorder(i), reorder(j), reorder(shift), reorder(force);
+  reorder(i), reorder(j), reorder(shift);
+  if (has_results()) reorder(force);
   history.permute(order, scratch);
   reorder(heat_flow), reorder(touching);
 }

@@ -108,21 +108,19 @@ struct PairArrays {
   std::vector<uint32_t> i, j;            // particle indices, id[i] < id[j]
   std::vector<std::array<int8_t, 2>> shift;  // image of j relative to i, in box lengths
   HistoryArrays history;
-  // Results of the last force evaluation: j's force on i, and the torque on j
-  // (gathered per particle afterwards; i's torque is summed as the pair is
-  // evaluated, the pairs being in owner order, neighbor_list.h). Kept in the
-  // gather's order, grouped by j (pair k's at force[result_slot[k]], the
-  // slots set by the neighbour list), so that the gather reads them in one
-  // sweep instead of one scattered access per pair (at 10^5 particles those
-  // cache misses were a fifth of the step). A state read from a file has no
-  // slots: its results are in pair order. Use result(k).
+  // Results of the last force evaluation, in pair order: j's force on i, and
+  // the torque on j. The force pass adds each pair's force and torque to its
+  // particles as it evaluates it (Engine::pair_loop), so these are only a
+  // record, for the outputs: the engine keeps them at the steps whose outputs
+  // need them (Engine::keep_pair_results) and leaves `force` empty at the
+  // others (streaming 48 bytes per pair to memory was a fifth of a step at
+  // 10^5 particles, issue 9). result(k) is zero for a pair without a record.
   struct Force {
     Vec3 on_i, torque_on_j;
   };
   std::vector<Force> force;
-  std::vector<uint32_t> result_slot;
-  Force& result(size_t k) { return force[result_slot.empty() ? k : result_slot[k]]; }
-  const Force& result(size_t k) const { return force[result_slot.empty() ? k : result_slot[k]]; }
+  bool has_results() const { return force.size() == size(); }
+  Force result(size_t k) const { return k < force.size() ? force[k] : Force{}; }
   // The overlap and normal force are not stored: pair_overlap() and
   // pair_normal_force() work them out from the positions and force.
   std::vector<double> heat_flow;  // W into i (out of j); sized only with_heat
@@ -136,15 +134,17 @@ struct PairArrays {
   // Sized for a new list whose every slot the caller sets (a rebuild); the
   // old slots are not kept (resize_discarding). The results are left as they
   // are (a rebuild keeps its carried contacts in their storage) until
-  // clear_results() sizes them to the list and zeroes them.
+  // clear_results() sizes them to the list and zeroes them, or
+  // drop_results() empties them (their storage is kept).
   void resize_discarding(size_t n);
   void clear_results();
-  // Zeroes every slot of pair k (a contact released); the caller sets `touching`.
+  void drop_results() { force.clear(); }
+  // Zeroes pair k's history and result (a contact released); the caller sets `touching`.
   void clear_slots(size_t k);
   // Sets `touching` from the slots and the overlaps of a state read from a file.
   void derive_touching(const std::vector<double>& overlap);
   // Reorders every array: new[k] = old[order[k]] (allocates; not in the step
-  // loop). For a list without result slots (a state read from a file).
+  // loop; a state read from a file).
   void permute(const std::vector<uint32_t>& order);
 };
 

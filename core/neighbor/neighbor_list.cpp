@@ -363,25 +363,27 @@ void NeighborList::restore_contacts(State& state) {
         break;
       }
   }
-  // The carried records are read: the results' storage is theirs again, and
-  // every result zero (PairArrays::touching) until the force pass fills it.
+  // The carried records are read: the results' storage is theirs again, with
+  // no record until a force pass that keeps them (PairArrays::force).
   carried_ = nullptr;
-  pairs.clear_results();
+  pairs.drop_results();
 }
 
-// The partner lists and the result slots (owned_start_ is the counting sort's
-// of find_pairs, or restore's): pair k's results go to the slot of its place
-// among the pairs of its j, in pair order.
+// With heat conduction, the partner lists (owned_start_ is the counting
+// sort's of find_pairs, or restore's): the pairs whose j is particle k, in
+// pair order. Without, none (the force pass adds j's end as it goes).
 void NeighborList::build_partners(State& state) {
   PairArrays& pairs = state.pairs;
   const size_t n = state.particles.size(), m = pairs.size();
+  if (!pairs.with_heat) {
+    partner_start_.clear();
+    partners_.clear();
+    return;
+  }
   count_starts(pairs.j, n, partner_start_);
-  resize_discarding(pairs.result_slot, m);
-  resize_discarding(partners_, pairs.with_heat ? m : 0);
+  resize_discarding(partners_, m);
   fill_.assign(partner_start_.begin(), partner_start_.end() - 1);
-  for (size_t k = 0; k < m; ++k) pairs.result_slot[k] = fill_[pairs.j[k]]++;
-  if (pairs.with_heat)
-    for (size_t k = 0; k < m; ++k) partners_[pairs.result_slot[k]] = static_cast<uint32_t>(k);
+  for (size_t k = 0; k < m; ++k) partners_[fill_[pairs.j[k]]++] = static_cast<uint32_t>(k);
 }
 
 void NeighborList::save(EngineContinuation& out) const {
@@ -402,13 +404,7 @@ void NeighborList::restore(const EngineContinuation& from, State& state) {
     pairs.permute(order);
   }
   count_starts(pairs.i, state.particles.size(), owned_start_);
-  // A file's results are in pair order (no slots), another engine's in its
-  // slot order: both into this list's slot order.
-  std::vector<PairArrays::Force> in_pair_order(pairs.size());
-  for (size_t k = 0; k < pairs.size(); ++k) in_pair_order[k] = pairs.result(k);
-  pairs.result_slot.clear();
   build_partners(state);
-  for (size_t k = 0; k < pairs.size(); ++k) pairs.force[pairs.result_slot[k]] = in_pair_order[k];
   reference_position_ = from.reference_position;
   reference_radius_ = from.reference_radius;
   cell_start_ = from.cell_start;

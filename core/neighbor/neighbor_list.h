@@ -38,9 +38,9 @@
 //
 // Owner order: the pairs are grouped by their particle i (the lower id, the
 // one that gets force.on_i), in the order they were found, so the pairs of
-// particle k are [owned_start()[k], owned_start()[k + 1]). The force pass sums
-// a particle's owned pairs as it evaluates them, in list order, and gathers
-// only the other end of each pair afterwards (partner_start(), partners()).
+// particle k are [owned_start()[k], owned_start()[k + 1]). The force pass
+// adds each pair to both its particles as it evaluates them, in list order
+// (the engine's zones, Engine::derive_zones).
 #pragma once
 
 #include <array>
@@ -86,13 +86,14 @@ class NeighborList {
   // visits only these. `reach` should be the largest radius.
   std::array<size_t, 2> z_range(double z_lo, double z_hi, double reach) const;
   double largest_radius() const { return r_max_; }
+  // The farthest apart two particles' centres can be and still be a pair.
+  double pair_reach() const { return 2.0 * r_max_ + skin_; }
 
   // Pairs whose i is particle k: [owned_start()[k], owned_start()[k + 1]).
   const std::vector<uint32_t>& owned_start() const { return owned_start_; }
-  // Pairs whose j is particle k, in pair order: their results are
-  // pairs.force[partner_start()[k] ...  partner_start()[k + 1]) (the rebuild
-  // sets pairs.result_slot), and with heat conduction (pairs.with_heat) their
-  // indices are partners()[partner_start()[k] ...] (empty without).
+  // With heat conduction (pairs.with_heat), the pairs whose j is particle k,
+  // in pair order: partners()[partner_start()[k] ...  partner_start()[k + 1]).
+  // Both empty without.
   const std::vector<uint32_t>& partner_start() const { return partner_start_; }
   const std::vector<uint32_t>& partners() const { return partners_; }
 
@@ -176,7 +177,7 @@ class NeighborList {
   void wrap_and_sort(State& state, double box_x, double box_y);
   void find_pairs(State& state, double box_x, double box_y);
   void restore_contacts(State& state);
-  void build_partners(State& state);  // and state.pairs.result_slot
+  void build_partners(State& state);
 };
 
 }  // namespace caldem

@@ -117,6 +117,13 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   const size_t n = engine.state().particles.size();
   try {
     for (int64_t k = engine.state().step; k < total; ++k) {
+      // The pairs' results are kept for the steps whose outputs read them
+      // (snapshots' force chains, state files; the step that ends a process
+      // keeps them on its own, Engine::keep_pair_results). After a
+      // SimulationError at another step the outputs have no pair forces.
+      const int64_t next = k + 1;
+      engine.keep_pair_results(next % every == 0 || next == total ||
+                               (scenario.output.state_every > 0 && next % scenario.output.state_every == 0));
       engine.step();
       // A process ends the run when its motion is complete; run.steps caps it.
       const bool last = k + 1 == total || (process && process_done(scenario.process, engine));

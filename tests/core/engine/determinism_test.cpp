@@ -3,6 +3,7 @@
 // every reduction sums over fixed blocks.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <omp.h>
 
@@ -29,9 +30,11 @@ Scenario large_bed() {
 }
 
 // With `later_threads`, the second half of the steps runs on that many.
-std::vector<double> final_state(int threads, int steps, const Scenario& scenario = large_bed(), int later_threads = 0) {
+std::vector<double> final_state(int threads, int steps, const Scenario& scenario = large_bed(), int later_threads = 0,
+                                bool keep_pair_results = true) {
   omp_set_num_threads(threads);
   Engine engine(scenario);
+  engine.keep_pair_results(keep_pair_results);
   EXPECT_GE(engine.state().particles.size(), kParallelMinimum);
   EXPECT_EQ(omp_get_max_threads(), threads);
   if (later_threads > 0) {
@@ -62,6 +65,50 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalBits) {
   ASSERT_EQ(one.size(), two.size());
   EXPECT_EQ(std::memcmp(one.data(), two.data(), one.size() * sizeof(double)), 0);
   EXPECT_NE(one.back(), 0.0);  // the bed moved
+}
+
+// The pairs' results are a record for the outputs: keeping them or not
+// changes no bit of the run (Engine::keep_pair_results).
+TEST(Determinism, KeepingThePairsResultsChangesNoBit) {
+  const std::vector<double> kept = final_state(2, 900);
+  const std::vector<double> not_kept = final_state(2, 900, large_bed(), 0, false);
+  ASSERT_EQ(kept.size(), not_kept.size());
+  EXPECT_EQ(std::memcmp(kept.data(), not_kept.data(), kept.size() * sizeof(double)), 0);
+}
+
+// Every particle's force is the sum of its pairs' forces, both ends, and of
+// its walls': the pass adds a pair to both its particles when they are in one
+// zone, and leaves j's end to the gather when they are not (Engine::derive_zones).
+// The large bed has two zones, and pairs across both cuts between them.
+TEST(PairForces, EveryParticleGetsBothEndsOfEachOfItsPairs) {
+  omp_set_num_threads(2);
+  Engine engine(large_bed());
+  engine.run(1500);
+  const State& st = engine.state();
+  const ParticleArrays& p = st.particles;
+  const PairArrays& pairs = st.pairs;
+  ASSERT_TRUE(pairs.has_results());
+  std::vector<Vec3> sum(p.size());
+  size_t touching = 0, across = 0;
+  const double half = 0.5 * engine.scenario().box_y;
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    const Vec3 f = pairs.result(k).on_i;
+    sum[pairs.i[k]] += f;
+    sum[pairs.j[k]] -= f;
+    if (norm2(f) == 0.0) continue;
+    ++touching;
+    across += (p.position[pairs.i[k]].y < half) != (p.position[pairs.j[k]].y < half);
+  }
+  for (const WallState& wall : st.walls)
+    for (size_t k = 0; k < p.size(); ++k) sum[k] += wall.force_on(k);
+  ASSERT_GT(touching, 1000u);  // the bed is settling: 1261 contacts at step 1500
+  EXPECT_GT(across, 20u);  // contacts across the two zones' cuts
+  double largest = 0.0;
+  for (size_t k = 0; k < p.size(); ++k) largest = std::max(largest, std::sqrt(norm2(p.force[k])));
+  ASSERT_GT(largest, 0.0);
+  size_t wrong = 0;
+  for (size_t k = 0; k < p.size(); ++k) wrong += std::sqrt(norm2(p.force[k] - sum[k])) > 1e-9 * largest;
+  EXPECT_EQ(wrong, 0u);
 }
 
 // Three threads cut the bed into three slabs (Engine::derive_shares), and a

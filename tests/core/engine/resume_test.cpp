@@ -97,15 +97,27 @@ TEST(Resume, PairsNotInOwnerOrderAreSortedAndContinueBitForBit) {
   EXPECT_TRUE(full_state(straight) == full_state(resumed));
 }
 
-// An engine's own state (not a file's) keeps the pair results in its slot
-// order (PairArrays::result_slot); adopted by a second engine, the run still
-// continues bit for bit.
+// An engine's own state (not a file's), adopted by a second engine, continues
+// bit for bit, with or without its pairs' results (Engine::keep_pair_results).
 TEST(Resume, AnEnginesStateAdoptedDirectlyContinuesBitForBit) {
   const Scenario s = load_scenario_text(default_scenario_text(), "default", ".");
   Engine straight(s);
   straight.run(700);
-  ASSERT_FALSE(straight.state().pairs.result_slot.empty());
+  ASSERT_TRUE(straight.state().pairs.has_results());
   Engine adopted(s, straight.state(), straight.continuation());
+  straight.run(300);
+  adopted.run(300);
+  EXPECT_TRUE(full_state(straight) == full_state(adopted));
+}
+
+TEST(Resume, AStateWithoutPairResultsContinuesBitForBit) {
+  const Scenario s = load_scenario_text(default_scenario_text(), "default", ".");
+  Engine straight(s);
+  straight.keep_pair_results(false);
+  straight.run(700);
+  ASSERT_FALSE(straight.state().pairs.has_results());
+  Engine adopted(s, straight.state(), straight.continuation());
+  adopted.keep_pair_results(false);
   straight.run(300);
   adopted.run(300);
   EXPECT_TRUE(full_state(straight) == full_state(adopted));
