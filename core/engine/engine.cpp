@@ -33,8 +33,15 @@ namespace {
 constexpr size_t kBlock = 128;
 constexpr size_t kBatch = 64;  // touching pairs per vectorised batch of the force loop
 // The force pass's zones (Engine::derive_zones): slabs at least this many pair
-// reaches wide, at most this many.
-constexpr double kZoneReaches = 4.0;
+// reaches wide, at most this many. A pair across two zones costs what every
+// pair did before zones (its result stored and gathered), and more zones have
+// more of them: on the peer bed (reach 14 um) two zones instead of six took
+// 0.95 of the time on one thread and 0.99 on two at N = 10^4 (16 % of the
+// pairs crossed with six); at 10^5 six instead of eighteen took 0.94 on one
+// and two, and two instead of six 0.996 on one and 0.964 on two (A B B A,
+// docs/performance.md, session 17). With 24 reaches both beds have two zones
+// and a bed of 10^6 particles ten.
+constexpr double kZoneReaches = 24.0;
 constexpr size_t kMaxZones = 64;
 constexpr uint32_t kNoSlot = UINT32_MAX;  // a pair within one zone has no cross slot
 
@@ -603,7 +610,8 @@ void Engine::reset_blocks() {
 // The number of zones depends on the bed only, never on the thread count
 // (the bits would): an even number of slabs at least kZoneReaches pair reaches
 // wide, two at the least (one below kParallelMinimum particles, which run on
-// one thread), at most kMaxZones. The particles are in cell order
+// one thread), at most kMaxZones. So the pass runs on at most that many
+// threads: two up to a bed 48 reaches wide (1.3 mm on the peer bed). The particles are in cell order
 // (neighbor_list.h): bands of cell layers, each band the front half of the
 // width (y < L_y / 2), then the back half, so a zone is one run of memory per
 // band. Slabs meet at vertical planes; a particle's partners reach a cell

@@ -221,8 +221,22 @@ process:
   const Scenario s = load_scenario_text(text, "compaction-test", ".");
   RunOptions options;
   options.out_dir = (fs::temp_directory_path() / ("caldem_proc_" + std::to_string(::getpid()))).string();
+  // Every output has its pairs' results (the runner keeps them at output
+  // steps only, Engine::keep_pair_results), the one at the step the process
+  // ended, which no output interval foresees, too.
+  size_t outputs = 0, without_results = 0;
+  int64_t last_output = -1;
+  options.on_output = [&](const Engine& e) {
+    ++outputs;
+    without_results += !e.state().pairs.has_results();
+    last_output = e.state().step;
+  };
   const RunResult r = run_scenario(s, options);
   EXPECT_LT(r.stats.steps, 40000);  // the process ended the run
+  EXPECT_GT(outputs, 2u);
+  EXPECT_EQ(without_results, 0u);
+  EXPECT_EQ(last_output, r.stats.steps);
+  EXPECT_NE(r.stats.steps % std::max<int64_t>(1, s.output.every), 0);  // not an output interval's step
   std::ifstream in(fs::path(options.out_dir) / "compaction.csv");
   std::string header;
   std::getline(in, header);
