@@ -209,6 +209,7 @@ void PairArrays::clear_results() {
   Force* const out = force.data();
 #pragma omp parallel for schedule(static) if(m >= kParallelMinimum)
   for (size_t k = 0; k < m; ++k) out[k] = Force{};
+  results_current = true;
 }
 
 bool HistoryArrays::holds(size_t k) const {

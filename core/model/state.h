@@ -112,15 +112,18 @@ struct PairArrays {
   // the torque on j. The force pass adds each pair's force and torque to its
   // particles as it evaluates it (Engine::pair_loop), so these are only a
   // record, for the outputs: the engine keeps them at the steps whose outputs
-  // need them (Engine::keep_pair_results) and leaves `force` empty at the
-  // others (streaming 48 bytes per pair to memory was a fifth of a step at
-  // 10^5 particles, issue 9). result(k) is zero for a pair without a record.
+  // need them (Engine::keep_pair_results) and leaves them at the others,
+  // `results_current` false (streaming 48 bytes per pair to memory was a
+  // fifth of a step at 10^5 particles, issue 9). Their storage is the
+  // rebuild's carry-over scratch (neighbor_list.h), so it is not freed.
+  // result(k) is zero for a pair without a current record.
   struct Force {
     Vec3 on_i, torque_on_j;
   };
   std::vector<Force> force;
-  bool has_results() const { return force.size() == size(); }
-  Force result(size_t k) const { return k < force.size() ? force[k] : Force{}; }
+  bool results_current = true;
+  bool has_results() const { return results_current && force.size() == size(); }
+  Force result(size_t k) const { return results_current && k < force.size() ? force[k] : Force{}; }
   // The overlap and normal force are not stored: pair_overlap() and
   // pair_normal_force() work them out from the positions and force.
   std::vector<double> heat_flow;  // W into i (out of j); sized only with_heat
@@ -135,10 +138,10 @@ struct PairArrays {
   // old slots are not kept (resize_discarding). The results are left as they
   // are (a rebuild keeps its carried contacts in their storage) until
   // clear_results() sizes them to the list and zeroes them, or
-  // drop_results() empties them (their storage is kept).
+  // drop_results() marks them as no record (they stay as they are).
   void resize_discarding(size_t n);
-  void clear_results();
-  void drop_results() { force.clear(); }
+  void clear_results();  // and current
+  void drop_results() { results_current = false; }
   // Zeroes pair k's history and result (a contact released); the caller sets `touching`.
   void clear_slots(size_t k);
   // Sets `touching` from the slots and the overlaps of a state read from a file.
