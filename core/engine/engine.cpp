@@ -21,12 +21,13 @@ namespace {
 
 // Fixed blocks of particles, the unit of the per-step loops of the step's
 // mechanics (the drift, the pairs and bonds the particles own, the gather and
-// kick): sums over them do not depend on the thread count, and each thread's
-// share of the bed is a list of blocks (derive_shares), the same in each of
-// these loops, so a particle's data stay with one core. A block owns about
-// 550 Verlet pairs in a dense bed; ~80 blocks at N = 10^4, so a thread delayed
-// by the system leaves its share to the other, and a block holds every pair
-// its particles own, so their sums are its own. 128 rather than 256: at the
+// kick) and of the force pass's zones (Engine::derive_zones): sums over them
+// do not depend on the thread count, and each thread's share of the bed is a
+// list of blocks (derive_shares), the same in each of these loops, so a
+// particle's data stay with one core. A block owns about 550 Verlet pairs in
+// a dense bed; ~80 blocks at N = 10^4, so in the loops other than the force
+// pass a thread delayed by the system leaves its share to the other, and a
+// block holds every pair its particles own. 128 rather than 256: at the
 // end of each loop one thread waits for the other's last block, and on two
 // threads at 10^4 a step took 3-4 % less time with the smaller blocks (1 %
 // more on one thread; docs/performance.md, session 14).
@@ -604,9 +605,10 @@ void Engine::reset_blocks() {
 // in the zone; a cross pair, whose j is in another zone, leaves j's end in its
 // cross slot, which the gather adds after every zone is done. So every sum has
 // the same order whichever thread runs a zone, and a pair's results are not
-// stored and read back (on one thread at N = 10^5 a step took 0.78 of the
-// time of the results streamed to memory and gathered; docs/performance.md,
-// session 17).
+// stored and read back: at N = 10^5 a step takes 0.74-0.77 of the time it
+// took with every result stored and gathered, on 1 and 2 threads (in turns;
+// 0.90-1.0 at 10^4, where the results stayed in the caches;
+// docs/performance.md, session 17).
 // The number of zones depends on the bed only, never on the thread count
 // (the bits would): an even number of slabs at least kZoneReaches pair reaches
 // wide, two at the least (one below kParallelMinimum particles, which run on

@@ -7,9 +7,11 @@
 // serves every pair the pair loop is instantiated for it alone, otherwise it
 // switches on a per-material-pair kind (no virtual call per contact).
 // Velocity Verlet for translation and rotation (spheres: I = 2/5 m r^2).
-// Forces are computed once per pair and gathered per particle in a fixed
-// order, so results are bit-identical for any number of OpenMP threads, and
-// no stage allocates once the arrays have grown to their working size.
+// Forces are computed once per pair and added to both particles in a fixed
+// order (zone by zone, derive_zones; the few pairs across two zones, and the
+// bonds' far ends, by a gather), so results are bit-identical for any number
+// of OpenMP threads, and no stage allocates once the arrays have grown to
+// their working size.
 #pragma once
 
 #include <cmath>

@@ -1,6 +1,7 @@
 // Results are identical bit for bit for 1 and 2 OpenMP threads: pair forces
-// are computed once per pair and gathered per particle in a fixed order, and
-// every reduction sums over fixed blocks.
+// are computed once per pair and added to their particles in a fixed order
+// (zone by zone, Engine::derive_zones), and every reduction sums over fixed
+// blocks.
 #include <gtest/gtest.h>
 
 #include <cmath>
