@@ -55,6 +55,14 @@ constexpr uint32_t kNoSlot = UINT32_MAX;  // a pair within one zone has no cross
 // session 14).
 constexpr size_t kPrefetchPairs = 512;
 constexpr size_t kPrefetchAboveBytes = size_t{32} << 20;
+// A batch's j ends lie up to a cell layer away (neighbor_list.h): where the
+// particles' positions, velocities and spins outgrow a core's L2, and on more
+// than one thread (j's lines then often come from the other core), each
+// batch asks for its j's velocity and spin and its springs before it fills
+// its lanes. A B B A (docs/performance.md, session 17): at 10^5 (7 MB of
+// those arrays) 0.962 of the time on 1 thread and 0.947 on 2; at 10^4
+// (0.7 MB) 1.02-1.026 on 1 thread and 0.98-0.97 on 2.
+constexpr size_t kPartnerPrefetchAboveBytes = size_t{2} << 20;
 // The bytes of each Verlet pair's arrays that the force pass streams
 // (PairArrays): the indices i and j, the image, the flag and the spring.
 constexpr size_t kPairBytes = 2 * sizeof(uint32_t) + sizeof(std::array<int8_t, 2>) + sizeof(uint8_t) + sizeof(Vec3);
@@ -63,6 +71,12 @@ constexpr size_t kPairBytes = 2 * sizeof(uint32_t) + sizeof(std::array<int8_t, 2
 inline void prefetch_lines(const void* begin, size_t bytes) {
   const auto* const first = static_cast<const char*>(begin);
   for (size_t offset = 0; offset < bytes; offset += 64) __builtin_prefetch(first + offset);
+}
+
+// Asks for the line(s) of one Vec3 (it may lie across two), to be read soon.
+inline void prefetch_vec3(const Vec3* v) {
+  __builtin_prefetch(&v->x);
+  __builtin_prefetch(&v->z);
 }
 
 // Deterministic sum of f(k) over k < n: partial sums over fixed blocks in
@@ -794,6 +808,15 @@ double Engine::pair_batch(const uint32_t* list, size_t count, uint32_t zone, Eva
     double tjx[kBatch], tjy[kBatch], tjz[kBatch], excess[kBatch], fn[kBatch];
     uint32_t law[kBatch];
   } L;
+  // The lines of j's velocity and spin and of the springs, asked for all at
+  // once before the lanes are filled (prefetch_partners_).
+  if (prefetch_partners_)
+    for (size_t b = 0; b < count; ++b) {
+      const uint32_t k = list[b], j = pairs.j[k];
+      prefetch_vec3(&p.velocity[j]);
+      prefetch_vec3(&p.angular_velocity[j]);
+      prefetch_vec3(&pairs.history.spring[k]);
+    }
   for (size_t b = 0; b < count; ++b) {
     const uint32_t k = list[b];
     const uint32_t i = pairs.i[k], j = pairs.j[k];
@@ -911,6 +934,7 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
   const bool prefetch = m * kPairBytes > kPrefetchAboveBytes;
   const int threads = n >= kParallelMinimum ? omp_get_max_threads() : 1;
   if (threads > 1 && share_threads_ != threads) derive_shares(threads);
+  prefetch_partners_ = threads > 1 || n * 3 * sizeof(Vec3) > kPartnerPrefetchAboveBytes;
   zone_queue_.reset(zones_, threads);
 #pragma omp parallel if(n >= kParallelMinimum) reduction(max : max_excess, max_fn)
   {
