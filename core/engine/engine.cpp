@@ -643,8 +643,9 @@ void Engine::derive_zones() {
   const double ly = scenario_.box_y;
   zones_ = 1;
   if (n >= kParallelMinimum) {
-    const double pairs_of_slabs = std::floor(ly / (2.0 * kZoneReaches * neighbors_.pair_reach()));
-    zones_ = 2 * static_cast<size_t>(std::clamp(pairs_of_slabs, 1.0, kMaxZones / 2.0));  // NaN: 2
+    double pairs_of_slabs = std::floor(ly / (2.0 * kZoneReaches * neighbors_.pair_reach()));
+    if (!(pairs_of_slabs >= 1.0)) pairs_of_slabs = 1.0;  // also NaN
+    zones_ = 2 * static_cast<size_t>(std::min(pairs_of_slabs, kMaxZones / 2.0));
   }
   block_zone_.resize(blocks);
   for (size_t b = 0; b < blocks; ++b) {
