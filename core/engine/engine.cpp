@@ -48,11 +48,12 @@ constexpr uint32_t kNoSlot = UINT32_MAX;  // a pair within one zone has no cross
 
 // Beds whose pair arrays outgrow a last-level cache (one CCD's 32 MB L3 on
 // the project machine) stream them from memory each step; there the pair loop
-// asks for the first kPrefetchPairs pairs after its chunk before it starts on
-// the chunk (a block owns about 550). At 10^5 particles (38 MB of pair
-// arrays) a step took 0.96-0.98 of the time on 1 and 2 threads; at 10^4 the
-// same requests cost 1-2 % and at 3 * 10^4 nothing (docs/performance.md,
-// session 14).
+// asks for the first kPrefetchPairs pairs of the zone's next block before it
+// starts on a block (a block owns about 550). At 10^5 particles (38 MB of
+// pair arrays then, with the results) a step took 0.96-0.98 of the time on 1
+// and 2 threads; at 10^4 the same requests cost 1-2 % and at 3 * 10^4
+// nothing (docs/performance.md, session 14). Since the zones the arrays are
+// 35 bytes a pair, 15 MB at 10^5, where the requests change nothing (session 17).
 constexpr size_t kPrefetchPairs = 512;
 constexpr size_t kPrefetchAboveBytes = size_t{32} << 20;
 // A batch's j ends lie up to a cell layer away (neighbor_list.h): where the
