@@ -607,8 +607,7 @@ void Engine::reset_blocks() {
     chunk_queue_.reset(blocks, 1);
     return;
   }
-  if (zones_stale_) derive_zones();
-  if (share_threads_ != threads) derive_shares(threads);
+  derive_zones_and_shares(threads);
   chunk_queue_.reset(zone_blocks_.data(), share_start_.data(), threads);
 }
 
@@ -656,24 +655,29 @@ void Engine::derive_zones() {
     const double slab = std::floor(y / static_cast<double>(end - begin) / ly * static_cast<double>(zones_));
     block_zone_[b] = slab >= 1.0 ? static_cast<uint32_t>(std::min(slab, zones_ - 1.0)) : 0;  // NaN: 0
   }
-  // Blocks by zone, in block order (a counting sort; zone_start_ is moved
-  // on as it fills and then back by one).
+  // Blocks by zone, in block order (a counting sort; each start is moved on
+  // as its run fills, then every start back by one run).
+  auto restore_starts = [](std::vector<uint32_t>& start) {
+    std::copy_backward(start.begin(), start.end() - 1, start.end());
+    start[0] = 0;
+  };
   count_starts(block_zone_, zones_, zone_start_);
   zone_blocks_.resize(blocks);
   for (size_t b = 0; b < blocks; ++b) zone_blocks_[zone_start_[block_zone_[b]]++] = static_cast<uint32_t>(b);
-  for (size_t z = zones_; z > 0; --z) zone_start_[z] = zone_start_[z - 1];
-  zone_start_[0] = 0;
-  // The cross pairs' slots, grouped by j in pair order, the same way.
+  restore_starts(zone_start_);
+  // The cross pairs' slots, grouped by j in pair order, the same way
+  // (cross_slot_ holds each pair's j, or kNoSlot, until the slots are set).
   resize_with_headroom(cross_slot_, m);
   cross_start_.assign(n + 1, 0);
-  for (size_t k = 0; k < m; ++k)
-    if (block_zone_[pairs.i[k] / kBlock] != block_zone_[pairs.j[k] / kBlock]) ++cross_start_[pairs.j[k] + 1];
+  for (size_t k = 0; k < m; ++k) {
+    const bool cross = block_zone_[pairs.i[k] / kBlock] != block_zone_[pairs.j[k] / kBlock];
+    cross_slot_[k] = cross ? pairs.j[k] : kNoSlot;
+    if (cross) ++cross_start_[pairs.j[k] + 1];
+  }
   for (size_t k = 0; k < n; ++k) cross_start_[k + 1] += cross_start_[k];
   for (size_t k = 0; k < m; ++k)
-    cross_slot_[k] = block_zone_[pairs.i[k] / kBlock] != block_zone_[pairs.j[k] / kBlock]
-                         ? cross_start_[pairs.j[k]]++ : kNoSlot;
-  for (size_t k = n; k > 0; --k) cross_start_[k] = cross_start_[k - 1];
-  cross_start_[0] = 0;
+    if (cross_slot_[k] != kNoSlot) cross_slot_[k] = cross_start_[cross_slot_[k]]++;
+  restore_starts(cross_start_);
   cross_force_.clear();  // every slot zero: a new list, none of whose results is in it yet
   resize_with_headroom(cross_force_, cross_start_[n]);
   zones_stale_ = false;
@@ -688,6 +692,12 @@ void Engine::derive_zones() {
 // away; slabs meet at two vertical planes: 15 % at 10^4 and 4 % at 10^5
 // (bench/cut_coherence, docs/performance.md, session 11). With more threads
 // than zones some threads have no share of their own and take what is left.
+// The zones when stale, and the shares of a team of `threads` when it is new.
+void Engine::derive_zones_and_shares(int threads) {
+  if (zones_stale_) derive_zones();
+  if (threads > 1 && share_threads_ != threads) derive_shares(threads);
+}
+
 void Engine::derive_shares(int threads) {
   share_start_.resize(static_cast<size_t>(threads) + 1);
   for (int t = 0; t <= threads; ++t) share_start_[t] = zone_start_[zones_ * static_cast<size_t>(t) / threads];
@@ -729,16 +739,13 @@ void Engine::half_kick_and_drift() {
 // step keeps its pairs' results whatever keep_pair_results() says.
 void Engine::move_walls() {
   motion_ended_ = false;
-  for (size_t w = 0; w < scenario_.walls.size(); ++w) {
-    const bool done = wall_motion_done(scenario_.walls[w], state_.walls[w]);
-    advance_wall(scenario_.walls[w], state_.walls[w], state_.step, state_.time, dt_);
-    motion_ended_ = motion_ended_ || (!done && wall_motion_done(scenario_.walls[w], state_.walls[w]));
-  }
-  for (size_t t = 0; t < scenario_.tools.size(); ++t) {
-    const bool done = wall_motion_done(scenario_.tool_stages[t], state_.tools[t]);
-    advance_wall(scenario_.tool_stages[t], state_.tools[t], state_.step, state_.time, dt_);
-    motion_ended_ = motion_ended_ || (!done && wall_motion_done(scenario_.tool_stages[t], state_.tools[t]));
-  }
+  auto advance = [this](const std::vector<WallStage>& stages, WallState& surface) {
+    const bool done = wall_motion_done(stages, surface);
+    advance_wall(stages, surface, state_.step, state_.time, dt_);
+    motion_ended_ = motion_ended_ || (!done && wall_motion_done(stages, surface));
+  };
+  for (size_t w = 0; w < scenario_.walls.size(); ++w) advance(scenario_.walls[w].stages, state_.walls[w]);
+  for (size_t t = 0; t < scenario_.tools.size(); ++t) advance(scenario_.tool_stages[t], state_.tools[t]);
 }
 
 void Engine::update_neighbors() {
@@ -918,7 +925,6 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
   const size_t n = p.size();
   const uint32_t* owned = neighbors_.owned_start().data();
   const double lx = scenario_.box_x, ly = scenario_.box_y;
-  if (zones_stale_) derive_zones();
   keeping_results_ = keep_pair_results_ || motion_ended_;
   motion_ended_ = false;
   if (keeping_results_)
@@ -935,7 +941,7 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
   const size_t m = pairs.size();
   const bool prefetch = m * kPairBytes > kPrefetchAboveBytes;
   const int threads = n >= kParallelMinimum ? omp_get_max_threads() : 1;
-  if (threads > 1 && share_threads_ != threads) derive_shares(threads);
+  derive_zones_and_shares(threads);
   prefetch_partners_ = threads > 1 || n * 3 * sizeof(Vec3) > kPartnerPrefetchAboveBytes;
   zone_queue_.reset(zones_, threads);
 #pragma omp parallel if(n >= kParallelMinimum) reduction(max : max_excess, max_fn)

@@ -90,7 +90,6 @@ class Engine {
   // anyway. The particles' forces, the diagnostics and the bits of the run
   // are the same either way.
   void keep_pair_results(bool on) { keep_pair_results_ = on; }
-  bool keeps_pair_results() const { return keep_pair_results_; }
 
   // Replaces the contact parameters of a pair of materials between steps.
   void set_contact(const ContactSpec& spec);
@@ -144,6 +143,7 @@ class Engine {
   std::vector<uint32_t> share_start_;
   int share_threads_ = 0;
   void derive_shares(int threads);
+  void derive_zones_and_shares(int threads);
   bool keep_pair_results_ = true;
   bool motion_ended_ = false;     // a wall's or tool's last stage ended in this step (move_walls)
   bool keeping_results_ = true;   // the pass being run keeps its pairs' results
