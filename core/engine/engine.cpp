@@ -665,18 +665,26 @@ void Engine::derive_zones() {
   zone_blocks_.resize(blocks);
   for (size_t b = 0; b < blocks; ++b) zone_blocks_[zone_start_[block_zone_[b]]++] = static_cast<uint32_t>(b);
   restore_starts(zone_start_);
-  // The cross pairs' slots, grouped by j in pair order, the same way
-  // (cross_slot_ holds each pair's j, or kNoSlot, until the slots are set).
+  // The cross slots, grouped by j: its cross pairs in pair order, then its
+  // intact cross bonds in bond order, the same way (a slot array holds each
+  // pair's or bond's j, or kNoSlot, until the slots are set).
+  const BondArrays& bonds = state_.bonds;
+  const size_t m_bonds = bonds.size();
   resize_with_headroom(cross_slot_, m);
+  resize_with_headroom(bond_cross_slot_, m_bonds);
   cross_start_.assign(n + 1, 0);
-  for (size_t k = 0; k < m; ++k) {
-    const bool cross = block_zone_[pairs.i[k] / kBlock] != block_zone_[pairs.j[k] / kBlock];
-    cross_slot_[k] = cross ? pairs.j[k] : kNoSlot;
-    if (cross) ++cross_start_[pairs.j[k] + 1];
-  }
+  auto mark = [&](uint32_t i, uint32_t j, bool live, uint32_t& slot) {
+    const bool cross = live && block_zone_[i / kBlock] != block_zone_[j / kBlock];
+    slot = cross ? j : kNoSlot;
+    if (cross) ++cross_start_[j + 1];
+  };
+  for (size_t k = 0; k < m; ++k) mark(pairs.i[k], pairs.j[k], true, cross_slot_[k]);
+  for (size_t k = 0; k < m_bonds; ++k) mark(bonds.i[k], bonds.j[k], bonds.intact[k] != 0, bond_cross_slot_[k]);
   for (size_t k = 0; k < n; ++k) cross_start_[k + 1] += cross_start_[k];
   for (size_t k = 0; k < m; ++k)
     if (cross_slot_[k] != kNoSlot) cross_slot_[k] = cross_start_[cross_slot_[k]]++;
+  for (size_t k = 0; k < m_bonds; ++k)
+    if (bond_cross_slot_[k] != kNoSlot) bond_cross_slot_[k] = cross_start_[bond_cross_slot_[k]]++;
   restore_starts(cross_start_);
   cross_force_.clear();  // every slot zero: a new list, none of whose results is in it yet
   resize_with_headroom(cross_force_, cross_start_[n]);
@@ -777,19 +785,23 @@ void Engine::refresh_bonds(bool resorted) {
     }
   }
   count_starts(b.i, n, bond_owned_start_);
-  resize_with_headroom(bond_partners_, m);
+  resize_with_headroom(bond_cross_slot_, m);
   if (!std::is_sorted(b.i.begin(), b.i.end())) {
-    // The order of the sort, in the partner list's memory until it is built.
+    // The order of the sort, in the cross slots' memory until derive_zones
+    // sets them (the zones are stale after a re-sort or an adoption).
     std::copy(bond_owned_start_.begin(), bond_owned_start_.end() - 1, bond_scratch_.begin());
-    for (size_t k = 0; k < m; ++k) bond_partners_[bond_scratch_[b.i[k]]++] = static_cast<uint32_t>(k);
-    state_.permute_bonds(bond_partners_, resorted);
+    for (size_t k = 0; k < m; ++k) bond_cross_slot_[bond_scratch_[b.i[k]]++] = static_cast<uint32_t>(k);
+    state_.permute_bonds(bond_cross_slot_, resorted);
   }
   for (size_t k = 0; k < m; ++k)
     b.shift[k] = {static_cast<int8_t>(b.image_shift[k][0] - p.image[b.i[k]][0] + p.image[b.j[k]][0]),
                   static_cast<int8_t>(b.image_shift[k][1] - p.image[b.i[k]][1] + p.image[b.j[k]][1])};
-  count_starts(b.j, n, bond_partner_start_);
-  std::copy(bond_partner_start_.begin(), bond_partner_start_.end() - 1, bond_scratch_.begin());
-  for (size_t k = 0; k < m; ++k) bond_partners_[bond_scratch_[b.j[k]]++] = static_cast<uint32_t>(k);
+  if (heat_) {  // the bonds of each j, for the heat flows' far ends
+    count_starts(b.j, n, bond_partner_start_);
+    resize_with_headroom(bond_partners_, m);
+    std::copy(bond_partner_start_.begin(), bond_partner_start_.end() - 1, bond_scratch_.begin());
+    for (size_t k = 0; k < m; ++k) bond_partners_[bond_scratch_[b.j[k]]++] = static_cast<uint32_t>(k);
+  }
   bond_chunk_max_ = 0;
   for (size_t first = 0; first < n; first += kBlock)
     bond_chunk_max_ = std::max<size_t>(bond_chunk_max_, bond_owned_start_[std::min(n, first + kBlock)] -
@@ -1035,7 +1047,7 @@ void Engine::pair_forces() {
 // Up to kBatch intact bonds: their data gathered into lanes, the law
 // (bond/parallel_bond.h, written without data-dependent branches) in a loop
 // over the lanes that the compiler vectorises, the results scattered back.
-int Engine::bond_batch(const uint32_t* list, size_t count) {
+int Engine::bond_batch(const uint32_t* list, size_t count, uint32_t zone) {
   BondArrays& b = state_.bonds;
   ParticleArrays& p = state_.particles;
   const double lx = scenario_.box_x, ly = scenario_.box_y;
@@ -1045,7 +1057,7 @@ int Engine::bond_batch(const uint32_t* list, size_t count) {
     double wix[kBatch], wiy[kBatch], wiz[kBatch], wjx[kBatch], wjy[kBatch], wjz[kBatch];
     double fn[kBatch], tw[kBatch], sx[kBatch], sy[kBatch], sz[kBatch], mx[kBatch], my[kBatch], mz[kBatch];  // load
     double fx[kBatch], fy[kBatch], fz[kBatch], tix[kBatch], tiy[kBatch], tiz[kBatch];
-    double sigma_n[kBatch], sigma_t[kBatch];
+    double tjx[kBatch], tjy[kBatch], tjz[kBatch], sigma_n[kBatch], sigma_t[kBatch];
     int broke[kBatch];
     uint32_t law[kBatch];
   } L;
@@ -1067,7 +1079,7 @@ int Engine::bond_batch(const uint32_t* list, size_t count) {
   const BondParams* laws = bond_laws_.data();
   const double dt = dt_;
   for (size_t q = 0; q < count; ++q) {
-    // The geometry as bond_ends() (model/state.h) takes it for the gather.
+    // The geometry as bond_ends() (model/state.h) takes it for the outputs.
     const BondGeometry g = bond_geometry({L.dx[q], L.dy[q], L.dz[q]}, L.ri[q], L.rj[q]);
     BondKinematics kin;
     kin.normal = g.normal;
@@ -1087,20 +1099,32 @@ int Engine::bond_batch(const uint32_t* list, size_t count) {
     L.mx[q] = load.bending_moment.x, L.my[q] = load.bending_moment.y, L.mz[q] = load.bending_moment.z;
     L.fx[q] = r.force_on_i.x, L.fy[q] = r.force_on_i.y, L.fz[q] = r.force_on_i.z;
     L.tix[q] = r.torque_on_i.x, L.tiy[q] = r.torque_on_i.y, L.tiz[q] = r.torque_on_i.z;
+    L.tjx[q] = r.torque_on_j.x, L.tjy[q] = r.torque_on_j.y, L.tjz[q] = r.torque_on_j.z;
     L.sigma_n[q] = r.sigma_n, L.sigma_t[q] = r.sigma_t;
     L.broke[q] = static_cast<int>(r.broke);
   }
-  // The bonds are in owner order (BondArrays): i's force and torque go to its
-  // sums here, in list order; the gather works j's end out from the load. A
-  // bond that breaks in this pass acts on neither end.
+  // Both ends' sums in list order, as pair_batch adds a pair's: the bonds
+  // are in owner order (BondArrays) and a zone's bonds are all evaluated by
+  // one thread; j's end in its cross slot when j is in another zone. A bond
+  // that breaks in this pass acts on neither end.
   int any_broke = 0;
+  const uint32_t* __restrict zone_of = block_zone_.data();
   for (size_t q = 0; q < count; ++q) {
-    const uint32_t k = list[q];
+    const uint32_t k = list[q], i = b.i[k], j = b.j[k];
+    const bool here = zone_of[j / kBlock] == zone;
     if (L.broke[q] == static_cast<int>(BondBreak::none)) {
-      p.force[b.i[k]] += Vec3{L.fx[q], L.fy[q], L.fz[q]};
-      p.torque[b.i[k]] += Vec3{L.tix[q], L.tiy[q], L.tiz[q]};
+      const Vec3 f{L.fx[q], L.fy[q], L.fz[q]}, t_j{L.tjx[q], L.tjy[q], L.tjz[q]};
+      p.force[i] += f;
+      p.torque[i] += Vec3{L.tix[q], L.tiy[q], L.tiz[q]};
+      if (here) {
+        p.force[j] -= f;
+        p.torque[j] += t_j;
+      } else {
+        cross_force_[bond_cross_slot_[k]] = {f, t_j};
+      }
       b.load[k] = {L.fn[q], L.tw[q], {L.sx[q], L.sy[q], L.sz[q]}, {L.mx[q], L.my[q], L.mz[q]}};
     } else {
+      if (!here) cross_force_[bond_cross_slot_[k]] = PairArrays::Force{};  // the gather adds nothing
       // Keep the stresses in the (now useless) load slots for the record.
       b.load[k].normal_force = L.sigma_n[q];
       b.load[k].twist_moment = L.sigma_t[q];
@@ -1111,9 +1135,10 @@ int Engine::bond_batch(const uint32_t* list, size_t count) {
   return any_broke;
 }
 
-// Bonds (bond/parallel_bond.h): in chunks of owner particles like the pairs
-// (pair_loop), each chunk's intact bonds in batches; breakage is recorded
-// afterwards in bond order, so the record is deterministic.
+// Bonds (bond/parallel_bond.h): zone by zone like the pairs (pair_loop), a
+// zone by one thread, its blocks' intact bonds in batches, each bond added to
+// both its particles (bond_batch); breakage is recorded afterwards in bond
+// order, so the record is deterministic.
 void Engine::bond_forces() {
   BondArrays& b = state_.bonds;
   const ParticleArrays& p = state_.particles;
@@ -1123,15 +1148,21 @@ void Engine::bond_forces() {
   const uint32_t* owned = bond_owned_start_.data();
   int any_broke = 0;
   reserve_thread_lists(bond_chunk_max_);
-  reset_blocks();
+  const int threads = n >= kParallelMinimum ? omp_get_max_threads() : 1;
+  derive_zones_and_shares(threads);
+  zone_queue_.reset(zones_, threads);
 #pragma omp parallel if(n >= kParallelMinimum) reduction(| : any_broke)
   {
     uint32_t* const list = thread_lists_[omp_get_thread_num()].data();
     ChunkQueue::Cursor cursor(omp_get_thread_num());
-    for (size_t c; chunk_queue_.take(cursor, c);) {
-      const size_t first = owned[c * kBlock], last = owned[std::min(n, (c + 1) * kBlock)];
-      const size_t count = compact_flags(b.intact.data() + first, last - first, static_cast<uint32_t>(first), list);
-      for (size_t q = 0; q < count; q += kBatch) any_broke |= bond_batch(list + q, std::min(kBatch, count - q));
+    for (size_t z; zone_queue_.take(cursor, z);) {  // whole zones, as the pair loop
+      for (uint32_t q = zone_start_[z]; q < zone_start_[z + 1]; ++q) {
+        const size_t block = zone_blocks_[q];
+        const size_t first = owned[block * kBlock], last = owned[std::min(n, (block + 1) * kBlock)];
+        const size_t count = compact_flags(b.intact.data() + first, last - first, static_cast<uint32_t>(first), list);
+        for (size_t e = 0; e < count; e += kBatch)
+          any_broke |= bond_batch(list + e, std::min(kBatch, count - e), static_cast<uint32_t>(z));
+      }
     }
   }
   if (!any_broke) return;
@@ -1154,76 +1185,25 @@ void Engine::bond_forces() {
   }
 }
 
-// The gather of particles [begin, end): to the sums of the pairs of each
-// particle's zone and of the bonds it owns (pair_loop, bond_forces), the other
-// ends of its cross pairs in pair order, then the other ends of its bonds in
-// bond order (fixed, so the sums do not depend on the thread count), worked
-// out from their loads (bond_ends: not stored, memory, issue 9).
+// The gather of particles [begin, end): to the sums of the pairs and bonds
+// of each particle's zone (pair_loop, bond_forces), the other ends of its
+// cross pairs in pair order, then of its cross bonds in bond order (one run
+// of slots per particle, derive_zones; fixed, so the sums do not depend on
+// the thread count).
 void Engine::gather_block(size_t begin, size_t end) {
   ParticleArrays& p = state_.particles;
   const uint32_t* __restrict start = cross_start_.data();
-  const PairArrays::Force* __restrict pair_force = cross_force_.data();  // the cross pairs' ends, j's in a row
+  const PairArrays::Force* __restrict far_end = cross_force_.data();  // the cross ends, j's in a row
   Vec3* __restrict force = p.force.data();
   Vec3* __restrict torque = p.torque.data();
   for (size_t k = begin; k < end; ++k) {
     Vec3 f = force[k], t = torque[k];
     for (uint32_t e = start[k]; e < start[k + 1]; ++e) {
-      f -= pair_force[e].on_i;
-      t += pair_force[e].torque_on_j;
+      f -= far_end[e].on_i;
+      t += far_end[e].torque_on_j;
     }
     force[k] = f;
     torque[k] = t;
-  }
-  if (state_.bonds.size() > 0) gather_bond_ends(begin, end);
-}
-
-// The bonds' ends at particles [begin, end), after their pairs' (gather_block):
-// the bonds whose j is one of them are bond_partners_[bond_partner_start_[begin]
-// ... bond_partner_start_[end]), grouped by j in bond order. Their ends are
-// worked out from the loads as bond_ends() (model/state.h) does, with the
-// same operations and so the same bits, kBatch at a time in lanes that the
-// compiler vectorises (a step of the bonded peer bed takes 3-6 % less time than
-// with one bond at a time, docs/performance.md), and added to their j in that
-// order; a broken bond adds nothing.
-void Engine::gather_bond_ends(size_t begin, size_t end) {
-  ParticleArrays& p = state_.particles;
-  const BondArrays& b = state_.bonds;
-  const double lx = scenario_.box_x, ly = scenario_.box_y;
-  const uint32_t* __restrict partner_start = bond_partner_start_.data();
-  const uint32_t* __restrict partners = bond_partners_.data();
-  struct Lanes {
-    double dx[kBatch], dy[kBatch], dz[kBatch], ri[kBatch], rj[kBatch];
-    double fn[kBatch], tw[kBatch], sx[kBatch], sy[kBatch], sz[kBatch], mx[kBatch], my[kBatch], mz[kBatch];  // load
-    double fx[kBatch], fy[kBatch], fz[kBatch], tx[kBatch], ty[kBatch], tz[kBatch];  // force on i, torque on j
-  } L;
-  size_t k = begin;  // the particle of entry e: partner_start[k] <= e < partner_start[k + 1]
-  const uint32_t last = partner_start[end];
-  for (uint32_t first = partner_start[begin]; first < last; first += kBatch) {
-    const size_t count = std::min<size_t>(kBatch, last - first);
-    for (size_t q = 0; q < count; ++q) {
-      const uint32_t bond = partners[first + q], i = b.i[bond], j = b.j[bond];
-      const Vec3 d = separation(p.position[i], p.position[j], b.shift[bond], lx, ly);
-      L.dx[q] = d.x, L.dy[q] = d.y, L.dz[q] = d.z;
-      L.ri[q] = p.radius[i], L.rj[q] = p.radius[j];
-      const BondLoad& load = b.load[bond];
-      L.fn[q] = load.normal_force, L.tw[q] = load.twist_moment;
-      L.sx[q] = load.shear_force.x, L.sy[q] = load.shear_force.y, L.sz[q] = load.shear_force.z;
-      L.mx[q] = load.bending_moment.x, L.my[q] = load.bending_moment.y, L.mz[q] = load.bending_moment.z;
-    }
-    for (size_t q = 0; q < count; ++q) {
-      const BondGeometry g = bond_geometry({L.dx[q], L.dy[q], L.dz[q]}, L.ri[q], L.rj[q]);
-      const BondLoad load{L.fn[q], L.tw[q], {L.sx[q], L.sy[q], L.sz[q]}, {L.mx[q], L.my[q], L.mz[q]}};
-      const BondEnds ends = bond_ends(g.normal, g.arm_i, g.arm_j, load);
-      L.fx[q] = ends.force_on_i.x, L.fy[q] = ends.force_on_i.y, L.fz[q] = ends.force_on_i.z;
-      L.tx[q] = ends.torque_on_j.x, L.ty[q] = ends.torque_on_j.y, L.tz[q] = ends.torque_on_j.z;
-    }
-    for (size_t q = 0; q < count; ++q) {
-      const uint32_t e = first + static_cast<uint32_t>(q);
-      while (partner_start[k + 1] <= e) ++k;
-      if (!b.intact[partners[e]]) continue;
-      p.force[k] -= Vec3{L.fx[q], L.fy[q], L.fz[q]};
-      p.torque[k] += Vec3{L.tx[q], L.ty[q], L.tz[q]};
-    }
   }
 }
 

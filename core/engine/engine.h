@@ -126,12 +126,14 @@ class Engine {
   void reset_blocks();
   // The zones of the force pass (derive_zones): zone z's blocks are
   // zone_blocks_[zone_start_[z] ... zone_start_[z + 1]), in block order, and
-  // block b is in zone block_zone_[b]. Pairs whose ends lie in two zones
-  // ("cross" pairs) leave j's end in cross_force_[cross_slot_[k]] (kNoSlot
-  // for the others), grouped by j: particle k's are cross_force_[cross_start_[k]
-  // ... cross_start_[k + 1]), in pair order, zero for a pair not touching.
+  // block b is in zone block_zone_[b]. Pairs and bonds whose ends lie in two
+  // zones ("cross") leave j's end in cross_force_[cross_slot_[k]] or
+  // cross_force_[bond_cross_slot_[k]] (kNoSlot for the others), grouped by j:
+  // particle k's are cross_force_[cross_start_[k] ... cross_start_[k + 1]),
+  // its pairs' in pair order, then its bonds' in bond order; zero for a pair
+  // not touching or a broken bond.
   std::vector<uint32_t> block_zone_, zone_blocks_, zone_start_;
-  std::vector<uint32_t> cross_slot_, cross_start_;
+  std::vector<uint32_t> cross_slot_, bond_cross_slot_, cross_start_;
   std::vector<PairArrays::Force> cross_force_;
   size_t zones_ = 1;
   bool zones_stale_ = true;  // re-sorted or adopted since the zones were derived
@@ -158,8 +160,9 @@ class Engine {
   bool state_finite_ = true;                       // positions and velocities after the last step
   bool rebuild_due_ = false;                       // set by the drift
   // Bonds in owner order (BondArrays): those of particle k are
-  // [bond_owned_start_[k], bond_owned_start_[k + 1]); those whose j is k are
-  // bond_partners_[bond_partner_start_[k] ...], in bond order, for the gather.
+  // [bond_owned_start_[k], bond_owned_start_[k + 1]); with heat conduction,
+  // those whose j is k are bond_partners_[bond_partner_start_[k] ...], in
+  // bond order, for the heat flows' far ends.
   std::vector<uint32_t> bond_owned_start_, bond_partner_start_, bond_partners_;
   std::vector<uint32_t> bond_scratch_;  // per particle: new indices, then fill counts
   size_t bond_chunk_max_ = 0;           // most bonds owned by one chunk of the bond pass
@@ -196,7 +199,6 @@ class Engine {
   template <class Evaluate>
   Vec3 tool_block(size_t t, size_t begin, size_t end, Evaluate& evaluate_law, double& max_ratio);
   void gather_block(size_t begin, size_t end);
-  void gather_bond_ends(size_t begin, size_t end);
   void finish_forces(bool kick);
 
   void half_kick_and_drift();
@@ -205,9 +207,9 @@ class Engine {
   void refresh_bonds(bool resorted);
   void pair_forces();
   void bond_forces();
-  // The bond law on up to kBatch intact bonds, as pair_batch does for
-  // contacts; returns nonzero when one of them broke.
-  int bond_batch(const uint32_t* list, size_t count);
+  // The bond law on up to kBatch intact bonds of zone `zone`, as pair_batch
+  // does for contacts; returns nonzero when one of them broke.
+  int bond_batch(const uint32_t* list, size_t count, uint32_t zone);
   void heat_conduction();
   void check_state() const;
   void compute_forces();

@@ -125,10 +125,10 @@ TEST(Determinism, ThreeThreadsAndATeamChangedBetweenStepsGiveTheBitsOfOne) {
 }
 
 // A bonded lattice of 16 x 16 x 9 spheres (2304, so the bond pass runs in
-// parallel chunks of owners), spinning as it falls on the floor across the
-// periodic boundary: bonds summed at their owner and gathered at their other
-// end; the spin breaks some (a few hundred in the first 100 steps), the
-// impact most of the rest.
+// two zones), spinning as it falls on the floor across the periodic
+// boundary: each bond added to both its particles, its far end through a
+// cross slot across the zones; the spin breaks some (a few hundred in the
+// first 100 steps), the impact most of the rest.
 Scenario bonded_lattice() {
   Scenario s = test::bare(0.5, 0.3, 170e-6, 0.02);
   s.contacts[0].bond_model = "parallel_bond";
@@ -165,13 +165,14 @@ TEST(Determinism, BondedLatticeOneAndTwoThreadsGiveIdenticalBits) {
   EXPECT_NE(one[one.size() - 2], 0.0);  // the lattice reached the floor
 }
 
-// The gather adds each bond's far end to its j in bond order, after the
-// bond pass added the near end to i: with no contact anywhere, every
-// particle's force and torque are exactly those sums, in that order, from
-// bond_ends(). The lattice, in mid-air, has 2304 particles and 6480 bonds
-// (blocks of 128 particles with several batches of far ends each), and some
-// bonds broken by its spin, which add nothing.
-TEST(BondGather, EveryBondEndReachesItsParticleInOrder) {
+// The bond pass adds each intact bond to both its particles (its j's end
+// through a cross slot when j lies in the other zone), and a bond that broke
+// adds nothing: with no contact anywhere, every particle's force and torque
+// are the sums of its bonds' ends from bond_ends(), to round-off (the order
+// of the sums is the zones'). The lattice, in mid-air, has 2304 particles and
+// 6480 bonds, spans both zones of the force pass (Engine::derive_zones), and
+// some bonds are broken by its spin.
+TEST(BondForces, EveryParticleGetsBothEndsOfEachOfItsBonds) {
   omp_set_num_threads(2);
   Engine engine(bonded_lattice());
   engine.run(40);
@@ -184,23 +185,31 @@ TEST(BondGather, EveryBondEndReachesItsParticleInOrder) {
   ASSERT_GT(b.intact_count(), 0u);
   const double lx = engine.scenario().box_x, ly = engine.scenario().box_y;
   std::vector<Vec3> force(p.size()), torque(p.size());
-  for (size_t k = 0; k < b.size(); ++k) {  // near ends, in owner order
+  size_t across = 0;
+  for (size_t k = 0; k < b.size(); ++k) {
+    if (!b.intact[k]) continue;
     const BondEnds e = bond_ends(p, b, k, lx, ly);
     force[b.i[k]] += e.force_on_i;
     torque[b.i[k]] += e.torque_on_i;
-  }
-  for (size_t k = 0; k < b.size(); ++k) {  // far ends, in bond order (stable in j)
-    if (!b.intact[k]) continue;
-    const BondEnds e = bond_ends(p, b, k, lx, ly);
     force[b.j[k]] -= e.force_on_i;
     torque[b.j[k]] += e.torque_on_j;
+    across += (p.position[b.i[k]].y < 0.5 * ly) != (p.position[b.j[k]].y < 0.5 * ly);
   }
-  size_t loaded = 0;
+  EXPECT_GT(across, 100u);  // intact bonds across the zones' cut
+  double largest_f = 0.0, largest_t = 0.0;
   for (size_t k = 0; k < p.size(); ++k) {
-    ASSERT_EQ(std::memcmp(&p.force[k], &force[k], sizeof(Vec3)), 0) << "particle " << k;
-    ASSERT_EQ(std::memcmp(&p.torque[k], &torque[k], sizeof(Vec3)), 0) << "particle " << k;
+    largest_f = std::max(largest_f, std::sqrt(norm2(force[k])));
+    largest_t = std::max(largest_t, std::sqrt(norm2(torque[k])));
+  }
+  ASSERT_GT(largest_f, 0.0);
+  ASSERT_GT(largest_t, 0.0);
+  size_t wrong = 0, loaded = 0;
+  for (size_t k = 0; k < p.size(); ++k) {
+    wrong += std::sqrt(norm2(p.force[k] - force[k])) > 1e-9 * largest_f;
+    wrong += std::sqrt(norm2(p.torque[k] - torque[k])) > 1e-9 * largest_t;
     loaded += norm2(force[k]) > 0.0;
   }
+  EXPECT_EQ(wrong, 0u);
   EXPECT_GT(loaded, p.size() / 2);
 }
 
