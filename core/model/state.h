@@ -154,11 +154,11 @@ struct PairArrays {
 // Solid bonds (bond/parallel_bond.h), in owner order like the pairs: grouped
 // by i, the end of the lower id, in a stable order (sorted again at every
 // neighbour rebuild, when the particles are re-sorted and the ends get new
-// indices). The bond pass adds each bond's force and torque on i to particle
-// i as it evaluates it; the gather works out j's end again from the load
-// (bond_ends below), so no result is stored: 48 bytes per bond, 144 per
-// particle at a bond coordination of 6 (issue 9). The ends' ids are
-// particles.id[i] and particles.id[j].
+// indices). The bond pass adds each bond's ends to both its particles as it
+// evaluates it (Engine::bond_forces); the outputs work the ends out again
+// from the load (bond_ends below), so no result is stored: 48 bytes per
+// bond, 144 per particle at a bond coordination of 6 (issue 9). The ends'
+// ids are particles.id[i] and particles.id[j].
 struct BondArrays {
   std::vector<uint32_t> i, j;                      // current particle indices, id[i] < id[j]
   std::vector<std::array<int8_t, 2>> image_shift;  // image of j relative to i, unwrapped (constant)
