@@ -611,6 +611,16 @@ void Engine::reset_blocks() {
   chunk_queue_.reset(zone_blocks_.data(), share_start_.data(), threads);
 }
 
+// The zone queue for a pass over the zones (the pairs', the bonds'), for the
+// team of a `#pragma omp parallel if(n >= kParallelMinimum)` region: each
+// thread its own run of zones first. Returns the team's size.
+int Engine::reset_zones() {
+  const int threads = state_.particles.size() >= kParallelMinimum ? omp_get_max_threads() : 1;
+  derive_zones_and_shares(threads);
+  zone_queue_.reset(zones_, threads);
+  return threads;
+}
+
 // The zones of the force pass: slabs of the periodic cell's width, y in
 // [z, z + 1) * L_y / zones, each a list of the blocks whose particles' mean y
 // lies in it, in block order (a block whose mean is not a number goes to zone
@@ -952,10 +962,8 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
   double max_excess = -INFINITY, max_fn = 0.0;
   const size_t m = pairs.size();
   const bool prefetch = m * kPairBytes > kPrefetchAboveBytes;
-  const int threads = n >= kParallelMinimum ? omp_get_max_threads() : 1;
-  derive_zones_and_shares(threads);
+  const int threads = reset_zones();
   prefetch_partners_ = threads > 1 || n * 3 * sizeof(Vec3) > kPartnerPrefetchAboveBytes;
-  zone_queue_.reset(zones_, threads);
 #pragma omp parallel if(n >= kParallelMinimum) reduction(max : max_excess, max_fn)
   {
     // Raw pointers: the byte stores to `touching` may alias anything, and
@@ -1148,9 +1156,7 @@ void Engine::bond_forces() {
   const uint32_t* owned = bond_owned_start_.data();
   int any_broke = 0;
   reserve_thread_lists(bond_chunk_max_);
-  const int threads = n >= kParallelMinimum ? omp_get_max_threads() : 1;
-  derive_zones_and_shares(threads);
-  zone_queue_.reset(zones_, threads);
+  reset_zones();
 #pragma omp parallel if(n >= kParallelMinimum) reduction(| : any_broke)
   {
     uint32_t* const list = thread_lists_[omp_get_thread_num()].data();
