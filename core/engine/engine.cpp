@@ -120,22 +120,20 @@ void for_each_release(const uint8_t* __restrict was, const uint8_t* __restrict n
 }
 
 // now[k - begin] = 1 when pair k overlaps, for k in [begin, end): a loop without
-// branches that, with AVX-512, vectorises with gathers of the positions (32-bit
-// indices and plain pointers, so that the compiler sees gathers it can do).
-// Returns nonzero when a pair that held a contact (was[k]) no longer touches.
-// Without AVX-512 the loop stays scalar: GCC 12 would build each vector from
+// branches over plain pointers (32-bit indices). Returns nonzero when a pair
+// that held a contact (was[k]) no longer touches.
+// The loop stays scalar. Without AVX-512 GCC 12 would build each vector from
 // scalar loads with inserts and extracts (its tuning for Zen takes AVX2
-// gathers as slow, and forcing them was slower still), and on a Zen 3 a step
-// took 0.956 of the time on 1 thread and 0.968 on 2 with the scalar loop
-// (N = 10^4, docs/performance.md, session 16). The flags are the same either way.
-#if defined(__AVX512F__)
-#define CALDEM_SCALAR_WITHOUT_AVX512
-#else
-#define CALDEM_SCALAR_WITHOUT_AVX512 __attribute__((optimize("no-tree-vectorize")))
-#endif
-CALDEM_SCALAR_WITHOUT_AVX512 uint8_t overlap_test(const uint32_t* __restrict pi, const uint32_t* __restrict pj, const int8_t* __restrict shift,
-                     const double* __restrict xs, const double* __restrict radius, const uint8_t* __restrict was,
-                     uint8_t* __restrict now, size_t begin, size_t end, double lx, double ly) {
+// gathers as slow, and forcing them was slower still): on a Zen 3 a step took
+// 0.956 of the time on 1 thread and 0.968 on 2 with the scalar loop (N = 10^4,
+// docs/performance.md, session 16). With AVX-512 it vectorised with gathers
+// of the positions, and on the project's Zen 5 the scalar loop was faster too:
+// in turns, 1.06x on 1 thread and 1.07x on 2 at N = 10^4, 1.07x on 2 at 10^5
+// (session 19). The flags are the same either way.
+__attribute__((optimize("no-tree-vectorize"))) uint8_t overlap_test(
+    const uint32_t* __restrict pi, const uint32_t* __restrict pj, const int8_t* __restrict shift,
+    const double* __restrict xs, const double* __restrict radius, const uint8_t* __restrict was,
+    uint8_t* __restrict now, size_t begin, size_t end, double lx, double ly) {
   uint8_t released = 0;
   for (size_t k = begin; k < end; ++k) {
     const uint32_t i = 3 * pi[k], j = 3 * pj[k];  // Vec3 is three packed doubles
