@@ -838,13 +838,23 @@ double Engine::pair_batch(const uint32_t* list, size_t count, uint32_t zone, Eva
     uint32_t law[kBatch];
   } L;
   // The lines of j's velocity and spin and of the springs, asked for all at
-  // once before the lanes are filled (prefetch_partners_).
+  // once before the lanes are filled (prefetch_partners_); and, to be
+  // written, the cross slots of the pairs whose j is in another zone: the
+  // other core read them in its last gather, and the request to take them back
+  // then overlaps the law's work instead of stalling the stores after it (on
+  // two threads at 10^4 a step took 0.976 of the time, docs/performance.md,
+  // session 19).
   if (prefetch_partners_)
     for (size_t b = 0; b < count; ++b) {
       const uint32_t k = list[b], j = pairs.j[k];
       prefetch_vec3(&p.velocity[j]);
       prefetch_vec3(&p.angular_velocity[j]);
       prefetch_vec3(&pairs.history.spring[k]);
+      const uint32_t cs = cross_slot_[k];
+      if (cs != kNoSlot) {
+        __builtin_prefetch(&cross_force_[cs].on_i.x, 1);
+        __builtin_prefetch(&cross_force_[cs].torque_on_j.z, 1);
+      }
     }
   for (size_t b = 0; b < count; ++b) {
     const uint32_t k = list[b];
