@@ -97,34 +97,51 @@ ContactHistory NeighborList::carried_history(size_t s) const {
   return h;
 }
 
-// The bands: the bottom layer alone (a floor's window is then that layer, not
-// two), then kBandLayers layers each, the top band fewer if the layers run out.
-int NeighborList::band_first(int layer) const { return layer == 0 ? 0 : layer - (layer - 1) % kBandLayers; }
-int NeighborList::band_layers(int first) const { return first == 0 ? 1 : std::min(kBandLayers, nz_ - first); }
+// The bands of nz_ layers holding n particles: layer 0 alone, layers 1-2,
+// then from layer 3 on bands of at least kBandParticles particles (by the
+// mean per layer), at least two layers each; the top band takes in what is
+// left over, so that it is the highest (a top wall's window lies in it).
+void NeighborList::derive_bands(size_t n) {
+  band_first_.resize(nz_);
+  band_layers_.assign(nz_, 0);
+  const double per_layer = std::max(1.0, static_cast<double>(n) / nz_);
+  const int high = std::max(2, static_cast<int>(std::ceil(kBandParticles / per_layer)));
+  for (int first = 0; first < nz_;) {
+    int layers = first == 0 ? 1 : first == 1 ? 2 : high;
+    if (first >= kFirstDownwardBand && nz_ - (first + layers) < high) layers = nz_ - first;  // the rest
+    layers = std::min(layers, nz_ - first);
+    for (int l = first; l < first + layers; ++l) band_first_[l] = first;
+    band_layers_[first] = layers;
+    first += layers;
+  }
+}
 
 // Within its band, cell (cx, cy, cz) lies in the front half of the rows
-// (cy < ny / 2) or the back half; each half's cells go layer by layer, row
-// by row, x fastest.
+// (cy < ny / 2), whose layers go upwards, or in the back half, whose layers
+// go upwards in the two bottom bands and downwards in the others; each layer
+// row by row, x fastest.
 size_t NeighborList::cell_index(int cx, int cy, int cz) const {
   const size_t per_layer = static_cast<size_t>(nx_) * ny_;
-  const int half = ny_ / 2, first = band_first(cz), layers = band_layers(first);
+  const int half = ny_ / 2, first = band_first_[cz], layers = band_layers_[first];
   const bool back = cy >= half;
   const int rows = back ? ny_ - half : half;
   const size_t before = first * per_layer + (back ? static_cast<size_t>(layers) * half * nx_ : 0);
-  return before + (static_cast<size_t>(cz - first) * rows + (cy - (back ? half : 0))) * nx_ + cx;
+  const int layer_in_half = back && first >= kFirstDownwardBand ? first + layers - 1 - cz : cz - first;
+  return before + (static_cast<size_t>(layer_in_half) * rows + (cy - (back ? half : 0))) * nx_ + cx;
 }
 
 std::array<int, 3> NeighborList::cell_coords(size_t cell) const {
   const size_t per_layer = static_cast<size_t>(nx_) * ny_;
-  const int half = ny_ / 2, first = band_first(static_cast<int>(cell / per_layer)), layers = band_layers(first);
+  const int half = ny_ / 2, first = band_first_[cell / per_layer], layers = band_layers_[first];
   size_t rest = cell - first * per_layer;
   const size_t front_cells = static_cast<size_t>(layers) * half * nx_;
   const bool back = rest >= front_cells;
   if (back) rest -= front_cells;
   const int rows = back ? ny_ - half : half;
   const size_t row = rest / nx_;
+  const int layer_in_half = static_cast<int>(row / rows);
   return {static_cast<int>(rest % nx_), static_cast<int>(row % rows) + (back ? half : 0),
-          first + static_cast<int>(row / rows)};
+          back && first >= kFirstDownwardBand ? first + layers - 1 - layer_in_half : first + layer_in_half};
 }
 
 void NeighborList::wrap_and_sort(State& state, double box_x, double box_y) {
@@ -158,6 +175,7 @@ void NeighborList::wrap_and_sort(State& state, double box_x, double box_y) {
   hz_ = h;
   z0_ = z_min;
   nz_ = std::max(1, static_cast<int>((z_max - z_min) / h) + 1);
+  derive_bands(n);
   const size_t cells = static_cast<size_t>(nx_) * ny_ * nz_;
 
   cell_of_.resize(n);
@@ -174,6 +192,7 @@ void NeighborList::wrap_and_sort(State& state, double box_x, double box_y) {
   fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (size_t k = 0; k < n; ++k) order_[fill_[cell_of_[k]]++] = static_cast<uint32_t>(k);
   state.permute_particles(order_);
+  restored_ = false;
 }
 
 std::array<size_t, 2> NeighborList::z_range(double z_lo, double z_hi, double reach) const {
@@ -184,14 +203,16 @@ std::array<size_t, 2> NeighborList::z_range(double z_lo, double z_hi, double rea
   };
   if (z_hi + margin < z0_) return {0, 0};
   // The cells of layers lo to hi (cell_index): from the front half's first
-  // cell of layer lo to the back half's last of layer hi. Within a band this
-  // takes in at most the back half of the layers below lo and the front half
-  // of those above hi. On the cells of a state saved in plain layer order (an
-  // earlier caldem, until its first rebuild here) the range starts no later
-  // than layer lo and ends no earlier than layer hi, so it holds them too.
+  // cell of layer lo to the back half's last of the layer of lo to hi that
+  // comes last in hi's band: hi in the two bottom bands, whose back halves go
+  // upwards, the lowest in the band in the others. A floor's window thus takes
+  // in at most the front half of one layer above the layers it reaches, a top
+  // wall's none below them while it reaches no lower than its band's first.
+  if (restored_) return {0, cell_start_.back()};
   const int lo = z_lo == -INFINITY ? 0 : layer(z_lo - margin);
   const int hi = z_hi == INFINITY ? nz_ - 1 : layer(z_hi + margin);
-  return {cell_start_[cell_index(0, 0, lo)], cell_start_[cell_index(nx_ - 1, ny_ - 1, hi) + 1]};
+  const int last = band_first_[hi] >= kFirstDownwardBand ? std::max(lo, band_first_[hi]) : hi;
+  return {cell_start_[cell_index(0, 0, lo)], cell_start_[cell_index(nx_ - 1, ny_ - 1, last) + 1]};
 }
 
 // flag[k] = 1 when candidate k of a cell's stencil (Stencil)
@@ -411,6 +432,7 @@ void NeighborList::restore(const EngineContinuation& from, State& state) {
   nx_ = from.cells[0], ny_ = from.cells[1], nz_ = from.cells[2];
   hx_ = from.grid[0], hy_ = from.grid[1], hz_ = from.grid[2], z0_ = from.grid[3], r_max_ = from.grid[4];
   rebuilds_ = from.rebuilds;
+  restored_ = true;
 }
 
 // Appends the particles [first, last) of cells of the stencil, all in image

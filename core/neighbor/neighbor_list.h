@@ -17,21 +17,25 @@
 // coordinates), which is invariant when particles wrap.
 //
 // Cell order: the particles are sorted by cell, and the cells are ordered in
-// bands of cell layers in z, from the bottom up: the bottom layer alone, then
-// kBandLayers layers each. Within a band come first the cells of the front
-// half of the rows in y (y < L_y / 2), then those of the back half, each half
-// layer by layer, row by row, x fastest. The engine's two threads each take
-// one half of the width (Engine::derive_shares), so each thread's particles
-// lie in one run of memory per band instead of one per cell layer. On two
-// threads at N = 10^4 a step took 3 % less time than in plain layer order
-// while the project machine's cores were slow to share lines, and the same
-// while they were quick to; the same on one thread and at 10^5
-// (docs/performance.md, session 15).
+// bands of cell layers in z, from the bottom up: layer 0, layers 1-2, then
+// bands of at least kBandParticles particles each (derive_bands). Within a
+// band come first the cells of the front half of the rows in y
+// (y < L_y / 2), layer by layer upwards, then those of the back half, layer
+// by layer upwards in the two bottom bands and downwards above them; each
+// layer row by row, x fastest. The engine's two threads each take one half of
+// the width (Engine::derive_shares), so each thread's particles lie in one
+// run of memory per band. Long runs matter even where the threads share no
+// data: a core's prefetchers read on past the end of its run into the other
+// core's lines. On the project's Zen 5 a streaming pass over runs of 256
+// particles took 1.4 times as long on two threads as on one, over runs of
+// 5120 the same; bands of two layers, runs of ~1200 particles in the peer
+// bed at N = 10^4, cost a step 3-4 % on two threads against bands of eight
+// (docs/performance.md, sessions 15 and 19).
 // The order does not depend on the number of threads. A wall reaches a few
 // layers at the bottom or the top; its window (z_range) is one run of
-// particles that holds those layers and at most half of each of their bands'
-// other layers (none for the floor: the bottom layer is a band).
-//
+// particles: a floor's the layers it reaches and at most the front half of
+// one more, a top wall's just the layers it reaches (where the back halves go
+// downwards, the upper layers of both halves of a band meet in its middle).
 // Determinism: particles are processed in cell order in contiguous chunks per
 // thread and the chunks are concatenated in order, so the pair list is the
 // same for any thread count.
@@ -83,7 +87,9 @@ class NeighborList {
   // Index range [first, last) of the particles that can be within `reach`
   // above z_lo and below z_hi (particles are sorted by bands of cell layers
   // in z, and move and grow less than skin / 2 between rebuilds): a wall loop
-  // visits only these. `reach` should be the largest radius.
+  // visits only these. `reach` should be the largest radius. All particles
+  // after a restore, until the next rebuild: the state may have been saved
+  // by a caldem whose cells were in another order.
   std::array<size_t, 2> z_range(double z_lo, double z_hi, double reach) const;
   double largest_radius() const { return r_max_; }
   // The farthest apart two particles' centres can be and still be a pair.
@@ -115,14 +121,18 @@ class NeighborList {
   // Cell grid (ny_ even, or 1: the two halves of the width have the same rows).
   int nx_ = 1, ny_ = 1, nz_ = 1;
   double hx_ = 0, hy_ = 0, hz_ = 0, z0_ = 0;
+  bool restored_ = false;  // cells and particles as a state file had them, until the next rebuild
   double r_max_ = 0;
   std::vector<uint32_t> cell_of_, cell_start_, order_;
   // The cell order (see the top): cell (cx, cy, cz) has index cell_index();
-  // the band of a layer starts at layer band_first() and has band_layers(first)
-  // layers, and its cells start at index band_first() * nx * ny.
-  static constexpr int kBandLayers = 2;
-  int band_first(int layer) const;
-  int band_layers(int first) const;
+  // the band of layer l starts at layer band_first_[l] and has
+  // band_layers_[band_first_[l]] layers, and its cells start at index
+  // band_first_[l] * nx * ny. Bands from kFirstDownwardBand on have their back
+  // halves' layers downwards.
+  static constexpr double kBandParticles = 8192;
+  static constexpr int kFirstDownwardBand = 3;
+  std::vector<int> band_first_, band_layers_;
+  void derive_bands(size_t n);
   size_t cell_index(int cx, int cy, int cz) const;
   std::array<int, 3> cell_coords(size_t cell) const;
 

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "core/engine/engine.h"
+#include "core/neighbor/neighbor_list.h"
 #include "core/generate/random_insertion.h"
 #include "tests/core/test_scenarios.h"
 
@@ -94,13 +95,14 @@ TEST(NeighborList, NarrowBoxFindsEveryImage) {
   EXPECT_EQ(engine_pairs(engine), expected);
 }
 
-// The cell order (neighbor_list.h): bands of cell layers (the bottom layer,
-// then two layers each), each band the front half of the width
-// (y < L_y / 2), then the back half. Along the particles, the half they lie
-// in thus changes at most twice per band, where layer order would change it
-// twice per layer. The box is 7.2 cells wide, so the grid's rows are rounded
-// to an even number; the pair list stays exact.
-TEST(NeighborList, ParticlesLieInBandsOfTwoLayersEachHalfOfTheWidthInOneRun) {
+// The cell order (neighbor_list.h): bands of cell layers (layer 0, layers
+// 1-2, then bands of at least 8192 particles, here all the layers above),
+// each band the front half of the width (y < L_y / 2), then the back half.
+// Along the particles, the half they lie in thus changes at most twice per
+// band (here six times), where bands of two layers would change it twice per
+// two layers. The box is 7.2 cells wide, so the grid's rows are rounded to an
+// even number; the pair list stays exact.
+TEST(NeighborList, ParticlesLieInFewBandsEachHalfOfTheWidthInOneRun) {
   const double box = 90e-6, r = 5e-6;
   const Scenario s = random_bed(box, 1500, r, r, 17);  // skin r / 2: cells 12.5 um
   Engine engine(s);
@@ -116,8 +118,46 @@ TEST(NeighborList, ParticlesLieInBandsOfTwoLayersEachHalfOfTheWidthInOneRun) {
   }
   EXPECT_GT(back, 0);
   EXPECT_LT(back, static_cast<int>(p.size()));
-  EXPECT_LE(runs, 2 * (1 + layers / 2)) << layers << " cell layers";
+  EXPECT_LE(runs, 6) << layers << " cell layers";
   EXPECT_EQ(engine_pairs(engine), brute_force_pairs(engine, s.neighbor_skin));
+}
+
+// A wall's window (NeighborList::z_range) holds every particle that can
+// reach the wall, wherever the wall is. A floor's, while it reaches no higher
+// than layer 2, holds no particle of a layer more than one above the highest
+// it reaches; a top wall's, while it reaches only the top band (here layers
+// 3 and up), none of a layer below the lowest it reaches.
+TEST(NeighborList, WallWindowsHoldTheLayersTheWallsReachAndLittleElse) {
+  const double box = 90e-6, r = 5e-6;
+  const Scenario s = random_bed(box, 1500, r, r, 17);
+  State state = Engine(s).state();
+  NeighborList list;
+  list.set_skin(s.neighbor_skin);
+  list.rebuild(state, s.box_x, s.box_y);
+  const ParticleArrays& p = state.particles;
+  const double h = 2 * r + s.neighbor_skin, margin = r + s.neighbor_skin;  // cell height; reach and skin
+  double z0 = INFINITY, z_max = -INFINITY;
+  for (size_t k = 0; k < p.size(); ++k) z0 = std::min(z0, p.position[k].z), z_max = std::max(z_max, p.position[k].z);
+  auto layer = [&](double z) { return static_cast<int>(std::floor((z - z0) / h)); };
+  int tight_top = 0, tight_floor = 0;
+  for (double z = z0 - h; z < z_max + 2 * h; z += 0.3 * h) {
+    const auto [first, last] = list.z_range(z, INFINITY, r);               // a top wall at z
+    const auto [floor_first, floor_last] = list.z_range(-INFINITY, z, r);  // a floor at z
+    const bool top_band = layer(z - margin) >= 3, bottom_bands = layer(z + margin) <= 2;
+    tight_top += top_band;
+    tight_floor += bottom_bands;
+    for (size_t k = 0; k < p.size(); ++k) {
+      const double zk = p.position[k].z;
+      const bool in_top = k >= first && k < last, in_floor = k >= floor_first && k < floor_last;
+      if (zk >= z - margin) EXPECT_TRUE(in_top) << "particle " << k << " can reach a top wall at " << z;
+      if (zk <= z + margin) EXPECT_TRUE(in_floor) << "particle " << k << " can reach a floor at " << z;
+      if (in_top && top_band)  // the top layer's at least, above the bed
+        EXPECT_GE(layer(zk), std::min(layer(z - margin), layer(z_max))) << "particle " << k << ", top wall at " << z;
+      if (in_floor && bottom_bands) EXPECT_LE(layer(zk), layer(z + margin) + 1) << "particle " << k << ", floor at " << z;
+    }
+  }
+  EXPECT_GT(tight_top, 5);
+  EXPECT_GT(tight_floor, 5);
 }
 
 TEST(NeighborList, StaysCorrectAfterRebuildsInMotion) {
