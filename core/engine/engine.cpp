@@ -1077,6 +1077,8 @@ int Engine::bond_batch(const uint32_t* list, size_t count, uint32_t zone) {
     int broke[kBatch];
     uint32_t law[kBatch];
   } L;
+  // A batch of a block's bonds, all intact, is one run of them.
+  const bool run = list[count - 1] - list[0] == count - 1;
   for (size_t q = 0; q < count; ++q) {
     const uint32_t k = list[q], i = b.i[k], j = b.j[k];
     const Vec3 d = separation(p.position[i], p.position[j], b.shift[k], lx, ly);
@@ -1086,11 +1088,21 @@ int Engine::bond_batch(const uint32_t* list, size_t count, uint32_t zone) {
     L.vjx[q] = p.velocity[j].x, L.vjy[q] = p.velocity[j].y, L.vjz[q] = p.velocity[j].z;
     L.wix[q] = p.angular_velocity[i].x, L.wiy[q] = p.angular_velocity[i].y, L.wiz[q] = p.angular_velocity[i].z;
     L.wjx[q] = p.angular_velocity[j].x, L.wjy[q] = p.angular_velocity[j].y, L.wjz[q] = p.angular_velocity[j].z;
-    const BondLoad& load = b.load[k];
-    L.fn[q] = load.normal_force, L.tw[q] = load.twist_moment;
-    L.sx[q] = load.shear_force.x, L.sy[q] = load.shear_force.y, L.sz[q] = load.shear_force.z;
-    L.mx[q] = load.bending_moment.x, L.my[q] = load.bending_moment.y, L.mz[q] = load.bending_moment.z;
     L.law[q] = b.law[k];
+    if (!run) {  // a batch with broken bonds between its intact ones
+      const BondLoad& load = b.load[k];
+      L.fn[q] = load.normal_force, L.tw[q] = load.twist_moment;
+      L.sx[q] = load.shear_force.x, L.sy[q] = load.shear_force.y, L.sz[q] = load.shear_force.z;
+      L.mx[q] = load.bending_moment.x, L.my[q] = load.bending_moment.y, L.mz[q] = load.bending_moment.z;
+    }
+  }
+  if (run) {  // the loads: one run of records, which GCC loads as vectors and transposes into the lanes
+    const BondLoad* __restrict load = b.load.data() + list[0];
+    for (size_t q = 0; q < count; ++q) {
+      L.fn[q] = load[q].normal_force, L.tw[q] = load[q].twist_moment;
+      L.sx[q] = load[q].shear_force.x, L.sy[q] = load[q].shear_force.y, L.sz[q] = load[q].shear_force.z;
+      L.mx[q] = load[q].bending_moment.x, L.my[q] = load[q].bending_moment.y, L.mz[q] = load[q].bending_moment.z;
+    }
   }
   const BondParams* laws = bond_laws_.data();
   const double dt = dt_;
@@ -1124,6 +1136,17 @@ int Engine::bond_batch(const uint32_t* list, size_t count, uint32_t zone) {
   // one thread; j's end in its cross slot when j is in another zone. A bond
   // that breaks in this pass acts on neither end.
   int any_broke = 0;
+  for (size_t q = 0; q < count; ++q) any_broke |= L.broke[q];
+  const bool loads_stored = run && !any_broke;
+  if (loads_stored) {  // the new loads, as one run of records (as they were read)
+    BondLoad* __restrict load = b.load.data() + list[0];
+    for (size_t q = 0; q < count; ++q) {
+      load[q].normal_force = L.fn[q], load[q].twist_moment = L.tw[q];
+      load[q].shear_force = {L.sx[q], L.sy[q], L.sz[q]};
+      load[q].bending_moment = {L.mx[q], L.my[q], L.mz[q]};
+    }
+  }
+  any_broke = any_broke != 0;
   const uint32_t* __restrict zone_of = block_zone_.data();
   for (size_t q = 0; q < count; ++q) {
     const uint32_t k = list[q], i = b.i[k], j = b.j[k];
@@ -1138,14 +1161,13 @@ int Engine::bond_batch(const uint32_t* list, size_t count, uint32_t zone) {
       } else {
         cross_force_[bond_cross_slot_[k]] = {f, t_j};
       }
-      b.load[k] = {L.fn[q], L.tw[q], {L.sx[q], L.sy[q], L.sz[q]}, {L.mx[q], L.my[q], L.mz[q]}};
+      if (!loads_stored) b.load[k] = {L.fn[q], L.tw[q], {L.sx[q], L.sy[q], L.sz[q]}, {L.mx[q], L.my[q], L.mz[q]}};
     } else {
       if (!here) cross_force_[bond_cross_slot_[k]] = PairArrays::Force{};  // the gather adds nothing
       // Keep the stresses in the (now useless) load slots for the record.
       b.load[k].normal_force = L.sigma_n[q];
       b.load[k].twist_moment = L.sigma_t[q];
       b.intact[k] = static_cast<uint8_t>(2 + L.broke[q]);  // marked; recorded in bond_forces
-      any_broke = 1;
     }
   }
   return any_broke;
