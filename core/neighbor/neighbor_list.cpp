@@ -206,8 +206,9 @@ std::array<size_t, 2> NeighborList::z_range(double z_lo, double z_hi, double rea
   // cell of layer lo to the back half's last of the layer of lo to hi that
   // comes last in hi's band: hi in the two bottom bands, whose back halves go
   // upwards, the lowest in the band in the others. A floor's window thus takes
-  // in at most the front half of one layer above the layers it reaches, a top
-  // wall's none below them while it reaches no lower than its band's first.
+  // in at most the front half of one layer above the layers it reaches while
+  // it reaches no higher than layer 2, and a top wall's none below them while
+  // it reaches no lower than its band's first (beyond those, whole bands).
   if (restored_) return {0, cell_start_.back()};
   const int lo = z_lo == -INFINITY ? 0 : layer(z_lo - margin);
   const int hi = z_hi == INFINITY ? nz_ - 1 : layer(z_hi + margin);

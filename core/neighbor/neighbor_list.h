@@ -34,7 +34,8 @@
 // The order does not depend on the number of threads. A wall reaches a few
 // layers at the bottom or the top; its window (z_range) is one run of
 // particles: a floor's the layers it reaches and at most the front half of
-// one more, a top wall's just the layers it reaches (where the back halves go
+// one more (while it reaches no higher than layer 2), a top wall's just the
+// layers it reaches (while they lie in the top band: where the back halves go
 // downwards, the upper layers of both halves of a band meet in its middle).
 // Determinism: particles are processed in cell order in contiguous chunks per
 // thread and the chunks are concatenated in order, so the pair list is the
