@@ -595,12 +595,14 @@ void Engine::reserve_thread_lists(size_t entries) {
   }
 }
 
-// The chunk queue for a loop over the particles' blocks, for the team that a
-// `#pragma omp parallel if(n >= kParallelMinimum)` region gets: each thread
-// its share (derive_shares), or one thread all blocks in order.
+// The team that a `#pragma omp parallel if(n >= kParallelMinimum)` region gets.
+int Engine::team_size() const { return state_.particles.size() >= kParallelMinimum ? omp_get_max_threads() : 1; }
+
+// The chunk queue for a loop over the particles' blocks, for that team: each
+// thread its share (derive_shares), or one thread all blocks in order.
 void Engine::reset_blocks() {
   const size_t n = state_.particles.size(), blocks = (n + kBlock - 1) / kBlock;
-  const int threads = n >= kParallelMinimum ? omp_get_max_threads() : 1;
+  const int threads = team_size();
   if (threads == 1) {
     chunk_queue_.reset(blocks, 1);
     return;
@@ -610,10 +612,10 @@ void Engine::reset_blocks() {
 }
 
 // The zone queue for a pass over the zones (the pairs', the bonds'), for the
-// team of a `#pragma omp parallel if(n >= kParallelMinimum)` region: each
-// thread its own run of zones first. Returns the team's size.
+// team of team_size(): each thread its own run of zones first. Returns the
+// team's size.
 int Engine::reset_zones() {
-  const int threads = state_.particles.size() >= kParallelMinimum ? omp_get_max_threads() : 1;
+  const int threads = team_size();
   derive_zones_and_shares(threads);
   zone_queue_.reset(zones_, threads);
   return threads;

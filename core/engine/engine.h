@@ -140,6 +140,7 @@ class Engine {
   void derive_zones();
   ChunkQueue zone_queue_;  // the zones of the force pass
   int reset_zones();
+  int team_size() const;
   // The threads' shares of the particles' blocks: thread t's are
   // zone_blocks_[share_start_[t] ...  share_start_[t + 1]), the blocks of
   // its run of zones (derive_shares).

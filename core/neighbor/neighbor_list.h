@@ -37,6 +37,7 @@
 // one more (while it reaches no higher than layer 2), a top wall's just the
 // layers it reaches (while they lie in the top band: where the back halves go
 // downwards, the upper layers of both halves of a band meet in its middle).
+//
 // Determinism: particles are processed in cell order in contiguous chunks per
 // thread and the chunks are concatenated in order, so the pair list is the
 // same for any thread count.
