@@ -66,3 +66,12 @@ file(READ ${CMAKE_SOURCE_DIR}/resources/scenarios/default.yaml CALDEM_DEFAULT_SC
 configure_file(io/default_scenario.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/resources/scenarios/default.yaml)
 target_sources(caldem_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cpp)
+
+# GCC 12 warns inside its own AVX-512 intrinsics when Eigen's dense kernels
+# are inlined here (`__Y` "may be used uninitialized": the intrinsics'
+# self-initialised placeholders, GCC bug 105593, fixed in GCC 13). The
+# warning is about the compiler's header, not this code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  set_source_files_properties(process/analysis.cpp analysis/tortuosity.cpp PROPERTIES COMPILE_OPTIONS
+                              "-Wno-maybe-uninitialized")
+endif()

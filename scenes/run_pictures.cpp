@@ -55,10 +55,10 @@ PictureSchedule::Due PictureSchedule::due(const Engine& engine) {
 
 RunPictures::RunPictures(const Scenario& s, std::string out_dir, vtkRenderWindow* window)
     : spec_(s.render),
-      schedule_(s.render),
       name_(s.name),
       out_dir_(std::move(out_dir)),
       window_(window),
+      schedule_(s.render),
       particles_pvd_((fs::path(out_dir_) / "paraview" / "particles.pvd").string()),
       contacts_pvd_((fs::path(out_dir_) / "paraview" / "contacts.pvd").string()) {
   for (size_t k = 0; k < spec_.views.size(); ++k) scenes_.push_back(std::make_unique<Scene>());

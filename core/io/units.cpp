@@ -145,7 +145,10 @@ std::string describe(const Dimension& d) {
     if (e == 0) return;
     if (!out.empty()) out += ' ';
     out += sym;
-    if (e != 1) out += "^" + std::to_string(e);
+    if (e != 1) {
+      out += '^';
+      out += std::to_string(e);
+    }
   };
   part("m", d.length);
   part("kg", d.mass);

@@ -151,7 +151,9 @@ TEST(Stress, UniaxialColumnsGiveThePlatePressure) {
   EXPECT_NEAR(sigma[2][2], n * n * force / area, 1e-9 * n * n * force / area);
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      if (i != 2 || j != 2) EXPECT_EQ(sigma[i][j], 0.0);
+      if (i != 2 || j != 2) {
+        EXPECT_EQ(sigma[i][j], 0.0);
+      }
   for (const StressSlice& s : stress_profile(net, layers))
     EXPECT_NEAR(s.sigma[2][2], n * n * force / area, 1e-9 * n * n * force / area);
 }

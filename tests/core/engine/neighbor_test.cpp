@@ -149,11 +149,18 @@ TEST(NeighborList, WallWindowsHoldTheLayersTheWallsReachAndLittleElse) {
     for (size_t k = 0; k < p.size(); ++k) {
       const double zk = p.position[k].z;
       const bool in_top = k >= first && k < last, in_floor = k >= floor_first && k < floor_last;
-      if (zk >= z - margin) EXPECT_TRUE(in_top) << "particle " << k << " can reach a top wall at " << z;
-      if (zk <= z + margin) EXPECT_TRUE(in_floor) << "particle " << k << " can reach a floor at " << z;
-      if (in_top && top_band)  // the top layer's at least, above the bed
+      if (zk >= z - margin) {
+        EXPECT_TRUE(in_top) << "particle " << k << " can reach a top wall at " << z;
+      }
+      if (zk <= z + margin) {
+        EXPECT_TRUE(in_floor) << "particle " << k << " can reach a floor at " << z;
+      }
+      if (in_top && top_band) {  // the top layer's at least, above the bed
         EXPECT_GE(layer(zk), std::min(layer(z - margin), layer(z_max))) << "particle " << k << ", top wall at " << z;
-      if (in_floor && bottom_bands) EXPECT_LE(layer(zk), layer(z + margin) + 1) << "particle " << k << ", floor at " << z;
+      }
+      if (in_floor && bottom_bands) {
+        EXPECT_LE(layer(zk), layer(z + margin) + 1) << "particle " << k << ", floor at " << z;
+      }
     }
   }
   EXPECT_GT(tight_top, 5);
