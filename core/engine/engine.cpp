@@ -1148,7 +1148,6 @@ int Engine::bond_batch(const uint32_t* list, size_t count, uint32_t zone) {
       load[q].bending_moment = {L.mx[q], L.my[q], L.mz[q]};
     }
   }
-  any_broke = any_broke != 0;
   const uint32_t* __restrict zone_of = block_zone_.data();
   for (size_t q = 0; q < count; ++q) {
     const uint32_t k = list[q], i = b.i[k], j = b.j[k];
