@@ -51,67 +51,99 @@ struct EepaParams {
   double k_adh = 0.0;
   double zeta = 0.0;  // damping ratio from the restitution (restitution.h)
   double friction = 0.0, rolling_friction = 0.0;
+  // n, X, n - 1 and X / n all whole or half-whole in [0, 3] (eepa_half_whole):
+  // the law needs no pow.
+  bool half_whole = true;
 };
 
 EepaParams derive_eepa(const Material& a, const Material& b, const EepaInput& input);
 
-// x^e for the exponents the papers use (n, X = 1 or 1.5, ge2022 table 3 and
-// schreiner2023 table 7) without a call to pow, which costs as much as the
-// rest of the contact; any other exponent goes to pow. Exact to rounding.
-inline double eepa_power(double x, double e) {
-  if (e == 1.5) return x * std::sqrt(x);
-  if (e == 1.0) return x;
-  if (e == 0.5) return std::sqrt(x);
-  if (e == 2.0) return x * x;
-  return std::pow(x, e);
+// x^e for the exponents the papers use (n, X = 1, 1.5, 2.5 or 3, ge2022
+// table 3 and schreiner2023 table 7), and the n - 1 and X / n the law also
+// raises to: any whole or half-whole e in [0, 3] is a product of x, x^2 and
+// sqrt(x) (sqrt_x), chosen by selects, so a loop over contacts vectorises;
+// pow (which costs as much as the rest of the contact and keeps the loop
+// scalar) only for other exponents. Exact to rounding.
+inline bool eepa_half_whole(double e) { return e >= 0.0 && e <= 3.0 && 2.0 * e == std::floor(2.0 * e); }
+
+inline double eepa_half_power(double x, double sqrt_x, double e) {
+  // One select per factor, none nested (GCC vectorises these also where e is
+  // the same for every lane, and multiplying by 1 is exact).
+  const double a = e >= 1.0 ? x : 1.0, b = e >= 2.0 ? x : 1.0, c = e >= 3.0 ? x : 1.0;
+  const double s = e - std::floor(e) > 0.0 ? sqrt_x : 1.0;
+  return a * b * c * s;
 }
+
+// kHalfWhole: every exponent of the law is eepa_half_whole (EepaParams::half_whole).
+template <bool kHalfWhole>
+inline double eepa_power(double x, double sqrt_x, double e) {
+  if constexpr (kHalfWhole) return eepa_half_power(x, sqrt_x, e);
+  return eepa_half_whole(e) ? eepa_half_power(x, sqrt_x, e) : std::pow(x, e);
+}
+
+inline double eepa_power(double x, double e) { return eepa_power<false>(x, std::sqrt(x), e); }
 
 inline double eepa_k1(const EepaParams& p, double R_star) {
   return p.n == 1.0 ? 0.5 * p.E_star * R_star : (4.0 / 3.0) * p.E_star * std::sqrt(R_star);
 }
 
-// The hysteretic force for overlap delta with the stored delta_p^n (updated on
-// the loading curve), and the k_adh in force. Split out for tests and analysis.
-inline double eepa_hysteretic_force(const EepaParams& p, double R_star, double overlap, double& plastic_overlap_n,
-                                    double& k_adh_out) {
+// The hysteretic force f_hys for overlap delta with the stored delta_p^n
+// (updated on the loading curve), the k_adh in force and k_adh delta^X.
+// Written with selects, not branches (the engine's batched pair loop
+// vectorises it, as tangential.h).
+struct EepaNormal {
+  double f_hys, k_adh, adhesive;
+};
+
+template <bool kHalfWhole = false>
+inline EepaNormal eepa_normal(const EepaParams& p, double R_star, double overlap, double sqrt_overlap,
+                              double& plastic_overlap_n) {
   const double k1 = eepa_k1(p, R_star);
   const double k2 = k1 / (1.0 - p.lambda_p);
-  const double dn = eepa_power(overlap, p.n);
+  const double dn = eepa_power<kHalfWhole>(overlap, sqrt_overlap, p.n);
   const double load = k1 * dn;
-  double unload = k2 * (dn - plastic_overlap_n);
-  if (unload >= load) {
-    plastic_overlap_n = p.lambda_p * dn;
-    unload = load;
-  }
-  double k_adh = p.k_adh;
-  if (k_adh == 0.0 && p.surface_energy > 0.0) {
-    const double pull = 1.5 * std::numbers::pi * p.surface_energy * R_star;  // f0 - f_min
-    const double dmin_n = plastic_overlap_n - pull / k2;
-    if (dmin_n > 0.0) k_adh = pull / eepa_power(dmin_n, p.X / p.n);
-  }
-  k_adh_out = k_adh;
-  const double adhesive = -k_adh * eepa_power(overlap, p.X);
-  return p.f0 + std::max(adhesive, std::min(load, unload));
+  const double trial = k2 * (dn - plastic_overlap_n);
+  const bool loading = trial >= load;
+  plastic_overlap_n = loading ? p.lambda_p * dn : plastic_overlap_n;
+  const double unload = loading ? load : trial;
+  // k_adh from the surface energy where it is not given: the unloading line
+  // meets the JKR pull-off at delta_min^n = delta_p^n - pull / k2.
+  const double pull = 1.5 * std::numbers::pi * p.surface_energy * R_star;  // f0 - f_min
+  const double dmin_n = plastic_overlap_n - pull / k2;
+  const double x_over_n = p.X / p.n;
+  const bool derive = p.k_adh == 0.0 && p.surface_energy > 0.0 && dmin_n > 0.0;
+  const double dmin_root = std::sqrt(derive ? dmin_n : 1.0);
+  const double k_adh = derive ? pull / eepa_power<kHalfWhole>(dmin_n, dmin_root, x_over_n) : p.k_adh;
+  const double adhesive = k_adh * eepa_power<kHalfWhole>(overlap, sqrt_overlap, p.X);
+  return {p.f0 + std::max(-adhesive, std::min(load, unload)), k_adh, adhesive};
 }
 
-// kRolling = false when rolling_friction is 0 (tangential.h).
-template <bool kRolling = true>
+// The hysteretic force alone, for tests and analysis.
+inline double eepa_hysteretic_force(const EepaParams& p, double R_star, double overlap, double& plastic_overlap_n,
+                                    double& k_adh_out) {
+  const EepaNormal e = eepa_normal(p, R_star, overlap, std::sqrt(overlap), plastic_overlap_n);
+  k_adh_out = e.k_adh;
+  return e.f_hys;
+}
+
+// kRolling = false when rolling_friction is 0 (tangential.h); kHalfWhole
+// when p.half_whole (then no pow and no branch: the pair loop vectorises).
+template <bool kRolling = true, bool kHalfWhole = false>
 inline ContactForce evaluate(const ContactKinematics& c, const EepaParams& p, ContactHistory& h) {
   ContactForce out{};
-  double k_adh = 0.0;
-  const double f_hys = eepa_hysteretic_force(p, c.R_star, c.overlap, h.plastic_overlap_n, k_adh);
+  const double sqrt_overlap = std::sqrt(c.overlap);
+  const EepaNormal e = eepa_normal<kHalfWhole>(p, c.R_star, c.overlap, sqrt_overlap, h.plastic_overlap_n);
   const double k1 = eepa_k1(p, c.R_star);
-  const double k_damp = p.n == 1.0 ? k1 : p.n * k1 * eepa_power(c.overlap, p.n - 1.0);
+  const double k_damp = p.n == 1.0 ? k1 : p.n * k1 * eepa_power<kHalfWhole>(c.overlap, sqrt_overlap, p.n - 1.0);
   const double v_n = dot(c.velocity, c.normal);  // > 0 when separating
-  const double f_n = f_hys - 2.0 * p.zeta * std::sqrt(c.m_star * k_damp) * v_n;
+  const double f_n = e.f_hys - 2.0 * p.zeta * std::sqrt(c.m_star * k_damp) * v_n;
   out.normal_force = f_n;
   out.force_on_i = -f_n * c.normal;
 
   const double k_t = p.zeta_tm * (p.n == 1.0 ? k1 : 8.0 * p.G_star * std::sqrt(c.R_star * c.overlap));
-  const double adhesive = k_adh * eepa_power(c.overlap, p.X);
-  const double f_limit = p.friction * std::abs(f_hys + adhesive - p.f0);
+  const double f_limit = p.friction * std::abs(e.f_hys + e.adhesive - p.f0);
   add_tangential_and_rolling<kRolling>(c, v_n, k_t, 2.0 * p.zeta * std::sqrt(c.m_star * k_t), f_limit,
-                             p.rolling_friction * std::abs(f_hys), h, out);
+                                       p.rolling_friction * std::abs(e.f_hys), h, out);
   return out;
 }
 

@@ -345,6 +345,9 @@ void Engine::derive_contact_tables() {
   }
   single_law_ = !(any_eepa && any_hertz);
   any_eepa_ = any_eepa;
+  eepa_half_whole_ = true;
+  for (size_t k = 0; k < cells; ++k)
+    eepa_half_whole_ = eepa_half_whole_ && (law_kind_[k] != LawKind::eepa || eepa_[k].half_whole);
   enable_eepa_histories();
   any_rolling_ = false;
   for (size_t k = 0; k < cells; ++k)
@@ -1029,22 +1032,35 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
 }
 
 // The pair loop instantiated for the laws in use: with one material its law's
-// constants are held in the loop (not looked up per pair), and laws without
-// rolling friction leave the rolling moment out (tangential.h). The results
-// are the same bits either way.
+// constants are held in the loop (not looked up per pair), laws without
+// rolling friction leave the rolling moment out (tangential.h), and EEPA
+// laws whose exponents need no pow are evaluated without it and without a
+// branch, so their loop vectorises (contact/eepa.h). The results are the same
+// bits either way.
 void Engine::pair_forces() {
   const bool one_law = n_materials_ == 1, eepa = any_eepa_;
-  auto run = [&]<bool kRolling>() {
-    if (one_law && eepa) {
+  // One EEPA law without pow goes through the per-pair lookup as well: with
+  // the exponents the same in every lane GCC 12 hoists the exponents'
+  // comparisons out of the loop and then cannot vectorise the selects on them.
+  auto eepa_run = [&]<bool kRolling, bool kHalfWhole>() {
+    if (one_law && !kHalfWhole) {
       const EepaParams law = eepa_[0];
-      pair_loop<true, true>([law](const ContactKinematics& c, size_t, ContactHistory& h) { return evaluate<kRolling>(c, law, h); });
+      pair_loop<true, true>(
+          [law](const ContactKinematics& c, size_t, ContactHistory& h) { return evaluate<kRolling, kHalfWhole>(c, law, h); });
+    } else {
+      pair_loop<false, true>([this](const ContactKinematics& c, size_t law, ContactHistory& h) {
+        return evaluate<kRolling, kHalfWhole>(c, eepa_[law], h);
+      });
+    }
+  };
+  auto run = [&]<bool kRolling>() {
+    if (single_law_ && eepa && eepa_half_whole_) {
+      eepa_run.template operator()<kRolling, true>();
+    } else if (single_law_ && eepa) {
+      eepa_run.template operator()<kRolling, false>();
     } else if (one_law) {
       const HertzMindlinParams law = hertz_mindlin_[0];
       pair_loop<true, false>([law](const ContactKinematics& c, size_t, ContactHistory& h) { return evaluate<kRolling>(c, law, h); });
-    } else if (single_law_ && eepa) {
-      pair_loop<false, true>([this](const ContactKinematics& c, size_t law, ContactHistory& h) {
-        return evaluate<kRolling>(c, eepa_[law], h);
-      });
     } else if (single_law_) {
       pair_loop<false, false>([this](const ContactKinematics& c, size_t law, ContactHistory& h) {
         return evaluate<kRolling>(c, hertz_mindlin_[law], h);

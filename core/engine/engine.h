@@ -114,6 +114,7 @@ class Engine {
   std::vector<EepaParams> eepa_;
   bool single_law_ = true;
   bool any_eepa_ = false, any_rolling_ = false;  // some pair of materials has EEPA / rolling friction
+  bool eepa_half_whole_ = true;  // every EEPA law's exponents need no pow (EepaParams::half_whole)
   std::vector<BondParams> bond_laws_;       // [a * n_materials + b]
   std::vector<uint8_t> bond_law_defined_;
   std::vector<double> block_scratch_;

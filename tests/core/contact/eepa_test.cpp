@@ -3,10 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
+#include <omp.h>
+#include <random>
 
 #include "core/contact/eepa.h"
 #include "core/engine/engine.h"
+#include "core/io/scenario_loader.h"
 #include "tests/core/test_scenarios.h"
 
 namespace caldem {
@@ -114,6 +118,135 @@ TEST(Eepa, PlasticBounceLosesMoreThanItsDashpot) {
   EXPECT_GT(elastic, 0.85);
   EXPECT_LT(plastic, 0.9 * elastic);
   EXPECT_GT(plastic, 0.0);
+}
+
+// The exponents the law raises to without pow: any whole or half-whole e in
+// [0, 3], as products of x, x^2 and sqrt(x). The forms the law had before
+// (x, x sqrt(x), sqrt(x), x^2) come out bit for bit, and every one is pow
+// to rounding.
+TEST(Eepa, HalfWholePowersAreProductsOfRootAndSquares) {
+  EXPECT_TRUE(eepa_half_whole(0.0));
+  EXPECT_TRUE(eepa_half_whole(2.5));
+  EXPECT_TRUE(eepa_half_whole(3.0));
+  EXPECT_FALSE(eepa_half_whole(1.7));
+  EXPECT_FALSE(eepa_half_whole(3.5));
+  EXPECT_FALSE(eepa_half_whole(-0.5));
+  EXPECT_FALSE(eepa_half_whole(5.0 / 3.0));
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> log_x(-30.0, -9.0);  // overlaps and their powers, m^n
+  for (int k = 0; k < 2000; ++k) {
+    const double x = std::exp(log_x(rng)), root = std::sqrt(x);
+    EXPECT_EQ(eepa_half_power(x, root, 0.0), 1.0);
+    EXPECT_EQ(eepa_half_power(x, root, 0.5), root);
+    EXPECT_EQ(eepa_half_power(x, root, 1.0), x);
+    EXPECT_EQ(eepa_half_power(x, root, 1.5), x * root);
+    EXPECT_EQ(eepa_half_power(x, root, 2.0), x * x);
+    for (double e : {2.5, 3.0}) EXPECT_NEAR(eepa_half_power(x, root, e) / std::pow(x, e), 1.0, 4e-16) << x << " " << e;
+  }
+  // The law needs pow only where one of n, X, n - 1 and X / n is not half-whole.
+  EXPECT_TRUE(params(1.0, 0.5, 0.0, 5.0, 2.5).half_whole);  // schreiner2023 table 7
+  EXPECT_TRUE(params(1.5, 0.5, 0.0, 5.0, 1.5).half_whole);  // ge2022 table 3
+  EXPECT_FALSE(params(1.5, 0.5, 0.0, 5.0, 2.5).half_whole);  // X / n = 5/3
+  EXPECT_FALSE(params(1.2, 0.5).half_whole);
+  // Where pow is needed, it is pow.
+  const EepaParams general = params(1.0, 0.5, 0.0, 5.0, 1.7);
+  double dp = 0.0, k_adh = 0.0;
+  const double f = eepa_hysteretic_force(general, kR, 0.0, dp, k_adh);
+  EXPECT_EQ(f, 0.0);
+  const double k2 = eepa_k1(general, kR) / 0.5, pull = 1.5 * std::numbers::pi * 5.0 * kR;
+  dp = 0.5 * 300e-9;  // unloading from 300 nm (n = 1), at 4 nm: on the adhesive branch
+  ASSERT_GT(dp - pull / k2, 0.0);
+  const double f_adh = eepa_hysteretic_force(general, kR, 4e-9, dp, k_adh);
+  EXPECT_EQ(k_adh, pull / std::pow(dp - pull / k2, 1.7));
+  EXPECT_EQ(f_adh, std::max(-k_adh * std::pow(4e-9, 1.7), k2 * (4e-9 - dp)));
+}
+
+// The pair loop's form of the law (no pow, no branch) gives the general
+// form's bits, for the exponents of both papers, on and off the loading
+// curve, with and without adhesion and rolling.
+TEST(Eepa, FormWithoutPowGivesTheGeneralFormsBits) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  size_t compared = 0;
+  for (const double n : {1.0, 1.5})
+    for (const double X : {1.0, 1.5, 2.5, 3.0}) {
+      const EepaParams p = params(n, 0.5, -2e-6, 5.0, X);
+      if (!p.half_whole) continue;
+      for (int k = 0; k < 500; ++k) {
+        ContactKinematics c;
+        const Vec3 d{u(rng), u(rng), u(rng)};
+        c.normal = d * (1.0 / norm(d));
+        c.overlap = 1e-9 * (1.0 + 99.0 * (0.5 + 0.5 * u(rng)));
+        c.velocity = Vec3{u(rng), u(rng), u(rng)} * 0.1;
+        c.spin = Vec3{u(rng), u(rng), u(rng)} * 1e4;
+        c.arm_i = c.arm_j = 5e-6 - 0.5 * c.overlap;
+        c.R_star = kR;
+        c.m_star = 5e-13;
+        c.dt = 1e-10;
+        // A plastic overlap from a deeper or a shallower past load.
+        const double past = c.overlap * (0.5 + 1.0 * (0.5 + 0.5 * u(rng)));
+        ContactHistory a{{u(rng) * 1e-6, u(rng) * 1e-6, u(rng) * 1e-6}, 0.5 * std::pow(past, n), 0.0};
+        ContactHistory b = a;
+        const ContactForce fa = evaluate<true, true>(c, p, a), fb = evaluate<true, false>(c, p, b);
+        EXPECT_EQ(std::memcmp(&fa, &fb, sizeof fa), 0) << n << " " << X << " " << k;
+        EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << n << " " << X << " " << k;
+        ++compared;
+      }
+    }
+  EXPECT_EQ(compared, 6u * 500u);
+}
+
+// The large bed of the determinism tests (6000 particles, two zones) made of
+// adhesive, plastic EEPA grains (schreiner2023's n = 1, X = 2.5).
+std::string eepa_bed_text(const std::string& extra_material = "", const std::string& extra_contact = "") {
+  std::string text = default_scenario_text();
+  auto replace = [&text](const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace("count: 1800", "count: 6000");
+  replace("box: {x: 160 um, y: 160 um}", "box: {x: 292 um, y: 292 um}");
+  const std::string eepa =
+      "    model: eepa\n    restitution: 0.5\n    friction: 0.4\n    rolling_friction: 0.01\n    exponent: 1\n"
+      "    plasticity_ratio: 0.5\n    surface_energy: 5 J/m2\n    tensile_exponent: 2.5\n"
+      "    tangential_stiffness_multiplier: 0.4\n";
+  const std::string hertz = "    model: hertz_mindlin\n    restitution: 0.5\n    friction: 0.4\n";
+  replace("  - between: [grain, grain]\n" + hertz, "  - between: [grain, grain]\n" + eepa);
+  replace("  - between: [grain, steel]\n" + hertz, "  - between: [grain, steel]\n" + eepa + extra_contact);
+  replace("  steel:\n", extra_material + "  steel:\n");
+  return text;
+}
+
+std::vector<double> eepa_bed_final(const std::string& text, int threads, int steps) {
+  omp_set_num_threads(threads);
+  Engine engine(load_scenario_text(text, "eepa-bed", "."));
+  engine.run(steps);
+  const ParticleArrays& p = engine.state().particles;
+  std::vector<double> out;
+  for (size_t k = 0; k < p.size(); ++k)
+    for (const Vec3& v : {p.position[k], p.velocity[k], p.angular_velocity[k]}) out.insert(out.end(), {v.x, v.y, v.z});
+  out.push_back(engine.state().walls.back().force.z);
+  return out;
+}
+
+// Through the engine: the bed evaluated in the vectorised pair loop gives the
+// same bits as when an unused law that needs pow (X = 1.7) sends every pair
+// through the general form, and the same on 1 and 2 threads.
+TEST(Eepa, BedWithoutPowGivesTheBitsOfTheGeneralLoop) {
+  const int steps = 1500;
+  const std::string plain = eepa_bed_text();
+  const std::string general = eepa_bed_text(
+      "  binder:\n    density: 1800 kg/m3\n    youngs_modulus: 0.5 GPa\n    poisson_ratio: 0.3\n",
+      "  - between: [grain, binder]\n    model: eepa\n    exponent: 1\n    tensile_exponent: 1.7\n");
+  const std::vector<double> fast = eepa_bed_final(plain, 2, steps);
+  const std::vector<double> slow = eepa_bed_final(general, 2, steps);
+  const std::vector<double> one = eepa_bed_final(plain, 1, steps);
+  ASSERT_EQ(fast.size(), slow.size());
+  ASSERT_EQ(fast.size(), one.size());
+  EXPECT_GT(std::abs(fast.back()), 0.0);  // the plate is pressing
+  EXPECT_EQ(std::memcmp(fast.data(), slow.data(), fast.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(fast.data(), one.data(), fast.size() * sizeof(double)), 0);
 }
 
 }  // namespace
