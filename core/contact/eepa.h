@@ -67,8 +67,8 @@ EepaParams derive_eepa(const Material& a, const Material& b, const EepaInput& in
 inline bool eepa_half_whole(double e) { return e >= 0.0 && e <= 3.0 && 2.0 * e == std::floor(2.0 * e); }
 
 inline double eepa_half_power(double x, double sqrt_x, double e) {
-  // One select per factor, none nested (GCC vectorises these also where e is
-  // the same for every lane, and multiplying by 1 is exact).
+  // A select per factor; multiplying by 1 is exact, so x, x sqrt(x), sqrt(x)
+  // and x^2 come out as those products.
   const double a = e >= 1.0 ? x : 1.0, b = e >= 2.0 ? x : 1.0, c = e >= 3.0 ? x : 1.0;
   const double s = e - std::floor(e) > 0.0 ? sqrt_x : 1.0;
   return a * b * c * s;

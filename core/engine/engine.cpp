@@ -1097,6 +1097,15 @@ int Engine::bond_batch(const uint32_t* list, size_t count, uint32_t zone) {
   } L;
   // A batch of a block's bonds, all intact, is one run of them.
   const bool run = list[count - 1] - list[0] == count - 1;
+  // In a bed larger than the caches, the lines of j's position, velocity and
+  // spin asked for all at once before the lanes are filled.
+  if (prefetch_bond_partners_)
+    for (size_t q = 0; q < count; ++q) {
+      const uint32_t j = b.j[list[q]];
+      prefetch_vec3(&p.position[j]);
+      prefetch_vec3(&p.velocity[j]);
+      prefetch_vec3(&p.angular_velocity[j]);
+    }
   for (size_t q = 0; q < count; ++q) {
     const uint32_t k = list[q], i = b.i[k], j = b.j[k];
     const Vec3 d = separation(p.position[i], p.position[j], b.shift[k], lx, ly);
@@ -1204,6 +1213,7 @@ void Engine::bond_forces() {
   int any_broke = 0;
   reserve_thread_lists(bond_chunk_max_);
   reset_zones();
+  prefetch_bond_partners_ = n * 3 * sizeof(Vec3) > kPartnerPrefetchAboveBytes;
 #pragma omp parallel if(n >= kParallelMinimum) reduction(| : any_broke)
   {
     uint32_t* const list = thread_lists_[omp_get_thread_num()].data();

@@ -153,6 +153,7 @@ class Engine {
   bool motion_ended_ = false;     // a wall's or tool's last stage ended in this step (move_walls)
   bool keeping_results_ = true;   // the pass being run keeps its pairs' results
   bool prefetch_partners_ = false;  // the pass asks for j's lines ahead (kPartnerPrefetchAboveBytes)
+  bool prefetch_bond_partners_ = false;  // the bond pass does (kPartnerPrefetchAboveBytes)
   double pair_max_normal_force_ = 0.0;  // of the last force pass, N (Diagnostics)
   std::vector<Vec3> block_forces_;             // wall and tool force per fixed block of particles
   // Per wall, then per tool: the particles in its reach at the last step, 0
