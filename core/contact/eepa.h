@@ -52,8 +52,9 @@ struct EepaParams {
   double zeta = 0.0;  // damping ratio from the restitution (restitution.h)
   double friction = 0.0, rolling_friction = 0.0;
   // n, X, n - 1 and X / n all whole or half-whole in [0, 3] (eepa_half_whole):
-  // the law needs no pow.
-  bool half_whole = true;
+  // the law needs no pow. Set by derive_eepa; false (the general form) for a
+  // law built by hand.
+  bool half_whole = false;
 };
 
 EepaParams derive_eepa(const Material& a, const Material& b, const EepaInput& input);

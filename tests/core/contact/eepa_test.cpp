@@ -161,39 +161,116 @@ TEST(Eepa, HalfWholePowersAreProductsOfRootAndSquares) {
   EXPECT_EQ(f_adh, std::max(-k_adh * std::pow(4e-9, 1.7), k2 * (4e-9 - dp)));
 }
 
-// The pair loop's form of the law (no pow, no branch) gives the general
-// form's bits, for the exponents of both papers, on and off the loading
-// curve, with and without adhesion and rolling.
-TEST(Eepa, FormWithoutPowGivesTheGeneralFormsBits) {
+// The law as it was written before it lost its branches: ifs for the loading
+// curve and the derived k_adh, and pow for any exponent but 1, 1.5, 0.5 and
+// 2. An independent reference for the select form below.
+double branching_power(double x, double e) {
+  if (e == 1.5) return x * std::sqrt(x);
+  if (e == 1.0) return x;
+  if (e == 0.5) return std::sqrt(x);
+  if (e == 2.0) return x * x;
+  return std::pow(x, e);
+}
+
+enum class Branch { loading, unloading, adhesive };
+
+ContactForce branching_evaluate(const ContactKinematics& c, const EepaParams& p, ContactHistory& h, Branch& branch) {
+  const double k1 = eepa_k1(p, c.R_star), k2 = k1 / (1.0 - p.lambda_p);
+  const double dn = branching_power(c.overlap, p.n);
+  const double load = k1 * dn;
+  double unload = k2 * (dn - h.plastic_overlap_n);
+  branch = Branch::unloading;
+  if (unload >= load) {
+    h.plastic_overlap_n = p.lambda_p * dn;
+    unload = load;
+    branch = Branch::loading;
+  }
+  double k_adh = p.k_adh;
+  if (k_adh == 0.0 && p.surface_energy > 0.0) {
+    const double pull = 1.5 * std::numbers::pi * p.surface_energy * c.R_star;
+    const double dmin_n = h.plastic_overlap_n - pull / k2;
+    if (dmin_n > 0.0) k_adh = pull / branching_power(dmin_n, p.X / p.n);
+  }
+  const double adhesive = k_adh * branching_power(c.overlap, p.X);
+  if (-adhesive > std::min(load, unload)) branch = Branch::adhesive;
+  const double f_hys = p.f0 + std::max(-adhesive, std::min(load, unload));
+  ContactForce out{};
+  const double k_damp = p.n == 1.0 ? k1 : p.n * k1 * branching_power(c.overlap, p.n - 1.0);
+  const double v_n = dot(c.velocity, c.normal);
+  const double f_n = f_hys - 2.0 * p.zeta * std::sqrt(c.m_star * k_damp) * v_n;
+  out.normal_force = f_n;
+  out.force_on_i = -f_n * c.normal;
+  const double k_t = p.zeta_tm * (p.n == 1.0 ? k1 : 8.0 * p.G_star * std::sqrt(c.R_star * c.overlap));
+  const double f_limit = p.friction * std::abs(f_hys + adhesive - p.f0);
+  add_tangential_and_rolling<true>(c, v_n, k_t, 2.0 * p.zeta * std::sqrt(c.m_star * k_t), f_limit,
+                                   p.rolling_friction * std::abs(f_hys), h, out);
+  return out;
+}
+
+// The pair loop's form of the law (no pow, no branch) against the branching
+// law, for the exponents of both papers, on the loading curve, the unloading
+// line and the adhesive branch, with k_adh derived and given: the same bits
+// where the branching law needed no pow (n and X of 1 and 1.5), within
+// rounding where it did (x^2 sqrt(x) and x^3 for pow(x, 2.5) and pow(x, 3)).
+TEST(Eepa, FormWithoutPowGivesTheBranchingLawsForces) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  size_t compared = 0;
+  size_t compared = 0, exact = 0, on[3] = {0, 0, 0};
   for (const double n : {1.0, 1.5})
-    for (const double X : {1.0, 1.5, 2.5, 3.0}) {
-      const EepaParams p = params(n, 0.5, -2e-6, 5.0, X);
-      if (!p.half_whole) continue;
-      for (int k = 0; k < 500; ++k) {
-        ContactKinematics c;
-        const Vec3 d{u(rng), u(rng), u(rng)};
-        c.normal = d * (1.0 / norm(d));
-        c.overlap = 1e-9 * (1.0 + 99.0 * (0.5 + 0.5 * u(rng)));
-        c.velocity = Vec3{u(rng), u(rng), u(rng)} * 0.1;
-        c.spin = Vec3{u(rng), u(rng), u(rng)} * 1e4;
-        c.arm_i = c.arm_j = 5e-6 - 0.5 * c.overlap;
-        c.R_star = kR;
-        c.m_star = 5e-13;
-        c.dt = 1e-10;
-        // A plastic overlap from a deeper or a shallower past load.
-        const double past = c.overlap * (0.5 + 1.0 * (0.5 + 0.5 * u(rng)));
-        ContactHistory a{{u(rng) * 1e-6, u(rng) * 1e-6, u(rng) * 1e-6}, 0.5 * std::pow(past, n), 0.0};
-        ContactHistory b = a;
-        const ContactForce fa = evaluate<true, true>(c, p, a), fb = evaluate<true, false>(c, p, b);
-        EXPECT_EQ(std::memcmp(&fa, &fb, sizeof fa), 0) << n << " " << X << " " << k;
-        EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << n << " " << X << " " << k;
-        ++compared;
+    for (const double X : {1.0, 1.5, 2.5, 3.0})
+      for (const bool given : {false, true}) {
+        EepaParams p = params(n, 0.5, -2e-6, 5.0, X);
+        if (!p.half_whole) continue;
+        p.rolling_friction = 0.01;
+        // A given k_adh that pulls with about the JKR force at 40 nm.
+        if (given) p.k_adh = 1.5 * std::numbers::pi * 5.0 * kR / std::pow(40e-9, X);
+        const bool same_bits = X == 1.0 || X == 1.5;
+        for (int k = 0; k < 500; ++k) {
+          ContactKinematics c;
+          const Vec3 d{u(rng), u(rng), u(rng)};
+          c.normal = d * (1.0 / norm(d));
+          c.overlap = k == 0 ? 0.0 : 1e-9 * (1.0 + 99.0 * (0.5 + 0.5 * u(rng)));
+          c.velocity = Vec3{u(rng), u(rng), u(rng)} * 0.1;
+          c.spin = Vec3{u(rng), u(rng), u(rng)} * 1e4;
+          c.arm_i = c.arm_j = 5e-6 - 0.5 * c.overlap;
+          c.R_star = kR;
+          c.m_star = 5e-13;
+          c.dt = 1e-10;
+          // A plastic overlap from a past load between half and four times
+          // this overlap: loading, unloading and, past twice, adhesive.
+          const double past = 1e-9 + c.overlap * (0.5 + 3.5 * (0.5 + 0.5 * u(rng)));
+          ContactHistory a{{u(rng) * 1e-6, u(rng) * 1e-6, u(rng) * 1e-6}, 0.5 * std::pow(past, n), 0.0};
+          ContactHistory b = a;
+          Branch branch;
+          const ContactForce fa = evaluate<true, true>(c, p, a), fb = branching_evaluate(c, p, b, branch);
+          ++on[static_cast<int>(branch)];
+          ++compared;
+          if (same_bits) {
+            EXPECT_EQ(std::memcmp(&fa, &fb, sizeof fa), 0) << n << " " << X << " " << given << " " << k;
+            EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << n << " " << X << " " << given << " " << k;
+            ++exact;
+            continue;
+          }
+          // Rounding of x^2 sqrt(x) against pow, carried through the law: a
+          // few parts in 1e16 of the force, the moments and the spring.
+          const double f = std::abs(fb.normal_force) + norm(b.tangential_spring) + 1e-12;
+          const double tol = 1e-14 * f, arm = 5e-6;
+          EXPECT_NEAR(fa.normal_force, fb.normal_force, tol) << n << " " << X << " " << given << " " << k;
+          const auto near = [&](const Vec3& x, const Vec3& y, double within) {
+            EXPECT_NEAR(x.x, y.x, within) << n << " " << X << " " << given << " " << k;
+            EXPECT_NEAR(x.y, y.y, within) << n << " " << X << " " << given << " " << k;
+            EXPECT_NEAR(x.z, y.z, within) << n << " " << X << " " << given << " " << k;
+          };
+          near(fa.force_on_i, fb.force_on_i, tol);
+          near(fa.torque_on_i, fb.torque_on_i, tol * arm);
+          near(fa.torque_on_j, fb.torque_on_j, tol * arm);
+          near(a.tangential_spring, b.tangential_spring, tol);
+          EXPECT_EQ(a.plastic_overlap_n, b.plastic_overlap_n);  // n is 1 or 1.5: no pow
+        }
       }
-    }
-  EXPECT_EQ(compared, 6u * 500u);
+  EXPECT_EQ(compared, 12u * 500u);
+  EXPECT_EQ(exact, 6u * 500u);
+  for (const size_t count : on) EXPECT_GT(count, 200u);  // every branch visited
 }
 
 // The large bed of the determinism tests (6000 particles, two zones) made of
@@ -219,9 +296,11 @@ std::string eepa_bed_text(const std::string& extra_material = "", const std::str
 }
 
 std::vector<double> eepa_bed_final(const std::string& text, int threads, int steps) {
+  const int before = omp_get_max_threads();
   omp_set_num_threads(threads);
   Engine engine(load_scenario_text(text, "eepa-bed", "."));
   engine.run(steps);
+  omp_set_num_threads(before);  // as it was for the tests after this one
   const ParticleArrays& p = engine.state().particles;
   std::vector<double> out;
   for (size_t k = 0; k < p.size(); ++k)
