@@ -1,9 +1,11 @@
 // Small scenarios built in code for the physics tests.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 
 #include "core/io/scenario.h"
+#include "core/io/scenario_loader.h"
 
 namespace caldem::test {
 
@@ -33,5 +35,23 @@ inline ParticleInit sphere(Vec3 x, double r, Vec3 v = {}, Vec3 w = {}) {
 }
 
 inline WallSpec floor_wall(double z = 0.0) { return {"collector", z, 0, +1, {}}; }
+
+// Replaces the first `from` in a scenario's text; a text without it is a
+// broken test, not a pass.
+inline void replace_once(std::string& text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  if (at == std::string::npos) throw std::logic_error("scenario text has no \"" + from + "\"");
+  text.replace(at, from.size(), to);
+}
+
+// The default recipe on a footprint large enough (6000 particles) that every
+// loop of the engine runs in parallel (engine/parallel.h): the determinism
+// tests' bed.
+inline std::string large_bed_text() {
+  std::string text = default_scenario_text();
+  replace_once(text, "count: 1800", "count: 6000");
+  replace_once(text, "box: {x: 160 um, y: 160 um}", "box: {x: 292 um, y: 292 um}");
+  return text;
+}
 
 }  // namespace caldem::test

@@ -276,14 +276,8 @@ TEST(Eepa, FormWithoutPowGivesTheBranchingLawsForces) {
 // The large bed of the determinism tests (6000 particles, two zones) made of
 // adhesive, plastic EEPA grains (schreiner2023's n = 1, X = 2.5).
 std::string eepa_bed_text(const std::string& extra_material = "", const std::string& extra_contact = "") {
-  std::string text = default_scenario_text();
-  auto replace = [&text](const std::string& from, const std::string& to) {
-    const size_t at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-  };
-  replace("count: 1800", "count: 6000");
-  replace("box: {x: 160 um, y: 160 um}", "box: {x: 292 um, y: 292 um}");
+  std::string text = test::large_bed_text();
+  const auto replace = [&text](const std::string& from, const std::string& to) { test::replace_once(text, from, to); };
   const std::string eepa =
       "    model: eepa\n    restitution: 0.5\n    friction: 0.4\n    rolling_friction: 0.01\n    exponent: 1\n"
       "    plasticity_ratio: 0.5\n    surface_energy: 5 J/m2\n    tensile_exponent: 2.5\n"

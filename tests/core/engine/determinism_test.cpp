@@ -16,19 +16,8 @@
 namespace caldem {
 namespace {
 
-// The default recipe on a footprint large enough (6000 particles) that every
-// loop runs in parallel (engine/parallel.h).
-Scenario large_bed() {
-  std::string text = default_scenario_text();
-  auto replace = [&text](const std::string& from, const std::string& to) {
-    const size_t at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-  };
-  replace("count: 1800", "count: 6000");
-  replace("box: {x: 160 um, y: 160 um}", "box: {x: 292 um, y: 292 um}");
-  return load_scenario_text(text, "large-bed", ".");
-}
+// The default recipe on 6000 particles: every loop runs in parallel.
+Scenario large_bed() { return load_scenario_text(test::large_bed_text(), "large-bed", "."); }
 
 // With `later_threads`, the second half of the steps runs on that many.
 std::vector<double> final_state(int threads, int steps, const Scenario& scenario = large_bed(), int later_threads = 0,
