@@ -3,7 +3,8 @@
 // E = 1 GPa, nu = 0.3, rho = 2200, dt = 0.2 Rayleigh times of the smallest
 // sphere, skin 2 um, top wall from 120 um at 2 m/s for 3000 steps ("compact"),
 // then at 0.02 m/s ("dense", 1.2e8 particle-steps in all). Each configuration
-// runs in its own process so that its peak memory is its own.
+// runs in its own process so that its peak memory is its own. --law eepa runs
+// the same case with an adhesive, plastic EEPA law instead (no LAMMPS peer).
 #include <algorithm>
 #include <chrono>
 #include <memory>
@@ -16,6 +17,7 @@
 #include <omp.h>
 
 #include "app/commands.h"
+#include "core/contact/registry.h"
 #include "core/engine/engine.h"
 #include "core/engine/time_step.h"
 #include "core/io/particle_files.h"
@@ -26,6 +28,7 @@ namespace {
 
 const char* kBenchHelp = R"(caldem bench [--n 10000,100000] [--threads 1,2] [--reps 1] [--data DIR]
              [--dense-steps S] [--profile on] [--bonds Z] [--memory on]
+             [--law hertz|eepa]
 
 Runs the peer calendering benchmark (../shared/peers/in.calender.lmp) on the
 packing files DIR/data.nN written by ../shared/peers/gen_packing.py
@@ -40,6 +43,10 @@ parallel bonds, Z / 2 per particle (bond coordination Z), and a new engine
 continues from the compacted state (for the memory and speed of bonded beds).
 --memory on prints the resident memory and its peak during each phase (set-up,
 compaction, bonding, bonded set-up, dense stage) in bytes per particle.
+--law eepa runs both stages with the EEPA law (ge2022 eqs. 3-16) instead of
+Hertz-Mindlin: e = 0.5, mu = 0.4 as the peer case, n = 1.5, lambda_p = 0.5,
+surface energy 0.1 J/m2, X = 1.5 (for the speed of plastic, adhesive beds;
+LAMMPS has no such law).
 )";
 
 std::vector<int> parse_list(const std::string& s) {
@@ -50,7 +57,7 @@ std::vector<int> parse_list(const std::string& s) {
   return out;
 }
 
-Scenario peer_scenario(const std::string& data_file, int64_t dense_steps) {
+Scenario peer_scenario(const std::string& data_file, int64_t dense_steps, bool eepa) {
   Scenario s;
   s.name = "peer-" + std::filesystem::path(data_file).filename().string();
   s.source_file = data_file;
@@ -75,7 +82,15 @@ Scenario peer_scenario(const std::string& data_file, int64_t dense_steps) {
   dense.steps = dense_steps;
   top.stages = {compact, dense};
   s.walls = {bottom, top};
-  s.contacts.push_back({0, 0, "hertz_mindlin", {{"restitution", 0.5}, {"friction", 0.4}, {"rolling_friction", 0.0}}, "", {}});
+  if (eepa)
+    s.contacts.push_back({0, 0, "eepa",
+                          with_defaults(*find_contact_model("eepa"),
+                                        {{"restitution", 0.5}, {"friction", 0.4}, {"rolling_friction", 0.0},
+                                         {"exponent", 1.5}, {"plasticity_ratio", 0.5}, {"surface_energy", 0.1},
+                                         {"tensile_exponent", 1.5}}),
+                          "", {}});
+  else
+    s.contacts.push_back({0, 0, "hertz_mindlin", {{"restitution", 0.5}, {"friction", 0.4}, {"rolling_friction", 0.0}}, "", {}});
   s.time_step.rayleigh_fraction = 0.2;
   s.neighbor_skin = 2e-6;
   s.run.steps = 3000 + dense_steps;
@@ -151,10 +166,10 @@ struct StageResult {
 };
 
 void run_one(const std::string& data_file, int64_t dense_steps, int threads, bool profile, double bond_coordination,
-             bool memory, int fd) {
+             bool memory, bool eepa, int fd) {
   omp_set_num_threads(threads);
   if (memory) resident_and_reset_peak();
-  auto compacting = std::make_unique<Engine>(peer_scenario(data_file, dense_steps));
+  auto compacting = std::make_unique<Engine>(peer_scenario(data_file, dense_steps, eepa));
   const double n = static_cast<double>(compacting->state().particles.size());
   long overall_peak_kb = 0;  // resetting the peak per phase also resets the one wait4 reports
   auto phase = [&](const char* name) {
@@ -219,7 +234,7 @@ int command_bench(const Args& args) {
   std::vector<int> sizes = {10000, 100000}, thread_counts = {1, 2};
   int reps = 1;
   int64_t dense_override = 0;
-  bool profile = false, memory = false;
+  bool profile = false, memory = false, eepa = false;
   double bond_coordination = 0.0;
   std::string dir = "bench/data";
   for (size_t k = 0; k + 1 < args.size(); k += 2) {
@@ -231,7 +246,11 @@ int command_bench(const Args& args) {
     else if (args[k] == "--profile") profile = args[k + 1] == "on";
     else if (args[k] == "--memory") memory = args[k + 1] == "on";
     else if (args[k] == "--bonds") bond_coordination = std::stod(args[k + 1]);
-    else {
+    else if (args[k] == "--law" && (args[k + 1] == "hertz" || args[k + 1] == "eepa")) eepa = args[k + 1] == "eepa";
+    else if (args[k] == "--law") {
+      std::fprintf(stderr, "caldem bench: --law is hertz or eepa, not '%s'\n", args[k + 1].c_str());
+      return 2;
+    } else {
       std::fprintf(stderr, "caldem bench: unknown option '%s'\n", args[k].c_str());
       return 2;
     }
@@ -254,7 +273,7 @@ int command_bench(const Args& args) {
         if (child == 0) {
           close(pipe_fd[0]);
           try {
-            run_one(file, dense_steps, threads, profile, bond_coordination, memory, pipe_fd[1]);
+            run_one(file, dense_steps, threads, profile, bond_coordination, memory, eepa, pipe_fd[1]);
           } catch (const std::exception& e) {
             std::fprintf(stderr, "caldem bench: %s\n", e.what());
             _exit(1);

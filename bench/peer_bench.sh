@@ -16,6 +16,10 @@
 # what two cores give that code when nothing is shared but the machine (its
 # caches, memory and whatever else the host runs), the ceiling of its
 # 2-thread or 2-rank speed on that machine.
+# With BEDS=1 each repetition also runs caldem's EEPA bed (`--law eepa`) and
+# bonded bed (`--bonds 6`) of the same packing on 1 and 2 threads, reported
+# against LAMMPS's Hertz bed (LAMMPS has neither law: those ratios only say
+# what the heavier physics costs).
 # Installs lammps and openmpi-bin (Debian, --no-install-recommends) if missing.
 # Raw logs in ${OUT:-bench/results}/.
 set -euo pipefail
@@ -24,6 +28,7 @@ peers="${CALDEM_PEERS:-../shared/peers}"
 NS=${NS:-"10000 100000"}
 REPS=${REPS:-3}
 CEILING=${CEILING:-0}
+BEDS=${BEDS:-0}
 OUT=${OUT:-bench/results}
 CALDEM=${CALDEM:-build/app/caldem}
 
@@ -56,12 +61,14 @@ run_lammps() {  # n ranks rep [cpu: one rank pinned there, log tagged with it]
   awk -v n="$n" '/^Loop time/ {k++; if (k == 2) printf "%.4g\n", n * $9 / $4}' "$log"
 }
 
-run_caldem() {  # n threads rep [cpu: pinned there, log tagged with it]
-  local n=$1 t=$2 rep=$3 cpu=${4:-} log
-  log="$out_dir/caldem_n${n}_t${t}_r${rep}${cpu:+_cpu$cpu}.log"
-  local -a pre=()
+run_caldem() {  # n threads rep [cpu: pinned there, log tagged with it] [bed: eepa|bonded]
+  local n=$1 t=$2 rep=$3 cpu=${4:-} bed=${5:-} log
+  log="$out_dir/caldem_n${n}_t${t}_r${rep}${cpu:+_cpu$cpu}${bed:+_$bed}.log"
+  local -a pre=() extra=()
   [ -n "$cpu" ] && pre=(taskset -c "$cpu")
-  "${pre[@]}" "$CALDEM" bench --n "$n" --threads "$t" --data "$data_dir" > "$log" 2>&1
+  [ "$bed" = eepa ] && extra=(--law eepa)
+  [ "$bed" = bonded ] && extra=(--bonds 6)
+  "${pre[@]}" "$CALDEM" bench --n "$n" --threads "$t" --data "$data_dir" "${extra[@]}" > "$log" 2>&1
   awk -v n="$n" '$1 == n {print $11}' "$log"
 }
 
@@ -87,6 +94,11 @@ for n in $NS; do
       rc=$(run_caldem "$n" "$c" "$rep"); got[caldem_$c]+="$rc "
       rl=$(run_lammps "$n" "$c" "$rep"); got[lammps_$c]+="$rl "
       echo "  N = $n rep $rep cores $c: caldem $rc  lammps $rl"
+      if [ "$BEDS" = 1 ]; then
+        re=$(run_caldem "$n" "$c" "$rep" "" eepa); got[eepa_$c]+="$re "
+        rb=$(run_caldem "$n" "$c" "$rep" "" bonded); got[bonded_$c]+="$rb "
+        echo "  N = $n rep $rep cores $c: caldem EEPA $re  bonded $rb"
+      fi
     done
     if [ "$CEILING" = 1 ]; then
       rc=$(run_pair run_caldem "$n" "$rep"); got[caldem_2x1]+="$rc "
@@ -101,6 +113,14 @@ for n in $NS; do
     ml=$(echo "${got[lammps_$c]}" | tr ' ' '\n' | grep . | median)
     printf "N = %-7s cores = %-3s  caldem median %.3g (%s)  lammps median %.3g (%s)  ratio %.2f\n" "$n" "$c" "$mc" \
       "$(echo ${got[caldem_$c]})" "$ml" "$(echo ${got[lammps_$c]})" "$(awk -v a="$mc" -v b="$ml" 'BEGIN {print a / b}')"
+    if [ "$BEDS" = 1 ] && [ "$c" != 2x1 ]; then
+      for bed in eepa bonded; do
+        mb=$(echo "${got[${bed}_$c]}" | tr ' ' '\n' | grep . | median)
+        printf "N = %-7s cores = %-3s  caldem %-6s median %.3g (%s)  against lammps Hertz %.2f, caldem Hertz %.2f\n" \
+          "$n" "$c" "$bed" "$mb" "$(echo ${got[${bed}_$c]})" "$(awk -v a="$mb" -v b="$ml" 'BEGIN {print a / b}')" \
+          "$(awk -v a="$mb" -v b="$mc" 'BEGIN {print a / b}')"
+      done
+    fi
   done
   unset got
 done
