@@ -9,6 +9,7 @@
 #include "core/io/scenario_loader.h"
 #include "core/io/yaml_reader.h"
 #include "core/run/prepare.h"
+#include "tests/core/test_scenarios.h"
 
 namespace caldem {
 namespace {
@@ -55,7 +56,7 @@ TEST(ElectrodeRecipe, LoadsWithoutParticles) {
 
 TEST(ElectrodeRecipe, BadFractionNamesTheKey) {
   std::string text = kRecipe;
-  text.replace(text.find("mass_fraction: 0.96"), 19, "mass_fraction: 0.90");
+  test::replace_once(text, "mass_fraction: 0.96", "mass_fraction: 0.90");
   try {
     load_scenario_text(text, "small.yaml", ".");
     FAIL() << "expected an error";
@@ -198,9 +199,9 @@ double image_distance(const Vec3& a, const Vec3& b, double box_x, double box_y) 
 TEST(ElectrodeRepeat, CopiesAlongXKeepEveryBondLength) {
   std::string text = kRecipe;
   text.replace(text.find("  growth:"), 0, "  repeat_x: 3\n");
-  text.replace(text.find("restitution: 0.25}"), 18,
-               "restitution: 0.25, bond: {model: hertzian_bond, normal_stiffness: 1e10 N/m3, "
-               "shear_stiffness: 1e10 N/m3}}");
+  test::replace_once(text, "restitution: 0.25}",
+                     "restitution: 0.25, bond: {model: hertzian_bond, normal_stiffness: 1e10 N/m3, "
+                     "shear_stiffness: 1e10 N/m3}}");
   Scenario element = load_scenario_text(text, "small.yaml", ".");
   Scenario bed = element;
   element.electrode->repeat_x = 1;

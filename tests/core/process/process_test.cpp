@@ -214,10 +214,10 @@ process:
     speed: 1 m/s
     stages: [{pressure: 2 bar}, {hold: 1 us}]
 )";
-  text.replace(text.find("run: {steps: 6000}"), 18, "run: {steps: 40000}");
+  test::replace_once(text, "run: {steps: 6000}", "run: {steps: 40000}");
   // A quarter of the default footprint keeps this test quick.
-  text.replace(text.find("count: 1800"), 11, "count: 450");
-  text.replace(text.find("box: {x: 160 um, y: 160 um}"), 27, "box: {x: 80 um, y: 80 um}");
+  test::replace_once(text, "count: 1800", "count: 450");
+  test::replace_once(text, "box: {x: 160 um, y: 160 um}", "box: {x: 80 um, y: 80 um}");
   const Scenario s = load_scenario_text(text, "compaction-test", ".");
   RunOptions options;
   options.out_dir = (fs::temp_directory_path() / ("caldem_proc_" + std::to_string(::getpid()))).string();
