@@ -25,6 +25,7 @@ endif()
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(ZLIB REQUIRED)  # CRC-32 of the state files
 # VTK for scenes/ (pictures, plots, ParaView files); OSMesa for the headless renderer.
 # Debian's VTK config pulls in MPI::MPI_C, which needs the C language enabled.
 enable_language(C)

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/arguments.h"
 #include "app/commands.h"
 #include "core/analysis/binder_phase.h"
 #include "core/analysis/contact_network.h"
@@ -358,13 +359,13 @@ int command_analyze(const Args& args) {
           o.what.insert(w);
         }
       } else if (a == "--voxel") o.voxel = parse_value(value(), dim::length);
-      else if (a == "--slices") o.slices = std::stoi(value());
+      else if (a == "--slices") o.slices = static_cast<int>(parse_whole("--slices", value(), 1, 1 << 20));
       else if (a == "--binder") {
         o.binder = value();
         if (o.binder != "none" && o.binder != "particles" && o.binder != "rings")
           throw std::invalid_argument("--binder: none, particles or rings, not '" + o.binder + "'");
       } else if (a == "--binder-materials") o.binder_materials = split_fields(value(), ',');
-      else if (a == "--binder-fraction") o.binder_fraction = std::stod(value());
+      else if (a == "--binder-fraction") o.binder_fraction = parse_number("--binder-fraction", value(), 0.0, 1.0);
       else if (a == "--scenario") o.scenario_file = value();
       else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option " + a);
       else if (input.empty()) input = a;

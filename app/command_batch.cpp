@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/arguments.h"
 #include "app/commands.h"
 #include "app/offscreen.h"
 #include "core/io/atomic_file.h"
@@ -176,8 +177,16 @@ int command_batch(const Args& args) {
   int n_jobs = 1, threads = 0;
   for (size_t k = 0; k < args.size(); ++k) {
     if (args[k] == "--out" && k + 1 < args.size()) out = args[++k];
-    else if (args[k] == "--jobs" && k + 1 < args.size()) n_jobs = std::max(1, std::atoi(args[++k].c_str()));
-    else if (args[k] == "--threads" && k + 1 < args.size()) threads = std::max(1, std::atoi(args[++k].c_str()));
+    else if ((args[k] == "--jobs" || args[k] == "--threads") && k + 1 < args.size()) {
+      try {
+        const int v = static_cast<int>(parse_whole(args[k], args[k + 1], 1, kMaxThreads));
+        (args[k] == "--jobs" ? n_jobs : threads) = v;
+        ++k;
+      } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "caldem batch: %s\n", e.what());
+        return 2;
+      }
+    }
     else if (!args[k].empty() && args[k][0] == '-') {
       std::fprintf(stderr, "caldem batch: unknown option '%s' (see caldem batch --help)\n", args[k].c_str());
       return 2;

@@ -16,6 +16,7 @@
 #include <unistd.h>
 #include <omp.h>
 
+#include "app/arguments.h"
 #include "app/commands.h"
 #include "core/contact/registry.h"
 #include "core/engine/engine.h"
@@ -53,7 +54,7 @@ std::vector<int> parse_list(const std::string& s) {
   std::vector<int> out;
   std::stringstream in(s);
   std::string item;
-  while (std::getline(in, item, ',')) out.push_back(std::stoi(item));
+  while (std::getline(in, item, ',')) out.push_back(static_cast<int>(parse_whole("a list", item, 1, 100000000)));
   return out;
 }
 
@@ -237,15 +238,22 @@ int command_bench(const Args& args) {
   bool profile = false, memory = false, eepa = false;
   double bond_coordination = 0.0;
   std::string dir = "bench/data";
-  for (size_t k = 0; k + 1 < args.size(); k += 2) {
+  if (args.size() % 2) {
+    std::fprintf(stderr, "caldem bench: %s needs a value\n", args.back().c_str());
+    return 2;
+  }
+  for (size_t k = 0; k + 1 < args.size(); k += 2) try {
     if (args[k] == "--n") sizes = parse_list(args[k + 1]);
-    else if (args[k] == "--threads") thread_counts = parse_list(args[k + 1]);
-    else if (args[k] == "--reps") reps = std::stoi(args[k + 1]);
+    else if (args[k] == "--threads") {
+      thread_counts = parse_list(args[k + 1]);
+      for (int t : thread_counts)
+        if (t > kMaxThreads) throw std::invalid_argument("--threads: at most " + std::to_string(kMaxThreads));
+    } else if (args[k] == "--reps") reps = static_cast<int>(parse_whole("--reps", args[k + 1], 1, 1000000));
     else if (args[k] == "--data") dir = args[k + 1];
-    else if (args[k] == "--dense-steps") dense_override = std::stoll(args[k + 1]);
+    else if (args[k] == "--dense-steps") dense_override = parse_whole("--dense-steps", args[k + 1], 1, int64_t{1} << 50);
     else if (args[k] == "--profile") profile = args[k + 1] == "on";
     else if (args[k] == "--memory") memory = args[k + 1] == "on";
-    else if (args[k] == "--bonds") bond_coordination = std::stod(args[k + 1]);
+    else if (args[k] == "--bonds") bond_coordination = parse_number("--bonds", args[k + 1], 0.0, 12.0);
     else if (args[k] == "--law" && (args[k + 1] == "hertz" || args[k + 1] == "eepa")) eepa = args[k + 1] == "eepa";
     else if (args[k] == "--law") {
       std::fprintf(stderr, "caldem bench: --law is hertz or eepa, not '%s'\n", args[k + 1].c_str());
@@ -254,6 +262,9 @@ int command_bench(const Args& args) {
       std::fprintf(stderr, "caldem bench: unknown option '%s'\n", args[k].c_str());
       return 2;
     }
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "caldem bench: %s\n", e.what());
+    return 2;
   }
   std::printf("%-8s %-7s %-4s | %-8s %-10s %-5s %-8s | %-8s %-10s %-5s %-8s | %-8s %s\n", "N", "threads", "rep",
               "s1 [s]", "s1 p-st/s", "Z1", "F1 [N]", "s2 [s]", "s2 p-st/s", "Z2", "F2 [N]", "peak MB", "B/particle  pairs/p  rebuilds");

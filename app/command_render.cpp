@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/arguments.h"
 #include "app/commands.h"
 #include "app/offscreen.h"
 #include "core/engine/engine.h"
@@ -208,7 +209,7 @@ int command_render(const Args& args) {
       if (!s) throw std::invalid_argument("--particles wants spheres or splats");
       view.particle_style = *s;
     }
-    if (!threshold.empty()) view.chain_threshold = std::stod(threshold);
+    if (!threshold.empty()) view.chain_threshold = parse_number("--threshold", threshold, 0.0, 1e30);
 
     const scenes::SceneSnapshot snap = saved_state ? snapshot_of_saved(state, scenario_file) : snapshot_of(rs);
     OffscreenWindow offscreen(width, height);

@@ -3,11 +3,14 @@
 #include <iostream>
 #include <sstream>
 
+#include "app/arguments.h"
 #include "app/commands.h"
 #include "app/offscreen.h"
 #include "core/engine/engine.h"
 #include "core/io/scenario_loader.h"
 #include "core/io/yaml_reader.h"
+#include "core/run/interrupt.h"
+#include "core/run/preflight.h"
 #include "core/run/prepare.h"
 #include "core/run/runner.h"
 
@@ -15,9 +18,19 @@ namespace caldem::app {
 
 int parse_scenario_args(const Args& args, const char* command, const char* more, ScenarioArgs& parsed) {
   for (size_t k = 0; k < args.size(); ++k) {
-    if (args[k] == "--out" && k + 1 < args.size()) parsed.out = args[++k];
-    else if (args[k] == "--threads" && k + 1 < args.size()) parsed.threads = std::stoi(args[++k]);
-    else if (!args[k].empty() && args[k][0] == '-') {
+    if ((args[k] == "--out" || args[k] == "--threads") && k + 1 >= args.size()) {
+      std::fprintf(stderr, "caldem %s: %s needs a value (see caldem %s --help)\n", command, args[k].c_str(), command);
+      return 2;
+    }
+    if (args[k] == "--out") parsed.out = args[++k];
+    else if (args[k] == "--threads") {
+      try {
+        parsed.threads = static_cast<int>(parse_whole("--threads", args[++k], 1, kMaxThreads));
+      } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "caldem %s: %s\n", command, e.what());
+        return 2;
+      }
+    } else if (!args[k].empty() && args[k][0] == '-') {
       std::fprintf(stderr, "caldem %s: unknown option '%s' (see caldem %s --help)\n", command, args[k].c_str(), command);
       return 2;
     } else if (parsed.file.empty()) parsed.file = args[k];
@@ -50,8 +63,11 @@ and the process curves, snapshots and ParaView files the scenario asks for.
 Each file is written to a temporary name and renamed, so earlier outputs are
 never left half-written. A progress line goes to stderr. When the run stops
 with an error (NaN, runaway overlap) the exit code is 3, and the outputs of
-the last state and the plots of the curves so far are written.
-  --threads N   OpenMP threads (results are identical for any N)
+the last state and the plots of the curves so far are written. Ctrl-C
+(SIGINT) or SIGTERM ends the run after its step: the outputs of that step and
+a state file in DIR/states/ are written, and the exit code is 130 or 143. A
+second caldem writing into the same DIR is refused while the first runs.
+  --threads N   OpenMP threads, 1 to 1024 (results are identical for any N)
   --resume STATE
                 continue from a state file that a run of the same SCENARIO
                 saved (output: {state_every: N}, DIR/states/*.cdst) to the
@@ -64,8 +80,12 @@ the last state and the plots of the curves so far are written.
 const char* kCheckHelp = R"(caldem check SCENARIO...
 
 Loads and validates each scenario (keys, types, units, ranges, files, models,
-the time step) without running it. Prints "ok" with the particle count, or the
-error with file, line, column and key. Exit code 1 if any file is bad.
+the time step) and sets the engine up on its particles, without running it:
+what `caldem run` would refuse before its first step (a bond too stiff for the
+time step, a bond to itself or across more than 100 periodic cells), check
+refuses too. A recipe (electrode:) is checked again when it is generated.
+Prints "ok" with the particle count, or the error with file, line, column and
+key. Exit code 1 if any file is bad.
 )";
 
 // A run stopped by a SimulationError has written the outputs of its last
@@ -81,7 +101,10 @@ int report_stopped_run(const SimulationError& stop, RunRendering& rendering, con
   } catch (const std::exception& e) {
     plot_error = e.what();
   }
-  std::fprintf(stderr, "caldem run: the run stopped: %s\n(outputs of the last state were written)\n", stop.what());
+  // Said only when it is so (a stop that could not write them says why instead).
+  const bool written = std::filesystem::exists(std::filesystem::path(out_dir) / "summary.json");
+  std::fprintf(stderr, "caldem run: the run stopped: %s\n%s", stop.what(),
+               written ? "(outputs of the last state were written)\n" : "");
   if (!plot_error.empty()) std::fprintf(stderr, "caldem run: and the plots could not be drawn: %s\n", plot_error.c_str());
   return 3;
 }
@@ -113,6 +136,7 @@ int command_run(const Args& args) {
     if (prepare_scenario(scenario, &std::cerr))
       std::fprintf(stderr, "caldem run: generated the electrode: %zu particles, %zu bonds\n", scenario.particles.size(),
                    scenario.bonds.size());
+    check_runnable(scenario);  // what the engine refuses, before any folder is made
     RunOptions options;
     options.out_dir = out.empty() ? (std::filesystem::path("caldem-out") / scenario.name).string() : out;
     options.threads = threads;
@@ -123,10 +147,19 @@ int command_run(const Args& args) {
     RunRendering rendering(scenario, options.out_dir);  // snapshots, plots, ParaView (render:)
     rendering.attach(options);
     RunResult r;
+    catch_interrupts();  // Ctrl-C and SIGTERM finish the step and write the outputs
     try {
       r = run_scenario(scenario, options);
     } catch (const SimulationError& e) {
       return report_stopped_run(e, rendering, options.out_dir);
+    } catch (const Interrupted& e) {
+      try {
+        rendering.finish();
+      } catch (const std::exception&) {
+      }
+      std::fprintf(stderr, "caldem run: %s; the outputs of its last step and a state (states/) are in %s\n", e.what(),
+                   options.out_dir.c_str());
+      return e.exit_code();
     }
     std::printf("outputs in %s:\n", std::filesystem::absolute(r.out_dir).c_str());
     for (const std::string& f : r.files) std::printf("  %s\n", f.c_str());
@@ -158,6 +191,7 @@ int command_check(const Args& args) {
   for (const std::string& file : args) {
     try {
       const Scenario s = load_scenario_file(file);
+      check_runnable(s);
       std::printf("%s: ok (%s, %zu particles, %zu walls)\n", file.c_str(), s.name.c_str(), s.particles.size(),
                   s.walls.size());
     } catch (const std::exception& e) {

@@ -27,6 +27,7 @@ add_library(caldem_core STATIC
   io/atomic_file.cpp
   io/csv.cpp
   io/electrode_loader.cpp
+  io/limits.cpp
   io/particle_files.cpp
   io/process_loader.cpp
   io/render_spec.cpp
@@ -41,13 +42,15 @@ add_library(caldem_core STATIC
   process/analysis.cpp
   process/process.cpp
   process/process_registry.cpp
+  run/interrupt.cpp
+  run/preflight.cpp
   run/prepare.cpp
   run/runner.cpp
   run/run_dir.cpp
   run/outputs.cpp
 )
 target_include_directories(caldem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(caldem_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen yaml-cpp)
+target_link_libraries(caldem_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen yaml-cpp PRIVATE ZLIB::ZLIB)
 # The force loops vectorise across contacts (engine.cpp, pair_batch): sqrt and
 # division need no errno and no trap, so they can run on all lanes and be
 # blended. No -ffast-math and no FMA contraction: the results are the same

@@ -7,10 +7,10 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libyaml-cpp-dev libgtest-dev nlohmann-json3-dev
+  libeigen3-dev libyaml-cpp-dev libgtest-dev nlohmann-json3-dev zlib1g-dev
   libvtk9-dev libosmesa6-dev libgl-dev
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev
-  xvfb xauth
+  xvfb xauth python3
 )
 
 missing=()

@@ -29,6 +29,7 @@ add_executable(core_tests
   core/analysis/microstructure_test.cpp
   core/analysis/tortuosity_test.cpp
   core/io/state_file_test.cpp
+  core/io/hostile_input_test.cpp
   core/generate/bonds_test.cpp
   core/generate/generation_test.cpp
   core/generate/size_distribution_test.cpp
@@ -65,6 +66,27 @@ add_test(NAME e2e.resume_bit_for_bit COMMAND ${CMAKE_COMMAND}
   -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_resume -DCASE=regression_hertz
   -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data -P ${CMAKE_CURRENT_SOURCE_DIR}/app/resume.cmake)
 set_tests_properties(e2e.resume_bit_for_bit PROPERTIES LABELS "e2e" ENVIRONMENT "${CALDEM_TEST_ENV}")
+# The program under hostile arguments and faults (issue 39): argument parsing,
+# check refusing what run refuses, names that are paths, signals, a locked or
+# unwritable output folder, a resumed process's curves.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(cli_case
+    threads_not_a_number check_refuses_a_stiff_bond check_refuses_a_self_bond check_refuses_a_bond_across_100_cells
+    check_refuses_an_empty_particle_list name_is_not_a_path sigint_finishes_the_step_and_writes_the_outputs
+    sigterm_finishes_the_step_and_writes_the_outputs second_run_into_the_same_folder_is_refused
+    unwritable_output_folder_is_found_before_stepping resumed_process_says_its_curves_cover_the_resumed_part)
+  add_test(NAME e2e.hostile.${cli_case} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/hostile_cli.py
+    $<TARGET_FILE:caldem> ${CMAKE_CURRENT_BINARY_DIR}/hostile/${cli_case} ${cli_case})
+  set_tests_properties(e2e.hostile.${cli_case} PROPERTIES LABELS "e2e" TIMEOUT 300 ENVIRONMENT "${CALDEM_TEST_ENV}")
+endforeach()
+# The fuzz corpus (tests/fuzz/fuzz_scenarios.py): a fixed-seed set of mutated
+# scenarios through check and a short run; fails on any crash, hang, error
+# without a location, false claim or file left by a refused input.
+add_test(NAME fuzz.corpus COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_scenarios.py
+  --caldem $<TARGET_FILE:caldem> --scenarios ${CMAKE_SOURCE_DIR}/resources/scenarios
+  --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz --seed 39 --count 300 --jobs 2)
+set_tests_properties(fuzz.corpus PROPERTIES LABELS "fuzz" TIMEOUT 1800 ENVIRONMENT "${CALDEM_TEST_ENV}")
+
 # Every example scenario loads and validates (keys, units, ranges, models).
 file(GLOB example_scenarios ${CMAKE_SOURCE_DIR}/resources/scenarios/*.yaml)
 add_test(NAME e2e.examples_check COMMAND caldem check ${example_scenarios})

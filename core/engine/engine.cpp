@@ -228,13 +228,13 @@ void Engine::release_scenario_lists() {
 }
 
 void Engine::set_up() {
-  if (scenario_.particles.empty()) throw SimulationError("the scenario has no particles");
+  if (scenario_.particles.empty()) throw SetUpError("particles", "the scenario has no particles");
   material_used_.assign(scenario_.materials.size(), 0);
   initial_bed_top_ = 0.0;
   for (size_t k = 0; k < scenario_.particles.size(); ++k) {
     const ParticleInit& p = scenario_.particles[k];
     if (p.material < 0 || static_cast<size_t>(p.material) >= material_used_.size())
-      throw SimulationError("particle " + std::to_string(k) + " has material " + std::to_string(p.material) +
+      throw SetUpError("particles", "particle " + std::to_string(k) + " has material " + std::to_string(p.material) +
                             "; the scenario has " + std::to_string(material_used_.size()) + " materials");
     material_used_[p.material] = 1;
     initial_bed_top_ = std::max(initial_bed_top_, p.position.z + p.radius);
@@ -361,7 +361,7 @@ void Engine::derive_contact_tables() {
   const std::vector<uint8_t>& used = material_used_;
   auto require = [&](int a, int b) {
     if (!defined[law_index(a, b)])
-      throw SimulationError("no contact law for the pair [" + scenario_.materials[a].name + ", " +
+      throw SetUpError("contacts", "no contact law for the pair [" + scenario_.materials[a].name + ", " +
                             scenario_.materials[b].name + "]");
   };
   for (size_t a = 0; a < n_materials_; ++a) {
@@ -450,7 +450,7 @@ void Engine::initialise_bonds() {
   for (size_t k = 0; k < m; ++k) {
     const BondInit& init = scenario_.bonds[k];
     if (init.a >= n || init.b >= n || init.a == init.b)
-      throw SimulationError("bond " + std::to_string(k) + " joins particles " + std::to_string(init.a) + " and " +
+      throw SetUpError("bonds", "bond " + std::to_string(k) + " joins particles " + std::to_string(init.a) + " and " +
                             std::to_string(init.b) + ", which do not exist or are the same");
     // Before the first rebuild a particle's index is its id.
     const uint32_t a = std::min(init.a, init.b), c = std::max(init.a, init.b);
@@ -459,13 +459,13 @@ void Engine::initialise_bonds() {
     const Vec3 d = scenario_.particles[c].position - scenario_.particles[a].position;
     const double wx = -std::round(d.x / scenario_.box_x), wy = -std::round(d.y / scenario_.box_y);
     if (std::abs(wx) > 100.0 || std::abs(wy) > 100.0)
-      throw SimulationError("bond " + std::to_string(k) + " joins particles " + std::to_string(a) + " and " +
+      throw SetUpError("bonds", "bond " + std::to_string(k) + " joins particles " + std::to_string(a) + " and " +
                             std::to_string(c) + ", which are more than 100 periodic cells apart");
     b.image_shift[k] = {static_cast<int8_t>(wx), static_cast<int8_t>(wy)};
     const int ma = scenario_.particles[a].material, mb = scenario_.particles[c].material;
     b.law[k] = static_cast<uint16_t>(law_index(ma, mb));
     if (!bond_law_defined_[b.law[k]])
-      throw SimulationError("bonds join " + scenario_.materials[ma].name + " and " + scenario_.materials[mb].name +
+      throw SetUpError("bonds", "bonds join " + scenario_.materials[ma].name + " and " + scenario_.materials[mb].name +
                             " but their contact entry has no 'bond' law");
     const double disk = bond_laws_[b.law[k]].disk_radius;
     b.radius[k] = disk > 0.0 ? disk : init.radius;
@@ -482,7 +482,7 @@ void Engine::initialise_heat() {
   for (size_t k = 0; k < p.size(); ++k) {
     const Material& mat = scenario_.materials[p.material[k]];
     if (!(mat.heat_capacity > 0.0))
-      throw SimulationError("heat conduction needs heat_capacity for material " + mat.name);
+      throw SetUpError("thermal", "heat conduction needs heat_capacity for material " + mat.name);
     p.temperature[k] = scenario_.thermal.initial_temperature;
     p.temperature_held[k] = 0;
     for (size_t f = 0; f < scenario_.thermal.fixed.size(); ++f) {
@@ -536,7 +536,7 @@ void Engine::check_stiff_time_step() const {
     s << "unstable time step " << dt_ << " s for the bonds: bond " << worst << " (particles " << b.i[worst]
       << " and " << b.j[worst] << ") oscillates with omega = " << omega_max << " rad/s; use a time step of at most "
       << 0.5 / omega_max << " s (time_step or a smaller rayleigh_fraction)";
-    throw SimulationError(s.str());
+    throw SetUpError("time_step", s.str());
   }
   for (size_t k = 0; k < conductance.size(); ++k) {
     if (conductance[k] <= 0.0) continue;
@@ -545,7 +545,7 @@ void Engine::check_stiff_time_step() const {
       std::ostringstream s;
       s << "unstable time step " << dt_ << " s for heat conduction: particle " << p.id[k] << " has a thermal time "
         << capacity / conductance[k] << " s through its bonds (raise heat_capacity or lower the time step)";
-      throw SimulationError(s.str());
+      throw SetUpError("time_step", s.str());
     }
   }
 }

@@ -25,14 +25,19 @@
 #include "core/engine/parallel.h"
 #include "core/io/scenario.h"
 #include "core/model/continuation.h"
+#include "core/model/simulation_error.h"
 #include "core/model/state.h"
 #include "core/neighbor/neighbor_list.h"
 
 namespace caldem {
 
-// A run that went wrong (NaN, runaway overlap): says what, where and when.
-struct SimulationError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+
+// A scenario the engine refuses at set-up, before any step: `key` is the
+// scenario's section it concerns ("particles", "bonds", "time_step", ...), so
+// that `caldem check` and `caldem run` can say where (run/preflight.h).
+struct SetUpError : SimulationError {
+  SetUpError(std::string key_, const std::string& what) : SimulationError(what), key(std::move(key_)) {}
+  std::string key;
 };
 
 struct Diagnostics {

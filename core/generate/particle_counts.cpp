@@ -4,6 +4,9 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
+
+#include "core/io/limits.h"
 
 namespace caldem {
 
@@ -53,6 +56,9 @@ CountPlan plan_counts(const ElectrodeRecipe& recipe, const std::vector<Material>
       cc.diameter = c.diameter;
       cc.volume_fraction = c.volume_fraction;
       cc.exact_count = volume * c.volume_fraction / sphere_volume(c.diameter);
+      // Checked before it becomes an integer (a thickness of 1e23 um is 10^40 particles).
+      if (const std::string why = limits::particle_count_problem(cc.exact_count); !why.empty())
+        throw std::invalid_argument("the recipe implies " + why);
       cc.count = static_cast<int64_t>(std::floor(cc.exact_count));
       leftover -= cc.count * sphere_volume(c.diameter);
       plan.classes.push_back(cc);
@@ -61,6 +67,8 @@ CountPlan plan_counts(const ElectrodeRecipe& recipe, const std::vector<Material>
                                      [](const ClassCount& a, const ClassCount& b) { return a.diameter < b.diameter; });
     const double v_small = sphere_volume(smallest->diameter);
     smallest->count += static_cast<int64_t>(std::floor(leftover / v_small + 0.5));
+    if (const std::string why = limits::particle_count_problem(static_cast<double>(plan.total())); !why.empty())
+      throw std::invalid_argument("the recipe implies " + why);
   }
   return plan;
 }

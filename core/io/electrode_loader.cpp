@@ -67,8 +67,7 @@ void read_size(const YamlField& f, PhaseRecipe& phase) {
   q.x90 = f.at("x90").quantity(dim::length, 0.0);
   if (!(q.x10 < q.x50 && q.x50 < q.x90)) f.fail("quantiles must satisfy x10 < x50 < x90");
   if (auto c = f.find("classes")) {
-    q.classes = static_cast<int>(c->integer());
-    if (q.classes < 1 || q.classes > 50) c->fail("must be in [1, 50]");
+    q.classes = static_cast<int>(c->integer(1, 50));
   }
   phase.quantiles = q;
   phase.classes = discretise(fit_log_normal(q.x10, q.x50, q.x90), q.classes);
@@ -104,18 +103,15 @@ void read_growth(const YamlField& f, GrowthRecipe& g) {
     if (!(g.initial_size_fraction > 0.0 && g.initial_size_fraction < 1.0)) v->fail("must be in (0, 1)");
   }
   if (auto v = f.find("steps")) {
-    g.growth_steps = v->integer();
-    if (g.growth_steps < 1) v->fail("must be >= 1");
+    g.growth_steps = v->integer(1, 1000000000);
   }
   if (auto v = f.find("max_overlap")) g.max_overlap = v->quantity(dim::none, 0.0);
   if (auto v = f.find("final_overlap")) g.final_overlap = v->quantity(dim::none, 0.0);
   if (auto v = f.find("max_pause_steps")) {
-    g.max_pause_steps = v->integer();
-    if (g.max_pause_steps < 0) v->fail("must be >= 0");
+    g.max_pause_steps = v->integer(0, 1000000000);
   }
   if (auto v = f.find("max_relax_steps")) {
-    g.max_relax_steps = v->integer();
-    if (g.max_relax_steps < 0) v->fail("must be >= 0");
+    g.max_relax_steps = v->integer(0, 1000000000);
   }
   if (auto v = f.find("restitution")) g.restitution = v->quantity(dim::none, 0.0);
   if (auto v = f.find("friction")) g.friction = v->quantity(dim::none);
@@ -176,15 +172,14 @@ void read_measure(const YamlField& f, ElectrodeRecipe& r) {
   f.allow_only({"grid_spacing", "monte_carlo_points", "slices", "thickness_buckets"});
   if (auto v = f.find("grid_spacing")) r.grid_spacing = v->quantity(dim::length, 0.0);
   if (auto v = f.find("monte_carlo_points")) {
-    r.monte_carlo_points = v->integer();
-    if (r.monte_carlo_points < 100) v->fail("must be >= 100");
+    r.monte_carlo_points = v->integer(100, 10000000000);
   }
   if (auto v = f.find("slices")) {
-    r.profile_slices = static_cast<int>(v->integer());
+    r.profile_slices = static_cast<int>(v->integer(1, 1 << 20));
     if (r.profile_slices < 1) v->fail("must be >= 1");
   }
   if (auto v = f.find("thickness_buckets")) {
-    r.thickness_buckets = static_cast<int>(v->integer());
+    r.thickness_buckets = static_cast<int>(v->integer(1, 1 << 20));
     if (r.thickness_buckets < 1) v->fail("must be >= 1");
   }
 }

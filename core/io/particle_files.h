@@ -18,6 +18,13 @@ struct ParticleRecord {
   std::string phase;  // material name from the CSV, or the LAMMPS type as text
 };
 
+// The readers refuse (ScenarioError with file, line, column and column name)
+// what docs/scenario.md's limits exclude: a file that is not a regular file or
+// has more than limits::kParticleFileBytes, a line longer than
+// limits::kLineBytes, more particles than the memory holds, a position beyond
+// limits::kLength or a radius outside [kMinRadius, kMaxRadius], before they
+// allocate for it. An empty file is refused at its line 1.
+
 // CSV with a header row. Columns (any order, case-insensitive): x, y, z, and
 // diameter, radius or volume; optional phase (or material). `length_unit`
 // scales x, y, z, diameter and radius (volume by its cube).
@@ -38,6 +45,7 @@ std::vector<ParticleInit> read_run_particles(const std::string& file, const Scen
 struct BondRecord {
   uint32_t a = 0, b = 0;  // particle rows, from 0
   double radius = 0.0;    // m
+  int line = 0;           // of the file, for messages
 };
 
 // CSV with a header row naming the ends (id_a/id_b, a/b or i/j) and the bond

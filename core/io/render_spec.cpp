@@ -203,8 +203,8 @@ RenderSpec read_render_spec(const YamlField& f, int64_t output_every) {
   if (auto size = f.find("size")) {
     const std::vector<YamlField> items = size->items();
     if (items.size() != 2) size->fail("expected [width, height] in pixels");
-    spec.width = static_cast<int>(items[0].integer());
-    spec.height = static_cast<int>(items[1].integer());
+    spec.width = static_cast<int>(items[0].integer(16, 8192));
+    spec.height = static_cast<int>(items[1].integer(16, 8192));
     if (spec.width < 16 || spec.height < 16 || spec.width > 8192 || spec.height > 8192)
       size->fail("width and height must be in [16, 8192] pixels");
   }

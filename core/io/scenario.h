@@ -108,6 +108,12 @@ struct Scenario {
   int format_version = kScenarioFormatVersion;
   std::string name = "unnamed";
   std::string source_file;  // where it was read from, for messages
+  // Where the loader found some keys ("particles", "bonds", "time_step", ...):
+  // checks made after loading (run/preflight.h) name the line they concern.
+  struct SourceMark {
+    int line = 0, column = 0;
+  };
+  std::map<std::string, SourceMark> source_marks;
   uint64_t seed = 1;
   std::vector<Material> materials;
   double box_x = 0.0, box_y = 0.0;  // periodic lengths, m

@@ -6,9 +6,11 @@
 #include <sstream>
 
 #include "core/contact/registry.h"
+#include "core/generate/particle_counts.h"
 #include "core/generate/random_insertion.h"
 #include "core/engine/time_step.h"
 #include "core/io/electrode_loader.h"
+#include "core/io/limits.h"
 #include "core/io/particle_files.h"
 #include "core/io/process_loader.h"
 #include "core/io/render_spec.h"
@@ -32,6 +34,49 @@ Vec3 read_vector(const YamlField& f, const Dimension& d) {
   const std::vector<YamlField> items = f.items();
   if (items.size() != 3) f.fail("expected a list of 3 values [x, y, z]");
   return {items[0].quantity(d), items[1].quantity(d), items[2].quantity(d)};
+}
+
+// A length of the geometry (a position, a wall, the box): within limits::kLength.
+double read_length(const YamlField& f) {
+  const double v = f.quantity(dim::length);
+  if (!(std::abs(v) <= limits::kLength))
+    f.fail("beyond " + std::to_string(static_cast<int>(limits::kLength)) +
+           " m from the origin (docs/scenario.md, Limits)");
+  return v;
+}
+
+Vec3 read_position(const YamlField& f) {
+  const std::vector<YamlField> items = f.items();
+  if (items.size() != 3) f.fail("expected a list of 3 values [x, y, z]");
+  return {read_length(items[0]), read_length(items[1]), read_length(items[2])};
+}
+
+double read_radius(const YamlField& f, double factor) {
+  const double r = factor * f.quantity(dim::length, 0.0);
+  if (!(r >= limits::kMinRadius && r <= limits::kMaxRadius)) {
+    std::ostringstream s;
+    s << "a radius of " << r << " m: radii must be in [" << limits::kMinRadius << ", " << limits::kMaxRadius << "] m";
+    f.fail(s.str());
+  }
+  return r;
+}
+
+void mark(Scenario& s, const std::string& key, const YamlField& f) {
+  const YAML::Mark m = f.node().Mark();
+  s.source_marks[key] = {m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0};
+}
+
+// A name names the output folder (caldem-out/<name>): a name, not a path.
+std::string read_name(const YamlField& f) {
+  const std::string name = f.text();
+  if (name.empty()) f.fail("must not be empty");
+  if (name.size() > limits::kNameBytes)
+    f.fail("a name of " + std::to_string(name.size()) + " bytes (at most " + std::to_string(limits::kNameBytes) + ")");
+  if (name == "." || name == "..") f.fail("'" + name + "' is a folder, not a name");
+  for (const unsigned char c : name)
+    if (c == '/' || c == '\\' || c < 0x20 || c == 0x7f)
+      f.fail("a name is not a path: no '/', '\\' or control characters (it names the output folder)");
+  return name;
 }
 
 int material_of(const Scenario& s, const YamlField& f) {
@@ -67,11 +112,10 @@ void read_particle_list(const YamlField& list, Scenario& s) {
     p.allow_only({"x", "y", "z", "position", "radius", "diameter", "material", "velocity",
                   "angular_velocity"});
     ParticleInit init;
-    if (auto pos = p.find("position")) init.position = read_vector(*pos, dim::length);
-    else init.position = {p.at("x").quantity(dim::length), p.at("y").quantity(dim::length),
-                          p.at("z").quantity(dim::length)};
-    if (auto r = p.find("radius")) init.radius = r->quantity(dim::length, 0.0);
-    else init.radius = 0.5 * p.at("diameter").quantity(dim::length, 0.0);
+    if (auto pos = p.find("position")) init.position = read_position(*pos);
+    else init.position = {read_length(p.at("x")), read_length(p.at("y")), read_length(p.at("z"))};
+    if (auto r = p.find("radius")) init.radius = read_radius(*r, 1.0);
+    else init.radius = read_radius(p.at("diameter"), 0.5);
     init.material = material_of(s, p.at("material"));
     if (auto v = p.find("velocity")) init.velocity = read_vector(*v, dim::velocity);
     if (auto w = p.find("angular_velocity")) init.angular_velocity = read_vector(*w, dim::angular_velocity);
@@ -84,9 +128,11 @@ void read_insertion(const YamlField& f, Scenario& s) {
   if (s.box_x <= 0.0) f.fail("random insertion needs 'box' first");
   InsertionSpec spec;
   const YamlField count = f.at("count");
-  spec.count = count.integer();
-  if (spec.count <= 0) count.fail("must be > 0");
-  for (const YamlField& d : f.at("diameters").items()) spec.diameters.push_back(d.quantity(dim::length, 0.0));
+  spec.count = count.integer(1, limits::kParticles);
+  if (const std::string why = limits::particle_count_problem(static_cast<double>(spec.count)); !why.empty())
+    count.fail(why);
+  for (const YamlField& d : f.at("diameters").items()) spec.diameters.push_back(2.0 * read_radius(d, 0.5));
+  if (spec.diameters.empty()) f.at("diameters").fail("give at least one diameter");
   if (auto fr = f.find("number_fractions")) {
     double sum = 0.0;
     for (const YamlField& x : fr->items()) {
@@ -101,6 +147,7 @@ void read_insertion(const YamlField& f, Scenario& s) {
   }
   spec.z_min = 0.0;
   spec.z_max = f.at("height").quantity(dim::length, 0.0);
+  if (spec.z_max > limits::kLength) f.at("height").fail("beyond the limit of the geometry (docs/scenario.md, Limits)");
   spec.min_gap = f.quantity_or("min_gap", dim::length, 0.0);
   spec.material = material_of(s, f.at("material"));
   try {
@@ -125,8 +172,26 @@ int phase_material(const Scenario& s, const YamlField& f, const std::string& pha
   f.fail("phase '" + phase + "' of " + file + " is not a material; add 'material:' or 'materials:'");
 }
 
+// A file named by a key: missing, a folder or a special file is refused at the key.
+void check_file(const YamlField& key, const std::string& file, const std::string& what) {
+  try {
+    check_input_file(file, limits::kParticleFileBytes, what);
+  } catch (const InputFileError& e) {
+    key.fail(e.what());
+  }
+}
+
+double read_length_unit(const YamlField& f) {
+  auto u = f.find("length_unit");
+  if (!u) return 1.0;
+  const double unit = u->quantity(dim::length, 0.0);
+  if (unit > 1.0) u->fail("at most 1 m");
+  return unit;
+}
+
 void read_particles(const YamlField& root, const LoadContext& ctx, Scenario& s, bool& box_from_file) {
   const YamlField f = root.at("particles");
+  mark(s, "particles", f);
   f.allow_only({"list", "csv", "lammps_data", "insert", "length_unit", "material", "materials"});
   if (auto list = f.find("list")) {
     read_particle_list(*list, s);
@@ -140,12 +205,12 @@ void read_particles(const YamlField& root, const LoadContext& ctx, Scenario& s, 
   std::string file;
   if (auto csv = f.find("csv")) {
     file = ctx.resolve(csv->text());
-    const double unit = f.quantity_or("length_unit", dim::length, 1.0);
-    if (!fs::exists(file)) csv->fail("particle file not found: " + file);
+    const double unit = read_length_unit(f);
+    check_file(*csv, file, "particle file");
     records = read_particle_csv(file, unit);
   } else if (auto lmp = f.find("lammps_data")) {
     file = ctx.resolve(lmp->text());
-    if (!fs::exists(file)) lmp->fail("LAMMPS data file not found: " + file);
+    check_file(*lmp, file, "LAMMPS data file");
     LammpsData data = read_lammps_data(file);
     records = std::move(data.particles);
     if (s.box_x == 0.0) {
@@ -215,11 +280,17 @@ WallStage read_stage(const YamlField& f) {
 void read_walls(const YamlField& root, Scenario& s) {
   auto walls = root.find("walls");
   if (!walls) return;
+  std::map<std::string, int> line_of_name;
   for (const YamlField& w : walls->items()) {
     w.allow_only({"name", "z", "material", "facing", "motion", "temperature"});
     WallSpec spec;
-    spec.name = w.at("name").text();
-    spec.z = w.at("z").quantity(dim::length);
+    const YamlField name = w.at("name");
+    spec.name = name.text();
+    const int line = name.node().Mark().line + 1;
+    if (const auto [first, fresh] = line_of_name.emplace(spec.name, line); !fresh)
+      name.fail("a second wall named '" + spec.name + "' (the first at line " + std::to_string(first->second) +
+                "): processes and outputs find walls by name");
+    spec.z = read_length(w.at("z"));
     spec.material = material_of(s, w.at("material"));
     const YamlField facing = w.at("facing");
     const std::string dir = facing.text();
@@ -259,6 +330,7 @@ std::map<std::string, double> read_model_params(const YamlField& f, const Contac
 
 void read_contacts(const YamlField& root, Scenario& s) {
   const YamlField list = root.at("contacts");
+  mark(s, "contacts", list);
   std::vector<ContactSpec> wildcard;
   for (const YamlField& c : list.items()) {
     const YamlField between = c.at("between");
@@ -327,6 +399,7 @@ void check_contacts_cover(const YamlField& root, const Scenario& s) {
 
 void read_time_and_run(const YamlField& root, Scenario& s) {
   if (auto ts = root.find("time_step")) {
+    mark(s, "time_step", *ts);
     if (ts->is_map()) {
       ts->allow_only({"rayleigh_fraction"});
       const YamlField fr = ts->at("rayleigh_fraction");
@@ -338,28 +411,27 @@ void read_time_and_run(const YamlField& root, Scenario& s) {
     }
   }
   const YamlField run = root.at("run");
+  mark(s, "run", run);
   run.allow_only({"steps", "time"});
   if (auto n = run.find("steps")) {
-    s.run.steps = n->integer();
-    if (s.run.steps <= 0) n->fail("must be > 0");
+    s.run.steps = n->integer(1, limits::kSteps);
   } else {
-    s.run.time = run.at("time").quantity(dim::time, 0.0);
+    const YamlField t = run.at("time");
+    mark(s, "run.time", t);
+    s.run.time = t.quantity(dim::time, 0.0);
   }
   if (auto out = root.find("output")) {
     out->allow_only({"every", "progress", "state_every"});
-    if (auto e = out->find("every")) {
-      s.output.every = e->integer();
-      if (s.output.every <= 0) e->fail("must be > 0");
-    }
+    if (auto e = out->find("every")) s.output.every = e->integer(1, limits::kSteps);
     if (auto p = out->find("progress")) s.output.progress = p->boolean();
-    if (auto e = out->find("state_every")) {
-      s.output.state_every = e->integer();
-      if (s.output.state_every < 0) e->fail("must be >= 0 (0: no saved states)");
-    }
+    if (auto e = out->find("state_every")) s.output.state_every = e->integer(0, limits::kSteps);  // 0: none
   }
   if (auto nb = root.find("neighbor")) {
     nb->allow_only({"skin"});
-    s.neighbor_skin = nb->at("skin").quantity(dim::length, 0.0);
+    const YamlField skin = nb->at("skin");
+    mark(s, "neighbor.skin", skin);
+    s.neighbor_skin = skin.quantity(dim::length, 0.0);
+    if (s.neighbor_skin > limits::kLength) skin.fail("beyond the limit of the geometry (docs/scenario.md, Limits)");
   }
   if (auto ch = root.find("checks")) {
     ch->allow_only({"max_overlap_fraction"});
@@ -373,14 +445,28 @@ void read_bonds(const YamlField& root, const LoadContext& ctx, Scenario& s) {
   auto f = root.find("bonds");
   if (!f) return;
   f->allow_only({"csv", "length_unit"});
+  mark(s, "bonds", *f);
   const YamlField csv = f->at("csv");
   const std::string file = ctx.resolve(csv.text());
-  if (!fs::exists(file)) csv.fail("bond file not found: " + file);
-  const double unit = f->quantity_or("length_unit", dim::length, 1.0);
+  check_file(csv, file, "bond file");
+  const double unit = read_length_unit(*f);
+  // What the engine refuses at set-up (Engine::initialise_bonds), said here
+  // with the line of the bond file.
   for (const BondRecord& r : read_bond_csv(file, unit)) {
+    auto refuse = [&](const std::string& why) { throw ScenarioError(file, r.line, 1, "id_a", why); };
     if (r.a >= s.particles.size() || r.b >= s.particles.size())
-      csv.fail("bond file " + file + " joins particle " + std::to_string(std::max(r.a, r.b)) + ", but there are only " +
-               std::to_string(s.particles.size()));
+      refuse("joins particle " + std::to_string(std::max(r.a, r.b)) + ", but there are only " +
+             std::to_string(s.particles.size()) + " (ids are rows of the particle list, from 0)");
+    if (r.a == r.b) refuse("joins particle " + std::to_string(r.a) + " to itself");
+    const ParticleInit &pa = s.particles[r.a], &pb = s.particles[r.b];
+    const Vec3 d = pb.position - pa.position;
+    if (std::abs(std::round(d.x / s.box_x)) > 100.0 || std::abs(std::round(d.y / s.box_y)) > 100.0)
+      refuse("joins particles " + std::to_string(r.a) + " and " + std::to_string(r.b) +
+             ", which are more than 100 periodic cells apart");
+    const ContactSpec* c = s.contact_for(pa.material, pb.material);
+    if (!c || c->bond_model.empty())
+      refuse("a bond between " + s.materials[pa.material].name + " and " + s.materials[pb.material].name +
+             ", whose contact entry has no 'bond' law");
     s.bonds.push_back({r.a, r.b, r.radius});
   }
 }
@@ -388,6 +474,7 @@ void read_bonds(const YamlField& root, const LoadContext& ctx, Scenario& s) {
 void read_thermal(const YamlField& root, Scenario& s) {
   auto f = root.find("thermal");
   if (!f) return;
+  mark(s, "thermal", *f);
   f->allow_only({"initial_temperature", "fixed"});
   s.thermal.enabled = true;
   s.thermal.initial_temperature = f->quantity_or("initial_temperature", dim::temperature, 300.0);
@@ -418,28 +505,79 @@ void check_time_step(const YamlField& root, const Scenario& s) {
   }
 }
 
+// Checks of the whole once the particles are known (a recipe's are checked
+// when its electrode is generated, run/preflight.h).
+void check_limits(const YamlField& root, const Scenario& s) {
+  if (s.particles.empty()) return;
+  double d_max = 0.0;
+  for (const ParticleInit& p : s.particles) d_max = std::max(d_max, 2.0 * p.radius);
+  // The Verlet list holds every pair within r_i + r_j + skin: a skin of many
+  // diameters makes it quadratic in memory (issue 39: 1 km ran out of memory).
+  if (s.neighbor_skin > 2.0 * d_max) {
+    std::ostringstream m;
+    m << "a skin of " << s.neighbor_skin << " m is more than twice the largest diameter (" << d_max
+      << " m): the neighbour list would hold nearly every pair";
+    root.at("neighbor").at("skin").fail(m.str());
+  }
+  if (s.run.steps == 0 && s.run.time > 0.0) {
+    const double steps = s.run.time / resolve_time_step(s);
+    if (!(steps <= static_cast<double>(limits::kSteps))) {
+      std::ostringstream m;
+      m << "run.time " << s.run.time << " s is " << steps << " time steps, more than the limit of "
+        << static_cast<double>(limits::kSteps);
+      root.at("run").at("time").fail(m.str());
+    }
+  }
+}
+
 Scenario load(const YamlField& root, const LoadContext& ctx) {
   root.allow_only({"caldem", "name", "seed", "materials", "box", "particles", "walls", "contacts",
                    "time_step", "run", "output", "neighbor", "checks", "bonds", "thermal", "process", "render", "electrode"});
   Scenario s;
   s.source_file = root.file();
   const YamlField version = root.at("caldem");
-  s.format_version = static_cast<int>(version.integer());
-  if (s.format_version != kScenarioFormatVersion)
-    version.fail("format version " + std::to_string(s.format_version) + " is not supported (this caldem reads " +
+  const int64_t format = version.integer();
+  if (format != kScenarioFormatVersion)
+    version.fail("format version " + version.text() + " is not supported (this caldem reads " +
                  std::to_string(kScenarioFormatVersion) + ")");
-  s.name = root.text_or("name", "unnamed");
+  s.format_version = kScenarioFormatVersion;
+  if (auto name = root.find("name")) s.name = read_name(*name);
   s.seed = static_cast<uint64_t>(root.integer_or("seed", 1));
   read_materials(root, s);
   if (auto box = root.find("box")) {
     box->allow_only({"x", "y"});
-    s.box_x = box->at("x").quantity(dim::length, 0.0);
-    s.box_y = box->at("y").quantity(dim::length, 0.0);
+    for (auto [key, side] : {std::pair{"x", &s.box_x}, std::pair{"y", &s.box_y}}) {
+      const YamlField f = box->at(key);
+      *side = f.quantity(dim::length, 0.0);
+      if (*side > limits::kLength) f.fail("beyond the limit of the geometry (docs/scenario.md, Limits)");
+    }
   }
-  if (auto e = root.find("electrode")) s.electrode = read_electrode(*e, s, ctx.base_dir);
+  if (auto e = root.find("electrode")) {
+    mark(s, "electrode", *e);
+    s.electrode = read_electrode(*e, s, ctx.base_dir);
+    // The count the recipe implies, before anything is allocated for it.
+    if (!s.electrode->import) try {
+        plan_counts(*s.electrode, s.materials, packing_height(*s.electrode));
+      } catch (const std::invalid_argument& why) {
+        e->fail(why.what());
+      }
+  }
   bool box_from_file = false;
-  if (!s.electrode || root.has("particles")) read_particles(root, ctx, s, box_from_file);
+  if (!s.electrode || root.has("particles")) {
+    read_particles(root, ctx, s, box_from_file);
+    if (s.particles.empty()) root.at("particles").fail("no particles: give at least one");
+  }
   if (s.box_x <= 0.0) root.fail("missing required key 'box' (x and y of the periodic cell)");
+  if (box_from_file && (s.box_x > limits::kLength || s.box_y > limits::kLength))
+    root.at("particles").fail("the box of the LAMMPS file is beyond the limit of the geometry");
+  // x and y wrap into the box: the image counters hold limits::kWrapsPerBox box lengths.
+  for (size_t k = 0; k < s.particles.size(); ++k) {
+    const Vec3& x = s.particles[k].position;
+    if (std::abs(x.x / s.box_x) > limits::kWrapsPerBox || std::abs(x.y / s.box_y) > limits::kWrapsPerBox)
+      root.at("particles").fail("particle " + std::to_string(k) + " lies more than " +
+                                std::to_string(static_cast<int64_t>(limits::kWrapsPerBox)) +
+                                " box lengths from the box");
+  }
   read_walls(root, s);
   read_contacts(root, s);
   check_contacts_cover(root, s);
@@ -448,6 +586,7 @@ Scenario load(const YamlField& root, const LoadContext& ctx) {
   read_process(root, s);
   read_time_and_run(root, s);
   check_time_step(root, s);
+  check_limits(root, s);
   if (auto r = root.find("render")) s.render = read_render_spec(*r, s.output.every);
   return s;
 }

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include <zlib.h>
+
 #include "core/io/atomic_file.h"
 
 namespace caldem {
@@ -14,6 +16,18 @@ namespace caldem {
 namespace {
 
 constexpr char kMagic[8] = {'C', 'A', 'L', 'D', 'E', 'M', 'S', 'T'};
+constexpr size_t kHeaderBytes = 16;  // magic, version, checksum (reserved before version 5)
+
+// zlib's CRC-32 of the bytes after the header.
+uint32_t body_checksum(const std::string& bytes) {
+  uLong crc = crc32(0L, Z_NULL, 0);
+  for (size_t at = kHeaderBytes; at < bytes.size();) {  // zlib takes at most UINT_MAX bytes a call
+    const size_t n = std::min<size_t>(bytes.size() - at, size_t{1} << 30);
+    crc = crc32(crc, reinterpret_cast<const Bytef*>(bytes.data() + at), static_cast<uInt>(n));
+    at += n;
+  }
+  return static_cast<uint32_t>(crc);
+}
 
 struct Writer {
   std::string out;
@@ -53,6 +67,8 @@ struct Reader {
     if (size != sizeof(T))
       throw std::runtime_error(label + ": " + name + " records of " + std::to_string(size) + " bytes, expected " +
                                std::to_string(sizeof(T)));
+    // count * size must not wrap around before it is compared with the file.
+    if (count > (in.size() - at) / size) need(in.size() - at + 1);
     need(count * size);
     v.resize(count);
     if (count) std::memcpy(v.data(), in.data() + at, count * size);
@@ -166,6 +182,8 @@ std::string encode_state(const State& s, double box_x, double box_y, const Engin
   w.array(s.broken_bonds);
   w.value(static_cast<uint8_t>(continuation ? 1 : 0));
   if (continuation) write_continuation(w, *continuation);
+  const uint32_t crc = body_checksum(w.out);
+  std::memcpy(w.out.data() + 12, &crc, sizeof crc);
   return w.out;
 }
 
@@ -178,7 +196,9 @@ SavedState decode_state(const std::string& bytes, const std::string& label) {
   if (version < 1 || version > kStateFileVersion)
     throw std::runtime_error(label + ": state file version " + std::to_string(version) +
                              ", this caldem reads versions 1 to " + std::to_string(kStateFileVersion));
-  r.value<uint32_t>();
+  const uint32_t checksum = r.value<uint32_t>();
+  if (version >= 5 && checksum != body_checksum(bytes))
+    throw std::runtime_error(label + ": the state file is damaged (its CRC-32 does not match its contents)");
   SavedState out;
   State& s = out.state;
   s.step = r.value<int64_t>();

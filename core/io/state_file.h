@@ -5,7 +5,7 @@
 // Format, version 1, little-endian, no padding between fields:
 //   magic    8 bytes  "CALDEMST"
 //   version  u32      1
-//   reserved u32      0
+//   reserved u32      0 (version 5: the checksum, see below)
 //   step i64, time f64, box_x f64, box_y f64
 //   then blocks, each an array: u64 element count, u32 element size in bytes,
 //   then count x size bytes of the elements as they lie in memory:
@@ -35,6 +35,9 @@
 //   version 4 does the same for the bonds: owner order, torque_on_i empty.
 //   The bond ids are written from the particles' ids (the engine keeps the
 //   ends by index), the image shift as i32 (the engine holds it in i8).
+//   version 5 puts in the reserved field a CRC-32 (zlib's) of every byte after
+//   the 16 bytes of the header; a file whose bytes do not match it is refused
+//   (a flipped byte would otherwise resume as a different state).
 // Version 1 files (no continuation) are still read, for analysis and
 // pictures; resuming needs version 2 or later (a pair or bond list of an older
 // version is put in owner order on resuming).
@@ -50,7 +53,7 @@
 
 namespace caldem {
 
-inline constexpr uint32_t kStateFileVersion = 4;
+inline constexpr uint32_t kStateFileVersion = 5;
 
 struct SavedState {
   State state;

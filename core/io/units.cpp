@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <string_view>
 
+#include "core/io/limits.h"
+
 namespace caldem {
 namespace {
 
@@ -39,6 +41,13 @@ constexpr UnitDef kUnits[] = {
     {"%", 0.01, dim::none},
 };
 
+// Exponents stay within +-limits::kDimensionExponent, so no arithmetic on
+// them overflows ("((m^99)^99)^99" is refused, not wrapped around).
+bool dimension_in_range(const Dimension& d) {
+  for (const int e : {d.length, d.mass, d.time, d.temperature})
+    if (e > limits::kDimensionExponent || e < -limits::kDimensionExponent) return false;
+  return true;
+}
 Dimension scaled(const Dimension& d, int p) {
   return {d.length * p, d.mass * p, d.time * p, d.temperature * p};
 }
@@ -65,6 +74,7 @@ class UnitParser {
  private:
   std::string_view s_;
   size_t pos_ = 0;
+  int depth_ = 0;  // parentheses open: the recursion is bounded by limits::kUnitNesting
 
   [[noreturn]] void fail(const std::string& why) const {
     throw UnitError("bad unit '" + std::string(s_) + "': " + why);
@@ -88,6 +98,7 @@ class UnitParser {
       const int sign = denominator ? -1 : 1;
       q.value *= std::pow(t.value, sign);
       q.dimension = added(q.dimension, scaled(t.dimension, sign));
+      if (!dimension_in_range(q.dimension)) fail("exponents beyond " + std::to_string(limits::kDimensionExponent));
       first = false;
     }
     if (first) fail("empty unit");
@@ -105,7 +116,11 @@ class UnitParser {
       if (start != pos_) fail("'^' without an integer exponent");
       return 1;
     }
-    const int e = std::atoi(std::string(s_.substr(start, p - start)).c_str());
+    // At most two digits: |n| <= limits::kUnitExponent, read without overflow.
+    if (p - digits > 2) fail("exponent out of range (at most " + std::to_string(limits::kUnitExponent) + ")");
+    int e = 0;
+    for (size_t k = digits; k < p; ++k) e = 10 * e + (s_[k] - '0');
+    if (s_[start] == '-') e = -e;
     pos_ = p;
     return e;
   }
@@ -113,10 +128,13 @@ class UnitParser {
   Quantity term() {
     Quantity base;
     if (s_[pos_] == '(') {
+      if (++depth_ > limits::kUnitNesting)
+        fail("parentheses nested deeper than " + std::to_string(limits::kUnitNesting));
       ++pos_;
       base = expr();
       if (pos_ >= s_.size() || s_[pos_] != ')') fail("missing ')'");
       ++pos_;
+      --depth_;
     } else {
       size_t start = pos_;
       while (pos_ < s_.size()) {
@@ -127,7 +145,9 @@ class UnitParser {
       base = lookup(s_.substr(start, pos_ - start));
     }
     const int e = exponent();
-    return {std::pow(base.value, e), scaled(base.dimension, e)};
+    const Quantity q{std::pow(base.value, e), scaled(base.dimension, e)};
+    if (!dimension_in_range(q.dimension)) fail("exponents beyond " + std::to_string(limits::kDimensionExponent));
+    return q;
   }
 
   Quantity lookup(std::string_view symbol) const {
@@ -167,7 +187,14 @@ Quantity parse_quantity(const std::string& text) {
   while (!rest.empty() && rest.front() == ' ') rest.remove_prefix(1);
   while (!rest.empty() && rest.back() == ' ') rest.remove_suffix(1);
   if (rest.empty()) return {number, dim::none};
+  if (rest.size() > limits::kUnitChars)
+    throw UnitError("a unit of " + std::to_string(rest.size()) + " characters (at most " +
+                    std::to_string(limits::kUnitChars) + ")");
   Quantity unit = UnitParser(rest).parse();
+  // "1e308 MPa" is not a number a double holds; nor is a unit of 10^-400.
+  if (!std::isfinite(unit.value) || unit.value == 0.0)
+    throw UnitError("'" + std::string(rest) + "' is out of the range of numbers");
+  if (!std::isfinite(number * unit.value)) throw UnitError("'" + text + "' is out of the range of numbers");
   return {number * unit.value, unit.dimension};
 }
 

@@ -23,6 +23,19 @@ struct ScenarioError : std::runtime_error {
   int line = 0, column = 0;
 };
 
+// A file that is missing, a folder, a device or a pipe, or larger than
+// allowed; the caller adds the location of the key that named it.
+struct InputFileError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The whole of a regular file of at most max_bytes (a scenario, a particle
+// list); `what` names it in messages. Special files are refused before they
+// are opened (a pipe would block, /dev/zero never ends).
+std::string read_input_file(const std::string& file, size_t max_bytes, const std::string& what);
+// The same checks without reading; returns the file's size in bytes.
+size_t check_input_file(const std::string& file, size_t max_bytes, const std::string& what);
+
 class YamlField {
  public:
   YamlField(YAML::Node node, std::string path, std::string file);
@@ -48,9 +61,11 @@ class YamlField {
   void allow_only(const std::vector<std::string>& keys) const;
 
   std::string text() const;
-  double quantity(const Dimension& expected) const;  // number or number-with-unit
+  // A number or number-with-unit, in SI, at most limits::kMagnitude in size.
+  double quantity(const Dimension& expected) const;
   double quantity(const Dimension& expected, double min_exclusive) const;
   int64_t integer() const;
+  int64_t integer(int64_t min, int64_t max) const;  // refused outside [min, max]
   bool boolean() const;
 
   double quantity_or(const std::string& key, const Dimension& d, double fallback) const;

@@ -1,5 +1,10 @@
 #include "core/neighbor/neighbor_list.h"
 
+#include <sstream>
+
+#include "core/io/limits.h"
+#include "core/model/simulation_error.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -166,7 +171,16 @@ void NeighborList::wrap_and_sort(State& state, double box_x, double box_y) {
   // Cells: the largest range over k, k = r_max / r_min clamped to [1, 4].
   const double ratio = r_max / r_min;
   const double k_split = std::clamp(std::floor(ratio), 1.0, 4.0);
-  const double h = (2.0 * r_max + skin_) / k_split;
+  double h = (2.0 * r_max + skin_) / k_split;
+  // At most kMaxCells(n) cells, so the grid's memory follows the particles,
+  // not the extent of the bed (a wide box of small particles, a tall one):
+  // larger cells are still exact, the search scans them by their size.
+  const double budget = std::max(kMinCellBudget, kCellsPerParticle * static_cast<double>(n));
+  auto cells_of = [&](double side) {
+    return std::max(1.0, std::floor(box_x / side)) * std::max(1.0, std::floor(box_y / side)) *
+           (std::floor((z_max - z_min) / side) + 1.0);
+  };
+  while (cells_of(h) > budget) h *= 1.25;
   nx_ = std::max(1, static_cast<int>(box_x / h));
   ny_ = std::max(1, static_cast<int>(box_y / h));
   if (ny_ > 1) ny_ -= ny_ % 2;  // two halves of the same rows (cells a little wider in y)
@@ -470,7 +484,26 @@ void NeighborList::Stencil::mark(size_t from, const std::array<int, 3>& cell_off
     std::fill(offset[axis].begin() + from, offset[axis].begin() + count, static_cast<int8_t>(cell_offset[axis]));
 }
 
+// A particle flung out of the domain (a runaway the other checks miss) would
+// overflow the image counters and the cell grid: the run stops with the
+// state as it was, before the rebuild changes anything.
+void NeighborList::check_domain(const State& state, double box_x, double box_y) const {
+  const ParticleArrays& p = state.particles;
+  for (size_t k = 0; k < p.size(); ++k) {
+    const Vec3& x = p.position[k];
+    if (std::abs(x.x / box_x) <= limits::kWrapsPerBox && std::abs(x.y / box_y) <= limits::kWrapsPerBox &&
+        std::abs(x.z) <= kFarZ)
+      continue;
+    std::ostringstream s;
+    s << "particle " << p.id[k] << " left the domain at step " << state.step << " (t = " << state.time
+      << " s): position (" << x.x << ", " << x.y << ", " << x.z << ") m; the time step may be too large or a "
+      << "velocity too high";
+    throw SimulationError(s.str());
+  }
+}
+
 void NeighborList::rebuild(State& state, double box_x, double box_y) {
+  check_domain(state, box_x, box_y);
   save_contacts(state);
   wrap_and_sort(state, box_x, box_y);
   find_pairs(state, box_x, box_y);

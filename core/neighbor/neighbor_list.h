@@ -185,6 +185,12 @@ class NeighborList {
 
   std::vector<uint32_t> owned_start_, partner_start_, partners_, fill_;
 
+  // Throws SimulationError for a particle beyond limits::kWrapsPerBox box
+  // lengths in x or y, or kFarZ in z, before a rebuild changes the state.
+  void check_domain(const State& state, double box_x, double box_y) const;
+  static constexpr double kFarZ = 1000.0;  // m: 100 times the geometry's limit (io/limits.h)
+  // The cell grid has at most max(kMinCellBudget, kCellsPerParticle n) cells.
+  static constexpr double kMinCellBudget = 1 << 22, kCellsPerParticle = 16.0;
   void save_contacts(State& state);  // into the storage of state.pairs.force
   void wrap_and_sort(State& state, double box_x, double box_y);
   void find_pairs(State& state, double box_x, double box_y);

@@ -103,7 +103,7 @@ std::string summary_json(const Engine& engine, const RunStats& stats) {
   j["scenario"] = s.name;
   j["source_file"] = s.source_file;
   j["caldem_version"] = CALDEM_VERSION;
-  j["status"] = stats.error.empty() ? "finished" : "failed";
+  j["status"] = stats.interrupted ? "interrupted" : stats.error.empty() ? "finished" : "failed";
   if (!stats.error.empty()) j["error"] = stats.error;
   j["particles"] = st.particles.size();
   j["contacts"] = d.contact_count;

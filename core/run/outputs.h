@@ -36,6 +36,7 @@ struct RunStats {
   double wall_seconds = 0.0;
   int threads = 1;
   std::string error;  // empty when the run finished
+  bool interrupted = false;  // stopped by SIGINT or SIGTERM after a whole step (run/interrupt.h)
   std::string process_json;  // the process's numbers (process/process.h), a JSON object
   std::vector<std::string> warnings;
 };

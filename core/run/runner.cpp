@@ -10,6 +10,8 @@
 #include "core/io/atomic_file.h"
 #include "core/io/state_file.h"
 #include "core/process/process.h"
+#include "core/run/interrupt.h"
+#include "core/run/preflight.h"
 
 namespace caldem {
 
@@ -73,7 +75,11 @@ std::vector<std::string> bond_damping_warnings(const Scenario& s, double dt, int
 namespace {
 
 Engine make_engine(const Scenario& scenario, const std::string& resume_from) {
-  if (resume_from.empty()) return Engine(scenario);
+  if (resume_from.empty()) try {
+      return Engine(scenario);
+    } catch (const SetUpError& e) {  // refused before any step: no outputs to claim
+      throw scenario_error(e, scenario);
+    }
   SavedState saved = read_state_file(resume_from);
   if (!saved.continuation)
     throw std::runtime_error(resume_from + ": a version 1 state file, which cannot be resumed (it lacks the neighbour "
@@ -91,15 +97,19 @@ Engine make_engine(const Scenario& scenario, const std::string& resume_from) {
 
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
-  ensure_directory(options.out_dir);
   RunResult result;
   result.out_dir = options.out_dir;
   result.stats.threads = omp_get_max_threads();
 
   Engine engine = make_engine(scenario, options.resume_from);
+  const OutputFolderLock folder(options.out_dir);  // before any step: a folder that cannot be written is found now
   result.stats.first_step = engine.state().step;
   result.stats.resumed_from = options.resume_from;
   result.stats.warnings = bond_damping_warnings(engine.scenario(), engine.time_step(), engine.total_steps());
+  if (!options.resume_from.empty() && scenario.process.kind != ProcessSpec::Kind::none)
+    result.stats.warnings.push_back("resumed at step " + std::to_string(engine.state().step) +
+                                    ": the process curves and their fits (Kawakita, springback, work) cover the "
+                                    "resumed part of the run only");
   TimeSeries series(engine);
   const int64_t total = engine.total_steps();
   const int64_t every = std::max<int64_t>(1, scenario.output.every);
@@ -115,6 +125,7 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   const auto start = clock::now();
   auto last_progress = start;
   const size_t n = engine.state().particles.size();
+  int interrupted = 0;  // the signal that stopped the run (run/interrupt.h)
   try {
     for (int64_t k = engine.state().step; k < total; ++k) {
       // The pairs' results are kept for the steps whose outputs read them
@@ -126,9 +137,10 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
                                (scenario.output.state_every > 0 && next % scenario.output.state_every == 0));
       engine.step();
       // A process ends the run when its motion is complete; run.steps caps it.
-      const bool last = k + 1 == total || (process && process_done(scenario.process, engine));
+      interrupted = interrupt_requested();
+      const bool last = k + 1 == total || (process && process_done(scenario.process, engine)) || interrupted;
       if ((k + 1) % every == 0 || last) record();
-      if (scenario.output.state_every > 0 && engine.state().step % scenario.output.state_every == 0) {
+      if ((scenario.output.state_every > 0 && engine.state().step % scenario.output.state_every == 0) || interrupted) {
         char name[48];
         std::snprintf(name, sizeof name, "state_%09lld.cdst", static_cast<long long>(engine.state().step));
         const std::string states = (std::filesystem::path(options.out_dir) / "states").string();
@@ -162,7 +174,12 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   if (options.progress) *options.progress << '\n';
   result.stats.steps = engine.state().step;
   result.stats.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
+  if (interrupted) {
+    result.stats.error = Interrupted(interrupted).what() + std::string(" at step ") + std::to_string(engine.state().step);
+    result.stats.interrupted = true;
+  }
   write_outputs(engine, series, result.stats, process.get(), options.out_dir, result.files);
+  if (interrupted) throw Interrupted(interrupted);
   if (process)
     for (const std::string& w : process->warnings()) result.stats.warnings.push_back(w);
   if (options.progress)

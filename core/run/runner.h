@@ -30,9 +30,13 @@ struct RunResult {
 };
 
 // Throws ScenarioError / std::runtime_error before any file is written when
-// the output directory cannot be made; a SimulationError during the run is
-// recorded in summary.json (status "failed") and rethrown after the outputs
-// of the last state are written.
+// the engine refuses the scenario at set-up (run/preflight.h) or the output
+// directory cannot be made, written or locked (another run is writing into
+// it); a SimulationError during the run is recorded in summary.json (status
+// "failed") and rethrown after the outputs of the last state are written. A
+// SIGINT or SIGTERM (run/interrupt.h, once catch_interrupts() was called)
+// ends the run after its step: outputs, a state file in states/, status
+// "interrupted", then Interrupted is thrown.
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
 
 // Warnings for bond laws whose damping (gimenez2018 eq. 12, per step) relaxes

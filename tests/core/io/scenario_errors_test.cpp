@@ -164,7 +164,8 @@ TEST_F(ScenarioErrors, MissingFile) {
     load_scenario_file((dir / "absent.yaml").string());
     FAIL();
   } catch (const ScenarioError& e) {
-    EXPECT_NE(e.message.find("cannot open"), std::string::npos);
+    EXPECT_NE(e.message.find("no such scenario file"), std::string::npos) << e.what();
+    EXPECT_EQ(e.line, 1);
   }
 }
 
