@@ -12,7 +12,7 @@ import subprocess
 import sys
 import time
 
-CALDEM, WORK, CASE = sys.argv[1], sys.argv[2], sys.argv[3]
+CALDEM, WORK, CASE = os.path.abspath(sys.argv[1]), sys.argv[2], sys.argv[3]
 SEEDS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fuzz", "seeds")
 LOCATED = __import__("re").compile(r":(\d+):(\d+): ")
 
@@ -102,7 +102,7 @@ def case_check_refuses_a_bond_across_100_cells():
 
 
 def case_check_refuses_an_empty_particle_list():
-    scenario = seed_copy("bonded.yaml")
+    scenario = seed_copy("bonded.yaml", [("bonds:\n  csv: bed_bonds.csv\n", "")])
     open(os.path.join(WORK, "bed.csv"), "w").write("x,y,z,diameter,phase\n")
     refused_like_check(scenario, "an empty particle list")
 
@@ -114,26 +114,28 @@ def case_name_is_not_a_path():
         cwd = os.path.join(WORK, "a", "b")
         os.makedirs(cwd, exist_ok=True)
         r = run("run", scenario, cwd=cwd)
-        escaped = [p for p in (os.path.join(WORK, "escaped-by-name"), "/tmp/caldem-absolute-by-name") if os.path.exists(p)]
+        where = os.path.normpath(os.path.join(cwd, "caldem-out", name))
+        escaped = [p for p in (where, "/tmp/caldem-absolute-by-name") if os.path.exists(p)]
         for p in escaped:
             shutil.rmtree(p, ignore_errors=True)
         if escaped or r.returncode != 1 or not located(r.stderr):
             fail(f"name {name!r}: exit {r.returncode}, wrote {escaped}: {r.stderr.strip()[-200:]}")
 
 
-def long_run(extra=()):
-    return seed_copy("list.yaml", [("run: {steps: 40}", "run: {steps: 400000000}"),
-                                   ("output: {every: 20, progress: false}", "output: {every: 1000000, progress: false}"),
-                                   *extra])
+def long_run():
+    """Hours of steps of a small bed without a process that would end it."""
+    return seed_copy("lammps.yaml", [("run: {time: 60 ns}", "run: {steps: 400000000}"),
+                                     ("output: {every: 10}", "output: {every: 1000000, progress: false}")])
 
 
 def wait_for_steps(p, out, seconds=60):
-    """Waits until the run has started stepping (its lock is taken and time passes)."""
+    """Waits until the run holds its folder (or, failing that, has been running for 10 s), then a second."""
     end = time.time() + seconds
+    started = time.time()
     while time.time() < end:
         if p.poll() is not None:
             fail(f"the run ended early: exit {p.returncode}: {p.stderr.read()[-300:]}")
-        if os.path.exists(os.path.join(out, ".caldem.lock")) or os.path.exists(os.path.join(out, "timeseries.csv")):
+        if os.path.exists(os.path.join(out, ".caldem.lock")) or time.time() - started > 10:
             time.sleep(1.0)
             return
         time.sleep(0.2)
@@ -168,7 +170,8 @@ def interrupted(sig, code):
     if any(".tmp" in f for f in os.listdir(out)):
         fail("temporary files left")
     # The state resumes (a smaller run: the scenario's end is near).
-    short = seed_copy("list.yaml", [("run: {steps: 40}", f"run: {{steps: {summary['steps'] + 5}}}")])
+    short = seed_copy("lammps.yaml", [("run: {time: 60 ns}", f"run: {{steps: {summary['steps'] + 5}}}"),
+                                      ("output: {every: 10}", "output: {every: 1000000, progress: false}")])
     r = run("run", short, "--resume", os.path.join(out, "states", states[0]), "--out", os.path.join(WORK, "resumed"))
     if r.returncode != 0:
         fail(f"the state of the interrupted run does not resume: {r.stderr.strip()[-300:]}")

@@ -210,7 +210,7 @@ def mutate_text(rng, lines, v, files):
         v.steps.append(f"{len(junk)} random bytes into line {k + 1}")
     elif kind == "utf8" and scalars:
         k = rng.choice(scalars)
-        bad = rng.choice(["\udcff", "\udcc3\udc28", "\udced\udca0\udc80", "\udcf8\udc88\udc80\udc80\udc80"])
+        bad = rng.choice([b"\xff", b"\xc3\x28", b"\xed\xa0\x80", b"\xf8\x88\x80\x80\x80"]).decode("ascii", "surrogateescape")
         lines[k] = lines[k] + bad if rng.random() < 0.5 else lines[k].replace(":", bad + ":", 1)
         v.steps.append(f"invalid UTF-8 at line {k + 1}")
     elif kind == "truncate" and lines:
