@@ -13,9 +13,11 @@ file(READ ${SCENARIO} text)
 string(REPLACE "count: 1800" "count: 450" text "${text}")
 string(REPLACE "box: {x: 160 um, y: 160 um}" "box: {x: 80 um, y: 80 um}" text "${text}")
 string(REPLACE "output: {every: 200}" "output: {every: 20}" text "${text}")
+# Small pictures: the default's render section, at 320 x 240 (a second
+# render: key would be a duplicate key, an error).
+string(REPLACE "size: [1200, 800]" "size: [320, 240]" text "${text}")
 string(APPEND text "checks: {max_overlap_fraction: 0.01}\n"
-                   "process:\n  compaction:\n    plate: plate\n    speed: 1 m/s\n    stages: [{pressure: 50 bar}]\n"
-                   "render: {size: [320, 240]}\n")
+                   "process:\n  compaction:\n    plate: plate\n    speed: 1 m/s\n    stages: [{pressure: 50 bar}]\n")
 file(WRITE ${OUT}/failing.yaml "${text}")
 
 execute_process(COMMAND ${CALDEM} run ${OUT}/failing.yaml --out ${OUT}/run --threads 2
