@@ -133,11 +133,13 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
       // keeps them on its own, Engine::keep_pair_results). After a
       // SimulationError at another step the outputs have no pair forces.
       const int64_t next = k + 1;
-      engine.keep_pair_results(next % every == 0 || next == total ||
+      // A signal (run/interrupt.h) seen here ends the run after this step,
+      // which keeps its pair results for the outputs and the state file.
+      interrupted = interrupt_requested();
+      engine.keep_pair_results(next % every == 0 || next == total || interrupted ||
                                (scenario.output.state_every > 0 && next % scenario.output.state_every == 0));
       engine.step();
       // A process ends the run when its motion is complete; run.steps caps it.
-      interrupted = interrupt_requested();
       const bool last = k + 1 == total || (process && process_done(scenario.process, engine)) || interrupted;
       if ((k + 1) % every == 0 || last) record();
       if ((scenario.output.state_every > 0 && engine.state().step % scenario.output.state_every == 0) || interrupted) {
