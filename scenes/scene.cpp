@@ -22,6 +22,8 @@
 #include <vtkTextProperty.h>
 #include <vtkWindowToImageFilter.h>
 
+#include "core/io/atomic_file.h"
+
 #include "scenes/camera.h"
 
 namespace caldem::scenes {
@@ -226,7 +228,7 @@ void write_window_png(vtkRenderWindow* window, const std::string& path) {
   grab->SetInputBufferTypeToRGB();
   grab->ReadFrontBufferOff();
   grab->Update();
-  const std::string tmp = path + ".tmp.png";
+  const std::string tmp = temporary_path(path);  // unique per process: two renders into one folder do not collide
   auto png = vtkSmartPointer<vtkPNGWriter>::New();
   png->SetFileName(tmp.c_str());
   png->SetInputConnection(grab->GetOutputPort());

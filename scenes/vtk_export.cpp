@@ -16,6 +16,7 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include "core/io/atomic_file.h"
+
 #include "scenes/force_chains.h"
 #include "scenes/periodic_segment.h"
 
@@ -26,7 +27,7 @@ namespace fs = std::filesystem;
 
 void write_poly_atomically(vtkPolyData* poly, const std::string& path) {
   if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path());
-  const std::string tmp = path + ".tmp";
+  const std::string tmp = temporary_path(path);
   auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
   writer->SetFileName(tmp.c_str());
   writer->SetInputData(poly);

@@ -16,6 +16,7 @@ inline constexpr size_t kParticleFileBytes = size_t{4} << 30;     // a particle 
 inline constexpr size_t kLineBytes = size_t{1} << 16;              // one line of a CSV or LAMMPS file
 inline constexpr int kNesting = 64;                                // YAML maps and lists within each other
 inline constexpr size_t kYamlNodes = size_t{4} << 20;              // values in one scenario (aliases count each use)
+inline constexpr size_t kValueBytes = 4096;                        // one value (a name, a path, a number)
 
 // Units: "J/(kg K)" needs 1 level of parentheses; the rest is far beyond any unit.
 inline constexpr size_t kUnitChars = 256;

@@ -63,6 +63,10 @@ class TreeCheck {
     if (depth > limits::kNesting)
       throw ScenarioError(file_, line_of(node.Mark()), column_of(node.Mark()), path,
                           "nested deeper than " + std::to_string(limits::kNesting) + " levels");
+    if (node.IsScalar() && node.Scalar().size() > limits::kValueBytes)
+      throw ScenarioError(file_, line_of(node.Mark()), column_of(node.Mark()), path,
+                          "a value of " + std::to_string(node.Scalar().size()) + " bytes (at most " +
+                              std::to_string(limits::kValueBytes) + ")");
     if (node.IsSequence()) {
       size_t k = 0;
       for (const YAML::Node& item : node) visit(item, path + "[" + std::to_string(k++) + "]", depth + 1);

@@ -63,7 +63,10 @@ TEST(VtkExport, ParticlesVtpHoldsEveryField) {
     EXPECT_NE(poly->GetPointData()->GetArray(name), nullptr) << name;
   EXPECT_DOUBLE_EQ(poly->GetPointData()->GetArray("radius")->GetTuple1(5), s.radius[5]);
   EXPECT_EQ(poly->GetPointData()->GetArray("coordination")->GetTuple1(0), 2);
-  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  // No temporary file (core/io/atomic_file.h, temporary_path) is left beside it.
+  const std::string stem = std::filesystem::path(path).filename().string() + ".tmp";
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(path).parent_path()))
+    EXPECT_NE(e.path().filename().string().rfind(stem, 0), 0u) << e.path();
 }
 
 TEST(VtkExport, ContactsVtpHasOneLinePerPieceWithForce) {
