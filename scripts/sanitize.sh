@@ -15,8 +15,11 @@ built=$(date +%s)
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:allocator_may_return_null=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export OMP_WAIT_POLICY=PASSIVE
-# The physics tests of long runs stay in the Release pass; these are the rest.
-slow='*Regression*:*Determinism*:*Parallel*:*Resume*:*Tortuosity*:*Generation*:*ThreadCount*'
+# The tests of long runs and large beds (the Release pass runs them; each
+# takes 5-45 s there) stay out of this pass; the rest run under the sanitizers.
+slow='Determinism.*:EnergyConservation.*:Eepa.BedWithoutPow*:Eepa.FormWithoutPow*:Eepa.PlasticBounce*'
+slow+=':BondedPair.UndampedBondConservesEnergy:HeatConduction.TwoParticlesEquilibrate*:HeatConduction.Chain*'
+slow+=':*Parallel*:ElectrodeGeneration.*:Tortuosity.*:NeighborList.SmallSpheresBesideLargeOnes*'
 build-sanitize/tests/core_tests --gtest_filter="-$slow" --gtest_brief=1
 tested=$(date +%s)
 python3 tests/fuzz/fuzz_scenarios.py --caldem build-sanitize/app/caldem --scenarios resources/scenarios \
