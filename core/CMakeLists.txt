@@ -36,6 +36,7 @@ add_library(caldem_core STATIC
   io/atomic_file.cpp
   io/csv.cpp
   io/electrode_loader.cpp
+  io/limits.cpp
   io/particle_files.cpp
   io/process_loader.cpp
   io/render_spec.cpp
@@ -50,6 +51,8 @@ add_library(caldem_core STATIC
   process/analysis.cpp
   process/process.cpp
   process/process_registry.cpp
+  run/interrupt.cpp
+  run/preflight.cpp
   run/prepare.cpp
   run/run_driver.cpp
   run/runner.cpp
@@ -57,7 +60,7 @@ add_library(caldem_core STATIC
   run/outputs.cpp
 )
 target_include_directories(caldem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(caldem_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(caldem_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB)
 # The force loops vectorise across contacts (engine.cpp, pair_batch): sqrt and
 # division need no errno and no trap, so they can run on all lanes and be
 # blended. No -ffast-math and no FMA contraction: the results are the same

@@ -42,13 +42,13 @@ void Engine::release_scenario_lists() {
 }
 
 void Engine::set_up() {
-  if (scenario_.particles.empty()) throw SimulationError("the scenario has no particles");
+  if (scenario_.particles.empty()) throw SetUpError("particles", "the scenario has no particles");
   material_used_.assign(scenario_.materials.size(), 0);
   initial_bed_top_ = 0.0;
   for (size_t k = 0; k < scenario_.particles.size(); ++k) {
     const ParticleInit& p = scenario_.particles[k];
     if (p.material < 0 || static_cast<size_t>(p.material) >= material_used_.size())
-      throw SimulationError("particle " + std::to_string(k) + " has material " + std::to_string(p.material) +
+      throw SetUpError("particles", "particle " + std::to_string(k) + " has material " + std::to_string(p.material) +
                             "; the scenario has " + std::to_string(material_used_.size()) + " materials");
     material_used_[p.material] = 1;
     initial_bed_top_ = std::max(initial_bed_top_, p.position.z + p.radius);

@@ -33,7 +33,7 @@ void Engine::initialise_heat() {
   for (size_t k = 0; k < p.size(); ++k) {
     const Material& mat = scenario_.materials[p.material[k]];
     if (!(mat.heat_capacity > 0.0))
-      throw SimulationError("heat conduction needs heat_capacity for material " + mat.name);
+      throw SetUpError("thermal", "heat conduction needs heat_capacity for material " + mat.name);
     p.temperature[k] = scenario_.thermal.initial_temperature;
     p.temperature_held[k] = 0;
     for (size_t f = 0; f < scenario_.thermal.fixed.size(); ++f) {

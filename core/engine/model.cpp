@@ -52,7 +52,7 @@ Model::Model(const Scenario& scenario, const std::vector<uint8_t>& material_used
   for (size_t entry = 0; entry < scenario.contacts.size(); ++entry) {
     const ContactSpec& c = scenario.contacts[entry];
     const size_t law = law_named(c.model);
-    if (law == kLaws) throw SimulationError("unknown contact model '" + c.model + "' (contact/laws.h lists the laws)");
+    if (law == kLaws) throw SetUpError("contacts", "unknown contact model '" + c.model + "' (contact/laws.h lists the laws)");
     const Material& a = scenario.materials[c.material_a];
     const Material& b = scenario.materials[c.material_b];
     visit_law(law, [&]<class Law>() {
@@ -81,7 +81,7 @@ Model::Model(const Scenario& scenario, const std::vector<uint8_t>& material_used
   // key; a scenario built in code gets this message).
   auto require = [&](int a, int b) {
     if (!defined[index(a, b)])
-      throw SimulationError("no contact law for the pair [" + scenario.materials[a].name + ", " +
+      throw SetUpError("contacts", "no contact law for the pair [" + scenario.materials[a].name + ", " +
                             scenario.materials[b].name + "]");
   };
   for (size_t a = 0; a < n_materials_; ++a) {

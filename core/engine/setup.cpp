@@ -66,7 +66,7 @@ void Engine::initialise_bonds() {
   for (size_t k = 0; k < m; ++k) {
     const BondInit& init = scenario_.bonds[k];
     if (init.a >= n || init.b >= n || init.a == init.b)
-      throw SimulationError("bond " + std::to_string(k) + " joins particles " + std::to_string(init.a) + " and " +
+      throw SetUpError("bonds", "bond " + std::to_string(k) + " joins particles " + std::to_string(init.a) + " and " +
                             std::to_string(init.b) + ", which do not exist or are the same");
     // Before the first rebuild a particle's index is its id.
     const uint32_t a = std::min(init.a, init.b), c = std::max(init.a, init.b);
@@ -75,13 +75,13 @@ void Engine::initialise_bonds() {
     const Vec3 d = scenario_.particles[c].position - scenario_.particles[a].position;
     const double wx = -std::round(d.x / scenario_.box_x), wy = -std::round(d.y / scenario_.box_y);
     if (std::abs(wx) > 100.0 || std::abs(wy) > 100.0)
-      throw SimulationError("bond " + std::to_string(k) + " joins particles " + std::to_string(a) + " and " +
+      throw SetUpError("bonds", "bond " + std::to_string(k) + " joins particles " + std::to_string(a) + " and " +
                             std::to_string(c) + ", which are more than 100 periodic cells apart");
     b.image_shift[k] = {static_cast<int8_t>(wx), static_cast<int8_t>(wy)};
     const int ma = scenario_.particles[a].material, mb = scenario_.particles[c].material;
     b.law[k] = static_cast<uint16_t>(law_index(ma, mb));
     if (!model_.bond_law_defined(b.law[k]))
-      throw SimulationError("bonds join " + scenario_.materials[ma].name + " and " + scenario_.materials[mb].name +
+      throw SetUpError("bonds", "bonds join " + scenario_.materials[ma].name + " and " + scenario_.materials[mb].name +
                             " but their contact entry has no 'bond' law");
     const double disk = model_.bond_law(b.law[k]).disk_radius;
     b.radius[k] = disk > 0.0 ? disk : init.radius;
@@ -109,7 +109,7 @@ void Engine::check_stiff_contact_laws() const {
             << scenario_.materials[a].name << " and " << scenario_.materials[b].name << ": they oscillate with omega = "
             << omega << " rad/s; use a time step of at most " << 0.5 / omega
             << " s (time_step or a smaller rayleigh_fraction)";
-          throw SimulationError(s.str());
+          throw SetUpError("time_step", s.str());
         }
       }
     });
@@ -160,7 +160,7 @@ void Engine::check_stiff_time_step() const {
     s << "unstable time step " << dt_ << " s for the bonds: bond " << worst << " (particles " << b.i[worst]
       << " and " << b.j[worst] << ") oscillates with omega = " << omega_max << " rad/s; use a time step of at most "
       << 0.5 / omega_max << " s (time_step or a smaller rayleigh_fraction)";
-    throw SimulationError(s.str());
+    throw SetUpError("time_step", s.str());
   }
   for (size_t k = 0; k < conductance.size(); ++k) {
     if (conductance[k] <= 0.0) continue;
@@ -169,7 +169,7 @@ void Engine::check_stiff_time_step() const {
       std::ostringstream s;
       s << "unstable time step " << dt_ << " s for heat conduction: particle " << p.id[k] << " has a thermal time "
         << capacity / conductance[k] << " s through its bonds (raise heat_capacity or lower the time step)";
-      throw SimulationError(s.str());
+      throw SetUpError("time_step", s.str());
     }
   }
 }

@@ -8,6 +8,8 @@
 
 #include "core/io/atomic_file.h"
 #include "core/io/state_file.h"
+#include "core/run/interrupt.h"
+#include "core/run/preflight.h"
 
 namespace caldem {
 
@@ -29,7 +31,11 @@ std::string clock_text(double seconds) {
 }
 
 std::unique_ptr<Engine> make_engine(const Scenario& scenario, const std::string& resume_from) {
-  if (resume_from.empty()) return std::make_unique<Engine>(scenario);
+  if (resume_from.empty()) try {
+      return std::make_unique<Engine>(scenario);
+    } catch (const SetUpError& e) {  // refused before any step: no outputs to claim
+      throw scenario_error(e, scenario);
+    }
   SavedState saved = read_state_file(resume_from);
   if (!saved.continuation)
     throw std::runtime_error(resume_from + ": a version 1 state file, which cannot be resumed (it lacks the neighbour "
@@ -72,22 +78,31 @@ std::vector<std::string> bond_damping_warnings(const Scenario& s, double dt, int
 }
 
 RunDriver::RunDriver(const Scenario& scenario, Options options) : options_(std::move(options)) {
-  if (options_.make_out_dir_at_start) {
-    ensure_directory(options_.out_dir);
-    out_dir_made_ = true;
-  }
   stats_.threads = omp_get_max_threads();
   engine_ = make_engine(scenario, options_.resume_from);
+  if (options_.make_out_dir_at_start) take_out_dir();
   contacts_ = scenario.contacts;
   stats_.first_step = engine_->state().step;
   stats_.resumed_from = options_.resume_from;
   stats_.warnings = bond_damping_warnings(engine_->scenario(), engine_->time_step(), engine_->total_steps());
+  if (!options_.resume_from.empty() && scenario.process.kind != ProcessSpec::Kind::none)
+    stats_.warnings.push_back("resumed at step " + std::to_string(engine_->state().step) +
+                              ": the process curves and their fits (Kawakita, springback, work) cover the "
+                              "resumed part of the run only");
   series_ = std::make_unique<TimeSeries>(*engine_);
   process_ = make_recorder(engine_->scenario().process, *engine_);
   record();
 }
 
 RunDriver::~RunDriver() = default;
+
+// Made, tested for writing and locked against a second run (io/atomic_file.h),
+// before any step writes into it.
+void RunDriver::take_out_dir() {
+  folder_.reset();
+  folder_ = std::make_unique<OutputFolderLock>(options_.out_dir);
+  out_dir_made_ = true;
+}
 
 bool RunDriver::at_end() const {
   return engine_->state().step >= engine_->total_steps() ||
@@ -100,9 +115,9 @@ void RunDriver::record() {
   if (options_.on_output) options_.on_output(*engine_);
 }
 
-void RunDriver::save_state_if_due() {
+void RunDriver::save_state_if_due(bool now) {
   const int64_t every = engine_->scenario().output.state_every;
-  if (every <= 0 || engine_->state().step % every != 0) return;
+  if (!now && (every <= 0 || engine_->state().step % every != 0)) return;
   char name[48];
   std::snprintf(name, sizeof name, "state_%09lld.cdst", static_cast<long long>(engine_->state().step));
   const std::string states = (fs::path(options_.out_dir) / "states").string();
@@ -131,12 +146,10 @@ RunDriver::Stop RunDriver::advance(int64_t max_steps, const std::function<bool()
   const Scenario& s = engine_->scenario();
   const int64_t total = engine_->total_steps();
   const int64_t every = std::max<int64_t>(1, s.output.every);
-  if (!out_dir_made_) {
-    ensure_directory(options_.out_dir);
-    out_dir_made_ = true;
-  }
+  if (!out_dir_made_) take_out_dir();
   const auto start = Clock::now();
   Stop stop = Stop::steps;
+  int interrupted = 0;  // the signal that stopped the run (run/interrupt.h)
   try {
     for (int64_t done = 0; max_steps < 0 || done < max_steps; ++done) {
       if (at_end()) {
@@ -145,14 +158,16 @@ RunDriver::Stop RunDriver::advance(int64_t max_steps, const std::function<bool()
       }
       // The pairs' results are kept for the steps whose outputs read them
       // (snapshots' force chains, state files; the step that ends a process
-      // keeps them on its own, Engine::keep_pair_results).
+      // keeps them on its own, Engine::keep_pair_results). A signal seen
+      // here ends the run after this step, which keeps them for its outputs.
+      interrupted = interrupt_requested();
       const int64_t next = engine_->state().step + 1;
-      engine_->keep_pair_results(options_.keep_all_pair_results || next % every == 0 || next == total ||
+      engine_->keep_pair_results(options_.keep_all_pair_results || interrupted || next % every == 0 || next == total ||
                                  (s.output.state_every > 0 && next % s.output.state_every == 0));
       engine_->step();
-      const bool last = at_end();
+      const bool last = at_end() || interrupted;
       if (engine_->state().step % every == 0 || last) record();
-      save_state_if_due();
+      save_state_if_due(interrupted != 0);
       stepping_seconds_ = stats_.wall_seconds + std::chrono::duration<double>(Clock::now() - start).count();
       progress_line(last);
       if (last) {
@@ -176,6 +191,12 @@ RunDriver::Stop RunDriver::advance(int64_t max_steps, const std::function<bool()
   stats_.wall_seconds += std::chrono::duration<double>(Clock::now() - start).count();
   stepping_seconds_ = stats_.wall_seconds;
   if (stop == Stop::end && options_.progress) *options_.progress << '\n';
+  if (interrupted) {
+    stats_.error = Interrupted(interrupted).what() + std::string(" at step ") + std::to_string(engine_->state().step);
+    stats_.interrupted = true;
+    write_outputs();
+    throw Interrupted(interrupted);
+  }
   return stop;
 }
 
@@ -196,15 +217,13 @@ void RunDriver::set_contact(const ContactSpec& spec) {
 
 void RunDriver::set_out_dir(const std::string& dir) {
   options_.out_dir = dir;
+  folder_.reset();
   out_dir_made_ = false;
 }
 
 void RunDriver::write_outputs() {
   const std::string& dir = options_.out_dir;
-  if (!out_dir_made_) {
-    ensure_directory(dir);
-    out_dir_made_ = true;
-  }
+  if (!out_dir_made_) take_out_dir();
   RunStats stats = stats_;
   stats.steps = engine_->state().step;
   files_ = {"timeseries.csv", "particles_final.csv", "summary.json"};

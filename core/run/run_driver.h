@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/engine/engine.h"
+#include "core/io/atomic_file.h"
 #include "core/process/process.h"
 #include "core/run/outputs.h"
 
@@ -51,7 +52,9 @@ class RunDriver {
   // Steps until the end of the run, `max_steps` steps (< 0: no limit), or
   // until `between` (called after every step) returns true. A SimulationError
   // is recorded, the outputs of the last state are written, and it is
-  // rethrown.
+  // rethrown. A SIGINT or SIGTERM (run/interrupt.h, once catch_interrupts()
+  // was called) ends the run after its step: outputs, a state file in
+  // states/, status "interrupted", then Interrupted is thrown.
   Stop advance(int64_t max_steps = -1, const std::function<bool()>& between = {});
 
   // The run's end: the scenario's run length, or its process's motion done.
@@ -89,11 +92,13 @@ class RunDriver {
   std::vector<std::string> files_;
   bool finished_ = false;
   bool out_dir_made_ = false;
+  std::unique_ptr<OutputFolderLock> folder_;  // held while the run writes into it
   double stepping_seconds_ = 0.0;
   std::chrono::steady_clock::time_point last_progress_{};
 
   void record();
-  void save_state_if_due();
+  void save_state_if_due(bool now = false);
+  void take_out_dir();
   void progress_line(bool last);
   void write_outputs();
 };
