@@ -35,7 +35,8 @@ add_executable(core_tests
   core/generate/size_distribution_test.cpp
 )
 target_link_libraries(core_tests PRIVATE caldem_core GTest::gtest_main)
-target_compile_definitions(core_tests PRIVATE CALDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(core_tests PRIVATE CALDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  CALDEM_SCENARIOS="${CMAKE_SOURCE_DIR}/resources/scenarios")
 # ctest runs tests side by side: OpenMP threads must sleep, not spin, while
 # they wait, or two tests on two cores slow each other down many times over.
 set(CALDEM_TEST_ENV "OMP_WAIT_POLICY=PASSIVE")
@@ -51,6 +52,12 @@ add_test(NAME e2e.analyze_run COMMAND ${CMAKE_COMMAND}
   -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_analyze
   -P ${CMAKE_CURRENT_SOURCE_DIR}/app/analyze_run.cmake)
 set_tests_properties(e2e.analyze_run PROPERTIES LABELS "e2e;slow" ENVIRONMENT "${CALDEM_TEST_ENV}")
+# compaction_ladder.yaml's figures with rows every 1000 and every 20 steps (issue 38).
+add_test(NAME e2e.compaction_output_interval COMMAND ${CMAKE_COMMAND}
+  -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_compaction_interval
+  -DSCENARIO=${CMAKE_SOURCE_DIR}/resources/scenarios/compaction_ladder.yaml
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/compaction_interval.cmake)
+set_tests_properties(e2e.compaction_output_interval PROPERTIES LABELS "e2e;slow" ENVIRONMENT "${CALDEM_TEST_ENV}")
 # A run stopped by a SimulationError: exit code 3, its outputs and the plots of its curves so far.
 add_test(NAME e2e.run_failed COMMAND ${CMAKE_COMMAND}
   -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_failed

@@ -7,32 +7,58 @@
 
 namespace caldem {
 
-IndentationWork indentation_work(const std::vector<double>& depth, const std::vector<double>& force) {
-  IndentationWork w;
-  if (depth.size() < 2) return w;
-  const size_t peak = static_cast<size_t>(std::max_element(depth.begin(), depth.end()) - depth.begin());
-  w.h_max = depth[peak];
-  for (size_t k = 0; k <= peak; ++k) w.f_max = std::max(w.f_max, force[k]);
-  for (size_t k = 1; k <= peak; ++k) w.w_tot += 0.5 * (force[k] + force[k - 1]) * (depth[k] - depth[k - 1]);
-  // Unloading: from the peak until the force first reaches zero (interpolated).
-  w.h_f = depth.back();
-  for (size_t k = peak + 1; k < depth.size(); ++k) {
-    const double f0 = std::max(force[k - 1], 0.0), f1 = force[k];
-    if (f1 <= 0.0) {
-      const double t = f0 > 0.0 ? f0 / (f0 - f1) : 0.0;
-      const double h_zero = depth[k - 1] + t * (depth[k] - depth[k - 1]);
-      w.w_el += 0.5 * f0 * (depth[k - 1] - h_zero);
-      w.h_f = h_zero;
-      break;
+void IndentationWorkStream::add(double h, double f) {
+  if (n_ == 0) {
+    h_max_ = h;
+    f_running_max_ = f_max_ = f;
+  } else {
+    integral_ += 0.5 * (f + f_prev_) * (h - h_prev_);
+    f_running_max_ = std::max(f_running_max_, f);
+    if (h > h_max_) {  // deeper: the unloading so far was not the last one
+      h_max_ = h;
+      f_max_ = f_running_max_;
+      w_tot_ = integral_;
+      w_el_ = 0.0;
+      unloaded_ = false;
+    } else if (!unloaded_) {
+      // Unloading: from the peak until the force first reaches zero (interpolated).
+      const double f0 = std::max(f_prev_, 0.0);
+      if (f <= 0.0) {
+        const double t = f0 > 0.0 ? f0 / (f0 - f) : 0.0;
+        const double h_zero = h_prev_ + t * (h - h_prev_);
+        w_el_ += 0.5 * f0 * (h_prev_ - h_zero);
+        h_f_ = h_zero;
+        unloaded_ = true;
+      } else {
+        w_el_ += 0.5 * (f0 + f) * (h_prev_ - h);
+      }
     }
-    w.w_el += 0.5 * (f0 + f1) * (depth[k - 1] - depth[k]);
   }
+  h_prev_ = h;
+  f_prev_ = f;
+  ++n_;
+}
+
+IndentationWork IndentationWorkStream::result() const {
+  IndentationWork w;
+  if (n_ < 2) return w;
+  w.h_max = h_max_;
+  w.f_max = f_max_;
+  w.w_tot = w_tot_;
+  w.w_el = w_el_;
+  w.h_f = unloaded_ ? h_f_ : h_prev_;
   w.w_pl = w.w_tot - w.w_el;
   if (w.w_tot > 0.0) {
     w.el_ratio = w.w_el / w.w_tot;
     w.pl_ratio = w.w_pl / w.w_tot;
   }
   return w;
+}
+
+IndentationWork indentation_work(const std::vector<double>& depth, const std::vector<double>& force) {
+  IndentationWorkStream stream;
+  for (size_t k = 0; k < depth.size(); ++k) stream.add(depth[k], force[k]);
+  return stream.result();
 }
 
 KawakitaFit fit_kawakita(const std::vector<double>& pressure, const std::vector<double>& compression) {
@@ -85,6 +111,70 @@ KawakitaFit fit_kawakita(const std::vector<double>& pressure, const std::vector<
   fit.r_squared = ss_tot > 0.0 ? 1.0 - ss_res / ss_tot : 0.0;
   fit.ok = std::isfinite(a) && std::isfinite(b);
   return fit;
+}
+
+LoadingBranch::LoadingBranch(double delta) : delta_(delta) { bins_.reserve(kMaxPoints + 1); }
+
+void LoadingBranch::add(double pressure, double compression) {
+  if (!(pressure > 0.0) || !(compression > c_max_)) return;
+  c_max_ = compression;
+  const double level = std::floor(compression / delta_);
+  if (bins_.empty() || level > bins_.back().level) bins_.push_back({level, 0.0, 0.0, 0.0});
+  Bin& b = bins_.back();
+  b.sum_p += pressure;
+  b.sum_c += compression;
+  b.steps += 1.0;
+  if (bins_.size() > kMaxPoints) thin();
+}
+
+// floor(C / 2 delta) = floor(floor(C / delta) / 2): the bins of the doubled
+// delta are pairs of the old ones, and their sums add.
+void LoadingBranch::thin() {
+  delta_ *= 2.0;
+  size_t kept = 0;
+  for (size_t k = 0; k < bins_.size(); ++k) {
+    Bin b = bins_[k];
+    b.level = std::floor(0.5 * b.level);
+    if (kept > 0 && bins_[kept - 1].level == b.level) {
+      Bin& into = bins_[kept - 1];
+      into.sum_p += b.sum_p;
+      into.sum_c += b.sum_c;
+      into.steps += b.steps;
+    } else {
+      bins_[kept++] = b;
+    }
+  }
+  bins_.resize(kept);
+}
+
+std::vector<double> LoadingBranch::pressure() const {
+  std::vector<double> out;
+  for (const Bin& b : bins_) out.push_back(b.sum_p / b.steps);
+  return out;
+}
+
+std::vector<double> LoadingBranch::compression() const {
+  std::vector<double> out;
+  for (const Bin& b : bins_) out.push_back(b.sum_c / b.steps);
+  return out;
+}
+
+void LoadedMaximum::add(double load, double value) {
+  if (!(load > 0.0)) return;
+  max_load_ = std::max(max_load_, load);
+  const int bin = std::clamp(static_cast<int>(std::floor(kBinsPerOctave * std::log2(load))) + kOffset, 0, kBins - 1);
+  max_[bin] = std::max(max_[bin], value);
+}
+
+double LoadedMaximum::result(double share) const {
+  if (!(max_load_ > 0.0)) return 0.0;
+  const double threshold = share * max_load_;
+  double out = 0.0;
+  for (int b = 0; b < kBins; ++b) {
+    const double upper = std::exp2(static_cast<double>(b + 1 - kOffset) / kBinsPerOctave);
+    if (upper > threshold) out = std::max(out, max_[b]);
+  }
+  return out;
 }
 
 double inertial_number(double tool_speed, double bed_height, double mean_diameter, double density, double pressure) {

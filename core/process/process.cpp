@@ -162,19 +162,16 @@ double mean_density(const Engine& e) {
   return v > 0 ? m / v : 0.0;
 }
 
-// The largest inertial number (column `inertial`) over the rows where the tool
-// carries at least 5% of its largest load (column `load`): the first touches
-// have a tiny pressure and so a huge, meaningless I.
-double loaded_max(const std::vector<std::vector<double>>& rows, size_t load, size_t inertial) {
-  double max_load = 0.0, out = 0.0;
-  for (const auto& r : rows) max_load = std::max(max_load, r[load]);
-  for (const auto& r : rows)
-    if (r[load] >= 0.05 * max_load && max_load > 0.0) out = std::max(out, r[inertial]);
-  return out;
-}
+// The inertial number counts while the tool carries at least this share of
+// its largest load: the first touches have a tiny pressure and so a huge,
+// meaningless I.
+constexpr double kLoadedShare = 0.05;
 
 // Compaction: plate pressure against plate position, thickness, compression
-// and porosity; springback; Kawakita fit of the loading branch.
+// and porosity; springback; Kawakita fit of the loading branch. The extremes,
+// the loading branch and the inertial number are followed at every step; a
+// row is written at each output step and when the plate enters a new stage
+// (the end of one stage, the start of the next).
 class CompactionRecorder : public ProcessRecorder {
  public:
   CompactionRecorder(const ProcessSpec& spec, const Engine& e) : limit_(spec.quasi_static_limit) {
@@ -183,22 +180,41 @@ class CompactionRecorder : public ProcessRecorder {
     h0_ = e.initial_bed_top();  // of the scenario's structure: also right for a resumed run
     d_mean_ = mean_diameter(e);
     rho_ = mean_density(e);
+    stage_ = e.state().walls[plate_].stage;
+  }
+
+  // A plate that carries load touches the bed: the bed is then as thick as the
+  // gap, and no pass over the particles is needed.
+  void track(const Engine& e) override {
+    const WallState& plate = e.state().walls[plate_];
+    const double pressure = std::max(0.0, plate.force.z) / (e.scenario().box_x * e.scenario().box_y);
+    if (pressure > 0.0) {
+      const double thickness = plate.z - floor_of(e);
+      min_gap_ = std::min(min_gap_, thickness);
+      p_max_ = std::max(p_max_, pressure);
+      if (plate.velocity < 0.0) loading_.add(pressure, (h0_ - thickness) / h0_);
+      inertial_.add(pressure, inertial_number(plate.velocity, thickness, d_mean_, rho_, pressure));
+    }
+    if (plate.stage != stage_) {
+      stage_ = plate.stage;
+      sample(e);
+    }
   }
 
   void sample(const Engine& e) override {
+    if (e.state().step == last_row_step_) return;  // a stage's end that is also an output step
+    last_row_step_ = e.state().step;
     const WallState& plate = e.state().walls[plate_];
-    const double floor = collector_ >= 0 ? e.state().walls[collector_].z : 0.0;
     const double area = e.scenario().box_x * e.scenario().box_y;
     const double pressure = std::max(0.0, plate.force.z) / area;
     const double top = bed_top(e);
-    const double thickness = (pressure > 0.0 ? std::min(top, plate.z) : top) - floor;
+    const double thickness = (pressure > 0.0 ? std::min(top, plate.z) : top) - floor_of(e);
     const double compression = (h0_ - thickness) / h0_;
     const double porosity = 1.0 - solid_volume(e) / (area * thickness);
     const double inertial = inertial_number(plate.velocity, thickness, d_mean_, rho_, pressure);
     const bool loading = plate.velocity < 0.0;
     rows_.push_back({e.state().time, plate.z, pressure, thickness, 100.0 * compression, porosity, inertial,
                      loading ? 1.0 : 0.0});
-    if (pressure > 0.0) min_gap_ = std::min(min_gap_, thickness);
     final_thickness_ = thickness;
   }
 
@@ -208,45 +224,44 @@ class CompactionRecorder : public ProcessRecorder {
                           csv_table({"time [s]", "plate_z [m]", "pressure [Pa]", "thickness [m]", "compression [%]",
                                   "porosity", "inertial_number", "loading"},
                                  rows_));
-    std::vector<double> P, C;
-    double p_max = 0.0;
-    for (const auto& r : rows_)
-      if (r[7] > 0.0 && r[2] >= p_max) {  // the loading branch, pressure rising
-        p_max = r[2];
-        P.push_back(r[2]);
-        C.push_back(r[4] / 100.0);
-      }
-    const KawakitaFit fit = fit_kawakita(P, C);
-    const double max_inertial = loaded_max(rows_, 2, 6);
+    const KawakitaFit fit = fit_kawakita(loading_.pressure(), loading_.compression());
     nlohmann::ordered_json j;
     j["initial_thickness_m"] = h0_;
     j["smallest_gap_m"] = min_gap_;
     j["thickness_after_release_m"] = final_thickness_;
     j["springback_percent"] = 100.0 * (final_thickness_ - min_gap_) / min_gap_;
-    j["max_pressure_Pa"] = p_max;
-    j["kawakita"] = {{"a", fit.a}, {"b_Pa", fit.b}, {"r_squared", fit.r_squared}, {"ok", fit.ok}};
-    j["max_inertial_number"] = max_inertial;
+    j["max_pressure_Pa"] = p_max_;
+    j["kawakita"] = {{"a", fit.a}, {"b_Pa", fit.b}, {"r_squared", fit.r_squared}, {"ok", fit.ok},
+                     {"points", loading_.points()}, {"compression_bin", loading_.delta()}};
+    j["max_inertial_number"] = inertial_.result(kLoadedShare);
     j["quasi_static_limit"] = limit_;
     summary = j.dump();
     return {"compaction.csv"};
   }
 
   std::vector<std::string> warnings() const override {
-    const double max_inertial = loaded_max(rows_, 2, 6);
+    const double max_inertial = inertial_.result(kLoadedShare);
     if (max_inertial <= limit_) return {};
     return {"inertial number reached " + number(max_inertial) + " > " + number(limit_) +
             " (quasi-static limit) while the plate carried load: the result may depend on the plate speed; lower it"};
   }
 
  private:
+  double floor_of(const Engine& e) const { return collector_ >= 0 ? e.state().walls[collector_].z : 0.0; }
+
   int plate_ = -1, collector_ = -1;
   double h0_ = 0.0, d_mean_ = 0.0, rho_ = 0.0, limit_ = 1e-3;
-  double min_gap_ = 1e300, final_thickness_ = 0.0;
+  double min_gap_ = 1e300, p_max_ = 0.0, final_thickness_ = 0.0;
+  size_t stage_ = 0;
+  int64_t last_row_step_ = -1;
+  LoadingBranch loading_;
+  LoadedMaximum inertial_;
   std::vector<std::vector<double>> rows_;
 };
 
 // Indentation: force against depth below the initial surface, and the work
-// quantities of gimenez2018 eqs. 1-3.
+// quantities of gimenez2018 eqs. 1-3, integrated over every step from the
+// first touch; rows at each output step and when the punch turns back.
 class IndentationRecorder : public ProcessRecorder {
  public:
   IndentationRecorder(const ProcessSpec& spec, const Engine& e) : limit_(spec.quasi_static_limit) {
@@ -254,8 +269,23 @@ class IndentationRecorder : public ProcessRecorder {
     d_mean_ = mean_diameter(e);
     rho_ = mean_density(e);
     area_ = 3.14159265358979 * std::pow(e.scenario().tools[0].radius, 2);
+    stage_ = e.state().tools[0].stage;
+  }
+  void track(const Engine& e) override {
+    const WallState& punch = e.state().tools[0];
+    const double force = punch.force.z;
+    touched_ = touched_ || force > 0.0;
+    if (touched_) work_.add(surface_ - punch.z, force);  // the curve from first contact
+    if (force > 0.0)
+      inertial_.add(force, inertial_number(punch.velocity, surface_, d_mean_, rho_, force / area_));
+    if (punch.stage != stage_) {
+      stage_ = punch.stage;
+      sample(e);
+    }
   }
   void sample(const Engine& e) override {
+    if (e.state().step == last_row_step_) return;
+    last_row_step_ = e.state().step;
     const WallState& punch = e.state().tools[0];
     const double depth = surface_ - punch.z;
     const double force = punch.force.z;
@@ -266,16 +296,7 @@ class IndentationRecorder : public ProcessRecorder {
     namespace fs = std::filesystem;
     write_file_atomically((fs::path(dir) / "indentation.csv").string(),
                           csv_table({"time [s]", "depth [m]", "force [N]", "inertial_number", "loading"}, rows_));
-    // The curve from first contact: depths before it carry no force.
-    std::vector<double> h, f;
-    bool touched = false;
-    for (const auto& r : rows_) {
-      touched = touched || r[2] > 0.0;
-      if (!touched) continue;
-      h.push_back(r[1]);
-      f.push_back(r[2]);
-    }
-    const IndentationWork w = indentation_work(h, f);
+    const IndentationWork w = work_.result();
     nlohmann::ordered_json j;
     j["surface_m"] = surface_;
     j["F_max_N"] = w.f_max;
@@ -286,12 +307,12 @@ class IndentationRecorder : public ProcessRecorder {
     j["W_pl_J"] = w.w_pl;
     j["W_el_over_W_tot"] = w.el_ratio;
     j["W_pl_over_W_tot"] = w.pl_ratio;
-    j["max_inertial_number"] = loaded_max(rows_, 2, 3);
+    j["max_inertial_number"] = inertial_.result(kLoadedShare);
     summary = j.dump();
     return {"indentation.csv"};
   }
   std::vector<std::string> warnings() const override {
-    const double max_inertial = loaded_max(rows_, 2, 3);
+    const double max_inertial = inertial_.result(kLoadedShare);
     if (max_inertial <= limit_) return {};
     return {"inertial number reached " + number(max_inertial) + " > " + number(limit_) +
             " under the punch while it carried load: the curve may depend on the punch speed"};
@@ -299,21 +320,40 @@ class IndentationRecorder : public ProcessRecorder {
 
  private:
   double surface_ = 0.0, d_mean_ = 0.0, rho_ = 0.0, area_ = 1.0, limit_ = 1e-3;
+  bool touched_ = false;
+  size_t stage_ = 0;
+  int64_t last_row_step_ = -1;
+  IndentationWorkStream work_;
+  LoadedMaximum inertial_;
   std::vector<std::vector<double>> rows_;
 };
 
-// Calender roll: roll force and line load over time; at the end the
-// thickness profile along x by the bucket method of schreiner2023 §5.2
-// (analysis/thickness.h: the five highest tops of each strip dropped, the
-// binder's height unless it stands 1.2 x above the active material's).
+// Calender roll: roll force and line load over time, the largest line load
+// over every step; at the end the thickness profile along x by the bucket
+// method of schreiner2023 §5.2 (analysis/thickness.h: the five highest tops
+// of each strip dropped, the binder's height unless it stands 1.2 x above the
+// active material's).
 class RollRecorder : public ProcessRecorder {
  public:
-  RollRecorder(const ProcessSpec& spec, const Engine& e) : spec_(spec.roll) { h0_ = e.initial_bed_top(); }
+  RollRecorder(const ProcessSpec& spec, const Engine& e) : spec_(spec.roll) {
+    h0_ = e.initial_bed_top();
+    stage_ = e.state().tools[0].stage;
+  }
+  void track(const Engine& e) override {
+    const WallState& roll = e.state().tools[0];
+    max_line_load_ = std::max(max_line_load_, roll.force.z / e.scenario().box_y);
+    last_ = &e;
+    if (roll.stage != stage_) {
+      stage_ = roll.stage;
+      sample(e);
+    }
+  }
   void sample(const Engine& e) override {
+    if (e.state().step == last_row_step_) return;
+    last_row_step_ = e.state().step;
     const WallState& roll = e.state().tools[0];
     const double width = e.scenario().box_y;
     rows_.push_back({e.state().time, roll.z, roll.force.x, roll.force.z, roll.force.z / width});
-    max_line_load_ = std::max(max_line_load_, roll.force.z / width);
     last_ = &e;
   }
   std::vector<std::string> write(const std::string& dir, std::string& summary) const override {
@@ -359,6 +399,8 @@ class RollRecorder : public ProcessRecorder {
  private:
   RollSpec spec_;
   double h0_ = 0.0, max_line_load_ = 0.0;
+  size_t stage_ = 0;
+  int64_t last_row_step_ = -1;
   const Engine* last_ = nullptr;
   std::vector<std::vector<double>> rows_;
 };

@@ -3,8 +3,10 @@
 // eepa-bond-kawakita-compaction §2.1), flat-punch nanoindentation
 // (gimenez2018 §2 and §4.1, schreiner2023 §2.2) and a calender roll segment
 // (schreiner2023 §5.2). A process is data in the scenario; set_up_process()
-// turns it into wall or tool motion stages, and a ProcessRecorder samples the
-// engine at each output step and writes the process's files at the end.
+// turns it into wall or tool motion stages, and a ProcessRecorder follows the
+// engine at every step (extremes, stage ends and the figures read off them),
+// writes a row of its curve at each output step and at each stage's end, and
+// writes the process's files at the end.
 #pragma once
 
 #include <memory>
@@ -29,6 +31,11 @@ bool process_done(const ProcessSpec& process, const Engine& engine);
 class ProcessRecorder {
  public:
   virtual ~ProcessRecorder() = default;
+  // After every step, and once at the start: what the summary reports is
+  // kept here, so it does not depend on how often rows are written. A few
+  // scalars per step, no allocation (a row at a stage's end excepted).
+  virtual void track(const Engine& engine) { (void)engine; }
+  // A row of the process's curve: at every output step, at the start and end.
   virtual void sample(const Engine& engine) = 0;
   // Writes the process's CSV files into dir and returns their names; fills
   // the numbers for summary.json into `summary` (a JSON object as text).

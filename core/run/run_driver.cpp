@@ -84,6 +84,7 @@ RunDriver::RunDriver(const Scenario& scenario, Options options) : options_(std::
   stats_.warnings = bond_damping_warnings(engine_->scenario(), engine_->time_step(), engine_->total_steps());
   series_ = std::make_unique<TimeSeries>(*engine_);
   process_ = make_recorder(engine_->scenario().process, *engine_);
+  if (process_) process_->track(*engine_);
   record();
 }
 
@@ -150,6 +151,7 @@ RunDriver::Stop RunDriver::advance(int64_t max_steps, const std::function<bool()
       engine_->keep_pair_results(options_.keep_all_pair_results || next % every == 0 || next == total ||
                                  (s.output.state_every > 0 && next % s.output.state_every == 0));
       engine_->step();
+      if (process_) process_->track(*engine_);  // every step: the process's figures do not depend on `every`
       const bool last = at_end();
       if (engine_->state().step % every == 0 || last) record();
       save_state_if_due();

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <numbers>
 
+#include <nlohmann/json.hpp>
+
 #include "core/engine/engine.h"
 #include "core/geometry/tools.h"
 #include "core/io/scenario_loader.h"
@@ -246,6 +248,121 @@ process:
   EXPECT_NE(json.find("\"kawakita\""), std::string::npos);
   EXPECT_NE(json.find("\"springback_percent\""), std::string::npos);
   fs::remove_all(options.out_dir);
+}
+
+// The process's part of summary.json of a run of `text` with rows every `every` steps.
+nlohmann::json process_summary(std::string text, const std::string& every, const std::string& tag) {
+  namespace fs = std::filesystem;
+  test::replace_once(text, "output: {every: 1000}", "output: {every: " + every + "}");
+  const Scenario s = load_scenario_text(text, "ladder-" + every + ".yaml", ".");
+  RunOptions options;
+  options.out_dir = (fs::temp_directory_path() / ("caldem_ladder_" + tag + std::to_string(::getpid()))).string();
+  run_scenario(s, options);
+  std::ifstream in(fs::path(options.out_dir) / "summary.json");
+  nlohmann::json j = nlohmann::json::parse(in)["process"];
+  std::ifstream csv(fs::path(options.out_dir) / "compaction.csv");
+  std::string line;
+  size_t rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  j["rows"] = rows - 1;
+  fs::remove_all(options.out_dir);
+  return j;
+}
+
+std::string ladder_text() {
+  std::ifstream in(std::string(CALDEM_SCENARIOS) + "/compaction_ladder.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  if (text.empty()) throw std::runtime_error("cannot read compaction_ladder.yaml");
+  return text;
+}
+
+TEST(ProcessFiles, CompactionFiguresDoNotDependOnTheOutputInterval) {
+  // compaction_ladder.yaml on a quarter of its footprint. The recorder follows
+  // every step, and the engine's numbers do not depend on the output interval,
+  // so rows every 1000 steps and every 7 give the same figures to the last bit;
+  // the largest pressure reaches the last stage's 60 bar (the plate stops at
+  // the first step at or past it, so at most a step's load increase above).
+  std::string text = ladder_text();
+  test::replace_once(text, "count: 800", "count: 200");
+  test::replace_once(text, "box: {x: 120 um, y: 120 um}", "box: {x: 60 um, y: 60 um}");
+  const nlohmann::json sparse = process_summary(text, "1000", "a"), dense = process_summary(text, "7", "b");
+  EXPECT_GE(sparse["max_pressure_Pa"].get<double>(), 60e5);
+  EXPECT_LT(sparse["max_pressure_Pa"].get<double>(), 60e5 * 1.01);
+  for (const char* key : {"max_pressure_Pa", "smallest_gap_m", "thickness_after_release_m", "springback_percent",
+                          "max_inertial_number"})
+    EXPECT_DOUBLE_EQ(sparse[key].get<double>(), dense[key].get<double>()) << key;
+  EXPECT_TRUE(sparse["kawakita"]["ok"].get<bool>());
+  EXPECT_DOUBLE_EQ(sparse["kawakita"]["b_Pa"].get<double>(), dense["kawakita"]["b_Pa"].get<double>());
+  EXPECT_DOUBLE_EQ(sparse["kawakita"]["a"].get<double>(), dense["kawakita"]["a"].get<double>());
+  // Six stages and the release: a row at the start, at each stage's end and at the end.
+  EXPECT_GE(sparse["rows"].get<size_t>(), 8u);
+}
+
+TEST(LoadingBranch, BinsOfItsFinalSpacingFromTheStart) {
+  // A noisy loading curve of ten thousand steps with a hold and a reload in
+  // it: the thinned branch has the bins of its final spacing kept from the
+  // first step (sums to rounding), at most kMaxPoints of them; the reload
+  // below the compression reached adds nothing, and each point is the mean of
+  // its bin's steps.
+  LoadingBranch thinned;
+  std::vector<std::pair<double, double>> curve;
+  for (int k = 0; k < 10000; ++k) {
+    const double c = k < 5000 ? 2e-5 * k : 2e-5 * (k - 1000);  // back by 1000 steps' compression at k = 5000
+    const double p = 1e9 * c * c * (1.0 + 0.05 * std::sin(0.37 * k));
+    curve.push_back({p, c});
+    thinned.add(p, c);
+  }
+  EXPECT_LE(thinned.points(), LoadingBranch::kMaxPoints);
+  EXPECT_GT(thinned.points(), LoadingBranch::kMaxPoints / 4);
+  LoadingBranch direct(thinned.delta());
+  for (const auto& [p, c] : curve) direct.add(p, c);
+  ASSERT_EQ(direct.points(), thinned.points());
+  const std::vector<double> pd = direct.pressure(), pt = thinned.pressure();
+  const std::vector<double> cd = direct.compression(), ct = thinned.compression();
+  for (size_t k = 0; k < pd.size(); ++k) {
+    EXPECT_NEAR(pt[k] / pd[k], 1.0, 1e-12);
+    EXPECT_NEAR(ct[k] / cd[k], 1.0, 1e-12);
+  }
+  // The last bin by hand: the steps of the first pass and of the reload whose
+  // compression lies in it beyond the largest before them.
+  const double delta = thinned.delta(), lo = std::floor(ct.back() / delta) * delta;
+  double sum = 0.0, n = 0.0, c_max = 0.0;
+  for (const auto& [p, c] : curve) {
+    if (!(c > c_max)) continue;
+    c_max = c;
+    if (c >= lo) sum += p, n += 1.0;
+  }
+  EXPECT_NEAR(pt.back() / (sum / n), 1.0, 1e-12);
+}
+
+TEST(Indentation, WorkStreamGivesTheWorkOfTheWholeCurve) {
+  // Loading, a shallower dip and a deeper second peak, then unloading through
+  // zero: the stream, point by point, gives what the whole curve gives, and
+  // the work of the synthetic curve of WorkFromASyntheticCurve.
+  std::vector<double> h, f;
+  for (int i = 0; i <= 400; ++i) h.push_back(0.5 * i / 400.0), f.push_back(2.0 * h.back() * h.back());
+  for (int i = 1; i <= 50; ++i) h.push_back(0.5 - 0.05 * i / 50.0), f.push_back(0.5 - 2.0 * (0.5 - h.back()));
+  for (int i = 1; i <= 600; ++i) h.push_back(0.45 + 0.55 * i / 600.0), f.push_back(2.0 * h.back() * h.back());
+  for (int i = 1; i <= 500; ++i) h.push_back(1.0 - 0.5 * i / 500.0), f.push_back(std::max(2.0 * (h.back() - 0.6) / 0.4, -0.1));
+  IndentationWorkStream stream;
+  for (size_t k = 0; k < h.size(); ++k) stream.add(h[k], f[k]);
+  const IndentationWork a = stream.result(), b = indentation_work(h, f);
+  EXPECT_EQ(a.h_max, 1.0);
+  EXPECT_NEAR(a.f_max, 2.0, 1e-12);
+  EXPECT_NEAR(a.h_f, 0.6, 1e-9);
+  EXPECT_NEAR(a.w_el, 0.4, 1e-9);
+  EXPECT_EQ(a.w_tot, b.w_tot);
+  EXPECT_EQ(a.w_el, b.w_el);
+  EXPECT_EQ(a.h_f, b.h_f);
+}
+
+TEST(LoadedMaximum, CountsOnlyLoadsNearTheLargest) {
+  // Loads 1..100 with a share of 0.5: the load 50 always counts, loads below
+  // 50 / 2^(1/8) = 45.9 never do, whatever their value.
+  LoadedMaximum m;
+  for (int load = 1; load <= 100; ++load) m.add(load, load <= 45 ? 1000.0 : load == 50 ? 2.0 : 1.0 / load);
+  EXPECT_DOUBLE_EQ(m.result(0.5), 2.0);
+  EXPECT_DOUBLE_EQ(m.result(0.01), 1000.0);
 }
 
 }  // namespace
