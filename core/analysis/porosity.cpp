@@ -174,6 +174,16 @@ GridCount count_grid(const std::vector<ParticleInit>& spheres, const Slab& slab,
 // the Monte Carlo estimate is the same on every machine.
 double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
+// The random points' own stream. A packing is placed by mt19937_64(seed) with
+// the same three draws per point (random_insertion.cpp) and, in a generated
+// electrode, grows in place: points from that stream fall on the sphere
+// centres and read the porosity low (by 0.016 on gimenez2018's C1 measured
+// with the scenario's seed). The seed sequence makes a stream of its own.
+std::mt19937_64 sampling_stream(uint64_t seed) {
+  std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32), 0x706f726fu, 0x73697479u};
+  return std::mt19937_64(seq);
+}
+
 }  // namespace
 
 namespace {
@@ -227,7 +237,7 @@ SampledPorosity porosity_grid(const std::vector<ParticleInit>& spheres, const Sl
 SampledPorosity porosity_monte_carlo(const std::vector<ParticleInit>& spheres, const Slab& slab, int64_t points,
                                      uint64_t seed) {
   const SolidIndex index(spheres, slab);
-  std::mt19937_64 rng(seed);
+  std::mt19937_64 rng = sampling_stream(seed);
   int64_t solid = 0;
   for (int64_t k = 0; k < points; ++k) {
     const Vec3 x{uniform(rng) * slab.box_x, uniform(rng) * slab.box_y,
@@ -274,7 +284,7 @@ PorosityReport measure_porosity(const std::vector<ParticleInit>& spheres, const 
   r.grid.spacing = std::cbrt(g.hx * g.hy * g.hz);
 
   const SolidIndex index(spheres, slab);
-  std::mt19937_64 rng(seed);
+  std::mt19937_64 rng = sampling_stream(seed);
   std::vector<int64_t> mc_solid(slices, 0), mc_total(slices, 0);
   int64_t mc_in = 0;
   for (int64_t k = 0; k < monte_carlo_points; ++k) {

@@ -7,7 +7,8 @@
 //  - grid (ge2022 eq. 29): eps = 1 - N_grid,particle / N_grid,total on a
 //    simple cubic lattice of points.
 //  - Monte Carlo (ge2022 eq. 30): the same ratio on uniform random points,
-//    with its binomial standard error.
+//    with its binomial standard error. The points come from a stream of their
+//    own for the seed, not mt19937_64(seed), which places random packings.
 #pragma once
 
 #include <cstdint>

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/generate/random_insertion.h"
+
 namespace caldem {
 namespace {
 
@@ -92,6 +94,33 @@ TEST(Porosity, TripleOverlapIsBounded) {
   const SampledPorosity fine = porosity_grid(s, slab, 0.1 * um);
   EXPECT_GT(exact.triple_bound, 0.0);
   EXPECT_LE(std::abs(fine.porosity - exact.porosity), exact.triple_bound + 2e-4);
+}
+
+TEST(Porosity, ThreeMethodsAgreeOnAPackingMadeWithTheSameSeed) {
+  // A loose random packing placed with seed 11 (as a generated electrode is
+  // placed with the scenario's seed) and measured with seed 11, as `caldem
+  // analyze` measures a run of that scenario: 2000 spheres against 20000
+  // random points. The points must not follow the stream that placed the
+  // spheres, or a tenth of them sit at sphere centres. Monte Carlo within four
+  // standard errors of the exact value, whole and per slice; the grid (0.25 um,
+  // an eighth of the radius) within 2e-3.
+  std::vector<ParticleInit> spheres(2000);
+  for (ParticleInit& p : spheres) p.radius = 2 * um;
+  const Slab slab{80 * um, 80 * um, 0.0, 60 * um};
+  const uint64_t seed = 11;
+  spheres = place_spheres(spheres, slab.z_min, slab.z_max, 0.1 * um, 2000, slab.box_x, slab.box_y, seed);
+  const int slices = 5;
+  const int64_t points = 20000;
+  const PorosityReport r = measure_porosity(spheres, slab, slices, 0.25 * um, points, seed);
+  EXPECT_NEAR(r.monte_carlo.porosity, r.exact.porosity, 4.0 * r.monte_carlo.standard_error);
+  EXPECT_NEAR(r.grid.porosity, r.exact.porosity, 2e-3);
+  for (const PorositySlice& p : r.profile) {
+    const double se = std::sqrt(p.exact * (1.0 - p.exact) / (points / slices));
+    EXPECT_NEAR(p.monte_carlo, p.exact, 4.0 * se) << "slice from " << p.z_min;
+    EXPECT_NEAR(p.grid, p.exact, 2e-3) << "slice from " << p.z_min;
+  }
+  const SampledPorosity mc = porosity_monte_carlo(spheres, slab, points, seed);
+  EXPECT_NEAR(mc.porosity, r.exact.porosity, 4.0 * mc.standard_error);
 }
 
 }  // namespace
