@@ -7,10 +7,25 @@
 
 #include <iosfwd>
 
+#include "core/generate/electrode_builder.h"
 #include "core/generate/growth_packing.h"
 #include "core/io/scenario.h"
 
 namespace caldem {
+
+// What a run of a built structure starts from: the element repeated
+// repeat_x times along x (the box with it) and its bonds, which are dropped
+// when no contact entry names a bond law (bonds carry load only through a
+// law, and the engine refuses bonds without one). `caldem generate` writes
+// the same bed into the scenario it writes, so that scenario runs as the
+// recipe does.
+struct RunBed {
+  std::vector<ParticleInit> particles;
+  std::vector<BondInit> bonds;
+  double box_x = 0.0;
+  bool bonds_dropped = false;  // the structure has bonds, but no law would carry them
+};
+RunBed run_bed(const Scenario& s, const ElectrodeStructure& e);
 
 // Returns true when it generated the structure. With `progress`, the build
 // reports how far it is and throws BuildCancelled when it is cancelled; the
