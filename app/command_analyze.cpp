@@ -39,13 +39,18 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-const char* kAnalyzeHelp = R"(caldem analyze STATE_OR_RUN_DIR [options] --out DIR
+const char* kAnalyzeHelp = R"(caldem analyze INPUT [options] --out DIR
 
-Microstructure analyses (docs/analysis.md) of the final state of a run
-directory of `caldem run` (particles_final.csv with summary.json), of every
-saved state of a run (states/*.cdst, `output: {state_every: N}`) and its final
-state, or of every run directory inside a directory (a batch or a series of
-runs); the last two also write the series against compression and pressure.
+Microstructure analyses (docs/analysis.md) of what caldem writes. INPUT is
+  - a run directory of `caldem run` (particles_final.csv with summary.json):
+    its final state, and every state it saved (states/*.cdst, `output:
+    {state_every: N}`) when there are any;
+  - a saved state, RUN_DIR/states/state_<step>.cdst;
+  - an output folder of `caldem generate` (structure.json, scenario.yaml):
+    the generated structure with its bonds;
+  - a directory of any of these (a batch, a series of runs).
+A series (saved states, a directory) also gets series.csv and series.json,
+against compression and pressure.
 Contacts are reconstructed from the overlaps of the saved positions, their
 forces from the scenario's contact laws (no tangential history); bonds are the
 scenario's explicit bonds minus those in bonds_broken.csv.
@@ -334,6 +339,17 @@ void write_series(const std::vector<ordered_json>& results, const fs::path& out)
   write_file_atomically((out / "series.json").string(), j.dump(2) + "\n");
 }
 
+// One state of any structure caldem writes: a run's final state, a saved
+// state, a generated structure.
+LoadedState load_one(const fs::path& in, const std::string& scenario_file) {
+  if (in.extension() == ".cdst") {
+    if (!fs::is_regular_file(in)) throw std::runtime_error(in.string() + ": no such state file");
+    return load_saved(in, load_run_scenario(run_dir_of_state(in), scenario_file));
+  }
+  if (is_run_dir(in)) return load_run(in, scenario_file);
+  return load_generated(in);
+}
+
 }  // namespace
 
 int command_analyze(const Args& args) {
@@ -369,9 +385,9 @@ int command_analyze(const Args& args) {
       else if (a == "--scenario") o.scenario_file = value();
       else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option " + a);
       else if (input.empty()) input = a;
-      else throw std::invalid_argument("one STATE_OR_RUN_DIR only, got also " + a);
+      else throw std::invalid_argument("one INPUT only, got also " + a);
     }
-    if (input.empty()) throw std::invalid_argument("no STATE_OR_RUN_DIR given");
+    if (input.empty()) throw std::invalid_argument("no INPUT given (a run directory, a saved state or a generate folder)");
     if (out.empty()) throw std::invalid_argument("--out DIR is required");
     if (!(o.voxel > 0.0)) throw std::invalid_argument("--voxel must be positive");
   } catch (const std::exception& e) {
@@ -393,21 +409,26 @@ int command_analyze(const Args& args) {
       std::printf("%zu states analysed into %s (series.csv, series.json)\n", results.size(), out.c_str());
       return 0;
     }
-    if (is_run_dir(in)) {
-      const ordered_json r = analyse_state(load_run(in, o.scenario_file), o, out);
+    if (is_run_dir(in) || is_generated_dir(in) || in.extension() == ".cdst") {
+      const ordered_json r = analyse_state(load_one(in, o.scenario_file), o, out);
       std::printf("%s: %s\n", in.string().c_str(), r.dump().c_str());
       return 0;
     }
-    if (!fs::is_directory(in)) throw std::runtime_error(input + " is not a run directory nor a directory of runs");
+    if (!fs::exists(in)) throw std::runtime_error(input + ": no such file or directory");
+    if (!fs::is_directory(in))
+      throw std::runtime_error(input + " is not a run directory, a saved state (.cdst), a generate folder nor a "
+                               "directory of them");
     std::vector<fs::path> runs;
     for (const auto& e : fs::directory_iterator(in))
-      if (is_run_dir(e.path())) runs.push_back(e.path());
+      if (is_run_dir(e.path()) || is_generated_dir(e.path())) runs.push_back(e.path());
     std::sort(runs.begin(), runs.end());
-    if (runs.empty()) throw std::runtime_error("no run directory (with particles_final.csv) in " + input);
+    if (runs.empty())
+      throw std::runtime_error("nothing to analyse in " + input + ": no run directory (particles_final.csv) nor "
+                               "generate folder (structure.json, scenario.yaml) in it");
     std::vector<ordered_json> results;
     for (const fs::path& run : runs) {
       std::fprintf(stderr, "analysing %s\n", run.string().c_str());
-      results.push_back(analyse_state(load_run(run, o.scenario_file), o, fs::path(out) / run.filename()));
+      results.push_back(analyse_state(load_one(run, o.scenario_file), o, fs::path(out) / run.filename()));
     }
     write_series(results, out);
     std::printf("%zu states analysed into %s (series.csv, series.json)\n", results.size(), out.c_str());

@@ -87,6 +87,17 @@ add_test(NAME e2e.generate_gimenez2018_c1 COMMAND caldem generate
   ${CMAKE_SOURCE_DIR}/resources/scenarios/gimenez2018_c1.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/e2e_generate_c1)
 set_tests_properties(e2e.generate_gimenez2018_c1 PROPERTIES LABELS "e2e;slow" ENVIRONMENT "${CALDEM_TEST_ENV}")
 
+# `caldem generate` then `caldem run` keeps the bonds (issue 38).
+add_test(NAME e2e.generate_then_run_keeps_bonds COMMAND ${CMAKE_COMMAND}
+  -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_generate_run
+  -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/data/generate_bonded.yaml -P ${CMAKE_CURRENT_SOURCE_DIR}/app/generate_run.cmake)
+set_tests_properties(e2e.generate_then_run_keeps_bonds PROPERTIES LABELS "e2e" ENVIRONMENT "${CALDEM_TEST_ENV}")
+# `caldem analyze` of a generate folder and of a saved state (issue 38).
+add_test(NAME e2e.analyze_generated_and_states COMMAND ${CMAKE_COMMAND}
+  -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_analyze_generated
+  -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/data/generate_bonded.yaml -P ${CMAKE_CURRENT_SOURCE_DIR}/app/analyze_generated.cmake)
+set_tests_properties(e2e.analyze_generated_and_states PROPERTIES LABELS "e2e" ENVIRONMENT "${CALDEM_TEST_ENV}")
+
 # Scenes: pictures rendered offscreen through OSMesa with DISPLAY unset,
 # linked like the headless program (app/CMakeLists.txt).
 add_executable(scenes_tests

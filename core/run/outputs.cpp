@@ -1,6 +1,7 @@
 #include "core/run/outputs.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -101,7 +102,9 @@ std::string summary_json(const Engine& engine, const RunStats& stats) {
   const Diagnostics d = engine.diagnostics();
   nlohmann::ordered_json j;
   j["scenario"] = s.name;
-  j["source_file"] = s.source_file;
+  // Absolute, so that `caldem analyze` and `render` find it from any folder.
+  j["source_file"] = s.source_file.empty() || s.source_file[0] == '<' ? s.source_file
+                                                                      : std::filesystem::absolute(s.source_file).string();
   j["caldem_version"] = CALDEM_VERSION;
   j["status"] = stats.error.empty() ? "finished" : "failed";
   if (!stats.error.empty()) j["error"] = stats.error;

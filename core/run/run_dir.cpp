@@ -18,6 +18,19 @@ using nlohmann::ordered_json;
 
 bool is_run_dir(const fs::path& p) { return fs::is_directory(p) && fs::exists(p / "particles_final.csv"); }
 
+bool is_generated_dir(const fs::path& p) {
+  return fs::is_directory(p) && fs::exists(p / "structure.json") && fs::exists(p / "scenario.yaml");
+}
+
+LoadedState load_generated(const fs::path& dir) {
+  LoadedState st;
+  st.name = dir.filename().string();
+  st.scenario = load_scenario_file((dir / "scenario.yaml").string());
+  for (WallSpec& w : st.scenario.walls) w.stages.clear();
+  for (auto& stages : st.scenario.tool_stages) stages.clear();
+  return st;
+}
+
 LoadedState load_run_scenario(const fs::path& dir, const std::string& scenario_file, bool keep_motion) {
   LoadedState st;
   st.name = dir.filename().string();

@@ -30,6 +30,9 @@ struct LoadedState {
 };
 
 bool is_run_dir(const std::filesystem::path& p);
+// An output folder of `caldem generate` (structure.json and the scenario.yaml
+// that loads its particles.csv and bonds.csv).
+bool is_generated_dir(const std::filesystem::path& p);
 
 // The scenario the run's summary.json names (or scenario_file), without its
 // particles; with no motion left in its walls and tools unless keep_motion
@@ -42,6 +45,9 @@ LoadedState load_run(const std::filesystem::path& dir, const std::string& scenar
 // id, walls and tools where they were, the bonds of the state; a version 2
 // state is kept in `saved` for the engine to adopt.
 LoadedState load_saved(const std::filesystem::path& file, const LoadedState& run, bool keep_motion = false);
+// A generated structure: the folder's scenario.yaml with its particles and
+// bonds, walls where the scenario puts them, no motion.
+LoadedState load_generated(const std::filesystem::path& dir);
 // The run directory a state file belongs to (the parent of its states/).
 std::filesystem::path run_dir_of_state(const std::filesystem::path& state_file);
 

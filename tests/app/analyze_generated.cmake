@@ -1,0 +1,61 @@
+# End-to-end (issue 38): `caldem analyze` reads every structure caldem writes:
+# a `caldem generate` folder (its bonds kept, its porosity that of
+# structure.json) and a saved state file of a run. Monte Carlo porosity within
+# four standard errors of the exact value on the same structure.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${CALDEM} generate ${SCENARIO} --out ${OUT}/generated RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "caldem generate failed (${rc}): ${err}")
+endif()
+execute_process(COMMAND ${CALDEM} analyze ${OUT}/generated --what porosity,coordination --out ${OUT}/analysis_generated
+  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "caldem analyze of a generate folder failed (${rc}): ${err}")
+endif()
+file(READ ${OUT}/generated/structure.json structure)
+string(JSON generated_exact GET "${structure}" porosity exact)
+string(JSON generated_bonds GET "${structure}" bonds count)
+file(READ ${OUT}/analysis_generated/analysis.json j)
+string(JSON bonds GET "${j}" bonds)
+string(JSON exact GET "${j}" porosity exact)
+string(JSON mc GET "${j}" porosity monte_carlo)
+string(JSON se GET "${j}" porosity monte_carlo_standard_error)
+message(STATUS "generated: ${generated_bonds} bonds, porosity ${generated_exact}; analysed: ${bonds} bonds, exact ${exact}, Monte Carlo ${mc} +- ${se}")
+if(NOT bonds EQUAL generated_bonds)
+  message(FATAL_ERROR "analyze found ${bonds} bonds in the generate folder, structure.json says ${generated_bonds}")
+endif()
+# The region differs: generate measures to the coating thickness, analyze to
+# the highest particle top (0.01 in porosity covers it). CMake has no
+# floating-point arithmetic: awk compares.
+function(expect_near a b limit what)
+  execute_process(COMMAND awk "BEGIN { d = (${a}) - (${b}); if (d < 0) d = -d; exit !(d <= ${limit}) }" RESULT_VARIABLE far)
+  if(NOT far EQUAL 0)
+    message(FATAL_ERROR "${what}: ${a} against ${b}, further apart than ${limit}")
+  endif()
+endfunction()
+expect_near(${exact} ${generated_exact} 0.01 "exact porosity of analyze and of generate")
+expect_near(${mc} ${exact} "4*${se}" "Monte Carlo and exact porosity")
+# A saved state of a run of the recipe.
+file(READ ${SCENARIO} text)
+string(REPLACE "output: {every: 10}" "output: {every: 10, state_every: 10}" text "${text}")
+file(WRITE ${OUT}/with_states.yaml "${text}")
+execute_process(COMMAND ${CALDEM} run ${OUT}/with_states.yaml --out ${OUT}/run RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/run/states/state_000000010.cdst)
+  message(FATAL_ERROR "the run with saved states failed (${rc}): ${err}")
+endif()
+execute_process(COMMAND ${CALDEM} analyze ${OUT}/run/states/state_000000010.cdst --what porosity,coordination
+  --out ${OUT}/analysis_state RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/analysis_state/analysis.json)
+  message(FATAL_ERROR "caldem analyze of a state file failed (${rc}): ${err}")
+endif()
+file(READ ${OUT}/analysis_state/analysis.json j)
+string(JSON state_bonds GET "${j}" bonds)
+if(NOT state_bonds EQUAL generated_bonds)
+  message(FATAL_ERROR "the state has ${state_bonds} bonds, the structure ${generated_bonds}")
+endif()
+# Nothing to analyse: a clear message naming the folder.
+file(MAKE_DIRECTORY ${OUT}/empty)
+execute_process(COMMAND ${CALDEM} analyze ${OUT}/empty --out ${OUT}/analysis_empty RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "nothing to analyse in .*empty")
+  message(FATAL_ERROR "an empty folder gave ${rc}: ${err}")
+endif()
