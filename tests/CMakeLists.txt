@@ -25,6 +25,7 @@ add_executable(core_tests
   core/process/process_test.cpp
   core/process/process_registry_test.cpp
   core/io/scenario_errors_test.cpp
+  core/io/docs_yaml_test.cpp
   core/analysis/porosity_test.cpp
   core/analysis/thickness_test.cpp
   core/analysis/microstructure_test.cpp
@@ -36,7 +37,7 @@ add_executable(core_tests
 )
 target_link_libraries(core_tests PRIVATE caldem_core GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE CALDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  CALDEM_SCENARIOS="${CMAKE_SOURCE_DIR}/resources/scenarios")
+  CALDEM_SCENARIOS="${CMAKE_SOURCE_DIR}/resources/scenarios" CALDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # ctest runs tests side by side: OpenMP threads must sleep, not spin, while
 # they wait, or two tests on two cores slow each other down many times over.
 set(CALDEM_TEST_ENV "OMP_WAIT_POLICY=PASSIVE")

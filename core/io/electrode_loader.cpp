@@ -161,7 +161,7 @@ ImportRecipe read_import(const YamlField& f, const Scenario& s, const std::strin
   if (path.is_relative()) path = std::filesystem::path(base_dir) / path;
   im.csv = path.string();
   if (!std::filesystem::exists(path)) csv.fail("particle file not found: " + im.csv);
-  im.length_unit = f.quantity_or("length_unit", dim::length, 1.0);
+  im.length_unit = f.unit_or("length_unit", dim::length, 1.0);
   if (auto o = f.find("origin")) {
     const std::vector<YamlField> xyz = o->items();
     if (xyz.size() != 3) o->fail("expected [x, y, z]");

@@ -140,7 +140,7 @@ void read_particles(const YamlField& root, const LoadContext& ctx, Scenario& s, 
   std::string file;
   if (auto csv = f.find("csv")) {
     file = ctx.resolve(csv->text());
-    const double unit = f.quantity_or("length_unit", dim::length, 1.0);
+    const double unit = f.unit_or("length_unit", dim::length, 1.0);
     if (!fs::exists(file)) csv->fail("particle file not found: " + file);
     records = read_particle_csv(file, unit);
   } else if (auto lmp = f.find("lammps_data")) {
@@ -376,7 +376,7 @@ void read_bonds(const YamlField& root, const LoadContext& ctx, Scenario& s) {
   const YamlField csv = f->at("csv");
   const std::string file = ctx.resolve(csv.text());
   if (!fs::exists(file)) csv.fail("bond file not found: " + file);
-  const double unit = f->quantity_or("length_unit", dim::length, 1.0);
+  const double unit = f->unit_or("length_unit", dim::length, 1.0);
   for (const BondRecord& r : read_bond_csv(file, unit)) {
     if (r.a >= s.particles.size() || r.b >= s.particles.size())
       csv.fail("bond file " + file + " joins particle " + std::to_string(std::max(r.a, r.b)) + ", but there are only " +

@@ -1,5 +1,6 @@
 #include "core/io/yaml_reader.h"
 
+#include <cctype>
 #include <fstream>
 #include <sstream>
 
@@ -153,6 +154,22 @@ bool YamlField::boolean() const {
 double YamlField::quantity_or(const std::string& key, const Dimension& d, double fallback) const {
   auto f = find(key);
   return f ? f->quantity(d) : fallback;
+}
+
+double YamlField::unit_or(const std::string& key, const Dimension& d, double fallback) const {
+  auto f = find(key);
+  if (!f) return fallback;
+  const std::string t = f->text();
+  const bool bare_unit = !t.empty() && (std::isalpha(static_cast<unsigned char>(t[0])) || t[0] == '(');
+  double v = 0.0;
+  try {
+    v = parse_value(bare_unit ? "1 " + t : t, d);
+  } catch (const UnitError& e) {
+    if (bare_unit) f->fail("'" + t + "' is not a unit of " + describe(d) + " (give one such as um, or a quantity such as 1 um)");
+    f->fail(e.what());
+  }
+  if (!(v > 0.0)) f->fail("must be > 0, got " + t);
+  return v;
 }
 
 int64_t YamlField::integer_or(const std::string& key, int64_t fallback) const {

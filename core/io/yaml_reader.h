@@ -54,6 +54,9 @@ class YamlField {
   bool boolean() const;
 
   double quantity_or(const std::string& key, const Dimension& d, double fallback) const;
+  // The unit of a file's numbers, `length_unit: um` (a unit alone is one of
+  // it) or a quantity (`1 um`, `1e-6`); must be > 0.
+  double unit_or(const std::string& key, const Dimension& d, double fallback) const;
   int64_t integer_or(const std::string& key, int64_t fallback) const;
   std::string text_or(const std::string& key, const std::string& fallback) const;
 

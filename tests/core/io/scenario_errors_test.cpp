@@ -119,6 +119,26 @@ TEST_F(ScenarioErrors, BadCsvRowNamesTheCsvLine) {
   }
 }
 
+TEST_F(ScenarioErrors, LengthUnitIsAUnitNameOrALength) {
+  // docs/scenario.md writes `length_unit: um`: a unit alone is one of it.
+  std::ofstream(dir / "p.csv") << "x,y,z,diameter,phase\n10,10,10,2,grain\n";
+  std::string text = kValid;
+  const size_t a = text.find("  list:"), b = text.find("walls:");
+  for (const char* unit : {"um", "1 um", "1e-6", "0.001 mm"}) {
+    std::string t = text;
+    t.replace(a, b - a, std::string("  csv: p.csv\n  length_unit: ") + unit + "\n");
+    const Scenario s = load_scenario_file(write(t));
+    ASSERT_EQ(s.particles.size(), 1u) << unit;
+    EXPECT_NEAR(s.particles[0].position.x / 10e-6, 1.0, 1e-12) << unit;
+    EXPECT_NEAR(s.particles[0].radius / 1e-6, 1.0, 1e-12) << unit;
+  }
+  std::string t = text;
+  t.replace(a, b - a, "  csv: p.csv\n  length_unit: s\n");
+  const ScenarioError e = error_of(t);
+  EXPECT_EQ(e.key, "particles.length_unit");
+  EXPECT_NE(e.message.find("'s' is not a unit of m"), std::string::npos) << e.what();
+}
+
 TEST_F(ScenarioErrors, UnknownModelListsTheKnownOnes) {
   const ScenarioError e = error_of(replace(kValid, "model: hertz_mindlin", "model: hertz_mindlyn"));
   EXPECT_EQ(e.line, 15);
