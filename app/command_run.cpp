@@ -6,6 +6,7 @@
 #include "app/commands.h"
 #include "app/offscreen.h"
 #include "core/engine/engine.h"
+#include "core/engine/time_step.h"
 #include "core/io/scenario_loader.h"
 #include "core/io/yaml_reader.h"
 #include "core/run/prepare.h"
@@ -65,7 +66,9 @@ const char* kCheckHelp = R"(caldem check SCENARIO...
 
 Loads and validates each scenario (keys, types, units, ranges, files, models,
 the time step) without running it. Prints "ok" with the particle count, or the
-error with file, line, column and key. Exit code 1 if any file is bad.
+error with file, line, column and key. Exit code 1 if any file is bad. Warns
+(exit code 0) when the time step gives the fastest contact of the scenario
+fewer than 30 steps (time_step.rayleigh_fraction, time_step).
 )";
 
 // A run stopped by a SimulationError has written the outputs of its last
@@ -113,6 +116,8 @@ int command_run(const Args& args) {
     if (prepare_scenario(scenario, &std::cerr))
       std::fprintf(stderr, "caldem run: generated the electrode: %zu particles, %zu bonds\n", scenario.particles.size(),
                    scenario.bonds.size());
+    for (const std::string& w : time_step_warnings(scenario, resolve_time_step(scenario)))
+      std::fprintf(stderr, "caldem run: warning: %s\n", w.c_str());
     RunOptions options;
     options.out_dir = out.empty() ? (std::filesystem::path("caldem-out") / scenario.name).string() : out;
     options.threads = threads;
@@ -160,6 +165,8 @@ int command_check(const Args& args) {
       const Scenario s = load_scenario_file(file);
       std::printf("%s: ok (%s, %zu particles, %zu walls)\n", file.c_str(), s.name.c_str(), s.particles.size(),
                   s.walls.size());
+      for (const std::string& w : time_step_warnings(s, resolve_time_step(s)))
+        std::printf("%s: warning: %s\n", file.c_str(), w.c_str());
     } catch (const std::exception& e) {
       std::fprintf(stderr, "%s\n", e.what());
       ++bad;

@@ -19,6 +19,7 @@ add_executable(core_tests
   core/engine/resume_test.cpp
   core/engine/neighbor_test.cpp
   core/engine/wall_motion_test.cpp
+  core/engine/time_step_test.cpp
   core/math/flags_test.cpp
   core/model/state_test.cpp
   core/io/units_test.cpp
@@ -83,6 +84,10 @@ set_tests_properties(docs.models_table PROPERTIES LABELS "unit")
 file(GLOB example_scenarios ${CMAKE_SOURCE_DIR}/resources/scenarios/*.yaml)
 add_test(NAME e2e.examples_check COMMAND caldem check ${example_scenarios})
 set_tests_properties(e2e.examples_check PROPERTIES LABELS "unit" ENVIRONMENT "${CALDEM_TEST_ENV}")
+# A 20 m/s glass impact at the default step: `caldem check` warns and names the key (issue 38).
+add_test(NAME e2e.check_warns_of_a_coarse_step COMMAND caldem check ${CMAKE_CURRENT_SOURCE_DIR}/data/glass_impact.yaml)
+set_tests_properties(e2e.check_warns_of_a_coarse_step PROPERTIES LABELS "unit"
+  PASS_REGULAR_EXPRESSION "warning: a Hertz contact of glass .* at 20 m/s.* 18\\.[0-9] steps .*lower time_step\\.rayleigh_fraction to 0\\.12")
 # The gimenez2018 C1 electrode from its recipe (docs/validation.md, "Electrode generation").
 add_test(NAME e2e.generate_gimenez2018_c1 COMMAND caldem generate
   ${CMAKE_SOURCE_DIR}/resources/scenarios/gimenez2018_c1.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/e2e_generate_c1)
