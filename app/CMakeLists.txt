@@ -11,7 +11,7 @@ add_executable(caldem
 # The OSMesa renderer and its GL shim (app/offscreen.h), for headless programs
 # only: libOSMesa comes first on their link line so the GL 1.1 entry points
 # bind to it, and the shim's symbols are exported for VTK's GLEW to find.
-add_library(caldem_offscreen OBJECT offscreen_window.cpp offscreen_gl_shim.cpp offscreen_run.cpp)
+add_library(caldem_offscreen OBJECT offscreen_window.cpp offscreen_gl_shim.cpp offscreen_run.cpp movie.cpp)
 target_link_libraries(caldem_offscreen PUBLIC caldem_scenes)
 vtk_module_autoinit(TARGETS caldem_offscreen MODULES ${VTK_LIBRARIES})
 function(caldem_link_offscreen target)

@@ -1,4 +1,5 @@
 // caldem render: a picture of a run's final state, offscreen.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -6,15 +7,19 @@
 #include <optional>
 #include <sstream>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/movie.h"
 #include "app/offscreen.h"
 #include "core/engine/engine.h"
 #include "core/io/csv.h"
 #include "core/io/particle_files.h"
 #include "core/io/scenario_loader.h"
 #include "core/run/run_dir.h"
+#include "scenes/run_pictures.h"
 #include "scenes/scene.h"
 #include "scenes/snapshot.h"
 
@@ -26,6 +31,8 @@ namespace fs = std::filesystem;
 const char* kRenderHelp = R"(caldem render STATE [--scenario FILE] [--view NAME] [--color-by QUANTITY]
               [--color-map MAP] [--range MIN,MAX] [--layers LIST] [--particles STYLE]
               [--threshold T] [--size WxH] --out FILE.png
+caldem render RUN_DIR --movie FILE.mp4|FILE.gif [--fps N] [--from states|snapshots]
+              [view options as above]
 
 Renders a state offscreen (no display needed) into a PNG. STATE is a saved
 state of a run (RUN_DIR/states/state_<step>.cdst, output: {state_every: N}),
@@ -48,6 +55,16 @@ displacements are zero (the CSV has no start positions).
   --particles STYLE   spheres (print quality) or splats (fast)
   --threshold T       force chains above T times the mean contact force (0: all)
   --size WxH          picture size in pixels (default 1600x1000)
+
+A movie (through ffmpeg, the Debian package ffmpeg) of a run directory: its
+saved states (states/*.cdst, output: {state_every: N}), each drawn as above
+with the annotation and colour bar, or, when it saved none, the snapshots of
+one view (snapshots/<view>_*.png, render: snapshot_every), as they were drawn.
+  --movie FILE        .mp4 (H.264) or .gif (for small movies)
+  --fps N             frames per second (default 10)
+  --from SOURCE       states or snapshots (default: states when there are any)
+Each state's colours span its own data range; --range MIN,MAX keeps one
+colour scale over the whole movie.
 )";
 
 struct RunState {
@@ -123,6 +140,62 @@ scenes::SceneSnapshot snapshot_of_saved(const std::string& file, const std::stri
   return snap;
 }
 
+std::vector<fs::path> saved_states_of(const fs::path& run_dir) {
+  std::vector<fs::path> out;
+  if (fs::is_directory(run_dir / "states"))
+    for (const auto& e : fs::directory_iterator(run_dir / "states"))
+      if (e.path().extension() == ".cdst") out.push_back(e.path());
+  std::sort(out.begin(), out.end());  // state_<step, 9 digits>.cdst
+  return out;
+}
+
+// The movie of a run directory: its saved states drawn with `view`, or the
+// snapshots of the view as the run drew them.
+int make_movie(const std::string& run_dir, const Scenario& s, const RenderView& view, const std::string& view_name,
+               const std::string& scenario_file, const std::string& from, double fps, const std::string& movie,
+               int width, int height) {
+  const std::string format = movie_format_of(movie);
+  const std::vector<fs::path> states = saved_states_of(run_dir);
+  const std::string snapshot_view = view_name.empty() ? view.name : view_name;
+  const bool use_states = from == "states" || (from.empty() && !states.empty());
+  std::vector<std::string> frames;
+  fs::path scratch;
+  if (use_states) {
+    if (states.empty())
+      throw std::runtime_error(run_dir + ": no saved states (states/*.cdst) to make a movie from: the scenario " +
+                               s.source_file + " saves them with output.state_every");
+    scratch = fs::temp_directory_path() / ("caldem_movie_" + std::to_string(::getpid()));
+    fs::create_directories(scratch);
+    OffscreenWindow offscreen(width, height);
+    scenes::Scene scene;
+    for (size_t k = 0; k < states.size(); ++k) {
+      const std::string frame = (scratch / scenes::indexed_file("frame", static_cast<int>(k), "png")).string();
+      scenes::render_png(scene, offscreen.window(), snapshot_of_saved(states[k].string(), scenario_file), view, width,
+                         height, frame);
+      frames.push_back(frame);
+      std::fprintf(stderr, "\rframe %zu/%zu", k + 1, states.size());
+    }
+    std::fprintf(stderr, "\n");
+  } else {
+    frames = snapshot_frames(run_dir, snapshot_view);
+    if (frames.empty())
+      throw std::runtime_error(run_dir + ": nothing to make a movie from: no snapshots of view '" + snapshot_view +
+                               "' (snapshots/" + snapshot_view + "_*.png; the scenario " + s.source_file +
+                               " takes them with render.snapshot_every)" +
+                               (states.empty() ? " and no saved states (states/*.cdst, output.state_every)" : ""));
+  }
+  try {
+    encode_movie(frames, movie, fps, format);
+  } catch (...) {
+    if (!scratch.empty()) fs::remove_all(scratch);
+    throw;
+  }
+  if (!scratch.empty()) fs::remove_all(scratch);
+  std::printf("%s: %zu frames from %s at %g frames/s -> %s\n", s.name.c_str(), frames.size(),
+              use_states ? "saved states" : ("snapshots of view " + snapshot_view).c_str(), fps, movie.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int command_render(const Args& args) {
@@ -131,6 +204,7 @@ int command_render(const Args& args) {
     return args.empty() ? 2 : 0;
   }
   std::string state, scenario_file, view_name, out, color_by, color_map, range, layers, style, threshold;
+  std::string movie, from, fps_text;
   int width = 1600, height = 1000;
   for (size_t k = 0; k < args.size(); ++k) {
     const std::string& a = args[k];
@@ -148,6 +222,9 @@ int command_render(const Args& args) {
       else if (a == "--layers") value(layers);
       else if (a == "--particles") value(style);
       else if (a == "--threshold") value(threshold);
+      else if (a == "--movie") value(movie);
+      else if (a == "--from") value(from);
+      else if (a == "--fps") value(fps_text);
       else if (a == "--size") {
         std::string size;
         value(size);
@@ -162,14 +239,41 @@ int command_render(const Args& args) {
       return 2;
     }
   }
-  if (out.empty()) {
-    std::fprintf(stderr, "caldem render: give --out FILE.png\n");
+  if (out.empty() && movie.empty()) {
+    std::fprintf(stderr, "caldem render: give --out FILE.png (or --movie FILE.mp4)\n");
+    return 2;
+  }
+  if (!movie.empty() && !out.empty()) {
+    std::fprintf(stderr, "caldem render: --out is a picture, --movie a movie: give one\n");
+    return 2;
+  }
+  double fps = 10.0;
+  if (!movie.empty()) {
+    if (movie_format_of(movie).empty()) {
+      std::fprintf(stderr, "caldem render: --movie %s: the movie is a .mp4 or a .gif file\n", movie.c_str());
+      return 2;
+    }
+    if (!from.empty() && from != "states" && from != "snapshots") {
+      std::fprintf(stderr, "caldem render: --from takes states or snapshots, not '%s'\n", from.c_str());
+      return 2;
+    }
+    if (!fps_text.empty() && (std::sscanf(fps_text.c_str(), "%lf", &fps) != 1 || !(fps > 0.0) || fps > 240.0)) {
+      std::fprintf(stderr, "caldem render: --fps wants frames per second in (0, 240]\n");
+      return 2;
+    }
+  } else if (!from.empty() || !fps_text.empty()) {
+    std::fprintf(stderr, "caldem render: --from and --fps are options of --movie\n");
     return 2;
   }
   try {
     const bool saved_state = fs::path(state).extension() == ".cdst";
-    const RunState rs = saved_state ? RunState{load_run_scenario(run_dir_of_state(state), scenario_file).scenario, {}}
-                                    : load_run_state(state, scenario_file);
+    if (!movie.empty() && !fs::is_directory(state))
+      throw std::runtime_error("--movie: " + state + " is not a run directory (a movie is made of a run's saved "
+                               "states or snapshots)");
+    const RunState rs = saved_state || !movie.empty()
+                            ? RunState{load_run_scenario(saved_state ? run_dir_of_state(state) : fs::path(state),
+                                                         scenario_file).scenario, {}}
+                            : load_run_state(state, scenario_file);
     RenderView view = rs.scenario.render.views.empty() ? RenderView{} : rs.scenario.render.views.front();
     if (!view_name.empty()) {
       bool found = false;
@@ -210,6 +314,7 @@ int command_render(const Args& args) {
     }
     if (!threshold.empty()) view.chain_threshold = std::stod(threshold);
 
+    if (!movie.empty()) return make_movie(state, rs.scenario, view, view_name, scenario_file, from, fps, movie, width, height);
     const scenes::SceneSnapshot snap = saved_state ? snapshot_of_saved(state, scenario_file) : snapshot_of(rs);
     OffscreenWindow offscreen(width, height);
     scenes::Scene scene;

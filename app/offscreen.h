@@ -31,6 +31,7 @@ class OffscreenWindow {
 
 }  // namespace caldem::app
 
+#include <string>
 #include <vector>
 
 namespace caldem {
@@ -51,12 +52,18 @@ class RunRendering {
   RunRendering(const Scenario& scenario, const std::string& out_dir);
   ~RunRendering();
   void attach(RunOptions& options);
-  // Draws the plots; returns every file written, relative to the output directory.
+  // Draws the plots and, as render.movie asks, encodes each view's snapshots
+  // into movies/<view>.mp4 (or .gif); returns every file written, relative to
+  // the output directory.
   std::vector<std::string> finish();
 
  private:
   std::unique_ptr<OffscreenWindow> offscreen_;
   std::unique_ptr<scenes::RunPictures> pictures_;
+  std::string out_dir_;
+  std::vector<std::string> views_;
+  double movie_fps_ = 0.0;  // 0: no movie
+  std::string movie_format_;
 };
 
 }  // namespace caldem::app

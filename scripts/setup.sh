@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages caldem needs, only those that are missing.
-# Usage: scripts/setup.sh            (build + GUI + test dependencies)
+# Usage: scripts/setup.sh            (build + GUI + movies (ffmpeg) + test dependencies)
 # --no-install-recommends matters: liggghts recommends paraview, whose
 # Python part removes libvtk9-dev.
 set -euo pipefail
@@ -11,6 +11,7 @@ packages=(
   libvtk9-dev libosmesa6-dev libgl-dev
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev
   xvfb xauth
+  ffmpeg
 )
 
 missing=()

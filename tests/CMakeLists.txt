@@ -126,6 +126,12 @@ add_test(NAME e2e.run_snapshots COMMAND ${CMAKE_COMMAND}
   -DSCENARIO=${CMAKE_SOURCE_DIR}/resources/scenarios/compaction_snapshots.yaml
   -P ${CMAKE_CURRENT_SOURCE_DIR}/scenes/run_snapshots.cmake)
 set_tests_properties(e2e.run_snapshots PROPERTIES LABELS "e2e;slow" ENVIRONMENT "${CALDEM_TEST_ENV}")
+# Movies of the default run through ffmpeg, from snapshots and from saved states (issue 38).
+add_test(NAME e2e.movie_of_the_default_run COMMAND ${CMAKE_COMMAND}
+  -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_movie
+  -DSCENARIO=${CMAKE_SOURCE_DIR}/resources/scenarios/default.yaml
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/movie.cmake)
+set_tests_properties(e2e.movie_of_the_default_run PROPERTIES LABELS "e2e;slow" ENVIRONMENT "${CALDEM_TEST_ENV}")
 # The snapshot benchmark (docs/rendering.md); built on request, not a test.
 add_executable(scenes_render_benchmark EXCLUDE_FROM_ALL scenes/render_benchmark.cpp scenes/scene_fixture.cpp)
 caldem_link_offscreen(scenes_render_benchmark)

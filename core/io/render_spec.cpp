@@ -182,8 +182,34 @@ std::string set_layers_from_list(LayerSet& layers, const std::vector<std::string
   return "";
 }
 
+namespace {
+
+// movie: true | {fps: 10, format: mp4 | gif}; the frames are the snapshots.
+void read_movie(const YamlField& f, RenderSpec& spec) {
+  if (f.is_scalar()) {
+    spec.movie.enabled = f.boolean();
+  } else {
+    f.allow_only({"fps", "format"});
+    spec.movie.enabled = true;
+    if (auto fps = f.find("fps")) {
+      spec.movie.fps = fps->quantity(dim::none, 0.0);
+      if (spec.movie.fps > 240.0) fps->fail("must be at most 240 frames per second");
+    }
+    if (auto format = f.find("format")) {
+      spec.movie.format = format->text();
+      if (spec.movie.format != "mp4" && spec.movie.format != "gif") format->fail("must be mp4 or gif");
+    }
+  }
+  if (spec.movie.enabled && spec.snapshot_every == 0 && spec.snapshot_strain == 0.0 && spec.snapshot_travel == 0.0)
+    f.fail("a movie is made of the run's snapshots, and this render: section takes none: give snapshot_every "
+           "(or snapshot_strain, snapshot_travel)");
+}
+
+}  // namespace
+
 RenderSpec read_render_spec(const YamlField& f, int64_t output_every) {
-  f.allow_only({"snapshot_every", "snapshot_strain", "snapshot_travel", "size", "views", "plots", "paraview_every"});
+  f.allow_only({"snapshot_every", "snapshot_strain", "snapshot_travel", "size", "views", "plots", "paraview_every",
+                "movie"});
   RenderSpec spec;
   auto read_every = [&](const char* key) -> int64_t {
     auto e = f.find(key);
@@ -218,6 +244,7 @@ RenderSpec read_render_spec(const YamlField& f, int64_t output_every) {
           views->items()[a].fail("two views are named '" + spec.views[a].name + "' (give each a name)");
   }
   if (spec.views.empty()) f.at("views").fail("give at least one view, or leave 'views' out for the iso view");
+  if (auto m = f.find("movie")) read_movie(*m, spec);
   return spec;
 }
 

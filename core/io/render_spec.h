@@ -67,6 +67,15 @@ struct RenderView {
   bool operator==(const RenderView&) const = default;
 };
 
+// A movie of each view's snapshots at the end of a run
+// (movies/<view>.<format>), encoded by ffmpeg: MP4 (H.264) or, for small
+// movies, an animated GIF.
+struct MovieSpec {
+  bool enabled = false;
+  double fps = 10.0;           // frames per second
+  std::string format = "mp4";  // mp4 or gif
+};
+
 struct RenderSpec {
   int64_t snapshot_every = 0;  // steps between snapshots; 0: none
   double snapshot_strain = 0.0;  // strain of the wall gap between snapshots; 0: none
@@ -75,6 +84,7 @@ struct RenderSpec {
   std::vector<RenderView> views{RenderView{}};  // default: one iso view
   bool plots = true;              // plots/<curve>.png of timeseries.csv and the process curves at the end
   int64_t paraview_every = 0;     // steps between paraview/*.vtp states; 0: none
+  MovieSpec movie;
 };
 
 // Names as written in scenarios and on the command line.

@@ -1,8 +1,9 @@
 # A short uniaxial compaction with pictures: 1200 spheres (8/10/12 um) in a
 # 120 x 120 um periodic cell pressed by a plate at 2 m/s, with PNG snapshots
 # every 1000 steps from two views (particles by displacement; the strong
-# force-chain network, ge2022 fig. 9), ParaView files every 2000 steps and
-# plots of the time series. Runs in about ten seconds on 2 cores.
+# force-chain network, ge2022 fig. 9), a movie of each view, ParaView files
+# every 2000 steps and plots of the time series. Runs in 3-6 s on 2 cores (6.1 s of CPU time with
+# 2 threads, pictures included).
 caldem: 1
 name: compaction-snapshots
 seed: 7
@@ -55,6 +56,7 @@ render:
   snapshot_every: 1000
   size: [1200, 800]
   paraview_every: 2000
+  movie: {fps: 5}             # movies/<view>.mp4 of the snapshots (ffmpeg); format: gif for a GIF
   views:
     - name: iso
       camera: iso

@@ -30,6 +30,35 @@ TEST(RenderSpec, ExampleScenarioAsksForTwoViews) {
   EXPECT_FALSE(s.render.views[1].layers.particles);
 }
 
+TEST(RenderSpec, MovieOfTheSnapshotsAtItsFrameRateAndFormat) {
+  EXPECT_TRUE(load_scenario_file(std::string(CALDEM_RESOURCE_DIR) + "/scenarios/compaction_snapshots.yaml").render.movie.enabled);
+  const Scenario on = load_scenario_text(scenario_with("render:\n  snapshot_every: 1000\n  movie: true\n"), "t.yaml", ".");
+  EXPECT_TRUE(on.render.movie.enabled);
+  EXPECT_EQ(on.render.movie.fps, 10.0);
+  EXPECT_EQ(on.render.movie.format, "mp4");
+  const Scenario gif =
+      load_scenario_text(scenario_with("render:\n  snapshot_every: 1000\n  movie: {fps: 4, format: gif}\n"), "t.yaml", ".");
+  EXPECT_EQ(gif.render.movie.fps, 4.0);
+  EXPECT_EQ(gif.render.movie.format, "gif");
+  EXPECT_FALSE(load_scenario_text(scenario_with("render:\n  movie: false\n"), "t.yaml", ".").render.movie.enabled);
+}
+
+TEST(RenderSpec, MovieWithoutSnapshotsNamesTheKeyAndLine) {
+  for (const char* movie : {"  movie: true\n", "  movie: {format: avi}\n  snapshot_every: 1000\n"}) {
+    const std::string text = scenario_with(std::string("render:\n  plots: true\n") + movie);
+    try {
+      load_scenario_text(text, "t.yaml", ".");
+      ADD_FAILURE() << "loaded: " << movie;
+    } catch (const ScenarioError& e) {
+      EXPECT_EQ(e.key.rfind("render.movie", 0), 0u) << e.what();
+      EXPECT_GT(e.line, 40) << e.what();
+      EXPECT_TRUE(std::string(e.what()).find("snapshots") != std::string::npos ||
+                  std::string(e.what()).find("mp4 or gif") != std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(RenderSpec, WithoutTheSectionThereAreNoSnapshotsButPlots) {
   const Scenario s = load_scenario_text(scenario_with(""), "t.yaml", ".");
   EXPECT_EQ(s.render.snapshot_every, 0);

@@ -62,6 +62,19 @@ foreach(f plots/plate_force_z.png plots/kinetic_energy.png plots/contacts.png pa
   endif()
 endforeach()
 
+# The render: section's movie of each view: its 3 snapshots, playable to the end.
+find_program(FFPROBE ffprobe REQUIRED)
+foreach(view iso chains)
+  set(movie ${OUT}/run/movies/${view}.mp4)
+  execute_process(COMMAND ${FFPROBE} -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames
+                  -of default=noprint_wrappers=1:nokey=1 ${movie} RESULT_VARIABLE rc OUTPUT_VARIABLE frames
+                  ERROR_VARIABLE err)
+  string(STRIP "${frames}" frames)
+  if(NOT rc EQUAL 0 OR NOT err STREQUAL "" OR NOT frames EQUAL 3)
+    message(FATAL_ERROR "movie ${movie}: ${frames} frames, ffprobe ${rc}: ${err}")
+  endif()
+endforeach()
+
 execute_process(COMMAND ${CALDEM} render ${OUT}/run --view top --color-by coordination --size 300x200
                         --out ${OUT}/final_top.png RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
@@ -75,6 +88,7 @@ endif()
 file(WRITE ${OUT}/bad.yaml "caldem: 1\nname: broken\nmaterials: {}\n")
 string(REPLACE "name: compaction-snapshots" "name: batch-good" good "${text}")
 string(REPLACE "snapshot_every: 1000" "snapshot_every: 0" good "${good}")
+string(REGEX REPLACE "\n  movie: [^\n]*" "" good "${good}")  # no snapshots, no movie
 file(WRITE ${OUT}/good.yaml "${good}")
 execute_process(COMMAND ${CALDEM} batch ${OUT}/bad.yaml ${OUT}/good.yaml --jobs 2 --out ${OUT}/batch
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
