@@ -1,7 +1,7 @@
 # Uniaxial compaction to a ladder of pressures (like ge2022's 300, 600 and
 # 2000 bar, scaled to this soft model material), each held briefly, then
 # released; writes compaction.csv, the springback and a Kawakita fit.
-# Runs in about a minute on 2 cores (idle machine).
+# Runs in 3-6 s on 2 cores (69 274 steps, 6.3 s of CPU time with 2 threads).
 caldem: 1
 name: compaction-ladder
 seed: 7

@@ -1,7 +1,7 @@
 # caldem built-in default: a loose polydisperse film (8/10/12 um spheres, the
 # peer benchmark's recipe on a smaller footprint) compacted by a plate at
 # 2 m/s from a solids fraction of 0.36 to about 0.6, then pressed slowly at
-# 0.02 m/s. Runs in a few seconds on 2 cores.
+# 0.02 m/s. Runs in 2-4 s on 2 cores (4.4 s of CPU time with 2 threads).
 caldem: 1
 name: default-compaction
 seed: 20240611

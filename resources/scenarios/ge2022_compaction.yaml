@@ -8,9 +8,10 @@
 # adhesion (ge2022 does not give its EEPA parameters); the plate moves at
 # 0.2 m/s instead of 0.01 m/s (the inertial number under load is written to
 # summary.json); the XCT structure is replaced by a generated one (see
-# ge2022_nmc333.yaml). Generates the electrode (~1 min), then runs the
-# compaction: 2000 bar is reached after ~350 000 steps; 500 000 steps took
-# 875 s on 2 cores (2026-12-15), the cap of 700 000 about 20 min. The bonded
+# ge2022_nmc333.yaml). Generates the electrode (4-7 s), then runs the
+# compaction: 2000 bar is reached after ~350 000 steps and the run ends between
+# 500 000 steps and the cap of 700 000: 15-45 min on 2 cores, estimated from
+# 30 000 steps (3.9 ms of CPU time a step with 2 threads, at the start). The bonded
 # bed follows the rising plate for a long time, so the release may end at
 # the cap with the plate still touching (docs/validation.md).
 caldem: 1

@@ -4,7 +4,8 @@
 # alpha = 0.95, no friction). The paper's punch speed (0.15 um/s) is scaled
 # to 0.02 m/s; the inertial number under load is written to summary.json.
 # Bond strengths are not in table 2: they are set high, so no bond breaks.
-# Generates the electrode first (~20 s), then about 10 min on 2 cores.
+# Generates the electrode first (6-11 s), then ~109 000 steps: 5-10 min on 2
+# cores, estimated from 20 000 steps (5.3 ms of CPU time a step with 2 threads).
 #
 # gimenez2018 anode C1 (calibration electrode): MCMB graphite with SBR/CMC
 # binder, 96:04 wt%, coating 76.50 um, porosity 0.45, x10,3 / x50,3 / x90,3 =

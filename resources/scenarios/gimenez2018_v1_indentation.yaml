@@ -5,8 +5,8 @@
 # C1, alpha = 0.95, no friction). Punch speed scaled from 0.15 um/s to
 # 0.02 m/s; the inertial number under load is written to summary.json. Bond
 # strengths are not in table 2: they are set high, so no bond breaks.
-# Generates the electrode first, then runs the indentation; on 2 cores about
-# 15 min (docs/validation.md gives the measured time).
+# Generates the electrode first, then runs the indentation (40 887 steps):
+# 3-6 s on 2 cores (6.0 s of CPU time with 2 threads).
 #
 # gimenez2018 anode V1: MCMB graphite with SBR/CMC binder, 96:04 wt%, coating
 # 79.86 um, porosity 0.59, x10,3 / x50,3 / x90,3 = 10.34 / 17.45 / 30.89 um

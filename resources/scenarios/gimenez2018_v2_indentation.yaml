@@ -4,9 +4,9 @@
 # shares; e = 0.25, S_b = 13.5e10 N/m3, alpha = 0.95, no friction). Punch
 # speed scaled from 0.15 um/s to 0.02 m/s; the inertial number under load is
 # written to summary.json. Bond strengths are not in table 2: they are set
-# high, so no bond breaks. Generates the electrode first, then runs the
-# indentation; on 2 cores about 15 min (docs/validation.md gives the
-# measured time).
+# high, so no bond breaks. Generates the electrode first (4-8 s), then runs
+# the indentation, ~133 000 steps: 6-12 min on 2 cores, estimated from 20 000
+# steps (5.2 ms of CPU time a step with 2 threads).
 #
 # gimenez2018 anode V2: MCMB graphite with SBR/CMC binder, 92:08 wt%, coating
 # 96.43 um, porosity 0.59, x10,3 / x50,3 / x90,3 = 4.03 / 5.99 / 8.94 um

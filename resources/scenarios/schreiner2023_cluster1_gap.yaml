@@ -7,11 +7,12 @@
 # gap, which Sangros et al. (schreiner2023 ref. 23) found a roll to act like.
 # Table 2's cluster 1 row with the 15 um foil taken off: 49 um coating, gap
 # 37.23 um, 45.32 um after calendering in the paper's roll simulation (39.44 um
-# measured). Time: generation 1 min, then on 2 cores the run stops after
-# about 4 min (49 000 steps of 5.8e-11 s, set by the NMC-NMC bonds' shear
-# stiffness, table 9) at 8 % compression, where spheres of the smallest NMC
-# class sink 0.95 of their radius into the foil (docs/validation.md,
-# schreiner2023): with the published parameters the bed cannot reach the gap.
+# measured). Time: 3-6 min on 2 cores in all (365 s of CPU time with 2
+# threads, 73 s of it the generation): the run stops after 49 000 steps of
+# 5.8e-11 s (set by the NMC-NMC bonds' shear stiffness, table 9) at 8 %
+# compression, where spheres of the smallest NMC class sink 0.95 of their
+# radius into the foil (docs/validation.md, schreiner2023): with the
+# published parameters the bed cannot reach the gap.
 caldem: 1
 name: schreiner2023-cluster1-gap
 seed: 2023

@@ -24,7 +24,8 @@
 # (4.78e15 N/m3 over pi (6.5 um)^2) makes the bonds the stiffest springs of the
 # bed: caldem's bond check asks for a step of at most 6.1e-11 s (the paper ran
 # at 9.73e-11 s); 10.5 mm at 30 m/s is then 6.1e6 steps of ~7e5 particles,
-# ~4e12 particle-steps, 5-8.5 days on 2 cores (docs/validation.md). The
+# ~4e12 particle-steps, 5-8.5 days on 2 cores, estimated from 600-1 500
+# steps with the roll still clear of the bed (docs/validation.md). The
 # uniaxial companion `schreiner2023_cluster1_gap.yaml` compacts one element
 # with the same laws in minutes, and shows that these parameters let small
 # spheres sink into the foil long before the gap.
