@@ -27,6 +27,7 @@ add_executable(core_tests
   core/process/process_registry_test.cpp
   core/io/scenario_errors_test.cpp
   core/io/docs_yaml_test.cpp
+  core/io/example_times_test.cpp
   core/analysis/porosity_test.cpp
   core/analysis/thickness_test.cpp
   core/analysis/microstructure_test.cpp
