@@ -21,12 +21,15 @@ add_executable(core_tests
   core/engine/resume_test.cpp
   core/engine/neighbor_test.cpp
   core/engine/wall_motion_test.cpp
+  core/engine/time_step_test.cpp
   core/math/flags_test.cpp
   core/model/state_test.cpp
   core/io/units_test.cpp
   core/process/process_test.cpp
   core/process/process_registry_test.cpp
   core/io/scenario_errors_test.cpp
+  core/io/docs_yaml_test.cpp
+  core/io/example_times_test.cpp
   core/analysis/porosity_test.cpp
   core/analysis/thickness_test.cpp
   core/analysis/microstructure_test.cpp
@@ -38,7 +41,8 @@ add_executable(core_tests
   core/generate/size_distribution_test.cpp
 )
 target_link_libraries(core_tests PRIVATE caldem_core GTest::gtest_main)
-target_compile_definitions(core_tests PRIVATE CALDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(core_tests PRIVATE CALDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  CALDEM_SCENARIOS="${CMAKE_SOURCE_DIR}/resources/scenarios" CALDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # ctest runs tests side by side: OpenMP threads must sleep, not spin, while
 # they wait, or two tests on two cores slow each other down many times over.
 set(CALDEM_TEST_ENV "OMP_WAIT_POLICY=PASSIVE")
@@ -54,6 +58,12 @@ add_test(NAME e2e.analyze_run COMMAND ${CMAKE_COMMAND}
   -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_analyze
   -P ${CMAKE_CURRENT_SOURCE_DIR}/app/analyze_run.cmake)
 set_tests_properties(e2e.analyze_run PROPERTIES LABELS "e2e;slow" ENVIRONMENT "${CALDEM_TEST_ENV}")
+# compaction_ladder.yaml's figures with rows every 1000 and every 20 steps (issue 38).
+add_test(NAME e2e.compaction_output_interval COMMAND ${CMAKE_COMMAND}
+  -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_compaction_interval
+  -DSCENARIO=${CMAKE_SOURCE_DIR}/resources/scenarios/compaction_ladder.yaml
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/compaction_interval.cmake)
+set_tests_properties(e2e.compaction_output_interval PROPERTIES LABELS "e2e;slow" ENVIRONMENT "${CALDEM_TEST_ENV}")
 # A run stopped by a SimulationError: exit code 3, its outputs and the plots of its curves so far.
 add_test(NAME e2e.run_failed COMMAND ${CMAKE_COMMAND}
   -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_failed
@@ -99,10 +109,25 @@ set_tests_properties(fuzz.corpus PROPERTIES LABELS "fuzz" TIMEOUT 1800 ENVIRONME
 file(GLOB example_scenarios ${CMAKE_SOURCE_DIR}/resources/scenarios/*.yaml)
 add_test(NAME e2e.examples_check COMMAND caldem check ${example_scenarios})
 set_tests_properties(e2e.examples_check PROPERTIES LABELS "unit" ENVIRONMENT "${CALDEM_TEST_ENV}")
+# A 20 m/s glass impact at the default step: `caldem check` warns and names the key (issue 38).
+add_test(NAME e2e.check_warns_of_a_coarse_step COMMAND caldem check ${CMAKE_CURRENT_SOURCE_DIR}/data/glass_impact.yaml)
+set_tests_properties(e2e.check_warns_of_a_coarse_step PROPERTIES LABELS "unit"
+  PASS_REGULAR_EXPRESSION "warning: a Hertz contact of glass .* at 20 m/s.* 18\\.[0-9] steps .*lower time_step\\.rayleigh_fraction to 0\\.12")
 # The gimenez2018 C1 electrode from its recipe (docs/validation.md, "Electrode generation").
 add_test(NAME e2e.generate_gimenez2018_c1 COMMAND caldem generate
   ${CMAKE_SOURCE_DIR}/resources/scenarios/gimenez2018_c1.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/e2e_generate_c1)
 set_tests_properties(e2e.generate_gimenez2018_c1 PROPERTIES LABELS "e2e;slow" ENVIRONMENT "${CALDEM_TEST_ENV}")
+
+# `caldem generate` then `caldem run` keeps the bonds (issue 38).
+add_test(NAME e2e.generate_then_run_keeps_bonds COMMAND ${CMAKE_COMMAND}
+  -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_generate_run
+  -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/data/generate_bonded.yaml -P ${CMAKE_CURRENT_SOURCE_DIR}/app/generate_run.cmake)
+set_tests_properties(e2e.generate_then_run_keeps_bonds PROPERTIES LABELS "e2e" ENVIRONMENT "${CALDEM_TEST_ENV}")
+# `caldem analyze` of a generate folder and of a saved state (issue 38).
+add_test(NAME e2e.analyze_generated_and_states COMMAND ${CMAKE_COMMAND}
+  -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_analyze_generated
+  -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/data/generate_bonded.yaml -P ${CMAKE_CURRENT_SOURCE_DIR}/app/analyze_generated.cmake)
+set_tests_properties(e2e.analyze_generated_and_states PROPERTIES LABELS "e2e" ENVIRONMENT "${CALDEM_TEST_ENV}")
 
 # Scenes: pictures rendered offscreen through OSMesa with DISPLAY unset,
 # linked like the headless program (app/CMakeLists.txt).
@@ -126,6 +151,12 @@ add_test(NAME e2e.run_snapshots COMMAND ${CMAKE_COMMAND}
   -DSCENARIO=${CMAKE_SOURCE_DIR}/resources/scenarios/compaction_snapshots.yaml
   -P ${CMAKE_CURRENT_SOURCE_DIR}/scenes/run_snapshots.cmake)
 set_tests_properties(e2e.run_snapshots PROPERTIES LABELS "e2e;slow" ENVIRONMENT "${CALDEM_TEST_ENV}")
+# Movies of the default run through ffmpeg, from snapshots and from saved states (issue 38).
+add_test(NAME e2e.movie_of_the_default_run COMMAND ${CMAKE_COMMAND}
+  -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_movie
+  -DSCENARIO=${CMAKE_SOURCE_DIR}/resources/scenarios/default.yaml
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/movie.cmake)
+set_tests_properties(e2e.movie_of_the_default_run PROPERTIES LABELS "e2e;slow" ENVIRONMENT "${CALDEM_TEST_ENV}")
 # The snapshot benchmark (docs/rendering.md); built on request, not a test.
 add_executable(scenes_render_benchmark EXCLUDE_FROM_ALL scenes/render_benchmark.cpp scenes/scene_fixture.cpp)
 caldem_link_offscreen(scenes_render_benchmark)

@@ -182,10 +182,8 @@ void check_file(const YamlField& key, const std::string& file, const std::string
 }
 
 double read_length_unit(const YamlField& f) {
-  auto u = f.find("length_unit");
-  if (!u) return 1.0;
-  const double unit = u->quantity(dim::length, 0.0);
-  if (unit > 1.0) u->fail("at most 1 m");
+  const double unit = f.unit_or("length_unit", dim::length, 1.0);  // a unit name or a quantity
+  if (unit > 1.0) f.at("length_unit").fail("at most 1 m");
   return unit;
 }
 

@@ -6,6 +6,7 @@
 #include <omp.h>
 #include <ostream>
 
+#include "core/engine/time_step.h"
 #include "core/io/atomic_file.h"
 #include "core/io/state_file.h"
 #include "core/run/interrupt.h"
@@ -89,8 +90,10 @@ RunDriver::RunDriver(const Scenario& scenario, Options options) : options_(std::
     stats_.warnings.push_back("resumed at step " + std::to_string(engine_->state().step) +
                               ": the process curves and their fits (Kawakita, springback, work) cover the "
                               "resumed part of the run only");
+  for (const std::string& w : time_step_warnings(engine_->scenario(), engine_->time_step())) stats_.warnings.push_back(w);
   series_ = std::make_unique<TimeSeries>(*engine_);
   process_ = make_recorder(engine_->scenario().process, *engine_);
+  if (process_) process_->track(*engine_);
   record();
 }
 
@@ -165,6 +168,7 @@ RunDriver::Stop RunDriver::advance(int64_t max_steps, const std::function<bool()
       engine_->keep_pair_results(options_.keep_all_pair_results || interrupted || next % every == 0 || next == total ||
                                  (s.output.state_every > 0 && next % s.output.state_every == 0));
       engine_->step();
+      if (process_) process_->track(*engine_);  // every step: the process's figures do not depend on `every`
       const bool last = at_end() || interrupted;
       if (engine_->state().step % every == 0 || last) record();
       save_state_if_due(interrupted != 0);
