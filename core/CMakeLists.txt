@@ -45,6 +45,7 @@ add_library(caldem_core STATIC
   io/units.cpp
   io/yaml_reader.cpp
   math/flags.cpp
+  model/material.cpp
   model/state.cpp
   neighbor/neighbor_list.cpp
   process/analysis.cpp

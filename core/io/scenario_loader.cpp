@@ -46,17 +46,19 @@ int material_of(const Scenario& s, const YamlField& f) {
 }
 
 void read_materials(const YamlField& root, Scenario& s) {
+  std::vector<std::string> keys;
+  for (const MaterialParam& p : material_params()) keys.push_back(p.desc.name);
   for (const auto& [name, f] : root.at("materials").entries()) {
-    f.allow_only({"density", "youngs_modulus", "poisson_ratio", "heat_capacity", "conductivity"});
+    f.allow_only(keys);
     Material m;
     m.name = name;
-    m.density = f.at("density").quantity(dim::density, 0.0);
-    m.youngs_modulus = f.at("youngs_modulus").quantity(dim::pressure, 0.0);
-    const YamlField nu = f.at("poisson_ratio");
-    m.poisson_ratio = nu.quantity(dim::none);
-    if (!(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5)) nu.fail("must be in (-1, 0.5)");
-    if (auto c = f.find("heat_capacity")) m.heat_capacity = c->quantity(dim::specific_heat, 0.0);
-    if (auto k = f.find("conductivity")) m.conductivity = k->quantity(dim::conductivity, 0.0);
+    for (const MaterialParam& p : material_params()) {
+      const std::optional<YamlField> v = p.required ? std::optional<YamlField>(f.at(p.desc.name)) : f.find(p.desc.name);
+      if (!v) continue;
+      const double x = v->quantity(p.desc.dimension);
+      if (const std::string why = p.desc.check(x); !why.empty()) v->fail(why);
+      m.*p.field = x;
+    }
     s.materials.push_back(m);
   }
   if (s.materials.empty()) root.at("materials").fail("define at least one material");

@@ -2,6 +2,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
+
+#include "core/contact/registry.h"
 
 namespace caldem {
 
@@ -14,6 +17,16 @@ struct Material {
   double conductivity = 0.0;     // W/(m K)
   double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
 };
+
+// The keys of a `materials:` entry, one row each with unit, range and help:
+// the loader reads and checks them by these rows, the GUI's material editor
+// is built from them. Optional rows (heat) stay 0 when a file omits them.
+struct MaterialParam {
+  ParamDesc desc;
+  bool required = true;
+  double Material::*field = nullptr;
+};
+const std::vector<MaterialParam>& material_params();
 
 // Rayleigh time of a sphere of radius r (Li, Xu and Thornton 2005 form, as used by
 // EDEM and the peer deck in.calender.lmp): T_R = pi r sqrt(rho/G) / (0.1631 nu + 0.8766).

@@ -1,11 +1,14 @@
 // Every bad scenario gets an error that names the file, the line and the key.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 #include "core/io/scenario_loader.h"
 #include "core/io/yaml_reader.h"
+#include "core/model/material.h"
 
 namespace caldem {
 namespace {
@@ -131,6 +134,38 @@ TEST_F(ScenarioErrors, UnitOfTheWrongDimension) {
   EXPECT_EQ(e.line, 5);
   EXPECT_EQ(e.key, "materials.grain.density");
   EXPECT_NE(e.message.find("has units of"), std::string::npos) << e.what();
+}
+
+// Each row of the material table (model/material.h) is what the loader
+// checks: a value beyond a bound is refused naming its key, a required row
+// missing is named, and the value in range just inside the bound is read.
+TEST_F(ScenarioErrors, EveryMaterialRowIsCheckedByItsRange) {
+  const std::string entry = "grain: {density: 2200 kg/m3, youngs_modulus: 1 GPa, poisson_ratio: 0.3}";
+  for (const MaterialParam& p : material_params()) {
+    auto with = [&](double si) {
+      std::string text = entry;
+      const size_t key = text.find(p.desc.name + ": ");
+      char value[64];
+      std::snprintf(value, sizeof value, "%.17g", si);
+      if (key == std::string::npos) text.insert(text.size() - 1, ", " + p.desc.name + ": " + value);
+      else text.replace(key, text.find_first_of(",}", key) - key, p.desc.name + ": " + value);
+      return replace(kValid, entry, text);
+    };
+    const double beyond = std::isfinite(p.desc.min) ? p.desc.min - (p.desc.min_inclusive ? 1e-3 : 0.0)
+                                                     : p.desc.max + (p.desc.max_inclusive ? 1e-3 : 0.0);
+    const ScenarioError e = error_of(with(beyond));
+    EXPECT_EQ(e.key, "materials.grain." + p.desc.name);
+    EXPECT_NE(e.message.find("must be in"), std::string::npos) << e.what();
+    const double inside = std::isfinite(p.desc.max) && p.desc.max < 1e300 ? 0.5 * (p.desc.min + p.desc.max)
+                                                                        : p.desc.min + 1.0;
+    EXPECT_EQ(load_scenario_file(write(with(inside))).materials[0].*p.field, inside) << p.desc.name;
+    if (p.required) {
+      std::string text = kValid;
+      const size_t key = text.find(p.desc.name + ": ");
+      text.erase(key, text.find_first_of(",}", key) - key);
+      EXPECT_EQ(error_of(text).key.rfind("materials.grain", 0), 0u) << p.desc.name;
+    }
+  }
 }
 
 TEST_F(ScenarioErrors, ParameterOutOfRange) {
