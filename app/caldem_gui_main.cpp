@@ -11,7 +11,7 @@
 //   --publish-hz HZ     snapshots per second from the engine while running (default 15)
 //   --chains            show the force chains
 //   --color-by NAME     phase, radius, displacement, velocity, contact_force, ...
-//   --tab NAME          the editor tab in front: Recipe, Contacts, Process or Output
+//   --tab NAME          the editor tab in front: Recipe, Materials, Contacts, Process or Output
 #include <cstdio>
 #include <cstdlib>
 #include <unistd.h>
@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
       if (wh.size() == 2) width = wh[0].toInt(), height = wh[1].toInt();
     } else if (a == "-h" || a == "--help") {
       std::puts("caldem-gui [SCENARIO] [--run] [--size WxH] [--screenshot FILE --after S] [--measure S]\n"
-                "           [--chains] [--color-by NAME] [--tab Recipe|Contacts|Process|Output]");
+                "           [--chains] [--color-by NAME] [--tab Recipe|Materials|Contacts|Process|Output]");
       return 0;
     } else if (a.startsWith("-")) {
       std::fprintf(stderr, "caldem-gui: unknown option %s\n", qPrintable(a));

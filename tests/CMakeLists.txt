@@ -110,11 +110,20 @@ target_include_directories(scenes_render_benchmark PRIVATE ${CMAKE_CURRENT_SOURC
 # GUI: the Qt 6 main window under an Xvfb server that the test command starts
 # itself (widgets/xvfb_run.sh), so the tests run without a display.
 if(TARGET caldem_widgets)
-  add_executable(widgets_tests widgets/gui_test.cpp)
-  set_target_properties(widgets_tests PROPERTIES AUTOMOC ON)
-  target_link_libraries(widgets_tests PRIVATE caldem_widgets Qt6::Test)
-  vtk_module_autoinit(TARGETS widgets_tests MODULES ${VTK_LIBRARIES})
-  foreach(gui_case
+  # One executable per test file, each case registered by name (one Xvfb server per case).
+  function(caldem_gui_tests target source)
+    add_executable(${target} ${source})
+    set_target_properties(${target} PROPERTIES AUTOMOC ON)
+    target_link_libraries(${target} PRIVATE caldem_widgets Qt6::Test)
+    vtk_module_autoinit(TARGETS ${target} MODULES ${VTK_LIBRARIES})
+    foreach(gui_case ${ARGN})
+      add_test(NAME gui.${gui_case}
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/widgets/xvfb_run.sh $<TARGET_FILE:${target}> ${gui_case})
+      set_tests_properties(gui.${gui_case} PROPERTIES LABELS "gui" TIMEOUT 180
+        ENVIRONMENT "${CALDEM_TEST_ENV};QT_QPA_PLATFORM=xcb")
+    endforeach()
+  endfunction()
+  caldem_gui_tests(widgets_tests widgets/gui_test.cpp
       ContactEditSavesExactlyThatKey OpenedAndSavedUnchangedIsTheSameScenario BadValueShowsItsValidationMessage
       RunPauseAndStepCountStepsAndPlot ViewRendersANonBlankFrame MalformedFileShowsTheLoaderMessageAndChangesNothing
       ParameterChangedWhileRunningReachesTheEngineAndIsMarked RunToTheEndWritesTheFilesOfCaldemRun
@@ -127,9 +136,13 @@ if(TARGET caldem_widgets)
       ContactPresetFillsTheModelAndItsParameters ContactPairsAreAddedAndRemovedInTheFile
       PhasesAreAddedAndRemovedInTheFile IntegerFieldsAcceptWholeNumbersOnly RunWithARenderSectionWritesItsPictures
       OpenStateContinuesTheSavedRunBitForBit)
-    add_test(NAME gui.${gui_case}
-      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/widgets/xvfb_run.sh $<TARGET_FILE:widgets_tests> ${gui_case})
-    set_tests_properties(gui.${gui_case} PROPERTIES LABELS "gui" TIMEOUT 180
-      ENVIRONMENT "${CALDEM_TEST_ENV};QT_QPA_PLATFORM=xcb")
-  endforeach()
+  # The GUI as a new user meets it (issue 36).
+  caldem_gui_tests(widgets_user_tests widgets/gui_user_test.cpp
+      SaveWithValuesNotValidIsRefusedAndNamesThem RunStepAndResetWithAValueNotValidAreRefused
+      OpenStateFindsTheScenarioOfARelativePath OpenStateRunsAsResumeDoesAndResetGoesBackToTheStart
+      EditorsFitTheirPanelAtTheDefaultAndASmallSize GenerateOffersTheBondLawTheRecipesBondsNeed
+      OpeningAnotherScenarioShowsItsOwnViewStatusAndPlots MessagesGiveTheFieldsUnitAndMoveNoField
+      OutputFolderIsAbsoluteAndSaveAsStartsOutsideTheExamples MaterialsAreEditedInPlaceAndCheckedByTheirRows
+      StatusGivesTheTimeLeftAndTheOutputTabTheStateInterval UndoRedoAndTheKeysOfADesktopProgram
+      PlotReadoutGivesTheForceAndPorosityAtTheCursor ExportWritesAPictureOfTheChosenSizeAndThePlots)
 endif()

@@ -8,6 +8,8 @@ add_library(caldem_widgets STATIC
   param_form.cpp
   contact_editor.cpp
   contact_presets.cpp
+  material_editor.cpp
+  flow_layout.cpp
   process_editor.cpp
   recipe_editor.cpp
   vtk_view.cpp
@@ -15,6 +17,8 @@ add_library(caldem_widgets STATIC
   engine_worker.cpp
   run_pictures_gui.cpp
   main_window.cpp
+  main_window_edits.cpp
+  main_window_files.cpp
 )
 target_link_libraries(caldem_widgets PUBLIC caldem_scenes caldem_core Qt6::Widgets Qt6::OpenGLWidgets Qt6::Charts)
 vtk_module_autoinit(TARGETS caldem_widgets MODULES ${VTK_LIBRARIES})

@@ -1,5 +1,6 @@
 #include "widgets/contact_editor.h"
 
+#include <QAbstractItemView>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -39,9 +40,7 @@ std::vector<std::pair<int, int>> entry_pairs(const YAML::Node& contacts, size_t 
 }  // namespace
 
 void ContactEditor::show_problem(const QString& problem) {
-  if (!problem_) return;
-  problem_->setText(problem);
-  problem_->setVisible(!problem.isEmpty());
+  if (problem_) problem_->show_message(problem);
 }
 
 QWidget* ContactEditor::add_row(const Scenario& scenario) {
@@ -54,6 +53,8 @@ QWidget* ContactEditor::add_row(const Scenario& scenario) {
     c->addItem("*");
     for (const Material& m : scenario.materials) c->addItem(QString::fromStdString(m.name));
     c->setToolTip("a material, or * for every pair no other entry names");
+    c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    c->setMinimumContentsLength(3);
   }
   new_a_->setObjectName("new_pair_a");
   new_b_->setObjectName("new_pair_b");
@@ -72,11 +73,9 @@ QWidget* ContactEditor::add_row(const Scenario& scenario) {
 void ContactEditor::build(const ScenarioDocument& doc, const Scenario& scenario) {
   clear_layout_later(layout_);
   boxes_.clear();
-  problem_ = new QLabel(this);
+  // Shown after a rebuild only (an entry added or removed), so it moves no field under the mouse.
+  problem_ = new MessageLabel(this, 3, false);
   problem_->setObjectName("contact_problem");
-  problem_->setStyleSheet("color: #b00020;");
-  problem_->setWordWrap(true);
-  problem_->hide();
   layout_->addWidget(problem_);
   const YAML::Node contacts = doc.root()["contacts"];
   const size_t entries = contacts && contacts.IsSequence() ? contacts.size() : 0;
@@ -100,6 +99,10 @@ void ContactEditor::build(const ScenarioDocument& doc, const Scenario& scenario)
       box.preset->setItemData(box.preset->count() - 1, QString::fromStdString(p.description()), Qt::ToolTipRole);
     }
     box.preset->setToolTip("the model and parameters of a contact entry of an example scenario");
+    // Its items are long ("file: pair, model"): the popup shows them whole, the box fits the panel.
+    box.preset->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    box.preset->setMinimumContentsLength(10);
+    box.preset->view()->setMinimumWidth(box.preset->view()->sizeHintForColumn(0) + 24);
     box.preset->setEnabled(!presets_.empty());
     box.remove = new QPushButton("Remove", group);
     box.remove->setObjectName(QString("remove_contact_%1").arg(k));

@@ -76,7 +76,7 @@ class ContactEditor : public QWidget {
   QComboBox* new_a_ = nullptr;
   QComboBox* new_b_ = nullptr;
   QPushButton* add_ = nullptr;
-  QLabel* problem_ = nullptr;
+  MessageLabel* problem_ = nullptr;
   QWidget* add_row(const Scenario& scenario);
 };
 

@@ -1,18 +1,19 @@
+// The main window: its construction (menus, tool bar, the editors' tabs, the
+// view's controls, the status bar) and the engine's runs (main_window.h).
 #include "widgets/main_window.h"
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 
 #include <QAction>
-#include <QApplication>
 #include <QCheckBox>
-#include <QCloseEvent>
 #include <QComboBox>
+#include <QDesktopServices>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -22,21 +23,22 @@
 #include <QPainter>
 #include <QPushButton>
 #include <QScrollArea>
-#include <QSettings>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QToolBar>
 #include <QToolButton>
+#include <QUndoStack>
+#include <QUrl>
 #include <QVBoxLayout>
 
 #include "core/io/yaml_reader.h"
-#include "core/run/prepare.h"
-#include "core/run/run_dir.h"
 #include "widgets/contact_editor.h"
 #include "widgets/engine_worker.h"
+#include "widgets/flow_layout.h"
 #include "widgets/live_plots.h"
+#include "widgets/material_editor.h"
 #include "widgets/param_form.h"
 #include "widgets/process_editor.h"
 #include "widgets/recipe_editor.h"
@@ -44,17 +46,26 @@
 
 namespace caldem::widgets {
 
-namespace {
+namespace fs = std::filesystem;
 
-constexpr int kMaxRecent = 8;
+namespace {
 
 QScrollArea* scrolled(QWidget* w) {
   auto* area = new QScrollArea();
   area->setWidget(w);
   area->setWidgetResizable(true);
   area->setFrameShape(QFrame::NoFrame);
-  area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  // The editors fit the panel's width; a scroll bar is the fallback for a very narrow one.
+  area->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
   return area;
+}
+
+// "7 h 55 min", "12 min 30 s", "45 s".
+QString duration_text(double seconds) {
+  const long s = std::lround(seconds);
+  if (s >= 3600) return QString("%1 h %2 min").arg(s / 3600).arg((s / 60) % 60, 2, 10, QChar('0'));
+  if (s >= 60) return QString("%1 min %2 s").arg(s / 60).arg(s % 60, 2, 10, QChar('0'));
+  return QString("%1 s").arg(s);
 }
 
 // A new particle phase of mass fraction 0: a name no phase has, and a
@@ -107,6 +118,12 @@ QStringList MainWindow::example_files() {
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowIcon(QIcon::fromTheme("applications-science"));
+  undo_ = new QUndoStack(this);
+  connect(undo_, &QUndoStack::cleanChanged, this, [this](bool clean) {
+    doc_.set_modified(!clean);
+    refresh_title();
+  });
+  connect(&field_problems(), &FieldProblems::changed, this, &MainWindow::refresh_title);
   worker_ = new EngineWorker();
   worker_->moveToThread(&worker_thread_);
   connect(&worker_thread_, &QThread::finished, worker_, &QObject::deleteLater);
@@ -116,7 +133,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
           [this](const QString& m) {
             if (m.startsWith("cannot start the engine") && scenario_ && scenario_->electrode &&
                 scenario_->particles.empty() && !generated_)
-              show_message("This scenario is a recipe: press Generate (Recipe tab) to build its structure, then Run");
+              show_message(generating_ ? "generating the electrode structure..."
+                                       : "This scenario is a recipe: press Generate (Recipe tab) to build its "
+                                         "structure, then Run");
             else
               show_message(m, true);
           },
@@ -134,29 +153,44 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   worker_thread_.start();
   pictures_thread_.setObjectName("caldem-pictures");
   pictures_thread_.start(QThread::LowPriority);
+  exports_ = new RunPicturesGui(Scenario{}, std::string());
+  exports_->moveToThread(&pictures_thread_);
+  connect(exports_, &RunPicturesGui::picture_written, this,
+          [this](const QString& path, const QString& problem) {
+            if (problem.isEmpty()) show_message("picture saved to " + path);
+            else show_message("could not draw the picture: " + problem, true);
+            emit picture_exported(path, problem);
+          },
+          Qt::QueuedConnection);
 
   build_toolbar();
+  split_ = new QSplitter(Qt::Horizontal, this);
+  split_->setObjectName("main_split");
+  split_->setChildrenCollapsible(false);
+  split_->addWidget(build_editors());
+  split_->addWidget(build_view_panel());
+  plots_ = new LivePlots(split_);
+  split_->addWidget(plots_);
+  split_->setStretchFactor(0, 0);
+  split_->setStretchFactor(1, 1);
+  split_->setStretchFactor(2, 0);
+  setCentralWidget(split_);
+  connect(split_, &QSplitter::splitterMoved, this, [this] { split_moved_ = true; });
   build_menus();
-  auto* split = new QSplitter(Qt::Horizontal, this);
-  split->addWidget(build_editors());
-  split->addWidget(build_view_panel());
-  plots_ = new LivePlots(split);
-  split->addWidget(plots_);
-  split->setStretchFactor(0, 0);
-  split->setStretchFactor(1, 1);
-  split->setStretchFactor(2, 0);
-  split->setSizes({440, 760, 400});
-  setCentralWidget(split);
   build_status_bar();
   resize(1600, 1000);
   load_document(ScenarioDocument());
 }
 
 MainWindow::~MainWindow() {
+  // Neither may call into this window while its children go.
+  disconnect(&field_problems(), nullptr, this, nullptr);
+  disconnect(undo_, nullptr, this, nullptr);
   if (cancel_generation_) cancel_generation_->store(true);
   for (const QPointer<QThread>& t : generate_threads_)  // they post to this window: they end first
     if (t) t->wait();
   drop_pictures();  // while the worker, its sender, exists
+  exports_->deleteLater();
   worker_->request_pause();
   worker_thread_.quit();
   worker_thread_.wait();
@@ -171,12 +205,12 @@ void MainWindow::build_menus() {
   });
   file->addAction("&Open...", QKeySequence::Open, this, [this] {
     if (!maybe_save()) return;
-    const QString path = QFileDialog::getOpenFileName(this, "Open scenario", QString(), "Scenarios (*.yaml *.yml)");
+    const QString path = QFileDialog::getOpenFileName(this, "Open scenario", save_folder(), "Scenarios (*.yaml *.yml)");
     if (!path.isEmpty()) open_file(path);
   });
   file->addAction("Open &State...", this, [this] {
     if (!maybe_save()) return;
-    const QString path = QFileDialog::getOpenFileName(this, "Open a saved state", QString(), "States (*.cdst)");
+    const QString path = QFileDialog::getOpenFileName(this, "Open a saved state", out_dir_, "States (*.cdst)");
     if (!path.isEmpty()) open_state(path);
   });
   QMenu* examples = file->addMenu("Open &Example");
@@ -187,18 +221,103 @@ void MainWindow::build_menus() {
   recent_menu_ = file->addMenu("Open &Recent");
   refresh_recent_menu();
   file->addSeparator();
-  file->addAction("&Save", QKeySequence::Save, this, [this] {
-    if (doc_.file().empty()) save_as_dialog();
-    else save_to(QString::fromStdString(doc_.file()));
-  });
-  file->addAction("Save &As...", QKeySequence::SaveAs, this, [this] { save_as_dialog(); });
+  QAction* save = file->addAction("&Save", QKeySequence::Save, this, &MainWindow::save);
+  save->setObjectName("action_save");
+  QAction* save_as = file->addAction("Save &As...", this, [this] { save_as_dialog(); });
+  save_as->setObjectName("action_save_as");
+  // Ctrl+Shift+S on every platform (QKeySequence::SaveAs has none on some).
+  QList<QKeySequence> keys = QKeySequence::keyBindings(QKeySequence::SaveAs);
+  if (!keys.contains(QKeySequence("Ctrl+Shift+S"))) keys.prepend(QKeySequence("Ctrl+Shift+S"));
+  save_as->setShortcuts(keys);
+  file->addSeparator();
+  file->addAction("Export &Picture...", this, &MainWindow::picture_dialog)->setObjectName("action_export_picture");
+  file->addAction("Export P&lots...", this, &MainWindow::plots_dialog)->setObjectName("action_export_plots");
   file->addSeparator();
   file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu("&Edit");
+  // A red field holds the newest thing the user typed: Undo takes it back
+  // first, then the document's changes one by one.
+  auto* undo = new QAction("&Undo", this);
+  undo->setObjectName("action_undo");
+  undo->setShortcuts(QKeySequence::Undo);
+  auto* redo = new QAction("&Redo", this);
+  redo->setObjectName("action_redo");
+  QList<QKeySequence> redo_keys = QKeySequence::keyBindings(QKeySequence::Redo);
+  for (const char* k : {"Ctrl+Shift+Z", "Ctrl+Y"})
+    if (!redo_keys.contains(QKeySequence(k))) redo_keys << QKeySequence(k);
+  redo->setShortcuts(redo_keys);
+  auto refresh = [this, undo, redo] {
+    const bool red = !invalid_fields().isEmpty();
+    undo->setEnabled(red || undo_->canUndo());
+    undo->setText(red ? "&Undo the values not valid" : undo_->canUndo() ? "&Undo " + undo_->undoText() : "&Undo");
+    redo->setEnabled(undo_->canRedo());
+    redo->setText(undo_->canRedo() ? "&Redo " + undo_->redoText() : "&Redo");
+  };
+  connect(undo_, &QUndoStack::indexChanged, this, refresh);
+  connect(&field_problems(), &FieldProblems::changed, this, refresh);
+  refresh();
+  connect(undo, &QAction::triggered, this, [this] {
+    if (!invalid_fields().isEmpty()) take_back_invalid_fields();
+    else undo_->undo();
+  });
+  connect(redo, &QAction::triggered, undo_, &QUndoStack::redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addSeparator();
+  edit->addAction("&Take Back Values Not Valid", this, &MainWindow::take_back_invalid_fields)
+      ->setToolTip("Every red field back to its last valid value (Esc in one field does this for it)");
+
+  QMenu* view = menuBar()->addMenu("&View");
+  QMenu* camera = view->addMenu("&Camera");
+  for (CameraPreset c : {CameraPreset::iso, CameraPreset::front, CameraPreset::side, CameraPreset::top})
+    camera->addAction(to_string(c), this, [this, c] { view_->apply_camera_preset(c); });
+  view->addSeparator();
+  for (QCheckBox* box : {chains_, bonds_, tools_, box_, clip_}) {
+    QAction* a = view->addAction(box->text());
+    a->setCheckable(true);
+    a->setChecked(box->isChecked());
+    connect(a, &QAction::toggled, box, &QCheckBox::setChecked);
+    connect(box, &QCheckBox::toggled, a, &QAction::setChecked);
+  }
+  view->addSeparator();
+  const std::pair<const char*, int> panels[] = {{"&Editors", 0}, {"&Plots", 2}};
+  for (const auto& [name, index] : panels) {
+    QAction* a = view->addAction(name);
+    a->setCheckable(true);
+    a->setChecked(true);
+    connect(a, &QAction::toggled, this, [this, index](bool on) { split_->widget(index)->setVisible(on); });
+  }
+
   QMenu* run = menuBar()->addMenu("&Run");
+  run->addAction(run_pause_action_);
   run->addAction(run_action_);
   run->addAction(pause_action_);
   run->addAction(step_action_);
   run->addAction(reset_action_);
+
+  QMenu* help = menuBar()->addMenu("&Help");
+  help->addAction("&Scenario Format", this, [this] {
+    const QString doc = QDir(QString::fromUtf8(CALDEM_RESOURCE_DIR)).filePath("../docs/scenario.md");
+    if (!QFileInfo::exists(doc) || !QDesktopServices::openUrl(QUrl::fromLocalFile(QFileInfo(doc).absoluteFilePath())))
+      show_message("the scenario format is described in docs/scenario.md of the source tree", true);
+  });
+  help->addAction("&Keyboard Shortcuts", this, [this] {
+    QMessageBox::information(
+        this, "Keyboard shortcuts",
+        "Space\trun / pause\nF5 / F6\trun / pause\nCtrl+Z\tundo an edit (in a field: its typing)\n"
+        "Ctrl+Shift+Z, Ctrl+Y\tredo\nEsc\ta red field back to its last valid value\nCtrl+S\tsave\n"
+        "Ctrl+Shift+S\tsave as\nCtrl+O\topen\nCtrl+N\tnew\n\n3-D view: left drag turns, middle or Shift+left "
+        "drag pans, wheel or right drag zooms.\nPlots: the mouse over a curve reads its values out.");
+  });
+  help->addAction("&About caldem", this, [this] {
+    QMessageBox::about(this, "About caldem",
+                       QString("<b>caldem %1</b><p>DEM simulation of the calendering of lithium-ion battery "
+                               "electrodes: build a virtual electrode, compact or calender it, look at it, "
+                               "measure it.</p><p>The physics follows the papers cited beside every law "
+                               "(docs/validation.md).</p>")
+                           .arg(CALDEM_VERSION));
+  });
 }
 
 void MainWindow::build_toolbar() {
@@ -212,18 +331,21 @@ void MainWindow::build_toolbar() {
   });
   bar->addAction(icon(QStyle::SP_DialogOpenButton), "Open", this, [this] {
     if (!maybe_save()) return;
-    const QString path = QFileDialog::getOpenFileName(this, "Open scenario", QString(), "Scenarios (*.yaml *.yml)");
+    const QString path = QFileDialog::getOpenFileName(this, "Open scenario", save_folder(), "Scenarios (*.yaml *.yml)");
     if (!path.isEmpty()) open_file(path);
   });
-  bar->addAction(icon(QStyle::SP_DialogSaveButton), "Save", this, [this] {
-    if (doc_.file().empty()) save_as_dialog();
-    else save_to(QString::fromStdString(doc_.file()));
-  });
+  bar->addAction(icon(QStyle::SP_DialogSaveButton), "Save", this, &MainWindow::save);
   bar->addSeparator();
   run_action_ = bar->addAction(icon(QStyle::SP_MediaPlay), "Run", this, &MainWindow::run);
   run_action_->setShortcut(Qt::Key_F5);
   pause_action_ = bar->addAction(icon(QStyle::SP_MediaPause), "Pause", this, &MainWindow::pause);
   pause_action_->setShortcut(Qt::Key_F6);
+  // Space toggles; a text field takes its Space itself (it overrides the shortcut).
+  run_pause_action_ = new QAction("Run / Pause", this);
+  run_pause_action_->setObjectName("action_run_pause");
+  run_pause_action_->setShortcut(Qt::Key_Space);
+  connect(run_pause_action_, &QAction::triggered, this, [this] { running_ ? pause() : run(); });
+  addAction(run_pause_action_);
   step_action_ = bar->addAction(icon(QStyle::SP_MediaSeekForward), "Step", this,
                                 [this] { step_n(step_count_->value()); });
   step_count_ = new QSpinBox(bar);
@@ -235,24 +357,22 @@ void MainWindow::build_toolbar() {
   reset_action_ = bar->addAction(icon(QStyle::SP_BrowserReload), "Reset", this, &MainWindow::reset);
   reset_action_->setToolTip("Rebuild the engine from the scenario as it is now (time 0)");
   bar->addSeparator();
-  bar->addAction(icon(QStyle::SP_DesktopIcon), "Screenshot", this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, "Save the view as PNG", "caldem-view.png", "PNG (*.png)");
-    if (path.isEmpty()) return;
-    if (view_->save_png(path)) show_message("view saved to " + path);
-    else show_message("could not write " + path, true);
-  });
+  QAction* picture = bar->addAction(icon(QStyle::SP_DesktopIcon), "Picture...", this, &MainWindow::picture_dialog);
+  picture->setToolTip("Save the 3-D view as PNG at a size you choose");
 }
 
 QWidget* MainWindow::build_editors() {
   tabs_ = new QTabWidget();
-  tabs_->setMinimumWidth(380);
+  tabs_->setMinimumWidth(370);  // its five tabs side by side
   recipe_ = new RecipeEditor();
+  materials_ = new MaterialEditor();
   contacts_ = new ContactEditor();
   process_ = new ProcessEditor();
   std::vector<std::string> examples;
   for (const QString& f : example_files()) examples.push_back(f.toStdString());
   contacts_->set_presets(contact_presets(examples));
   tabs_->addTab(scrolled(recipe_), "Recipe");
+  tabs_->addTab(scrolled(materials_), "Materials");
   tabs_->addTab(scrolled(contacts_), "Contacts");
   tabs_->addTab(scrolled(process_), "Process");
   tabs_->addTab(scrolled(build_output_tab()), "Output");
@@ -262,17 +382,23 @@ QWidget* MainWindow::build_editors() {
   connect(recipe_, &RecipeEditor::generate_requested, this, &MainWindow::generate);
   connect(recipe_, &RecipeEditor::phase_added, this, [this] {
     const YamlPath list{std::string("electrode"), std::string("phases")};
-    const int n = static_cast<int>(doc_.sequence_size(list));
     YamlPath at = list;
-    at.push_back(n);
-    doc_.set_node(at, new_phase_node(doc_, *scenario_));
+    at.push_back(static_cast<int>(doc_.sequence_size(list)));
+    change("add a phase", [&] { doc_.set_node(at, new_phase_node(doc_, *scenario_)); });
     recipe_restructured("phase added (mass fraction 0)");
   });
   connect(recipe_, &RecipeEditor::phase_removed, this, [this](int phase) {
-    doc_.remove({std::string("electrode"), std::string("phases"), phase});
+    change(QString("remove phase %1").arg(phase + 1),
+           [&] { doc_.remove({std::string("electrode"), std::string("phases"), phase}); });
     recipe_restructured(QString("phase %1 removed").arg(phase + 1));
   });
   connect(recipe_, &RecipeEditor::cancel_requested, this, &MainWindow::cancel_generation);
+  connect(materials_, &MaterialEditor::scalar_edited, this, [this](const YamlPath& p, const QString& t) {
+    if (edit_scalar(p, t, true).isEmpty()) {
+      show_message(QString("%1 = %2: it applies at the next Reset").arg(QString::fromStdString(path_text(p)), t));
+      recipe_->build(doc_, *scenario_);  // the phases' densities, the implied count
+    }
+  });
   connect(contacts_, &ContactEditor::param_edited, this, [this](int entry, const QString& key, const QString& text) {
     edit_scalar({std::string("contacts"), entry, key.toStdString()}, text, false);
     contact_changed(entry, key);
@@ -285,37 +411,40 @@ QWidget* MainWindow::build_editors() {
   connect(contacts_, &ContactEditor::model_changed, this, [this](int entry, const QString& model) {
     const YamlPath base{std::string("contacts"), entry};
     const ContactModelDesc* desc = find_contact_model(model.toStdString());
-    // Parameters the new model does not take would make the file invalid.
-    std::vector<std::string> drop;
-    for (const auto& kv : doc_.root()["contacts"][entry]) {
-      const std::string key = kv.first.as<std::string>();
-      if (key == "between" || key == "model" || key == "bond") continue;
-      bool known = false;
-      for (const ParamDesc& p : desc->params) known |= p.name == key;
-      if (!known) drop.push_back(key);
-    }
-    for (const std::string& key : drop) doc_.remove({std::string("contacts"), entry, key});
-    edit_scalar({std::string("contacts"), entry, std::string("model")}, model, false);
+    change(QString("contact %1 model %2").arg(entry).arg(model), [&] {
+      // Parameters the new model does not take would make the file invalid.
+      std::vector<std::string> drop;
+      for (const auto& kv : doc_.root()["contacts"][entry]) {
+        const std::string key = kv.first.as<std::string>();
+        if (key == "between" || key == "model" || key == "bond") continue;
+        bool known = false;
+        for (const ParamDesc& p : desc->params) known |= p.name == key;
+        if (!known) drop.push_back(key);
+      }
+      for (const std::string& key : drop) doc_.remove({std::string("contacts"), entry, key});
+      doc_.set_scalar({std::string("contacts"), entry, std::string("model")}, model.toStdString());
+    });
     contact_changed(entry, "model " + model);
   });
   connect(contacts_, &ContactEditor::bond_model_changed, this, [this](int entry, const QString& model) {
     const YamlPath path{std::string("contacts"), entry, std::string("bond")};
-    if (model.isEmpty()) {
-      doc_.remove(path);
-    } else {
-      YAML::Node bond(YAML::NodeType::Map);
-      bond.SetStyle(YAML::EmitterStyle::Flow);
-      bond["model"] = model.toStdString();
-      doc_.set_node(path, bond);
-    }
-    refresh_title();
+    change(QString("contact %1 bond %2").arg(entry).arg(model.isEmpty() ? "none" : model), [&] {
+      if (model.isEmpty()) {
+        doc_.remove(path);
+      } else {
+        YAML::Node bond(YAML::NodeType::Map);
+        bond.SetStyle(YAML::EmitterStyle::Flow);
+        bond["model"] = model.toStdString();
+        doc_.set_node(path, bond);
+      }
+    });
     contact_changed(entry, model.isEmpty() ? QString("no bonds") : "bond " + model);
   });
   connect(contacts_, &ContactEditor::preset_chosen, this, [this](int entry, int preset) {
     apply_contact_preset(entry, contacts_->presets().at(preset));
   });
   connect(contacts_, &ContactEditor::entry_removed, this, [this](int entry) {
-    doc_.remove({std::string("contacts"), entry});
+    change(QString("remove contact entry %1").arg(entry), [&] { doc_.remove({std::string("contacts"), entry}); });
     contacts_restructured(QString("contact entry %1 removed").arg(entry));
   });
   connect(contacts_, &ContactEditor::entry_added, this, [this](const QString& a, const QString& b) {
@@ -327,44 +456,31 @@ QWidget* MainWindow::build_editors() {
     entry["between"] = between;
     entry["model"] = contact_models().front().name;
     const int n = static_cast<int>(doc_.sequence_size({std::string("contacts")}));
-    doc_.set_node({std::string("contacts"), n}, entry);
+    change(QString("add contact entry %1 - %2").arg(a, b), [&] { doc_.set_node({std::string("contacts"), n}, entry); });
     contacts_restructured(QString("contact entry %1 - %2 added").arg(a, b));
   });
 
-  // A change of the process's structure (its kind, a stage added or removed):
-  // the editor is rebuilt from the document, valid or not, with the loader's verdict.
-  auto restructure = [this] {
-    refresh_title();
-    QString problem;
-    try {
-      scenario_ = doc_.resolve();
-      show_message("process changed: it applies at the next Reset");
-    } catch (const std::exception& e) {
-      problem = e.what();
-      show_message(problem, true);
-    }
-    process_->build(doc_, *scenario_);
-    process_->show_problem(problem);
-  };
   connect(process_, &ProcessEditor::scalar_edited, this, [this](const YamlPath& p, const QString& t) {
     const QString problem = edit_scalar(p, t, true);
     process_->show_problem(problem);
     if (problem.isEmpty())
       show_message(QString("%1 = %2: it applies at the next Reset").arg(QString::fromStdString(path_text(p)), t));
   });
-  connect(process_, &ProcessEditor::node_replaced, this, [this, restructure](const YamlPath& p, const YAML::Node& n) {
-    doc_.set_node(p, n);
-    restructure();
+  connect(process_, &ProcessEditor::node_replaced, this, [this](const YamlPath& p, const YAML::Node& n) {
+    change("change " + QString::fromStdString(path_text(p)), [&] { doc_.set_node(p, n); });
+    process_restructured();
   });
-  connect(process_, &ProcessEditor::node_removed, this, [this, restructure](const YamlPath& p) {
-    doc_.remove(p);
-    restructure();
+  connect(process_, &ProcessEditor::node_removed, this, [this](const YamlPath& p) {
+    change("remove " + QString::fromStdString(path_text(p)), [&] { doc_.remove(p); });
+    process_restructured();
   });
   connect(process_, &ProcessEditor::key_swapped, this,
-          [this, restructure](const YamlPath& from, const YamlPath& to, const QString& text) {
-            doc_.remove(from);
-            doc_.set_scalar(to, text.toStdString());
-            restructure();
+          [this](const YamlPath& from, const YamlPath& to, const QString& text) {
+            change("give " + QString::fromStdString(path_text(to)), [&] {
+              doc_.remove(from);
+              doc_.set_scalar(to, text.toStdString());
+            });
+            process_restructured();
           });
   return tabs_;
 }
@@ -380,32 +496,51 @@ QWidget* MainWindow::build_output_tab() {
   auto* run_box = new QGroupBox("Run and outputs", w);
   auto* rv = new QVBoxLayout(run_box);
   output_form_ = new ParamForm(run_box);
+  output_form_->setObjectName("output_form");
   rv->addWidget(output_form_);
   connect(output_form_, &ParamForm::edited, this, [this](const QString& name, double, const QString& text) {
-    const std::string n = name.toStdString();
-    if (n == "run steps") edit_scalar({std::string("run"), std::string("steps")}, text, true);
-    else if (n == "run time") edit_scalar({std::string("run"), std::string("time")}, text, true);
-    else if (n == "output every") edit_scalar({std::string("output"), std::string("every")}, text, true);
-    else if (n == "snapshot every") edit_scalar({std::string("render"), std::string("snapshot_every")}, text, true);
-    else if (n == "paraview every") edit_scalar({std::string("render"), std::string("paraview_every")}, text, true);
-    show_message("output settings changed: they apply at the next Reset");
+    static const std::map<std::string, YamlPath> paths = {
+        {"run steps", {std::string("run"), std::string("steps")}},
+        {"run time", {std::string("run"), std::string("time")}},
+        {"output every", {std::string("output"), std::string("every")}},
+        {"state every", {std::string("output"), std::string("state_every")}},
+        {"snapshot every", {std::string("render"), std::string("snapshot_every")}},
+        {"paraview every", {std::string("render"), std::string("paraview_every")}}};
+    const auto it = paths.find(name.toStdString());
+    if (it != paths.end() && edit_scalar(it->second, text, true).isEmpty())
+      show_message(QString("%1 = %2: it applies at the next Reset").arg(name, text));
   });
-  auto* dir_row = new QFormLayout();
-  out_dir_edit_ = new QLineEdit(run_box);
+  auto* dir_box = new QGroupBox("Output folder", w);
+  auto* dv = new QVBoxLayout(dir_box);
+  auto* dir_row = new QHBoxLayout();
+  out_dir_edit_ = new QLineEdit(dir_box);
+  out_dir_edit_->setObjectName("output_dir");
   out_dir_edit_->setToolTip("Where a run that reaches its end writes timeseries.csv, particles_final.csv, "
-                            "summary.json (as caldem run does)");
-  dir_row->addRow("output folder", out_dir_edit_);
-  rv->addLayout(dir_row);
+                            "summary.json and the pictures (as caldem run does)");
+  auto* browse = new QPushButton("Choose...", dir_box);
+  dir_row->addWidget(out_dir_edit_, 1);
+  dir_row->addWidget(browse);
+  dv->addLayout(dir_row);
+  out_dir_note_ = new QLabel(dir_box);
+  out_dir_note_->setWordWrap(true);
+  out_dir_note_->setStyleSheet("color: #555;");
+  dv->addWidget(out_dir_note_);
   connect(out_dir_edit_, &QLineEdit::editingFinished, this, [this] {
-    out_dir_ = out_dir_edit_->text();
-    out_dir_custom_ = true;
-    QMetaObject::invokeMethod(worker_, [w = worker_, d = out_dir_.toStdString()] { w->set_output_dir(d); });
+    const QString dir = out_dir_edit_->text().trimmed();
+    if (dir.isEmpty() || dir == out_dir_) return out_dir_edit_->setText(out_dir_);
+    set_output_dir(QDir::isRelativePath(dir) ? QDir(QFileInfo(out_dir_).absolutePath()).absoluteFilePath(dir) : dir);
+    show_message("output folder: " + out_dir_);
+  });
+  connect(browse, &QPushButton::clicked, this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, "Output folder", QFileInfo(out_dir_).absolutePath());
+    if (!dir.isEmpty()) set_output_dir(dir);
   });
   v->addWidget(run_box);
+  v->addWidget(dir_box);
   auto* note = new QLabel(
-      "A scenario run to its end writes the same files, with the same values, as <tt>caldem run</tt>. "
-      "Snapshots, plots and ParaView files of the <tt>render:</tt> section are written by <tt>caldem run</tt> "
-      "(the headless renderer); the GUI's picture is the Screenshot button.",
+      "A scenario run to its end writes the same files, with the same values, as <tt>caldem run</tt>, and the "
+      "snapshots, plots and ParaView files its <tt>render:</tt> section asks for. File &gt; Export writes a "
+      "picture of the view at any size and the live curves (CSV, PNG).",
       w);
   note->setWordWrap(true);
   note->setStyleSheet("color: #555;");
@@ -416,12 +551,26 @@ QWidget* MainWindow::build_output_tab() {
 
 QWidget* MainWindow::build_view_panel() {
   auto* panel = new QWidget();
+  panel->setMinimumWidth(300);
   auto* v = new QVBoxLayout(panel);
   v->setContentsMargins(0, 0, 0, 0);
   v->setSpacing(2);
+  // The controls in groups that wrap onto more rows in a narrow window.
   auto* controls = new QWidget(panel);
-  auto* grid = new QHBoxLayout(controls);
-  grid->setContentsMargins(4, 2, 4, 2);
+  controls->setObjectName("view_controls");
+  auto* flow = new FlowLayout(controls, 10);
+  flow->setContentsMargins(4, 2, 4, 2);
+  auto group = [controls, flow](const std::vector<QWidget*>& widgets) {
+    auto* g = new QWidget(controls);
+    auto* h = new QHBoxLayout(g);
+    h->setContentsMargins(0, 0, 0, 0);
+    h->setSpacing(4);
+    for (QWidget* w : widgets) {
+      w->setParent(g);
+      h->addWidget(w);
+    }
+    flow->addWidget(g);
+  };
   color_by_ = new QComboBox(controls);
   for (ColorBy c : {ColorBy::phase, ColorBy::radius, ColorBy::displacement, ColorBy::velocity, ColorBy::contact_force,
                     ColorBy::coordination, ColorBy::stress, ColorBy::temperature})
@@ -444,25 +593,12 @@ QWidget* MainWindow::build_view_panel() {
   tools_->setChecked(true);
   box_ = new QCheckBox("box", controls);
   box_->setChecked(true);
-  grid->addWidget(new QLabel("colour", controls));
-  grid->addWidget(color_by_);
-  grid->addWidget(color_map_);
-  grid->addWidget(style_);
-  grid->addWidget(chains_);
-  grid->addWidget(threshold_);
-  grid->addWidget(bonds_);
-  grid->addWidget(tools_);
-  grid->addWidget(box_);
-  grid->addStretch(1);
-  auto* controls2 = new QWidget(panel);
-  auto* row2 = new QHBoxLayout(controls2);
-  row2->setContentsMargins(4, 0, 4, 2);
-  clip_ = new QCheckBox("clip slab", controls2);
-  clip_axis_ = new QComboBox(controls2);
+  clip_ = new QCheckBox("clip slab", controls);
+  clip_axis_ = new QComboBox(controls);
   clip_axis_->addItems({"x", "y", "z"});
   clip_axis_->setCurrentIndex(1);
-  clip_lo_ = new QDoubleSpinBox(controls2);
-  clip_hi_ = new QDoubleSpinBox(controls2);
+  clip_lo_ = new QDoubleSpinBox(controls);
+  clip_hi_ = new QDoubleSpinBox(controls);
   for (QDoubleSpinBox* s : {clip_lo_, clip_hi_}) {
     s->setRange(0.0, 1.0);
     s->setSingleStep(0.05);
@@ -470,21 +606,19 @@ QWidget* MainWindow::build_view_panel() {
   }
   clip_lo_->setValue(0.4);
   clip_hi_->setValue(0.6);
-  row2->addWidget(clip_);
-  row2->addWidget(clip_axis_);
-  row2->addWidget(clip_lo_);
-  row2->addWidget(new QLabel("to", controls2));
-  row2->addWidget(clip_hi_);
-  row2->addSpacing(16);
-  row2->addWidget(new QLabel("camera", controls2));
+  group({new QLabel("colour"), color_by_, color_map_, style_});
+  group({chains_, threshold_});
+  group({bonds_, tools_, box_});
+  group({clip_, clip_axis_, clip_lo_, new QLabel("to"), clip_hi_});
+  std::vector<QWidget*> cameras{new QLabel("camera")};
   for (CameraPreset c : {CameraPreset::iso, CameraPreset::front, CameraPreset::side, CameraPreset::top}) {
-    auto* b = new QToolButton(controls2);
+    auto* b = new QToolButton(controls);
     b->setText(to_string(c));
     connect(b, &QToolButton::clicked, this, [this, c] { view_->apply_camera_preset(c); });
-    row2->addWidget(b);
+    cameras.push_back(b);
   }
-  row2->addSpacing(16);
-  auto* budget = new QComboBox(controls2);
+  group(cameras);
+  auto* budget = new QComboBox(controls);
   budget->setObjectName("view_budget");
   budget->addItem("view: engine first (5%)", 0.05);
   budget->addItem("view: light (10%)", 0.10);
@@ -496,8 +630,7 @@ QWidget* MainWindow::build_view_panel() {
   budget->setCurrentIndex(0);
   budget->setToolTip("Share of one core the window (view, plots, labels) may take while the engine runs. On a "
                      "software OpenGL renderer drawing takes cores from the engine; on a GPU any choice is cheap.");
-  row2->addWidget(budget);
-  row2->addStretch(1);
+  flow->addWidget(budget);
   view_ = new VtkView(panel);
   connect(budget, &QComboBox::currentIndexChanged, this,
           [this, budget](int) { view_->set_frame_budget(budget->currentData().toDouble()); });
@@ -505,7 +638,6 @@ QWidget* MainWindow::build_view_panel() {
   // The engine copies a snapshot out only when the view can draw it.
   connect(view_, &VtkView::snapshot_wanted, this, [this] { worker_->want_snapshot(); });
   v->addWidget(controls);
-  v->addWidget(controls2);
   v->addWidget(view_, 1);
   for (QComboBox* c : {color_by_, color_map_, style_, clip_axis_})
     connect(c, &QComboBox::currentIndexChanged, this, [this] { apply_view_controls(); });
@@ -545,19 +677,36 @@ void MainWindow::build_status_bar() {
   time_label_ = new QLabel(this);
   step_label_ = new QLabel(this);
   rate_label_ = new QLabel(this);
+  eta_label_ = new QLabel(this);
+  eta_label_->setObjectName("status_eta");
+  eta_label_->setToolTip("Time left at the present speed, to the scenario's run length; a process that ends "
+                         "sooner (its plate or tool back up) ends the run sooner");
   inertial_label_ = new QLabel("inertial number: n/a", this);
   inertial_label_->setToolTip("Inertial number I = (v / h) d sqrt(rho / P) of the bed under the plate "
                               "(GDR MiDi 2004, core/process/analysis.h): quasi-static below the scenario's "
                               "limit (1e-3 by default); n/a while no plate presses on the bed");
   message_label_ = new QLabel(this);
   message_label_->setObjectName("status_message");
+  message_label_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   step_label_->setObjectName("status_step");
-  for (QLabel* l : {time_label_, step_label_, rate_label_, inertial_label_}) l->setMinimumWidth(150);
+  for (QLabel* l : {time_label_, step_label_, rate_label_, inertial_label_}) l->setMinimumWidth(120);
   statusBar()->addWidget(message_label_, 1);
   statusBar()->addPermanentWidget(time_label_);
   statusBar()->addPermanentWidget(step_label_);
   statusBar()->addPermanentWidget(rate_label_);
+  statusBar()->addPermanentWidget(eta_label_);
   statusBar()->addPermanentWidget(inertial_label_);
+}
+
+// The labels of a run that is not there yet: nothing of the last scenario stays.
+void MainWindow::reset_status() {
+  time_label_->setText("t = 0 us");
+  step_label_->setText("step 0");
+  rate_label_->clear();
+  eta_label_->clear();
+  inertial_label_->setText("inertial number: n/a");
+  inertial_label_->setStyleSheet("");
+  status_clock_.invalidate();
 }
 
 QImage MainWindow::grab_window() {
@@ -571,7 +720,7 @@ QImage MainWindow::grab_window() {
 
 QString MainWindow::status_text() const {
   return message_label_->text() + " | " + time_label_->text() + " | " + step_label_->text() + " | " +
-         rate_label_->text();
+         rate_label_->text() + (eta_label_->text().isEmpty() ? QString() : " | " + eta_label_->text());
 }
 
 void MainWindow::show_message(const QString& text, bool error) {
@@ -591,267 +740,31 @@ void MainWindow::show_error(const QString& title, const QString& text) {
   error_dialog_->open();
 }
 
-// ---- files
-
-void MainWindow::new_scenario() { load_document(ScenarioDocument()); }
-
-bool MainWindow::open_file(const QString& path) {
-  try {
-    ScenarioDocument doc = ScenarioDocument::open(path.toStdString());
-    load_document(std::move(doc));
-    add_recent(QFileInfo(path).absoluteFilePath());
-    show_message("opened " + path);
-    return true;
-  } catch (const ScenarioError& e) {
-    show_error("Cannot open the scenario",
-               QString("%1\n\nfile: %2\nline %3, column %4\nkey: %5\n\n%6")
-                   .arg(QString::fromStdString(e.message), QString::fromStdString(e.file))
-                   .arg(e.line)
-                   .arg(e.column)
-                   .arg(QString::fromStdString(e.key), QString::fromStdString(e.what())));
-  } catch (const std::exception& e) {
-    show_error("Cannot open the scenario", QString("%1\n\n%2").arg(path, e.what()));
-  }
-  return false;
-}
-
-bool MainWindow::open_state(const QString& path) {
-  try {
-    const std::string file = path.toStdString();
-    const LoadedState run = load_run_scenario(run_dir_of_state(file), "", true);
-    const std::string source = run.summary.value("source_file", std::string());
-    if (source.empty() || source == "<built-in default>")
-      throw std::runtime_error("the run's summary.json names no scenario file to open with the state");
-    if (!open_file(QString::fromStdString(source))) return false;
-    // The structure is the state's (a generated electrode is not generated again).
-    generated_ = load_saved(file, run, true).scenario;
-    resume_from_ = file;
-    start_engine(*generated_);
-    show_message("continuing " + path);
-    return true;
-  } catch (const std::exception& e) {
-    show_error("Cannot open the state", QString("%1\n\n%2").arg(path, e.what()));
-  }
-  return false;
-}
-
-bool MainWindow::save_to(const QString& path) {
-  try {
-    doc_.save_as(path.toStdString());
-  } catch (const std::exception& e) {
-    show_error("Cannot save the scenario", e.what());
-    return false;
-  }
-  add_recent(QFileInfo(path).absoluteFilePath());
-  refresh_title();
-  show_message("saved " + path);
-  return true;
-}
-
-bool MainWindow::save_as_dialog() {
-  const QString path = QFileDialog::getSaveFileName(this, "Save scenario", QString::fromStdString(doc_.file()),
-                                                    "Scenarios (*.yaml)");
-  return !path.isEmpty() && save_to(path);
-}
-
-bool MainWindow::maybe_save() {
-  if (!doc_.modified() || !ask_on_close_) return true;
-  const auto answer = QMessageBox::question(this, "Unsaved changes", "The scenario has unsaved changes. Save them?",
-                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-  if (answer == QMessageBox::Cancel) return false;
-  if (answer == QMessageBox::Save) {
-    if (doc_.file().empty()) return save_as_dialog();
-    return save_to(QString::fromStdString(doc_.file()));
-  }
-  return true;
-}
-
-void MainWindow::closeEvent(QCloseEvent* e) {
-  if (maybe_save()) e->accept();
-  else e->ignore();
-}
-
-void MainWindow::add_recent(const QString& path) {
-  QSettings settings;
-  QStringList recent = settings.value("recent_files").toStringList();
-  recent.removeAll(path);
-  recent.prepend(path);
-  while (recent.size() > kMaxRecent) recent.removeLast();
-  settings.setValue("recent_files", recent);
-  refresh_recent_menu();
-}
-
-void MainWindow::refresh_recent_menu() {
-  recent_menu_->clear();
-  const QStringList recent = QSettings().value("recent_files").toStringList();
-  for (const QString& path : recent)
-    recent_menu_->addAction(path, this, [this, path] {
-      if (maybe_save()) open_file(path);
-    });
-  recent_menu_->setEnabled(!recent.isEmpty());
-}
-
-void MainWindow::refresh_title() {
-  const QString name = doc_.file().empty() ? QString("untitled") : QFileInfo(QString::fromStdString(doc_.file())).fileName();
-  setWindowTitle(QString("%1%2 - caldem").arg(name, doc_.modified() ? " *" : ""));
-}
-
-void MainWindow::load_document(ScenarioDocument doc) {
-  pause();
-  if (generating_) {  // the build in flight belongs to the old document: stopped and forgotten
-    cancel_generation_->store(true);
-    generating_ = false;
-  }
-  ++generation_;
-  Scenario s;
-  try {
-    s = doc.resolve();
-  } catch (const std::exception& e) {
-    show_error("Cannot open the scenario", e.what());
-    return;
-  }
-  doc_ = std::move(doc);
-  scenario_ = std::move(s);
-  generated_.reset();
-  if (!out_dir_custom_) {
-    out_dir_ = QString::fromStdString((std::filesystem::path("caldem-out") / scenario_->name).string());
-    out_dir_edit_->setText(out_dir_);
-  }
-  // The view starts as the scenario's first render view asks.
-  if (!scenario_->render.views.empty()) {
-    const RenderView& rv = scenario_->render.views.front();
-    color_by_->setCurrentText(to_string(rv.color_by));
-    color_map_->setCurrentText(QString::fromStdString(rv.color_map));
-    chains_->setChecked(rv.layers.force_chains);
-    threshold_->setValue(rv.chain_threshold);
-  }
-  rebuild_editors();
-  tabs_->setCurrentIndex(scenario_->electrode ? 0 : 1);
-  refresh_title();
-  start_engine(*scenario_);
-  apply_view_controls();
-}
-
-void MainWindow::rebuild_editors() {
-  recipe_->build(doc_, *scenario_);
-  contacts_->build(doc_, *scenario_);
-  process_->build(doc_, *scenario_);
-  std::vector<ParamDesc> out;
-  std::map<std::string, double> values;
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  if (doc_.has({std::string("run"), std::string("time")})) {
-    out.push_back({"run time", dim::time, "us", 1e-5, 0, inf, false, true, "simulated time of the run"});
-    values["run time"] = scenario_->run.time;
-  } else {
-    out.push_back({"run steps", dim::none, "-", 1000, 1, inf, true, true, "number of steps of the run"});
-    values["run steps"] = static_cast<double>(scenario_->run.steps);
-  }
-  out.push_back({"output every", dim::none, "-", 1000, 1, inf, true, true, "steps between rows of timeseries.csv"});
-  values["output every"] = static_cast<double>(scenario_->output.every);
-  out.push_back({"snapshot every", dim::none, "-", 0, 0, inf, true, true,
-                 "steps between PNG snapshots of caldem run (0: none)"});
-  values["snapshot every"] = static_cast<double>(scenario_->render.snapshot_every);
-  out.push_back({"paraview every", dim::none, "-", 0, 0, inf, true, true,
-                 "steps between ParaView files of caldem run (0: none)"});
-  values["paraview every"] = static_cast<double>(scenario_->render.paraview_every);
-  output_form_->build(out, values, {"run steps", "output every", "snapshot every", "paraview every"});
-}
-
-// ---- edits
-
-QString MainWindow::edit_scalar(const YamlPath& path, const QString& text, bool resolve_now) {
-  try {
-    doc_.set_scalar(path, text.toStdString());
-  } catch (const std::exception& e) {
-    show_message(e.what(), true);
-    return e.what();
-  }
-  refresh_title();
-  if (!resolve_now) return {};
-  try {
-    scenario_ = doc_.resolve();
-    recipe_->refresh(&*scenario_, {});
-    show_message(QString("%1 = %2").arg(QString::fromStdString(path_text(path)), text));
-    return {};
-  } catch (const std::exception& e) {
-    recipe_->refresh(nullptr, e.what());
-    show_message(e.what(), true);
-    return e.what();
-  }
-}
-
-void MainWindow::recipe_restructured(const QString& what) {
-  refresh_title();
-  QString problem;
-  try {
-    scenario_ = doc_.resolve();
-    show_message(what);
-  } catch (const std::exception& e) {
-    problem = e.what();
-    show_message(problem, true);
-  }
-  recipe_->build(doc_, *scenario_);
-  if (!problem.isEmpty()) recipe_->refresh(nullptr, problem);
-}
-
-void MainWindow::contacts_restructured(const QString& what) {
-  refresh_title();
-  QString problem;
-  try {
-    scenario_ = doc_.resolve();
-    show_message(what + ": it applies at the next Reset");
-  } catch (const std::exception& e) {
-    problem = e.what();
-    show_message(problem, true);
-  }
-  contacts_->build(doc_, *scenario_);
-  contacts_->show_problem(problem);
-}
-
-void MainWindow::apply_contact_preset(int entry, const ContactPreset& preset) {
-  const YamlPath base{std::string("contacts"), entry};
-  auto at = [&base](const std::string& key) {
-    YamlPath p = base;
-    p.push_back(key);
-    return p;
-  };
-  // The entry becomes the preset's: keys it lacks go (they take their defaults), its keys are set in place.
-  std::vector<std::string> drop;
-  for (const auto& kv : doc_.root()["contacts"][entry]) {
-    const std::string key = kv.first.as<std::string>();
-    bool keep = key == "between" || key == "model" || (key == "bond" && preset.bond.IsDefined());
-    for (const auto& [k, text] : preset.params) keep = keep || k == key;
-    if (!keep) drop.push_back(key);
-  }
-  for (const std::string& key : drop) doc_.remove(at(key));
-  doc_.set_scalar(at("model"), preset.model);
-  for (const auto& [key, text] : preset.params) doc_.set_scalar(at(key), text);
-  if (preset.bond.IsDefined()) doc_.set_node(at("bond"), preset.bond);
-  contacts_restructured(QString::fromStdString("preset " + preset.label()));
-  if (contacts_->problem_label()->isHidden()) contact_changed(entry, QString::fromStdString("preset " + preset.file));
-}
-
-void MainWindow::contact_changed(int entry, const QString& what) {
-  refresh_title();
-  for (auto [a, b] : contacts_->pairs(entry)) {
-    const ContactSpec spec = contacts_->spec(entry, a, b);
-    // Kept in the resolved scenario, and sent to the engine between steps.
-    for (ContactSpec& c : scenario_->contacts)
-      if ((c.material_a == a && c.material_b == b) || (c.material_a == b && c.material_b == a)) c = spec;
-    worker_->queue_contact(spec);
-  }
-  last_edit_ = what;
-  show_message(QString("contact %1 changed: %2 (applied between steps)").arg(entry).arg(what));
-  if (!running_) {
-    // Paused: the change is applied before the next step; mark it now.
-    plots_->mark_edit(what);
-  }
+// The editors and the plots take what they need of the width, the view the
+// rest: 440 + 760 + 400 at 1600 px, 370 + 390 + 240 at 1000 px.
+void MainWindow::resizeEvent(QResizeEvent* e) {
+  QMainWindow::resizeEvent(e);
+  if (split_moved_) return;
+  const int w = split_->width();
+  const int editors = std::clamp(static_cast<int>(0.28 * w), 370, 460);
+  const int plots = std::clamp(static_cast<int>(0.25 * w), 240, 420);
+  split_->setSizes({editors, std::max(300, w - editors - plots), plots});
 }
 
 // ---- engine
 
 void MainWindow::start_engine(const Scenario& s) {
   plots_->clear();
+  // What the porosity readout needs of this structure (the solid volume is constant).
+  BedGeometry bed;
+  for (const ParticleInit& p : s.particles) bed.solid_volume += 4.0 / 3.0 * M_PI * p.radius * p.radius * p.radius;
+  bed.area = s.box_x * s.box_y;
+  for (const WallSpec& w : s.walls)
+    if (w.normal_sign > 0) {
+      bed.floor = w.z;
+      break;
+    }
+  plots_->set_bed(bed);
   edits_seen_ = 0;
   current_step_ = 0;
   const std::string dir = out_dir_.toStdString();
@@ -881,16 +794,21 @@ void MainWindow::start_engine(const Scenario& s) {
   update_run_actions();
 }
 
-// The pictures of an engine a Reset replaced: deleted on their thread, after
-// what they were given to draw.
+// The pictures of an engine a Reset replaced, or of the closing window:
+// deleted on their thread.
 void MainWindow::drop_pictures() {
   if (!pictures_) return;
+  // The pictures of a run not finished are not waited for (nor drawn); those
+  // of a finished run (its files wait for them) are drawn to the end.
+  if (run_files_.isEmpty()) pictures_->drop();
+  run_files_.clear();
   disconnect(worker_, &EngineWorker::picture_due, pictures_, nullptr);
   pictures_->deleteLater();
   pictures_ = nullptr;
 }
 
 void MainWindow::outputs_done(const QString& dir, const QStringList& files) {
+  run_files_.clear();
   // The count in the status bar (a list of pictures would push the step and
   // the inertial number out of it), the names in its tooltip.
   show_message(QString("run finished: %1 files written to %2").arg(files.size()).arg(dir));
@@ -899,7 +817,7 @@ void MainWindow::outputs_done(const QString& dir, const QStringList& files) {
 }
 
 void MainWindow::run() {
-  if (running_) return;
+  if (running_ || refuse_while_invalid("run")) return;
   running_ = true;
   view_->set_running(true);
   update_run_actions();
@@ -907,7 +825,7 @@ void MainWindow::run() {
 }
 
 void MainWindow::step_n(int64_t n) {
-  if (running_) return;
+  if (running_ || refuse_while_invalid("step")) return;
   running_ = true;
   view_->set_running(true);
   update_run_actions();
@@ -920,6 +838,7 @@ void MainWindow::pause() {
 
 void MainWindow::reset() {
   pause();
+  if (refuse_while_invalid("reset")) return;
   try {
     scenario_ = doc_.resolve();
   } catch (const std::exception& e) {
@@ -950,9 +869,13 @@ void MainWindow::on_published() {
   Publication p = worker_->take();
   if (p.status.epoch != epoch_) return;  // from an engine that a Reset replaced
   if (p.snapshot && (!view_->snapshot() || view_->snapshot()->version != p.snapshot->version)) {
-    const bool first = !view_->snapshot();
     view_->show_snapshot(p.snapshot);
-    if (first) apply_view_controls();
+    if (fresh_view_) {  // the first of a new document: its camera, its clip extent
+      fresh_view_ = false;
+      apply_view_controls();
+      view_->apply_camera_preset(view_->view().camera == CameraPreset::custom ? CameraPreset::iso
+                                                                              : view_->view().camera);
+    }
   }
   for (const LiveSample& s : p.samples) plots_->add(s);
   const WorkerStatus& st = p.status;
@@ -971,6 +894,13 @@ void MainWindow::on_published() {
                                         .arg(st.steps_per_second, 0, 'f', 0)
                                         .arg(st.steps_per_second * st.particles, 0, 'g', 3)
                                   : QString("%1 particles").arg(st.particles));
+  if (st.running && st.steps_per_second > 0 && st.total_steps > st.step) {
+    const double left = (st.total_steps - st.step) / st.steps_per_second;
+    const bool process = scenario_ && scenario_->process.kind != ProcessSpec::Kind::none;
+    eta_label_->setText(QString("%1%2 left").arg(process ? "at most " : "", duration_text(left)));
+  } else if (!st.running) {
+    eta_label_->clear();
+  }
   if (st.inertial_number >= 0) {
     const bool fast = st.inertial_number > st.quasi_static_limit;
     inertial_label_->setText(QString("inertial number %1%2")
@@ -989,65 +919,6 @@ void MainWindow::on_stopped() {
   view_->set_running(false);
   update_run_actions();
   emit run_stopped();
-}
-
-void MainWindow::generate() {
-  if (!scenario_ || !scenario_->electrode || generating_) return;
-  pause();
-  generating_ = true;
-  const uint64_t id = ++generation_;
-  cancel_generation_ = std::make_shared<std::atomic<bool>>(false);
-  recipe_->set_generating(true);
-  show_message("generating the electrode structure...");
-  // The build runs on its own thread; it polls the flag between growth steps
-  // and posts its progress and its result back to this (GUI) thread.
-  QThread* thread = QThread::create([this, s = *scenario_, cancel = cancel_generation_, id]() mutable {
-    BuildProgress progress;
-    progress.cancelled = [cancel] { return cancel->load(); };
-    progress.fraction = [this, id](double done) {
-      QMetaObject::invokeMethod(this, [this, id, done] {
-        if (id == generation_) recipe_->set_progress(done);
-      });
-    };
-    QString outcome = "done", problem;
-    try {
-      prepare_scenario(s, progress);
-    } catch (const BuildCancelled&) {
-      outcome = "cancelled";
-    } catch (const std::exception& e) {
-      outcome = "failed";
-      problem = e.what();
-    }
-    QMetaObject::invokeMethod(this, [this, id, outcome, problem, g = std::move(s)] {
-      if (id != generation_) return;  // a newer document or build took over
-      generating_ = false;
-      if (outcome == "done") {
-        const QString counts = QString("%1 particles, %2 bonds").arg(g.particles.size()).arg(g.bonds.size());
-        recipe_->set_generating(false, counts, true);
-        generated_ = g;
-        start_engine(*generated_);
-        show_message("generated " + counts + " (kept for this session; caldem generate writes them as CSV files)");
-      } else if (outcome == "cancelled") {
-        recipe_->set_generating(false, "cancelled");
-        show_message("generation cancelled: the scenario is as it was");
-      } else {
-        recipe_->set_generating(false, "failed");
-        show_error("Generation failed", problem);
-      }
-      emit generation_finished(outcome);
-    });
-  });
-  connect(thread, &QThread::finished, thread, &QObject::deleteLater);
-  std::erase_if(generate_threads_, [](const QPointer<QThread>& t) { return t.isNull(); });
-  generate_threads_.push_back(thread);
-  thread->start();
-}
-
-void MainWindow::cancel_generation() {
-  if (!generating_ || !cancel_generation_) return;
-  cancel_generation_->store(true);
-  recipe_->set_cancelling();
-  show_message("cancelling the generation: it stops at its next growth step");
 }
 
 }  // namespace caldem::widgets

@@ -19,7 +19,6 @@ namespace caldem::widgets {
 namespace {
 
 const char* kNote = "color: #555;";
-const char* kProblem = "color: #b00020;";
 
 YamlPath under(const YamlPath& base, std::initializer_list<YamlKey> keys) {
   YamlPath p = base;
@@ -156,9 +155,7 @@ QComboBox* ProcessEditor::name_combo(const std::string& key) const {
 }
 
 void ProcessEditor::show_problem(const QString& problem) {
-  if (!problem_) return;
-  problem_->setText(problem);
-  problem_->setVisible(!problem.isEmpty());
+  if (problem_) problem_->show_message(problem);
 }
 
 void ProcessEditor::build(const ScenarioDocument& doc, const Scenario& scenario) {
@@ -206,11 +203,9 @@ QWidget* ProcessEditor::process_group(const ScenarioDocument& doc, const Scenari
     emit node_replaced({std::string("process")}, node);
   });
 
-  problem_ = new QLabel(group);
+  // The loader's verdict: its space kept, so it never moves the walls below under the mouse.
+  problem_ = new MessageLabel(group, 3);
   problem_->setObjectName("process_problem");
-  problem_->setStyleSheet(kProblem);
-  problem_->setWordWrap(true);
-  problem_->hide();
   if (!desc) {
     v->addWidget(note("No process: the run lasts run.steps, and the walls move as their motion stages below say. "
                       "Choose a process to compact, indent or calender the electrode.",
@@ -328,11 +323,8 @@ QWidget* ProcessEditor::stage_table(const ProcessDesc& desc, const std::vector<C
   stages_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
   stages_->setSelectionBehavior(QAbstractItemView::SelectRows);
   stages_->setSelectionMode(QAbstractItemView::SingleSelection);
-  stage_message_ = new QLabel(box);
+  stage_message_ = new MessageLabel(box);
   stage_message_->setObjectName("stage_message");
-  stage_message_->setStyleSheet(kProblem);
-  stage_message_->setWordWrap(true);
-  stage_message_->hide();
   for (int i = 0; i < rows; ++i) {
     const CompactionStage& stage = stages[i];
     const CompactionStageDesc& kind = compaction_stage(stage.kind);
@@ -359,19 +351,24 @@ QWidget* ProcessEditor::stage_table(const ProcessDesc& desc, const std::vector<C
     });
     const ParamDesc value = kind.value;
     const double shown = stage.value;
+    edit->setProperty("caldem_help", QString::fromStdString(kind.value.help));
+    edit->setProperty("caldem_field", QString("stage %1 %2").arg(i + 1).arg(QString::fromStdString(kind.value.name)));
     connect(edit, &QLineEdit::editingFinished, this, [this, edit, value, path, i, shown] {
       double si = 0.0;
       const std::string problem = parse_field(value, edit->text(), si);
-      if (!problem.empty()) {
-        stage_message_->setText(QString("stage %1: %2 %3").arg(i + 1).arg(QString::fromStdString(value.name),
-                                                                         QString::fromStdString(problem)));
-        stage_message_->show();
-        edit->setStyleSheet("background: #fde7ea;");
-        return;
-      }
-      stage_message_->hide();
-      edit->setStyleSheet("");
-      if (si != shown) emit scalar_edited(under(path, {value.name}), QString::fromStdString(file_text(value, si)));
+      const QString message =
+          problem.empty() ? QString()
+                          : QString("stage %1: %2 %3").arg(i + 1).arg(QString::fromStdString(value.name),
+                                                                    QString::fromStdString(problem));
+      field_problems().mark(edit, message);
+      stage_message_->show_message(message);
+      if (problem.empty() && si != shown)
+        emit scalar_edited(under(path, {value.name}), QString::fromStdString(file_text(value, si)));
+    });
+    revert_on_escape(edit, [this, edit, value, shown] {
+      edit->setText(display_text(value, shown));
+      field_problems().mark(edit, {});
+      stage_message_->show_message({});
     });
   }
   const int row_height = stages_->verticalHeader()->defaultSectionSize();

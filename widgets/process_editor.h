@@ -54,8 +54,8 @@ class ProcessEditor : public QWidget {
   QComboBox* alternative_ = nullptr;
   std::vector<std::pair<std::string, QComboBox*>> names_;
   QTableWidget* stages_ = nullptr;
-  QLabel* stage_message_ = nullptr;
-  QLabel* problem_ = nullptr;
+  MessageLabel* stage_message_ = nullptr;
+  MessageLabel* problem_ = nullptr;
 
   QWidget* process_group(const ScenarioDocument& doc, const Scenario& scenario);
   QWidget* stage_table(const ProcessDesc& desc, const std::vector<CompactionStage>& stages, const YamlPath& base);

@@ -43,7 +43,8 @@ void RecipeEditor::build(const ScenarioDocument& doc, const Scenario& scenario) 
     body_->setParent(nullptr);
     body_->deleteLater();
   }
-  count_ = problem_ = nullptr;
+  count_ = nullptr;
+  problem_ = nullptr;
   phases_ = nullptr;
   psd_box_ = nullptr;
   psd_form_ = nullptr;
@@ -98,18 +99,19 @@ void RecipeEditor::build(const ScenarioDocument& doc, const Scenario& scenario) 
   v->addWidget(phases_group(doc, scenario));
 
   psd_box_ = new QGroupBox("Size distribution", body_);
-  auto* sv = new QHBoxLayout(psd_box_);
+  // The plot under the fields, the panel's width: beside them its axes had no room.
+  auto* sv = new QVBoxLayout(psd_box_);
   psd_form_ = new ParamForm(psd_box_);
-  psd_form_->setMinimumWidth(150);
-  sv->addWidget(psd_form_, 1);
+  sv->addWidget(psd_form_);
   auto* chart = new QChart();
   chart->legend()->hide();
   chart->setMargins(QMargins(2, 2, 2, 2));
   chart->setTitle("cumulative volume");
   psd_plot_ = new QChartView(chart, psd_box_);
+  psd_plot_->setObjectName("psd_plot");
   psd_plot_->setRenderHint(QPainter::Antialiasing);
-  psd_plot_->setMinimumSize(170, 170);
-  sv->addWidget(psd_plot_, 1);
+  psd_plot_->setMinimumHeight(190);
+  sv->addWidget(psd_plot_);
   connect(psd_form_, &ParamForm::edited, this, [this](const QString& name, double, const QString& text) {
     emit scalar_edited(under(kRecipe, {std::string("phases"), selected_phase_, std::string("size"), name.toStdString()}),
                        text);
@@ -121,10 +123,8 @@ void RecipeEditor::build(const ScenarioDocument& doc, const Scenario& scenario) 
   count_ = new QLabel(gen);
   count_->setObjectName("implied_count");
   count_->setWordWrap(true);
-  problem_ = new QLabel(gen);
-  problem_->setStyleSheet("color: #b00020;");
-  problem_->setWordWrap(true);
-  problem_->hide();
+  problem_ = new MessageLabel(gen, 3);
+  problem_->setObjectName("recipe_problem");
   auto* row = new QHBoxLayout();
   generate_ = new QPushButton("Generate", gen);
   generate_->setObjectName("generate");
@@ -174,8 +174,10 @@ QWidget* RecipeEditor::phases_group(const ScenarioDocument& doc, const Scenario&
   const int rows = static_cast<int>(doc.sequence_size(list));
   phases_ = new QTableWidget(rows, 4, phases);
   phases_->setObjectName("phases_table");
-  phases_->setHorizontalHeaderLabels({"phase", "material / kind", "mass fraction", "density [g/cm3]"});
+  // Headers on two lines, so each fits its column in the panel.
+  phases_->setHorizontalHeaderLabels({"phase", "material\nor kind", "mass\nfraction", "density\n[g/cm3]"});
   phases_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  phases_->horizontalHeader()->setMinimumSectionSize(50);
   phases_->verticalHeader()->hide();
   phases_->setSelectionBehavior(QAbstractItemView::SelectRows);
   phases_->setSelectionMode(QAbstractItemView::SingleSelection);
@@ -191,7 +193,8 @@ QWidget* RecipeEditor::phases_group(const ScenarioDocument& doc, const Scenario&
     phases_->setItem(row, 0, item(QString::fromStdString(doc.scalar(key("name"))), true));
     phases_->setItem(row, 2, item(QString::fromStdString(doc.scalar(key("mass_fraction"))), true));
     if (implicit) {
-      phases_->setItem(row, 1, item("implicit (bond volume)", false));
+      phases_->setItem(row, 1, item("implicit", false));
+      phases_->item(row, 1)->setToolTip("an implicit phase: its mass is the volume of the binder bonds, it has no particles");
       double density = 0.0;
       try {
         density = parse_value(doc.scalar(key("density")), dim::density);
@@ -211,7 +214,8 @@ QWidget* RecipeEditor::phases_group(const ScenarioDocument& doc, const Scenario&
       emit scalar_edited(under(kRecipe, {std::string("phases"), row, std::string("material")}), name);
     });
   }
-  phases_->setMaximumHeight(40 + 30 * std::max(2, rows));
+  phases_->setMaximumHeight(phases_->horizontalHeader()->sizeHint().height() + 4 +
+                            phases_->verticalHeader()->defaultSectionSize() * std::max(2, rows));
   connect(phases_, &QTableWidget::cellChanged, this, [this](int row, int column) {
     const QString text = phases_->item(row, column)->text();
     const YamlPath phase = under(kRecipe, {std::string("phases"), row});
@@ -279,7 +283,7 @@ void RecipeEditor::plot_phase(int phase) {
     chart->setTitle(p.implicit_in_bonds ? "implicit: bond volume, no particles" : "no size classes");
     return;
   }
-  chart->setTitle("cumulative volume of the classes");
+  chart->setTitle("cumulative volume of the size classes");
   auto* series = new QLineSeries();
   std::vector<SizeClass> classes = p.classes;
   std::sort(classes.begin(), classes.end(), [](auto& a, auto& b) { return a.diameter < b.diameter; });
@@ -293,12 +297,15 @@ void RecipeEditor::plot_phase(int phase) {
   series->setPen(QPen(QColor(30, 100, 180), 2));
   chart->addSeries(series);
   auto* x = new QValueAxis();
-  x->setTitleText("d [um]");
+  x->setTitleText("diameter [um]");
   x->setRange(0, classes.back().diameter * 1e6 * 1.1);
-  x->setLabelFormat("%.3g");
+  x->setTickCount(5);
+  x->applyNiceNumbers();
+  x->setLabelFormat("%g");
   auto* y = new QValueAxis();
   y->setRange(0, 1);
   y->setTickCount(3);
+  y->setLabelFormat("%g");
   chart->addAxis(x, Qt::AlignBottom);
   chart->addAxis(y, Qt::AlignLeft);
   series->attachAxis(x);
@@ -308,12 +315,11 @@ void RecipeEditor::plot_phase(int phase) {
 void RecipeEditor::refresh(const Scenario* scenario, const QString& problem) {
   if (!count_) return;
   if (!problem.isEmpty() || !scenario || !scenario->electrode) {
-    problem_->setText(problem);
-    problem_->setVisible(!problem.isEmpty());
+    problem_->show_message(problem);
     count_->setText("particle count: (recipe not valid)");
     return;
   }
-  problem_->hide();
+  problem_->show_message({});
   const bool was_invalid = phases_resolved_.empty();
   phases_resolved_ = scenario->electrode->phases;
   if (was_invalid) show_phase(selected_phase_);

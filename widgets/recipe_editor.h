@@ -52,7 +52,7 @@ class RecipeEditor : public QWidget {
   QVBoxLayout* layout_;
   QWidget* body_ = nullptr;
   QLabel* count_ = nullptr;
-  QLabel* problem_ = nullptr;
+  MessageLabel* problem_ = nullptr;
   QTableWidget* phases_ = nullptr;
   QGroupBox* psd_box_ = nullptr;
   ParamForm* psd_form_ = nullptr;

@@ -35,6 +35,7 @@ struct RunPicturesGui::Gl {
   QOpenGLContext context;
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
   std::vector<std::unique_ptr<scenes::Scene>> scenes;
+  std::unique_ptr<scenes::Scene> picture_scene;  // of the exported pictures
   std::pair<QOpenGLContext*, QOffscreenSurface*> client{nullptr, nullptr};  // for the observers
 };
 
@@ -105,6 +106,7 @@ bool RunPicturesGui::make_current() {
 }
 
 void RunPicturesGui::draw(std::shared_ptr<const scenes::SceneSnapshot> s, PictureSchedule::Due due) {
+  if (dropped_) return;
   try {
     std::unique_lock lock(vtk_render_mutex(), std::defer_lock);
     if (due.snapshot) lock.lock();
@@ -139,6 +141,22 @@ void RunPicturesGui::draw(std::shared_ptr<const scenes::SceneSnapshot> s, Pictur
   } catch (const std::exception& e) {
     if (problem_.isEmpty()) problem_ = e.what();
   }
+}
+
+void RunPicturesGui::picture(std::shared_ptr<const scenes::SceneSnapshot> s, RenderView view, int width, int height,
+                             QString path) {
+  QString problem;
+  try {
+    std::lock_guard lock(vtk_render_mutex());
+    if (!s) throw std::runtime_error("there is nothing to draw yet");
+    if (!make_current()) throw std::runtime_error(problem_.toStdString());
+    if (!gl_->picture_scene) gl_->picture_scene = std::make_unique<scenes::Scene>();
+    scenes::render_png(*gl_->picture_scene, gl_->window, *s, view, width, height, path.toStdString());
+    gl_->context.doneCurrent();
+  } catch (const std::exception& e) {
+    problem = e.what();
+  }
+  emit picture_written(path, problem);
 }
 
 void RunPicturesGui::finish() {

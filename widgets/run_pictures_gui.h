@@ -10,6 +10,7 @@
 // and hands over a snapshot; RunPicturesGui draws it in the order received.
 #pragma once
 
+#include <atomic>
 #include <cmath>
 #include <memory>
 #include <mutex>
@@ -50,8 +51,15 @@ class RunPicturesGui : public QObject {
   // The plots, once the run's CSV files are written; emits finished.
   void finish();
   void set_output_dir(const std::string& dir) { out_dir_ = dir; }
+  // Thread-safe: the pictures handed over and not drawn yet are skipped (the
+  // run they belong to was replaced or the window closes), so nobody waits for them.
+  void drop() { dropped_ = true; }
+  // One picture of `s` as `view` shows it, width x height pixels, written to
+  // `path` (the window's Export picture); emits picture_written.
+  void picture(std::shared_ptr<const scenes::SceneSnapshot> s, RenderView view, int width, int height, QString path);
 
  signals:
+  void picture_written(const QString& path, const QString& problem);
   // Every picture written (relative to the output directory), and the first
   // problem met ("" when none).
   void finished(const QStringList& files, const QString& problem);
@@ -66,6 +74,7 @@ class RunPicturesGui : public QObject {
   std::unique_ptr<scenes::PvdSeries> particles_pvd_, contacts_pvd_;
   QStringList files_;
   QString problem_;
+  std::atomic<bool> dropped_{false};
   bool make_current();
 };
 

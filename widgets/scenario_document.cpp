@@ -119,6 +119,12 @@ void ScenarioDocument::commit(const YAML::Node& expected, const std::optional<st
   root_.reset(YAML::Load(text_));
 }
 
+void ScenarioDocument::replace_text(const std::string& text) {
+  root_.reset(YAML::Load(text));
+  text_ = text;
+  modified_ = true;
+}
+
 void ScenarioDocument::set_scalar(const YamlPath& path, const std::string& text) {
   if (scalar(path, "\x01") == text) return;  // unchanged: the document stays as it was
   YAML::Node expected = YAML::Clone(root_);

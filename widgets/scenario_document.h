@@ -48,6 +48,10 @@ class ScenarioDocument {
   // the end of a sequence appends.
   void set_node(const YamlPath& path, const YAML::Node& node);
   size_t sequence_size(const YamlPath& path) const;
+  // The document as it was at another moment (Undo, Redo): `text` is one
+  // this document had, so it parses and the layout is the user's.
+  void replace_text(const std::string& text);
+  void set_modified(bool modified) { modified_ = modified; }
   // Edits since the document was opened that had to rewrite the whole file
   // (0 for every edit the GUI makes on the example scenarios).
   int rewrites() const { return rewrites_; }

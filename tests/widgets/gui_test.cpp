@@ -36,58 +36,20 @@
 #include "widgets/recipe_editor.h"
 #include "widgets/scenario_document.h"
 #include "widgets/vtk_view.h"
+#include "gui_fixture.h"
 
 using caldem::widgets::MainWindow;
 using caldem::widgets::ScenarioDocument;
+using namespace gui_test;
 using caldem::widgets::YamlPath;
 namespace fs = std::filesystem;
 
 namespace {
 
-QString example(const char* name) { return QString(CALDEM_RESOURCE_DIR) + "/scenarios/" + name; }
-
-std::string read(const QString& path) {
-  std::ifstream in(path.toStdString());
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string emitted(const YAML::Node& n) {
   YAML::Emitter e;
   e << n;
   return e.c_str();
-}
-
-// Types into a parameter field and leaves it, as a user does.
-void type_into(QLineEdit* edit, const QString& text) {
-  edit->setFocus();
-  edit->selectAll();
-  QTest::keyClicks(edit, text);
-  QTest::keyClick(edit, Qt::Key_Return);
-}
-
-// A small case that runs to its end in a second or two.
-QString small_scenario(const QTemporaryDir& dir, int steps) {
-  std::string text = read(example("compaction_snapshots.yaml"));
-  auto replace = [&](const std::string& a, const std::string& b) { text.replace(text.find(a), a.size(), b); };
-  replace("count: 1200", "count: 250");
-  replace("box: {x: 120 um, y: 120 um}", "box: {x: 60 um, y: 60 um}");
-  replace("run: {steps: 4000}", "run: {steps: " + std::to_string(steps) + "}");
-  replace("output: {every: 200}", "output: {every: 50}");
-  const QString path = dir.filePath("small.yaml");
-  std::ofstream(path.toStdString()) << text;
-  return path;
-}
-
-// `text` with its one occurrence of `from` replaced by `to` (fails the test when not exactly one).
-std::string with_replaced(std::string text, const std::string& from, const std::string& to) {
-  const size_t at = text.find(from);
-  if (at == std::string::npos || text.find(from, at + 1) != std::string::npos) {
-    qWarning("'%s' is not in the text exactly once", from.c_str());
-    return {};
-  }
-  return text.replace(at, from.size(), to);
 }
 
 // The bytes where two texts differ: [begin, end) in each, after the common prefix and suffix.
@@ -137,31 +99,14 @@ void entry_paths(const YAML::Node& n, YamlPath at, std::vector<YamlPath>& out) {
     }
 }
 
-// A recipe that builds in well under a second: gimenez2018 C1 on a 40 um x 40 um section.
-QString small_recipe(const QTemporaryDir& dir) {
-  const std::string text =
-      with_replaced(read(example("gimenez2018_c1.yaml")), "box: {x: 150 um, y: 150 um}", "box: {x: 40 um, y: 40 um}");
-  const QString path = dir.filePath("small_recipe.yaml");
-  std::ofstream(path.toStdString()) << text;
-  return path;
-}
-
-bool wait_stopped(MainWindow& w, int timeout_ms = 60000) {
-  QSignalSpy spy(&w, &MainWindow::run_stopped);
-  return w.running() ? spy.wait(timeout_ms) : true;
-}
-
 }  // namespace
 
 class GuiTest : public QObject {
   Q_OBJECT
  private slots:
-  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
 
   void ContactEditSavesExactlyThatKey() {
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     QVERIFY(w.open_file(example("compaction_snapshots.yaml")));
     auto* contacts = w.contact_editor();
     QCOMPARE(contacts->entries(), size_t(1));
@@ -183,8 +128,7 @@ class GuiTest : public QObject {
   }
 
   void OpenedAndSavedUnchangedIsTheSameScenario() {
-    MainWindow w;
-    w.set_ask_on_close(false);
+    TestWindow w;
     for (const QString& file : MainWindow::example_files()) {
       QVERIFY2(w.open_file(file), qPrintable(file));
       QTemporaryDir dir;
@@ -196,9 +140,7 @@ class GuiTest : public QObject {
   }
 
   void BadValueShowsItsValidationMessage() {
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     QVERIFY(w.open_file(example("compaction_snapshots.yaml")));
     caldem::widgets::ParamField* restitution = w.contact_editor()->params(0)->field("restitution");
     type_into(restitution->edit(), "1.5");
@@ -213,9 +155,7 @@ class GuiTest : public QObject {
 
   void RunPauseAndStepCountStepsAndPlot() {
     QTemporaryDir dir;
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     QVERIFY(w.open_file(small_scenario(dir, 1000000)));  // never reaches its end here
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     w.run();
@@ -260,9 +200,7 @@ time_step: {rayleigh_fraction: 0.2}
 run: {steps: 100000}
 output: {every: 50}
 )";
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     QVERIFY(w.open_file(path));
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     w.step_n(300);
@@ -272,9 +210,7 @@ output: {every: 50}
   }
 
   void ViewRendersANonBlankFrame() {
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     QVERIFY(w.open_file(example("compaction_snapshots.yaml")));
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QTRY_VERIFY_WITH_TIMEOUT(w.view()->snapshot() != nullptr, 10000);
@@ -299,17 +235,13 @@ output: {every: 50}
   }
 
   void MalformedFileShowsTheLoaderMessageAndChangesNothing() {
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     QVERIFY(w.open_file(example("compaction_snapshots.yaml")));
     const std::string before = w.document().text();
     const std::string name_before = w.scenario()->name;
     QTemporaryDir dir;
     const QString bad = dir.filePath("bad.yaml");
-    std::string text = read(example("compaction_snapshots.yaml"));
-    text.replace(text.find("restitution: 0.5"), 16, "restitution: 2.5");
-    std::ofstream(bad.toStdString()) << text;
+    write(bad, with_replaced(read(example("compaction_snapshots.yaml")), "restitution: 0.5", "restitution: 2.5"));
     QVERIFY(!w.open_file(bad));
     QMessageBox* box = w.error_dialog();
     QVERIFY(box != nullptr);
@@ -326,9 +258,7 @@ output: {every: 50}
 
   void ParameterChangedWhileRunningReachesTheEngineAndIsMarked() {
     QTemporaryDir dir;
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     QVERIFY(w.open_file(small_scenario(dir, 1000000)));
     w.run();
     QTRY_VERIFY_WITH_TIMEOUT(w.current_step() >= 50, 60000);
@@ -343,16 +273,12 @@ output: {every: 50}
     // A headless run saves its state at step 200 and goes on to 400; the GUI
     // opens that state, runs to the end and writes the same final state.
     QTemporaryDir dir;
-    std::string text = read(small_scenario(dir, 400));
-    text.replace(text.find("output: {every: 50}"), 19, "output: {every: 50, state_every: 200}");
     const QString file = dir.filePath("small.yaml");
-    std::ofstream(file.toStdString()) << text;
+    write(file, with_replaced(read(small_scenario(dir, 400)), "output: {every: 50}", "output: {every: 50, state_every: 200}"));
     caldem::RunOptions options;
     options.out_dir = dir.filePath("headless").toStdString();
     caldem::run_scenario(caldem::load_scenario_file(file.toStdString()), options);
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     QVERIFY(w.open_state(dir.filePath("headless/states/state_000000200.cdst")));
     QTRY_COMPARE_WITH_TIMEOUT(w.current_step(), int64_t(200), 20000);
     w.set_output_dir(dir.filePath("gui"));
@@ -365,9 +291,7 @@ output: {every: 50}
   void RunToTheEndWritesTheFilesOfCaldemRun() {
     QTemporaryDir dir;
     const QString file = small_scenario(dir, 300);
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     QVERIFY(w.open_file(file));
     w.set_output_dir(dir.filePath("gui"));
     QSignalSpy written(&w, &MainWindow::outputs_written);
@@ -379,21 +303,12 @@ output: {every: 50}
     for (const char* f : {"timeseries.csv", "particles_final.csv"})
       QCOMPARE(read(dir.filePath(QString("gui/") + f)), read(dir.filePath(QString("headless/") + f)));
     // summary.json: the same values apart from the wall-clock ones.
-    auto without_clock = [](std::string text) {
-      std::stringstream in(text), out;
-      for (std::string line; std::getline(in, line);)
-        if (line.find("wall_time_s") == std::string::npos && line.find("per_second") == std::string::npos)
-          out << line << '\n';
-      return out.str();
-    };
     QCOMPARE(without_clock(read(dir.filePath("gui/summary.json"))),
              without_clock(read(dir.filePath("headless/summary.json"))));
   }
 
   void RecipeImpliesAParticleCountAsTheUserTypes() {
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     QVERIFY(w.open_file(example("gimenez2018_c1.yaml")));
     QLabel* count = w.recipe_editor()->count_label();
     QVERIFY(count != nullptr);
@@ -453,9 +368,7 @@ output: {every: 50}
   }
 
   void ProcessParameterEditChangesOnlyThatValueInTheFile() {
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     const QString file = example("gimenez2018_c1_indentation.yaml");
     QVERIFY(w.open_file(file));
     caldem::widgets::ProcessEditor* process = w.process_editor();
@@ -486,9 +399,7 @@ output: {every: 50}
   }
 
   void BadProcessValueShowsItsMessageAndWritesNothing() {
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     QVERIFY(w.open_file(example("gimenez2018_c1_indentation.yaml")));
     w.show_editor("Process");
     caldem::widgets::ParamField* fraction = w.process_editor()->process_form()->field("depth_fraction");
@@ -505,14 +416,12 @@ output: {every: 50}
     type_into(value, "-3");
     QLabel* message = w.process_editor()->stage_message();
     QTRY_VERIFY(message->isVisible());
-    QVERIFY2(message->text().contains("stage 1: pressure must be in (0"), qPrintable(message->text()));
+    QVERIFY2(message->text().contains("stage 1: pressure must be > 0 bar, got -3 bar"), qPrintable(message->text()));
     QVERIFY(!w.document().modified());
   }
 
   void CompactionStagesAreATableOfKindAndValue() {
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     const QString file = example("compaction_ladder.yaml");
     QVERIFY(w.open_file(file));
     QTableWidget* table = w.process_editor()->stage_table();
@@ -544,9 +453,7 @@ output: {every: 50}
   }
 
   void ChoosingAProcessWritesItsSectionAndNoneTakesItOut() {
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     const QString file = example("compaction_snapshots.yaml");
     QVERIFY(w.open_file(file));
     QComboBox* kind = w.process_editor()->process_combo();
@@ -583,14 +490,12 @@ output: {every: 50}
   }
 
   void GenerateCanBeCancelledAndLeavesTheScenarioAsItWas() {
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     QVERIFY(w.open_file(example("gimenez2018_c1.yaml")));  // several seconds to build
     const std::string before = w.document().text();
     const QString count = w.recipe_editor()->count_label()->text();
     QSignalSpy finished(&w, &MainWindow::generation_finished);
-    w.recipe_editor()->generate_button()->click();
+    click_generate(w);
     QVERIFY(w.generating());
     QVERIFY(!w.recipe_editor()->generate_button()->isEnabled());
     // The GUI thread goes on while the build runs: its progress arrives, a timer fires.
@@ -614,12 +519,10 @@ output: {every: 50}
 
   void GenerateOnASmallRecipeSetsTheParticleCount() {
     QTemporaryDir dir;
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     QVERIFY(w.open_file(small_recipe(dir)));
     QSignalSpy finished(&w, &MainWindow::generation_finished);
-    w.recipe_editor()->generate_button()->click();
+    click_generate(w);
     QVERIFY(finished.wait(120000));
     QCOMPARE(finished.front().front().toString(), QString("done"));
     QVERIFY(w.generated().has_value());
@@ -634,9 +537,7 @@ output: {every: 50}
   }
 
   void ContactPresetFillsTheModelAndItsParameters() {
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     QVERIFY(w.open_file(example("compaction_snapshots.yaml")));
     auto* contacts = w.contact_editor();
     auto choose = [&](const QString& file, const QString& pair) {
@@ -675,9 +576,7 @@ output: {every: 50}
   }
 
   void ContactPairsAreAddedAndRemovedInTheFile() {
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     const QString file = example("compaction_ladder.yaml");
     QVERIFY(w.open_file(file));
     QCOMPARE(w.contact_editor()->entries(), size_t(2));
@@ -703,9 +602,7 @@ output: {every: 50}
   }
 
   void PhasesAreAddedAndRemovedInTheFile() {
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     const QString file = example("gimenez2018_c1.yaml");
     QVERIFY(w.open_file(file));
     const std::string original = read(file);
@@ -738,9 +635,7 @@ output: {every: 50}
   }
 
   void IntegerFieldsAcceptWholeNumbersOnly() {
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     const QString file = example("gimenez2018_c1.yaml");
     QVERIFY(w.open_file(file));
     auto* seed = w.recipe_editor()->findChild<QLineEdit*>("param_seed");
@@ -764,8 +659,9 @@ output: {every: 50}
     // A fraction set by program (not typed) is refused with its reason.
     steps->setText("12.5");
     QVERIFY(QMetaObject::invokeMethod(steps, "editingFinished"));
-    auto* message = steps->parentWidget()->findChild<QLabel*>("message_steps");  // of the same form
-    QVERIFY(message != nullptr);
+    auto* form = qobject_cast<caldem::widgets::ParamForm*>(steps->parentWidget());
+    QVERIFY(form != nullptr);
+    QLabel* message = form->message();  // the message line of the field's form
     QTRY_VERIFY(!message->isHidden());  // on a tab not in front: hidden is what the field decides
     QVERIFY2(message->text().contains("whole number"), qPrintable(message->text()));
     double v = 0;
@@ -779,9 +675,7 @@ output: {every: 50}
     // the files caldem run writes, drawn without OSMesa.
     QTemporaryDir dir;
     const QString file = small_scenario(dir, 1200);
-    MainWindow w;
-    w.set_ask_on_close(false);
-    w.show();
+    TestWindow w;
     QVERIFY(w.open_file(file));
     w.set_output_dir(dir.filePath("gui"));
     QSignalSpy written(&w, &MainWindow::outputs_written);
@@ -805,8 +699,7 @@ output: {every: 50}
   }
 
   void ProcessEditorIsBuiltFromStageDescriptions() {
-    MainWindow w;
-    w.set_ask_on_close(false);
+    TestWindow w;
     QVERIFY(w.open_file(example("compaction_snapshots.yaml")));
     auto* kind = w.findChild<QComboBox*>("wall_stage_kind_1_0");
     QVERIFY(kind != nullptr);
@@ -815,16 +708,6 @@ output: {every: 50}
   }
 };
 
-int main(int argc, char** argv) {
-  QSurfaceFormat format;
-  format.setVersion(3, 2);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  format.setStencilBufferSize(8);
-  QSurfaceFormat::setDefaultFormat(format);
-  QApplication app(argc, argv);
-  GuiTest t;
-  return QTest::qExec(&t, argc, argv);
-}
+int main(int argc, char** argv) { return gui_test::run<GuiTest>(argc, argv); }
 
 #include "gui_test.moc"
