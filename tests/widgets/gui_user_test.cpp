@@ -190,15 +190,8 @@ class GuiUserTest : public QObject {
     QVERIFY(written.wait(120000));
     for (const char* f : {"compaction.csv", "particles_final.csv", "timeseries.csv"})
       QCOMPARE(read(dir.filePath(QString("gui/") + f)), read(dir.filePath(QString("resumed/") + f)));
-    // The same summary but for the lines that name the state resumed (the
-    // worker's run loop does not write them; the run driver of issue 35 will).
-    auto unresumed = [](const std::string& text) {
-      std::stringstream in(without_clock(text)), out;
-      for (std::string line; std::getline(in, line);)
-        if (line.find("\"resumed_") == std::string::npos) out << line << '\n';
-      return out.str();
-    };
-    QCOMPARE(unresumed(read(dir.filePath("gui/summary.json"))), unresumed(read(dir.filePath("resumed/summary.json"))));
+    QCOMPARE(without_clock(read(dir.filePath("gui/summary.json"))),
+             without_clock(read(dir.filePath("resumed/summary.json"))));
     // Reset: time 0 of the scenario; run to the end, the full run's result bit for bit.
     w.reset();
     QTRY_COMPARE_WITH_TIMEOUT(w.current_step(), int64_t(0), 30000);
