@@ -26,6 +26,15 @@ find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # summary.json, run directories (core/run, app)
+# NLopt's derivative-free local optimisers for `caldem calibrate` (core/study/calibration.h).
+# Debian ships the C library and the C++ build with one config name each; either serves
+# nlopt.hpp, a header over the C API.
+find_package(NLopt 2.7 REQUIRED CONFIG)
+if(TARGET NLopt::nlopt_cxx)
+  set(CALDEM_NLOPT NLopt::nlopt_cxx)
+else()
+  set(CALDEM_NLOPT NLopt::nlopt)
+endif()
 # VTK for scenes/ (pictures, plots, ParaView files); OSMesa for the headless renderer.
 # Debian's VTK config pulls in MPI::MPI_C, which needs the C language enabled.
 enable_language(C)

@@ -6,6 +6,9 @@ add_executable(caldem
   command_render.cpp
   command_batch.cpp
   command_analyze.cpp
+  command_sweep.cpp
+  child_runs.cpp
+  study_plots.cpp
 )
 
 # The OSMesa renderer and its GL shim (app/offscreen.h), for headless programs

@@ -29,6 +29,9 @@ Usage:
                                                     porosity and tortuosity of a run or a series
   caldem batch SCENARIO... [--jobs N] --out DIR     run several scenarios, a summary table and
                                                     overview plots
+  caldem sweep SCENARIO --set KEY=V1,V2,... [--grid|--zip] [--jobs N] --out DIR
+                                                    one scenario over values of its keys: a
+                                                    folder per variant, a summary table, plots
   caldem bench [--n N] [--threads LIST] [--data FILE] [--reps R]
                                                     the peer benchmark (../shared/peers case)
   caldem gui [SCENARIO]                             the desktop program (caldem-gui)
@@ -91,6 +94,7 @@ int main(int argc, char** argv) {
   if (command == "batch") return caldem::app::command_batch(args);
   if (command == "generate") return caldem::app::command_generate(args);
   if (command == "analyze") return caldem::app::command_analyze(args);
+  if (command == "sweep") return caldem::app::command_sweep(args);
   std::fprintf(stderr, "caldem: unknown command '%s' (see caldem --help)\n", command.c_str());
   return 2;
 }

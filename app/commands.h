@@ -15,6 +15,7 @@ int command_render(const Args& args);
 int command_batch(const Args& args);
 int command_generate(const Args& args);
 int command_analyze(const Args& args);
+int command_sweep(const Args& args);
 
 // True when args holds -h or --help.
 bool wants_help(const Args& args);

@@ -55,9 +55,15 @@ add_library(caldem_core STATIC
   run/runner.cpp
   run/run_dir.cpp
   run/outputs.cpp
+  study/calibration.cpp
+  study/figures.cpp
+  study/scenario_tree.cpp
+  study/sweep.cpp
+  study/text_table.cpp
 )
 target_include_directories(caldem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(caldem_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(caldem_core PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
+                      PRIVATE ${CALDEM_NLOPT})
 # The force loops vectorise across contacts (engine.cpp, pair_batch): sqrt and
 # division need no errno and no trap, so they can run on all lanes and be
 # blended. No -ffast-math and no FMA contraction: the results are the same

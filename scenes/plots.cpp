@@ -13,6 +13,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
+#include <vtkPlotPoints.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
@@ -199,13 +200,18 @@ void render_plot_png(const Plot& plot, vtkRenderWindow* window, int width, int h
       table->SetValue(r, 0, c.x[r]);
       table->SetValue(r, 1, c.y[r]);
     }
-    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+    vtkPlot* line = chart->AddPlot(c.line ? vtkChart::LINE : vtkChart::POINTS);
     line->SetInputData(table, 0, 1);
     const double t = plot.curves.size() > 1 ? k / double(plot.curves.size() - 1) : 0.15;
-    const std::array<double, 3> rgb = map_color("viridis", 0.9 * t);
+    const std::array<double, 3> rgb = c.color ? *c.color : map_color("viridis", 0.9 * t);
     line->SetColor(static_cast<unsigned char>(rgb[0] * 255), static_cast<unsigned char>(rgb[1] * 255),
                    static_cast<unsigned char>(rgb[2] * 255), 255);
     line->SetWidth(2.5);
+    if (auto* points = vtkPlotPoints::SafeDownCast(line)) {
+      points->SetMarkerStyle(c.markers || !c.line ? vtkPlotPoints::CIRCLE : vtkPlotPoints::NONE);
+      points->SetMarkerSize(10.0f);
+    }
+    if (c.dashed) line->GetPen()->SetLineType(vtkPen::DASH_LINE);
     tables.push_back(table);
   }
   chart->SetShowLegend(true);

@@ -4,6 +4,8 @@
 // column of every scenario.
 #pragma once
 
+#include <array>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,6 +17,10 @@ namespace caldem::scenes {
 struct Curve {
   std::string label;
   std::vector<double> x, y;
+  bool line = true;      // the points joined by a line
+  bool markers = false;  // a circle at each point (a curve with neither draws points)
+  bool dashed = false;
+  std::optional<std::array<double, 3>> color;  // RGB in [0, 1]; by default from the curve's index
 };
 
 struct Plot {

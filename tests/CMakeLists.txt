@@ -32,6 +32,9 @@ add_executable(core_tests
   core/generate/bonds_test.cpp
   core/generate/generation_test.cpp
   core/generate/size_distribution_test.cpp
+  core/study/sweep_test.cpp
+  core/study/figures_test.cpp
+  core/study/calibration_test.cpp
 )
 target_link_libraries(core_tests PRIVATE caldem_core GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE CALDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

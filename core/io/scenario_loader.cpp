@@ -14,6 +14,7 @@
 #include "core/io/render_spec.h"
 #include "core/io/yaml_reader.h"
 #include "core/process/process_registry.h"
+#include "core/study/sweep.h"
 
 namespace caldem {
 namespace {
@@ -420,7 +421,8 @@ void check_time_step(const YamlField& root, const Scenario& s) {
 
 Scenario load(const YamlField& root, const LoadContext& ctx) {
   root.allow_only({"caldem", "name", "seed", "materials", "box", "particles", "walls", "contacts",
-                   "time_step", "run", "output", "neighbor", "checks", "bonds", "thermal", "process", "render", "electrode"});
+                   "time_step", "run", "output", "neighbor", "checks", "bonds", "thermal", "process", "render", "electrode",
+                   "sweep"});
   Scenario s;
   s.source_file = root.file();
   const YamlField version = root.at("caldem");
@@ -449,6 +451,8 @@ Scenario load(const YamlField& root, const LoadContext& ctx) {
   read_time_and_run(root, s);
   check_time_step(root, s);
   if (auto r = root.find("render")) s.render = read_render_spec(*r, s.output.every);
+  // A sweep of this scenario (study/sweep.h): `caldem sweep` runs it, a run ignores it.
+  if (auto sw = root.find("sweep")) read_sweep_section(*sw);
   return s;
 }
 
