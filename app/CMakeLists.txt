@@ -7,6 +7,8 @@ add_executable(caldem
   command_batch.cpp
   command_analyze.cpp
   command_sweep.cpp
+  command_calibrate.cpp
+  command_validate.cpp
   child_runs.cpp
   study_plots.cpp
 )

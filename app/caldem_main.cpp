@@ -32,6 +32,11 @@ Usage:
   caldem sweep SCENARIO --set KEY=V1,V2,... [--grid|--zip] [--jobs N] --out DIR
                                                     one scenario over values of its keys: a
                                                     folder per variant, a summary table, plots
+  caldem calibrate SCENARIO --target FILE --free KEY=[LO,HI]... [--jobs N] --out DIR
+                                                    fit free keys to target figures or a curve
+  caldem validate [--quick|--full] [--jobs N] --out DIR
+                                                    rerun the comparisons with the papers
+                                                    (resources/validation/comparisons.yaml)
   caldem bench [--n N] [--threads LIST] [--data FILE] [--reps R]
                                                     the peer benchmark (../shared/peers case)
   caldem gui [SCENARIO]                             the desktop program (caldem-gui)
@@ -95,6 +100,8 @@ int main(int argc, char** argv) {
   if (command == "generate") return caldem::app::command_generate(args);
   if (command == "analyze") return caldem::app::command_analyze(args);
   if (command == "sweep") return caldem::app::command_sweep(args);
+  if (command == "calibrate") return caldem::app::command_calibrate(args);
+  if (command == "validate") return caldem::app::command_validate(args);
   std::fprintf(stderr, "caldem: unknown command '%s' (see caldem --help)\n", command.c_str());
   return 2;
 }

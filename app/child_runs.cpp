@@ -5,6 +5,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <csignal>
+
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +20,24 @@ extern char** environ;
 namespace caldem::app {
 
 namespace fs = std::filesystem;
+
+namespace {
+std::atomic<pid_t> running_children[256];
+
+void remember(pid_t pid, bool add) {
+  for (std::atomic<pid_t>& slot : running_children) {
+    pid_t expected = add ? 0 : pid;
+    if (slot.compare_exchange_strong(expected, add ? pid : 0)) return;
+  }
+}
+}  // namespace
+
+void interrupt_children() {
+  for (std::atomic<pid_t>& slot : running_children) {
+    const pid_t pid = slot.load();
+    if (pid > 0) kill(pid, SIGINT);
+  }
+}
 
 int run_caldem(const std::vector<std::string>& args, const std::string& log) {
   const std::string self = fs::read_symlink("/proc/self/exe").string();
@@ -33,9 +54,14 @@ int run_caldem(const std::vector<std::string>& args, const std::string& log) {
   const int rc = posix_spawn(&pid, self.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) return 127;
+  remember(pid, true);
   int status = 0;
   while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return 127;
+    if (errno != EINTR) {
+      remember(pid, false);
+      return 127;
+    }
+  remember(pid, false);
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 

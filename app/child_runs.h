@@ -15,6 +15,10 @@ namespace caldem::app {
 // could not start.
 int run_caldem(const std::vector<std::string>& args, const std::string& log);
 
+// Sends SIGINT to every child run_caldem is waiting for; safe in a signal
+// handler (the pids sit in a fixed table of atomics).
+void interrupt_children();
+
 // The last line a log file ends with (a progress line's last state).
 std::string last_log_line(const std::string& file);
 

@@ -16,6 +16,8 @@ int command_batch(const Args& args);
 int command_generate(const Args& args);
 int command_analyze(const Args& args);
 int command_sweep(const Args& args);
+int command_calibrate(const Args& args);
+int command_validate(const Args& args);
 
 // True when args holds -h or --help.
 bool wants_help(const Args& args);

@@ -82,6 +82,22 @@ add_test(NAME e2e.generate_gimenez2018_c1 COMMAND caldem generate
   ${CMAKE_SOURCE_DIR}/resources/scenarios/gimenez2018_c1.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/e2e_generate_c1)
 set_tests_properties(e2e.generate_gimenez2018_c1 PROPERTIES LABELS "e2e;slow" ENVIRONMENT "${CALDEM_TEST_ENV}")
 
+# Studies (docs/calibration.md): a sweep of compaction_ladder.yaml whose variants rerun alone to the
+# same bits; a calibration that recovers the parameters of a synthetic target; bad input to both.
+add_test(NAME e2e.sweep_ladder COMMAND ${CMAKE_COMMAND}
+  -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_sweep
+  -DSCENARIO=${CMAKE_SOURCE_DIR}/resources/scenarios/compaction_ladder.yaml
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/sweep_ladder.cmake)
+set_tests_properties(e2e.sweep_ladder PROPERTIES LABELS "e2e;slow" TIMEOUT 3600 ENVIRONMENT "${CALDEM_TEST_ENV}")
+add_test(NAME e2e.calibrate_synthetic COMMAND ${CMAKE_COMMAND}
+  -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_calibrate
+  -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data -P ${CMAKE_CURRENT_SOURCE_DIR}/app/calibrate_synthetic.cmake)
+set_tests_properties(e2e.calibrate_synthetic PROPERTIES LABELS "e2e;slow" TIMEOUT 900 ENVIRONMENT "${CALDEM_TEST_ENV}")
+add_test(NAME e2e.study_bad_input COMMAND ${CMAKE_COMMAND}
+  -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_study_bad
+  -DSCENARIOS=${CMAKE_SOURCE_DIR}/resources/scenarios -P ${CMAKE_CURRENT_SOURCE_DIR}/app/study_bad_input.cmake)
+set_tests_properties(e2e.study_bad_input PROPERTIES LABELS "e2e" ENVIRONMENT "${CALDEM_TEST_ENV}")
+
 # Scenes: pictures rendered offscreen through OSMesa with DISPLAY unset,
 # linked like the headless program (app/CMakeLists.txt).
 add_executable(scenes_tests

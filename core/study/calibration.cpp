@@ -375,6 +375,8 @@ double nlopt_objective(const std::vector<double>& x, std::vector<double>&, void*
 
 }  // namespace
 
+void check_search_method(const std::string& method) { algorithm_of(method, 2); }
+
 SearchResult search(size_t d, const std::optional<std::vector<double>>& start, const SearchSettings& settings,
                     const Evaluator& evaluate, const std::atomic<bool>* interrupt) {
   algorithm_of(settings.method, d);  // an unknown method fails before any run

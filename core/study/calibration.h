@@ -129,6 +129,9 @@ struct SearchResult {
   bool budget_spent = false, interrupted = false;
 };
 
+// Throws std::invalid_argument naming the methods when `method` is not one.
+void check_search_method(const std::string& method);
+
 // The start design (`start`, when given, and the Latin hypercube), then the
 // local searches from its best points. Stops on the budget, the tolerance,
 // stop_at, or `*interrupt` turning true. Throws std::invalid_argument for an

@@ -69,13 +69,15 @@ void timeseries_figures(const fs::path& dir, bool impact, std::map<std::string, 
   if (!fs::exists(file)) return;
   const TextTable t = read_text_table(file.string());
   const int time = t.column("time [s]"), kinetic = t.column("kinetic_energy [J]"), contacts = t.column("contacts"),
-            overlap = t.column("max_overlap [m]"), force = t.column("max_normal_force [N]");
-  if (t.rows.empty() || time < 0 || kinetic < 0 || contacts < 0 || overlap < 0 || force < 0) return;
+            wall_contacts = t.column("wall_contacts"), overlap = t.column("max_overlap [m]"),
+            force = t.column("max_normal_force [N]");
+  if (t.rows.empty() || time < 0 || kinetic < 0 || contacts < 0 || wall_contacts < 0 || overlap < 0 || force < 0)
+    return;
   double peak_overlap = 0.0, peak_force = 0.0, first = kNaN, last = kNaN;
   for (size_t r = 0; r < t.rows.size(); ++r) {
     peak_overlap = std::max(peak_overlap, t.number(r, overlap));
     peak_force = std::max(peak_force, t.number(r, force));
-    if (t.number(r, contacts) > 0.0) {
+    if (t.number(r, contacts) + t.number(r, wall_contacts) > 0.0) {
       if (std::isnan(first)) first = t.number(r, time);
       last = t.number(r, time);
     }
@@ -166,6 +168,17 @@ FigureUnit figure_unit(const std::string& name) {
   return u;
 }
 
+namespace {
+// "structure.json:/thickness/buckets_um [um]" -> the file, the pointer.
+std::pair<std::string, std::string> json_figure_parts(const std::string& name) {
+  const size_t colon = name.find(':');
+  std::string pointer = name.substr(colon + 1);
+  const size_t space = pointer.find(' ');
+  if (space != std::string::npos) pointer = pointer.substr(0, space);
+  return {name.substr(0, colon), pointer};
+}
+}  // namespace
+
 bool is_json_figure(const std::string& name) {
   const size_t colon = name.find(':');
   if (colon == std::string::npos || colon < 6 || colon + 1 >= name.size()) return false;
@@ -173,15 +186,20 @@ bool is_json_figure(const std::string& name) {
 }
 
 double read_json_figure(const fs::path& dir, const std::string& name) {
-  const size_t colon = name.find(':');
-  const fs::path file = dir / name.substr(0, colon);
+  const auto [file_name, pointer_text] = json_figure_parts(name);
+  const fs::path file = dir / file_name;
   const json j = read_json(file);
-  const json::json_pointer pointer(name.substr(colon + 1));
+  json::json_pointer pointer;
+  try {
+    pointer = json::json_pointer(pointer_text);
+  } catch (const json::exception&) {
+    throw std::runtime_error(name + ": not a JSON pointer ('/key/key')");
+  }
   if (!j.contains(pointer)) return kNaN;
   const json& v = j.at(pointer);
   if (v.is_number()) return v.get<double>();
   if (v.is_boolean()) return v.get<bool>() ? 1.0 : 0.0;
-  throw std::runtime_error(file.string() + ": " + name.substr(colon + 1) + " is not a number");
+  throw std::runtime_error(file.string() + ": " + pointer_text + " is not a number");
 }
 
 std::map<std::string, double> read_figures(const fs::path& dir, const Scenario& s,

@@ -37,7 +37,8 @@ struct FigureUnit {
 FigureUnit figure_unit(const std::string& name);
 
 // A figure that is not in figure_names: a number inside a JSON file the run
-// writes, "structure.json:/porosity/exact" (a JSON pointer, RFC 6901).
+// writes, "structure.json:/porosity/exact" (a JSON pointer, RFC 6901), with
+// its unit after it when it has one: "structure.json:/thickness/max_top_um [um]".
 bool is_json_figure(const std::string& name);
 
 // The figures of the run in `dir` (NaN for one the run did not reach, such

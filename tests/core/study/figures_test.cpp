@@ -105,14 +105,15 @@ TEST(Figures, ImpactFiguresFromAKnownTimeSeries) {
   const Scenario s = load_scenario_text(lattice_text(""), "lattice", ".");
   const fs::path dir = temp_dir("impact");
   std::ofstream(dir / "summary.json") << "{}";
-  // Kinetic energy 4 -> 1: the speed comes back at half; contacts in the
-  // rows at 2 and 3 us: the contact lasted 2 us give or take a row.
+  // Kinetic energy 4 -> 1: the speed comes back at half; a wall contact
+  // at 1 us and pair contacts at 2 and 3 us: contacts lasted 3 us, give or
+  // take a row.
   std::ofstream(dir / "timeseries.csv")
       << "time [s],step,kinetic_energy [J],contacts,wall_contacts,max_overlap [m],max_normal_force [N]\n"
-         "0,0,4,0,0,0,0\n1e-6,1,4,0,0,0,0\n2e-6,2,2,1,0,1e-7,0.5\n3e-6,3,1.5,1,0,3e-7,0.9\n4e-6,4,1,0,0,0,0\n";
+         "0,0,4,0,0,0,0\n1e-6,1,4,0,1,1e-8,0.1\n2e-6,2,2,1,0,1e-7,0.5\n3e-6,3,1.5,1,0,3e-7,0.9\n4e-6,4,1,0,0,0,0\n";
   const auto f = read_figures(dir, s);
   EXPECT_DOUBLE_EQ(f.at("rebound_speed_ratio"), 0.5);
-  EXPECT_DOUBLE_EQ(f.at("contact_time [s]"), 2e-6);
+  EXPECT_DOUBLE_EQ(f.at("contact_time [s]"), 3e-6);
   EXPECT_DOUBLE_EQ(f.at("peak_overlap [m]"), 3e-7);
   EXPECT_DOUBLE_EQ(f.at("peak_normal_force [N]"), 0.9);
   fs::remove_all(dir);
@@ -125,6 +126,8 @@ TEST(Figures, JsonFigureIsAPointerIntoAFileOfTheRun) {
   EXPECT_FALSE(is_json_figure("F_max [N]"));
   EXPECT_FALSE(is_json_figure("structure.json:porosity"));
   EXPECT_DOUBLE_EQ(read_json_figure(dir, "structure.json:/porosity/exact"), 0.4501);
+  EXPECT_DOUBLE_EQ(read_json_figure(dir, "structure.json:/porosity/exact [%]"), 0.4501);  // the unit names, not scales
+  EXPECT_EQ(figure_unit("structure.json:/thickness/max_top_um [um]").scale, 1e-6);
   EXPECT_TRUE(std::isnan(read_json_figure(dir, "structure.json:/porosity/grid")));
   EXPECT_THROW(read_json_figure(dir, "structure.json:/name"), std::runtime_error);
   fs::remove_all(dir);

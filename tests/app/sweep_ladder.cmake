@@ -1,0 +1,83 @@
+# caldem sweep over two keys of compaction_ladder.yaml, 3 x 3 variants on 2
+# jobs: every variant finishes, sweep_summary.csv has a row of figures per
+# variant, the figure and overview plots are PNGs, and each variant's folder
+# holds a complete scenario that `caldem run` reruns alone to the same bits.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${CALDEM} sweep ${SCENARIO}
+                  --set "materials.am.youngs_modulus=0.5 GPa,1 GPa,2 GPa"
+                  --set "contacts[0].plasticity_ratio=0.3,0.5,0.7"
+                  --jobs 2 --out ${OUT}/sweep
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "caldem sweep failed (${rc}): ${out} ${err}")
+endif()
+# One progress line per variant, with the time left but for the last.
+string(REGEX MATCHALL "\\[[1-9]/9\\] v00[1-9] \\([^\n]*\\): finished in [^\n]*" lines "${out}")
+list(LENGTH lines n)
+string(REGEX MATCHALL "left" lefts "${out}")
+list(LENGTH lefts n_left)
+if(NOT n EQUAL 9 OR NOT n_left EQUAL 8)
+  message(FATAL_ERROR "expected 9 progress lines, 8 with the time left: ${out}")
+endif()
+file(STRINGS ${OUT}/sweep/sweep_summary.csv rows)
+list(LENGTH rows n_rows)
+if(NOT n_rows EQUAL 10)
+  message(FATAL_ERROR "sweep_summary.csv has ${n_rows} lines, not a header and 9 rows")
+endif()
+list(GET rows 0 header)
+foreach(column "variant" "materials.am.youngs_modulus" "contacts[0].plasticity_ratio" "status" "wall_time [s]"
+               "springback [%]" "max_pressure [Pa]" "porosity_at_10_bar" "porosity_at_20_bar")
+  string(FIND "${header}" "${column}" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "sweep_summary.csv lacks the column ${column}: ${header}")
+  endif()
+endforeach()
+list(GET rows 9 last)
+if(NOT last MATCHES "^v009,2 GPa,0.7,finished,0,")
+  message(FATAL_ERROR "unexpected last row: ${last}")
+endif()
+# The springback of every variant is a number, and they differ: the keys reach the runs.
+string(REPLACE "," ";" names "${header}")
+list(FIND names "springback [%]" col)
+set(seen "")
+foreach(k RANGE 1 9)
+  list(GET rows ${k} row)
+  string(REPLACE "," ";" cells "${row}")
+  list(GET cells ${col} value)
+  if(NOT value MATCHES "^[0-9.e+-]+$")
+    message(FATAL_ERROR "row ${k} has no springback: ${row}")
+  endif()
+  list(APPEND seen ${value})
+endforeach()
+list(REMOVE_DUPLICATES seen)
+list(LENGTH seen distinct)
+if(distinct LESS 9)
+  message(FATAL_ERROR "the variants' springbacks are not all different: ${seen}")
+endif()
+foreach(png springback_vs_materials_am_youngs_modulus springback_vs_contacts_0_plasticity_ratio
+            overview_compaction_pressure_porosity overview_plate_force_z)
+  set(file ${OUT}/sweep/plots/${png}.png)
+  if(NOT EXISTS ${file})
+    message(FATAL_ERROR "missing plot ${file}")
+  endif()
+  file(READ ${file} head LIMIT 4 HEX)
+  file(SIZE ${file} bytes)
+  if(NOT head STREQUAL "89504e47" OR bytes LESS 10000)
+    message(FATAL_ERROR "${file} is not a drawn PNG (${head}, ${bytes} bytes)")
+  endif()
+endforeach()
+# Every variant reruns alone, from its folder's scenario.yaml, to the same bits.
+foreach(v v001 v002 v003 v004 v005 v006 v007 v008 v009)
+  execute_process(COMMAND ${CALDEM} run ${OUT}/sweep/${v}/scenario.yaml --out ${OUT}/rerun/${v} --threads 2
+                  RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "caldem run of ${v}/scenario.yaml failed (${rc}): ${err}")
+  endif()
+  foreach(f particles_final.csv compaction.csv)
+    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/sweep/${v}/${f} ${OUT}/rerun/${v}/${f}
+                    RESULT_VARIABLE differ)
+    if(NOT differ EQUAL 0)
+      message(FATAL_ERROR "${v} rerun alone gives another ${f}")
+    endif()
+  endforeach()
+endforeach()
