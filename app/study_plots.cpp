@@ -24,14 +24,14 @@ std::string file_stem(const std::string& name) {
 }
 
 std::vector<std::string> render_plots(const std::vector<std::pair<std::string, scenes::Plot>>& plots,
-                                      const std::string& out_dir) {
+                                      const std::string& out_dir, int width, int height) {
   std::vector<std::string> files;
   if (plots.empty()) return files;
   ensure_directory((fs::path(out_dir) / "plots").string());
-  OffscreenWindow offscreen(1200, 800);
+  OffscreenWindow offscreen(width, height);
   for (const auto& [stem, plot] : plots) {
     const std::string file = (fs::path("plots") / (stem + ".png")).string();
-    scenes::render_plot_png(plot, offscreen.window(), 1200, 800, (fs::path(out_dir) / file).string());
+    scenes::render_plot_png(plot, offscreen.window(), width, height, (fs::path(out_dir) / file).string());
     files.push_back(file);
   }
   return files;

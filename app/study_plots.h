@@ -21,7 +21,7 @@ std::vector<std::string> overlay_plots(const std::vector<LabelledRun>& runs, con
 // Plots to out_dir/plots/<stem>.png, in one offscreen window. Returns the
 // files written, relative to out_dir.
 std::vector<std::string> render_plots(const std::vector<std::pair<std::string, scenes::Plot>>& plots,
-                                      const std::string& out_dir);
+                                      const std::string& out_dir, int width = 1200, int height = 800);
 
 // A name for files: "F_max [N]" -> "F_max", "W_el/W_tot" -> "W_el_W_tot",
 // "contacts[0].friction" -> "contacts_0_friction".

@@ -56,6 +56,7 @@ add_library(caldem_core STATIC
   run/run_dir.cpp
   run/outputs.cpp
   study/calibration.cpp
+  study/comparisons.cpp
   study/figures.cpp
   study/scenario_tree.cpp
   study/sweep.cpp

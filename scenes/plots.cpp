@@ -163,7 +163,7 @@ void style_axis(vtkAxis* axis, const std::string& title, int font) {
   axis->GetLabelProperties()->SetFontSize(font * 5 / 6);
   axis->GetLabelProperties()->SetColor(0.1, 0.1, 0.1);
   axis->SetNotation(vtkAxis::PRINTF_NOTATION);
-  axis->SetLabelFormat("%.3g");
+  axis->SetLabelFormat("%.4g");
   axis->GetGridPen()->SetColor(220, 220, 220);
 }
 

@@ -150,4 +150,15 @@ if(TARGET caldem_widgets)
     set_tests_properties(gui.${gui_case} PROPERTIES LABELS "gui" TIMEOUT 180
       ENVIRONMENT "${CALDEM_TEST_ENV};QT_QPA_PLATFORM=xcb")
   endforeach()
+  # The sweep dialog (widgets/sweep_dialog.h) and its wiring into the main window.
+  add_executable(sweep_dialog_tests widgets/sweep_dialog_test.cpp)
+  set_target_properties(sweep_dialog_tests PROPERTIES AUTOMOC ON)
+  target_link_libraries(sweep_dialog_tests PRIVATE caldem_widgets Qt6::Test)
+  vtk_module_autoinit(TARGETS sweep_dialog_tests MODULES ${VTK_LIBRARIES})
+  foreach(gui_case ListsTheVariantsAndOpensOneWithItsRun AFolderThatIsNotASweepIsRefusedWithItsReason)
+    add_test(NAME gui.SweepDialog.${gui_case}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/widgets/xvfb_run.sh $<TARGET_FILE:sweep_dialog_tests> ${gui_case})
+    set_tests_properties(gui.SweepDialog.${gui_case} PROPERTIES LABELS "gui" TIMEOUT 180
+      ENVIRONMENT "${CALDEM_TEST_ENV};QT_QPA_PLATFORM=xcb")
+  endforeach()
 endif()

@@ -15,6 +15,7 @@ add_library(caldem_widgets STATIC
   engine_worker.cpp
   run_pictures_gui.cpp
   main_window.cpp
+  sweep_dialog.cpp
 )
 target_link_libraries(caldem_widgets PUBLIC caldem_scenes caldem_core Qt6::Widgets Qt6::OpenGLWidgets Qt6::Charts)
 vtk_module_autoinit(TARGETS caldem_widgets MODULES ${VTK_LIBRARIES})

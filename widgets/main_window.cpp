@@ -40,6 +40,7 @@
 #include "widgets/param_form.h"
 #include "widgets/process_editor.h"
 #include "widgets/recipe_editor.h"
+#include "widgets/sweep_dialog.h"
 #include "widgets/vtk_view.h"
 
 namespace caldem::widgets {
@@ -178,6 +179,10 @@ void MainWindow::build_menus() {
     if (!maybe_save()) return;
     const QString path = QFileDialog::getOpenFileName(this, "Open a saved state", QString(), "States (*.cdst)");
     if (!path.isEmpty()) open_state(path);
+  });
+  file->addAction("Open S&weep...", this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, "Open a sweep (the folder of caldem sweep --out)");
+    if (!dir.isEmpty()) open_sweep(dir);
   });
   QMenu* examples = file->addMenu("Open &Example");
   for (const QString& path : example_files())
@@ -613,6 +618,23 @@ bool MainWindow::open_file(const QString& path) {
     show_error("Cannot open the scenario", QString("%1\n\n%2").arg(path, e.what()));
   }
   return false;
+}
+
+SweepDialog* MainWindow::open_sweep(const QString& dir) {
+  auto* dialog = new SweepDialog(this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  if (const QString why = dialog->load(dir); !why.isEmpty()) {
+    delete dialog;
+    show_error("Open sweep", why);
+    return nullptr;
+  }
+  connect(dialog, &SweepDialog::open_variant, this, [this](const QString& scenario, const QString& state) {
+    if (!maybe_save()) return;
+    if (state.isEmpty()) open_file(scenario);
+    else open_state(state);
+  });
+  dialog->show();
+  return dialog;
 }
 
 bool MainWindow::open_state(const QString& path) {

@@ -38,6 +38,7 @@ class LivePlots;
 class ProcessEditor;
 class RecipeEditor;
 class RunPicturesGui;
+class SweepDialog;
 class VtkView;
 class ParamForm;
 
@@ -55,6 +56,10 @@ class MainWindow : public QMainWindow {
   // for bit as `caldem run --resume` does; Run goes on to the scenario's end.
   bool open_state(const QString& path);
   bool save_to(const QString& path);
+  // A sweep's folder (caldem sweep --out DIR): a dialog of its variants; one
+  // opens with its last saved state if its run kept one, else its scenario.
+  // Returns the dialog, or nullptr after showing why DIR is not a sweep.
+  SweepDialog* open_sweep(const QString& dir);
   void new_scenario();
   const ScenarioDocument& document() const { return doc_; }
   const std::optional<Scenario>& scenario() const { return scenario_; }

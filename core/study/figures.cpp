@@ -130,8 +130,7 @@ void porosity_at_pressures(const fs::path& dir, const Scenario& s, std::map<std:
 
 std::string pressure_label(double pascal) {
   char buf[48];
-  if (pascal >= 1e8) std::snprintf(buf, sizeof buf, "%g_MPa", pascal / 1e6);
-  else std::snprintf(buf, sizeof buf, "%g_bar", pascal / 1e5);
+  std::snprintf(buf, sizeof buf, "%g_bar", pascal / 1e5);
   return buf;
 }
 

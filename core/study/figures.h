@@ -66,7 +66,7 @@ struct RunCurve {
 RunCurve read_curve(const std::filesystem::path& dir, const std::string& file, const std::string& x_column,
                     const std::string& y_column, bool loading_only);
 
-// "300 bar" style text of a pressure for figure names: 3e7 Pa -> "300_bar".
+// A pressure in bar for figure names, as the papers give them: 3e7 Pa -> "300_bar".
 std::string pressure_label(double pascal);
 
 }  // namespace caldem

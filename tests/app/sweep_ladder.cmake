@@ -2,6 +2,7 @@
 # jobs: every variant finishes, sweep_summary.csv has a row of figures per
 # variant, the figure and overview plots are PNGs, and each variant's folder
 # holds a complete scenario that `caldem run` reruns alone to the same bits.
+cmake_policy(SET CMP0007 NEW)  # the summary has empty cells (a pressure not reached)
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${CALDEM} sweep ${SCENARIO}
                   --set "materials.am.youngs_modulus=0.5 GPa,1 GPa,2 GPa"

@@ -138,7 +138,8 @@ TEST(Figures, UnitsAreReadFromTheirNames) {
   EXPECT_EQ(figure_unit("springback [%]").scale, 0.01);
   EXPECT_EQ(figure_unit("W_el/W_tot").dimension, dim::none);
   EXPECT_EQ(pressure_label(3e7), "300_bar");
-  EXPECT_EQ(pressure_label(2e8), "200_MPa");
+  EXPECT_EQ(pressure_label(2e8), "2000_bar");
+  EXPECT_EQ(pressure_label(1.5e5), "1.5_bar");
 }
 
 TEST(RunCurve, InterpolatesAndHoldsItsEnds) {
