@@ -409,9 +409,8 @@ scenes::Curve points_curve(const std::string& label) {
 }
 
 std::vector<std::pair<std::string, scenes::Plot>> calibration_plots(const Options& o, const Target& target,
-                                                                    const SearchResult& result,
-                                                                    const std::vector<Record>& path,
-                                                                    const Record& best, const Record* start) {
+                                                                    const SearchResult& result, const Record& best,
+                                                                    const Record* start) {
   std::vector<std::pair<std::string, scenes::Plot>> plots;
   scenes::Plot obj{"objective of each evaluation", "evaluation", "log10 objective", {}};
   scenes::Curve all = points_curve("evaluations"), so_far;
@@ -439,7 +438,6 @@ std::vector<std::pair<std::string, scenes::Plot>> calibration_plots(const Option
     pl.curves = {pts};
     plots.emplace_back("path_" + file_stem(fp.key_text), pl);
   }
-  (void)path;
   if (target.curve) {
     const CurveTarget& t = *target.curve;
     scenes::Plot fit{"fit: " + t.y_column + " against " + t.x_column, t.x_column, t.y_column, {}};
@@ -734,7 +732,6 @@ int command_calibrate(const Args& args) {
   std::optional<Sensitivity> sens;
   if (o.sensitivity && !g_interrupted && best->evaluation.objective < kFailedObjective)
     sens = sensitivity_runs(o, c, best_values);
-  const std::vector<Record> final_path = c.path();
   // `best` and `start_record` point into `path`, a copy taken before the sensitivity runs.
   std::vector<std::string> figs;
   for (const std::string& f : figure_names(base)) figs.push_back(f);
@@ -749,7 +746,7 @@ int command_calibrate(const Args& args) {
                           "# The best point of caldem calibrate (" + best->dir + ")\n" + bv.tree.text());
     std::vector<std::string> plot_files;
     try {
-      plot_files = render_plots(calibration_plots(o, target, result, final_path, *best, start_record), o.out);
+      plot_files = render_plots(calibration_plots(o, target, result, *best, start_record), o.out);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "caldem calibrate: no plots: %s\n", e.what());
     }

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -130,6 +131,23 @@ std::string with_unit(double v, const Shown& s) {
   return number(v / s.scale) + (s.unit.empty() ? "" : " " + s.unit);
 }
 
+// "2.5 min", "10-30 min", "20 s", "seconds": the largest number in its unit, in
+// seconds, for the order of the runs only.
+double rough_seconds(const std::string& time) {
+  double value = 1.0;
+  const char* p = time.c_str();
+  while (*p) {
+    char* end = nullptr;
+    const double v = std::abs(std::strtod(p, &end));  // "10-30": 10, then 30
+    if (end != p) value = std::max(value, v);
+    p = end != p ? end : p + 1;
+  }
+  if (time.find("day") != std::string::npos) return value * 86400.0;
+  if (time.find(" h") != std::string::npos) return value * 3600.0;
+  if (time.find("min") != std::string::npos) return value * 60.0;
+  return value;
+}
+
 void run_case(CaseRun& c, const Options& o, int threads) {
   const fs::path cases = fs::path(o.out) / "cases";
   const std::string file = (cases / (c.name + ".yaml")).string();
@@ -150,7 +168,11 @@ void run_case(CaseRun& c, const Options& o, int threads) {
     }
   }
   c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (c.exit_code != 0) c.stop = last_log_line(log);
+  if (c.exit_code == 0) return;
+  // A stopped run says why in its summary; the log ends with the files it wrote.
+  std::ifstream in(fs::path(dir) / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
+  c.stop = summary.is_object() && summary.contains("error") ? summary["error"].get<std::string>() : last_log_line(log);
 }
 
 void read_case_figures(CaseRun& c, const fs::path& dir, const std::vector<const Comparison*>& rows) {
@@ -319,12 +341,11 @@ int command_validate(const Args& args) {
   const int threads = o.threads > 0 ? o.threads : threads_per_job(o.jobs);
   const auto start = std::chrono::steady_clock::now();
   size_t done = 0;
-  // The longest first, so the short ones fill in beside it.
+  // The longest first (by the table's times), so the short ones fill in beside it.
   std::vector<size_t> order(runs.size());
   for (size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    return runs[a].variant->scenario.particles.size() + (runs[a].variant->scenario.electrode ? 10000 : 0) >
-           runs[b].variant->scenario.particles.size() + (runs[b].variant->scenario.electrode ? 10000 : 0);
+    return rough_seconds(runs[a].plan->time) > rough_seconds(runs[b].plan->time);
   });
   for_each_parallel(
       runs.size(), o.jobs, [&](size_t k) { run_case(runs[order[k]], o, threads); },

@@ -15,6 +15,9 @@ class vtkRenderWindow;
 namespace caldem::scenes {
 
 struct Curve {
+  Curve() = default;
+  Curve(std::string label_, std::vector<double> x_, std::vector<double> y_)
+      : label(std::move(label_)), x(std::move(x_)), y(std::move(y_)) {}
   std::string label;
   std::vector<double> x, y;
   bool line = true;      // the points joined by a line

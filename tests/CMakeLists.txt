@@ -35,6 +35,7 @@ add_executable(core_tests
   core/study/sweep_test.cpp
   core/study/figures_test.cpp
   core/study/calibration_test.cpp
+  core/study/comparisons_test.cpp
 )
 target_link_libraries(core_tests PRIVATE caldem_core GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE CALDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -97,6 +98,12 @@ add_test(NAME e2e.study_bad_input COMMAND ${CMAKE_COMMAND}
   -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_study_bad
   -DSCENARIOS=${CMAKE_SOURCE_DIR}/resources/scenarios -P ${CMAKE_CURRENT_SOURCE_DIR}/app/study_bad_input.cmake)
 set_tests_properties(e2e.study_bad_input PROPERTIES LABELS "e2e" ENVIRONMENT "${CALDEM_TEST_ENV}")
+# caldem validate --quick: the whole table's --quick rows (about 15 minutes on 2 idle cores; its report
+# as of the last run is docs/validation_quick/validation_report.md).
+add_test(NAME e2e.validate_quick COMMAND ${CMAKE_COMMAND}
+  -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_validate
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/validate_quick.cmake)
+set_tests_properties(e2e.validate_quick PROPERTIES LABELS "e2e;slow" TIMEOUT 5400 ENVIRONMENT "${CALDEM_TEST_ENV}")
 
 # Scenes: pictures rendered offscreen through OSMesa with DISPLAY unset,
 # linked like the headless program (app/CMakeLists.txt).

@@ -94,23 +94,26 @@ void timeseries_figures(const fs::path& dir, bool impact, std::map<std::string, 
   out["contact_time [s]"] = std::isnan(first) ? 0.0 : last - first + interval;
 }
 
-// The porosity at each pressure stage: the first loading row at or above it
-// (as docs/validation.md reads ge2022 table 2 from compaction.csv). The rows
-// are output rows, which can miss the step where a stage reaches its
-// pressure: when none is at or above it, the row of the largest loading
-// pressure stands for it if that is within 1 % of it.
+// The porosity at each pressure stage: the first row before the release at
+// or above it (as docs/validation.md reads ge2022 table 2 from
+// compaction.csv). The rows are output rows, which can miss the step where a
+// stage reaches its pressure: when none is at or above it, the row of the
+// largest pressure before the release stands for it if that is within 1 %
+// below. The release begins where the plate rises from its lowest place.
 void porosity_at_pressures(const fs::path& dir, const Scenario& s, std::map<std::string, double>& out) {
   const std::vector<double> targets = compaction_pressures(s);
   for (double p : targets) out["porosity_at_" + pressure_label(p)] = kNaN;
   const fs::path file = dir / "compaction.csv";
   if (targets.empty() || !fs::exists(file)) return;
   const TextTable t = read_text_table(file.string());
-  const int pressure = t.column("pressure [Pa]"), porosity = t.column("porosity"), loading = t.column("loading");
-  if (pressure < 0 || porosity < 0 || loading < 0) return;
+  const int plate = t.column("plate_z [m]"), pressure = t.column("pressure [Pa]"), porosity = t.column("porosity");
+  if (plate < 0 || pressure < 0 || porosity < 0 || t.rows.empty()) return;
+  size_t lowest = 0;
+  for (size_t r = 0; r < t.rows.size(); ++r)
+    if (t.number(r, plate) <= t.number(lowest, plate)) lowest = r;
   for (double p : targets) {
     double value = kNaN, peak = -1.0, at_peak = kNaN;
-    for (size_t r = 0; r < t.rows.size(); ++r) {
-      if (!(t.number(r, loading) > 0.0)) continue;
+    for (size_t r = 0; r <= lowest; ++r) {
       const double pr = t.number(r, pressure);
       if (pr >= p) {
         value = t.number(r, porosity);

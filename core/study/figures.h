@@ -21,8 +21,9 @@ namespace caldem {
 // sqrt(E_kin,end / E_kin,start) and the time with contacts (from the output
 // rows); a compaction has its maximum pressure, springback, thickness after
 // release, smallest gap, Kawakita a and b, and the porosity at each pressure
-// stage ("porosity_at_300_bar": the first loading output row at or above it,
-// or the largest loading pressure's row within 1 % below it); an
+// stage ("porosity_at_300_bar": the first output row before the release at
+// or above it, or the row of the largest pressure before the release when
+// that is within 1 % below it); an
 // indentation F_max, W_el/W_tot, W_tot and h_f (gimenez2018 eqs. 1-3); a
 // roll the thickness after calendering, springback and largest line load.
 std::vector<std::string> figure_names(const Scenario& s);

@@ -83,13 +83,14 @@ TEST(Figures, CompactionFiguresFromKnownFiles) {
   const fs::path dir = temp_dir("compaction");
   std::ofstream(dir / "summary.json") << R"({"process": {"max_pressure_Pa": 2.9e6, "springback_percent": 4.5,
     "thickness_after_release_m": 5.2e-5, "smallest_gap_m": 5e-5, "kawakita": {"a": 0.5, "b_Pa": 300}}})";
-  // Loading rows reach 10 bar at the third row and 30 bar only within 1 %
-  // (29.8 bar, an output row can miss the step the stage ends at); 100 bar
-  // is never reached. The unloading row at 40 bar is not loading.
+  // The plate goes down to 30 um, holds there and rises. 10 bar is first
+  // reached at the third row; 30 bar only within 1 % (29.8 bar, in the hold:
+  // an output row can miss the step the stage ends at); 100 bar never before
+  // the release, whose rows (here at 120 bar) do not count.
   std::ofstream(dir / "compaction.csv")
       << "time [s],plate_z [m],pressure [Pa],thickness [m],compression [%],porosity,inertial_number,loading\n"
-         "0,1,0,1,0,0.60,0,1\n1,1,5e5,1,0,0.55,0,1\n2,1,1.2e6,1,0,0.50,0,1\n3,1,2.98e6,1,0,0.45,0,1\n"
-         "4,1,4e6,1,0,0.40,0,0\n";
+         "0,5e-5,0,1,0,0.60,0,1\n1,4e-5,5e5,1,0,0.55,0,1\n2,3.5e-5,1.2e6,1,0,0.50,0,1\n3,3e-5,2.5e6,1,0,0.47,0,1\n"
+         "4,3e-5,2.98e6,1,0,0.45,0,0\n5,3.2e-5,1.2e7,1,0,0.40,0,0\n";
   const auto f = read_figures(dir, s);
   EXPECT_EQ(f.at("max_pressure [Pa]"), 2.9e6);
   EXPECT_EQ(f.at("springback [%]"), 4.5);
