@@ -15,6 +15,8 @@
 #include <mutex>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 extern char** environ;
 
 namespace caldem::app {
@@ -74,6 +76,14 @@ std::string last_log_line(const std::string& file) {
     if (line.find_first_not_of(" \t") != std::string::npos) last = line;
   }
   return last;
+}
+
+std::string stop_reason(const std::string& dir, const std::string& log) {
+  std::ifstream in(fs::path(dir) / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
+  if (summary.is_object() && summary.contains("error") && summary["error"].is_string())
+    return summary["error"].get<std::string>();
+  return last_log_line(log);
 }
 
 void for_each_parallel(size_t n, int jobs, const std::function<void(size_t)>& task,

@@ -21,6 +21,9 @@ void interrupt_children();
 
 // The last line a log file ends with (a progress line's last state).
 std::string last_log_line(const std::string& file);
+// Why a run in `dir` did not finish: its summary.json's error (a stopped run's
+// log ends with the files it wrote), else the last line of its log.
+std::string stop_reason(const std::string& dir, const std::string& log);
 
 // Calls task(k) for k in [0, n) on `jobs` threads, each taking the next
 // index when it is free; `done(k)` is called under a lock as each ends.

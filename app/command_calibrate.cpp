@@ -246,14 +246,20 @@ class Calibration {
     std::snprintf(name, sizeof name, "e%04zu", number);
     r.dir = (fs::path("evaluations") / name).string();
     const fs::path dir = fs::path(o_.out) / r.dir;
-    Variant v = make_variant(tree_, axes_, values, name);
-    // No pictures: the report draws what it needs from the runs' files.
-    YAML::Node render(YAML::NodeType::Map);
-    render["plots"] = "false";
-    v.tree.set_section("render", render);
+    std::string text;
+    {
+      // yaml-cpp promises nothing for one tree read from several threads.
+      std::lock_guard<std::mutex> g(tree_lock_);
+      Variant v = make_variant(tree_, axes_, values, name);
+      // No pictures: the report draws what it needs from the runs' files.
+      YAML::Node render(YAML::NodeType::Map);
+      render["plots"] = "false";
+      v.tree.set_section("render", render);
+      text = v.tree.text();
+    }
     ensure_directory(dir.string());
     write_file_atomically((dir / "scenario.yaml").string(),
-                          "# Evaluation " + std::string(name) + " of caldem calibrate (" + phase + ")\n" + v.tree.text());
+                          "# Evaluation " + std::string(name) + " of caldem calibrate (" + phase + ")\n" + text);
     slots_.acquire();
     const auto t0 = std::chrono::steady_clock::now();
     r.exit_code = run_caldem({"run", (dir / "scenario.yaml").string(), "--out", dir.string(), "--threads",
@@ -342,7 +348,7 @@ class Calibration {
   std::vector<SweepAxis> axes_;
   std::counting_semaphore<1024> slots_;
   int threads_ = 1;
-  std::mutex lock_;
+  std::mutex lock_, tree_lock_;
   std::map<std::string, Record> kept_;
   std::vector<Record> path_;
   size_t next_number_ = 1, kept_on_start_ = 0;

@@ -364,7 +364,9 @@ int command_sweep(const Args& args) {
           std::printf("[%zu/%zu] %s (%s): %s (exit %d) after %.1f s: %s%s\n", done, variants.size(), v.name.c_str(),
                       values.c_str(), status_of(outcomes[i].exit_code).c_str(), outcomes[i].exit_code,
                       outcomes[i].seconds,
-                      last_log_line((fs::path(o.out) / v.name / "run.log").string()).c_str(), left.c_str());
+                      stop_reason((fs::path(o.out) / v.name).string(), (fs::path(o.out) / v.name / "run.log").string())
+                          .c_str(),
+                      left.c_str());
         }
         std::fflush(stdout);
       });

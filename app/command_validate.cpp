@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -168,11 +167,7 @@ void run_case(CaseRun& c, const Options& o, int threads) {
     }
   }
   c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (c.exit_code == 0) return;
-  // A stopped run says why in its summary; the log ends with the files it wrote.
-  std::ifstream in(fs::path(dir) / "summary.json");
-  const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
-  c.stop = summary.is_object() && summary.contains("error") ? summary["error"].get<std::string>() : last_log_line(log);
+  if (c.exit_code != 0) c.stop = stop_reason(dir, log);
 }
 
 void read_case_figures(CaseRun& c, const fs::path& dir, const std::vector<const Comparison*>& rows) {
