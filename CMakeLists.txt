@@ -27,6 +27,15 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # summary.json, run directories (core/run, app)
 find_package(ZLIB REQUIRED)  # CRC-32 of the state files
+# NLopt's derivative-free local optimisers for `caldem calibrate` (core/study/calibration.h).
+# Debian ships the C library and the C++ build with one config name each; either serves
+# nlopt.hpp, a header over the C API.
+find_package(NLopt 2.7 REQUIRED CONFIG)
+if(TARGET NLopt::nlopt_cxx)
+  set(CALDEM_NLOPT NLopt::nlopt_cxx)
+else()
+  set(CALDEM_NLOPT NLopt::nlopt)
+endif()
 # VTK for scenes/ (pictures, plots, ParaView files); OSMesa for the headless renderer.
 # Debian's VTK config pulls in MPI::MPI_C, which needs the C language enabled.
 enable_language(C)

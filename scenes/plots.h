@@ -4,6 +4,8 @@
 // column of every scenario.
 #pragma once
 
+#include <array>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,8 +15,15 @@ class vtkRenderWindow;
 namespace caldem::scenes {
 
 struct Curve {
+  Curve() = default;
+  Curve(std::string label_, std::vector<double> x_, std::vector<double> y_)
+      : label(std::move(label_)), x(std::move(x_)), y(std::move(y_)) {}
   std::string label;
   std::vector<double> x, y;
+  bool line = true;      // the points joined by a line
+  bool markers = false;  // a circle at each point (a curve with neither draws points)
+  bool dashed = false;
+  std::optional<std::array<double, 3>> color;  // RGB in [0, 1]; by default from the curve's index
 };
 
 struct Plot {

@@ -39,6 +39,10 @@ add_executable(core_tests
   core/generate/bonds_test.cpp
   core/generate/generation_test.cpp
   core/generate/size_distribution_test.cpp
+  core/study/sweep_test.cpp
+  core/study/figures_test.cpp
+  core/study/calibration_test.cpp
+  core/study/comparisons_test.cpp
 )
 target_link_libraries(core_tests PRIVATE caldem_core GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE CALDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -128,6 +132,27 @@ add_test(NAME e2e.analyze_generated_and_states COMMAND ${CMAKE_COMMAND}
   -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_analyze_generated
   -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/data/generate_bonded.yaml -P ${CMAKE_CURRENT_SOURCE_DIR}/app/analyze_generated.cmake)
 set_tests_properties(e2e.analyze_generated_and_states PROPERTIES LABELS "e2e" ENVIRONMENT "${CALDEM_TEST_ENV}")
+# Studies (docs/calibration.md): a sweep of compaction_ladder.yaml whose variants rerun alone to the
+# same bits; a calibration that recovers the parameters of a synthetic target; bad input to both.
+add_test(NAME e2e.sweep_ladder COMMAND ${CMAKE_COMMAND}
+  -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_sweep
+  -DSCENARIO=${CMAKE_SOURCE_DIR}/resources/scenarios/compaction_ladder.yaml
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/sweep_ladder.cmake)
+set_tests_properties(e2e.sweep_ladder PROPERTIES LABELS "e2e;slow" TIMEOUT 3600 ENVIRONMENT "${CALDEM_TEST_ENV}")
+add_test(NAME e2e.calibrate_synthetic COMMAND ${CMAKE_COMMAND}
+  -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_calibrate
+  -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data -P ${CMAKE_CURRENT_SOURCE_DIR}/app/calibrate_synthetic.cmake)
+set_tests_properties(e2e.calibrate_synthetic PROPERTIES LABELS "e2e;slow" TIMEOUT 900 ENVIRONMENT "${CALDEM_TEST_ENV}")
+add_test(NAME e2e.study_bad_input COMMAND ${CMAKE_COMMAND}
+  -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_study_bad
+  -DSCENARIOS=${CMAKE_SOURCE_DIR}/resources/scenarios -P ${CMAKE_CURRENT_SOURCE_DIR}/app/study_bad_input.cmake)
+set_tests_properties(e2e.study_bad_input PROPERTIES LABELS "e2e" ENVIRONMENT "${CALDEM_TEST_ENV}")
+# caldem validate --quick: the whole table's --quick rows (about 15 minutes on 2 idle cores; its report
+# as of the last run is docs/validation_quick/validation_report.md).
+add_test(NAME e2e.validate_quick COMMAND ${CMAKE_COMMAND}
+  -DCALDEM=$<TARGET_FILE:caldem> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/e2e_validate
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/app/validate_quick.cmake)
+set_tests_properties(e2e.validate_quick PROPERTIES LABELS "e2e;slow" TIMEOUT 5400 ENVIRONMENT "${CALDEM_TEST_ENV}")
 
 # Scenes: pictures rendered offscreen through OSMesa with DISPLAY unset,
 # linked like the headless program (app/CMakeLists.txt).
@@ -200,4 +225,7 @@ if(TARGET caldem_widgets)
       OutputFolderIsAbsoluteAndSaveAsStartsOutsideTheExamples MaterialsAreEditedInPlaceAndCheckedByTheirRows
       StatusGivesTheTimeLeftAndTheOutputTabTheStateInterval UndoRedoAndTheKeysOfADesktopProgram
       PlotReadoutGivesTheForceAndPorosityAtTheCursor ExportWritesAPictureOfTheChosenSizeAndThePlots)
+  # The sweep dialog (widgets/sweep_dialog.h) and its wiring into the main window.
+  caldem_gui_tests(sweep_dialog_tests widgets/sweep_dialog_test.cpp
+      ListsTheVariantsAndOpensOneWithItsRun AFolderThatIsNotASweepIsRefusedWithItsReason)
 endif()

@@ -42,6 +42,7 @@
 #include "widgets/param_form.h"
 #include "widgets/process_editor.h"
 #include "widgets/recipe_editor.h"
+#include "widgets/sweep_dialog.h"
 #include "widgets/vtk_view.h"
 
 namespace caldem::widgets {
@@ -212,6 +213,10 @@ void MainWindow::build_menus() {
     if (!maybe_save()) return;
     const QString path = QFileDialog::getOpenFileName(this, "Open a saved state", out_dir_, "States (*.cdst)");
     if (!path.isEmpty()) open_state(path);
+  });
+  file->addAction("Open S&weep...", this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, "Open a sweep (the folder of caldem sweep --out)");
+    if (!dir.isEmpty()) open_sweep(dir);
   });
   QMenu* examples = file->addMenu("Open &Example");
   for (const QString& path : example_files())

@@ -35,6 +35,7 @@
 #include "widgets/param_form.h"
 #include "widgets/process_editor.h"
 #include "widgets/recipe_editor.h"
+#include "widgets/sweep_dialog.h"
 #include "widgets/vtk_view.h"
 
 namespace caldem::widgets {
@@ -123,6 +124,23 @@ bool MainWindow::open_file(const QString& path) {
     show_error("Cannot open the scenario", QString("%1\n\n%2").arg(path, e.what()));
   }
   return false;
+}
+
+SweepDialog* MainWindow::open_sweep(const QString& dir) {
+  auto* dialog = new SweepDialog(this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  if (const QString why = dialog->load(dir); !why.isEmpty()) {
+    delete dialog;
+    show_error("Open sweep", why);
+    return nullptr;
+  }
+  connect(dialog, &SweepDialog::open_variant, this, [this](const QString& scenario, const QString& state) {
+    if (!maybe_save()) return;
+    if (state.isEmpty()) open_file(scenario);
+    else open_state(state);
+  });
+  dialog->show();
+  return dialog;
 }
 
 bool MainWindow::open_state(const QString& path) {

@@ -242,7 +242,7 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
           prefetch_lines(pairs.history.spring.data() + next, ahead * sizeof(Vec3));
         }
         // The overlap test, the releases (rare), then the list of touching pairs.
-        if (overlap_test(pi, pj, &shift[0][0], &x[0].x, radius, touching, now, begin, end, lx, ly))
+        if (overlap_test(pi, pj, reinterpret_cast<const int8_t*>(shift), &x[0].x, radius, touching, now, begin, end, lx, ly))
           for_each_release(touching, now, begin, end, [&pairs, slot, cross](size_t k) {
             pairs.clear_slots(k);
             if (slot[k] != kNoSlot) cross[slot[k]] = PairArrays::Force{};
