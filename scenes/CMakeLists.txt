@@ -11,6 +11,7 @@ add_library(caldem_scenes STATIC
   tools_layer.cpp
   camera.cpp
   scene.cpp
+  frame_profile.cpp
   plots.cpp
   vtk_export.cpp
   run_pictures.cpp

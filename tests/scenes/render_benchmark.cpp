@@ -1,29 +1,42 @@
-// Time per frame and peak memory of offscreen snapshots (not a test):
-//   scenes_render_benchmark N spheres|splats chains|nochains [WxH] [frames]
-// A jittered lattice of N spheres (radius 4-6 um) whose neighbours along x,
-// y and z touch, so about 3N contacts with random forces; the strong
-// network (F > mean) is drawn as force chains. Each frame is a new snapshot
-// version, so every layer is rebuilt, as during a run.
+// The cost of offscreen snapshots, stage by stage (docs/rendering.md; not a test):
+//   scenes_render_benchmark N spheres|splats LAYERS [WxH] [frames]
+// LAYERS is a comma list of particles, force_chains, bonds (or the older
+// "chains" / "nochains" for particles with or without force chains).
+// The scene is a jittered lattice of N spheres (radius 4-6 um) whose
+// neighbours along x, y and z are in contact, so about 3N contacts with random
+// forces; the strong network (F > mean) is drawn as force chains, and with
+// bonds every contact is also a bond. Each frame is a new snapshot version, so
+// every layer is rebuilt, as during a run. It prints, per stage, the median
+// wall and CPU time over the frames after the first (which also compiles the
+// shaders), the spread, and the cost of the snapshot copy out of an engine
+// holding the same particles (scenes::make_snapshot).
 #include <sys/resource.h>
+#include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "app/offscreen.h"
+#include "core/engine/engine.h"
 #include "scene_fixture.h"
+#include "scenes/frame_profile.h"
 #include "scenes/scene.h"
 
 using namespace caldem;
 using namespace caldem::scenes;
 
-SceneSnapshot lattice(size_t n) {
+namespace {
+
+constexpr double kSpacing = 10e-6;
+
+SceneSnapshot lattice(size_t n, bool bonds) {
   const int side = static_cast<int>(std::ceil(std::cbrt(n / 0.5)));  // a film half as high as wide
   const int nz = std::max(1, static_cast<int>(std::ceil(double(n) / (side * side))));
-  const double a = 10e-6;
+  const double a = kSpacing;
   SceneSnapshot s;
   s.version = next_snapshot_version();
   s.scenario_name = "benchmark lattice";
@@ -54,43 +67,114 @@ SceneSnapshot lattice(size_t n) {
         const int8_t sx = x + 1 == side, sy = y + 1 == side;
         const std::array<int8_t, 2> shifts[3] = {{sx, 0}, {0, sy}, {0, 0}};
         for (int d = 0; d < 3; ++d)
-          if (nb[d] >= 0)
-            s.contacts.push_back({static_cast<uint32_t>(i), static_cast<uint32_t>(nb[d]), shifts[d], 1e-3 * -std::log(u(rng) + 1e-12)});
+          if (nb[d] >= 0) {
+            const auto ui = static_cast<uint32_t>(i), uj = static_cast<uint32_t>(nb[d]);
+            s.contacts.push_back({ui, uj, shifts[d], 1e-3 * -std::log(u(rng) + 1e-12)});
+            if (bonds) {
+              const double ri = s.radius[ui], rj = s.radius[uj];
+              s.bonds.push_back({ui, uj, shifts[d], ri * rj / (ri + rj), true, Vec3{}});
+            }
+          }
       }
   derive_particle_contact_fields(s);
   s.walls = {{"collector", 0.0, +1, 0.0}, {"plate", (nz + 0.2) * a, -1, -1.0}};
   return s;
 }
 
+// An engine holding the lattice's particles, stepped once so that its
+// neighbour pairs and contact forces exist: what make_snapshot copies from.
+Scenario lattice_scenario(const SceneSnapshot& s) {
+  Scenario sc;
+  sc.name = "benchmark lattice";
+  sc.materials.push_back({"nmc", 2200.0, 1.0e9, 0.3});
+  sc.box_x = s.box_x;
+  sc.box_y = s.box_y;
+  for (size_t k = 0; k < s.size(); ++k) {
+    ParticleInit p;
+    p.position = s.position[k];
+    p.radius = s.radius[k];
+    sc.particles.push_back(p);
+  }
+  sc.walls = {WallSpec{"collector", 0.0, 0, +1, {}}, WallSpec{"plate", s.walls[1].z, 0, -1, {}}};
+  sc.contacts.push_back({0, 0, "hertz_mindlin", {{"restitution", 0.5}, {"friction", 0.4}, {"rolling_friction", 0.0}}, "", {}});
+  sc.time_step.rayleigh_fraction = 0.2;
+  sc.neighbor_skin = 1e-6;
+  sc.run.steps = 1;
+  return sc;
+}
+
+StageTime snapshot_copy(const SceneSnapshot& s, int repeats, size_t& contacts) {
+  Engine engine(lattice_scenario(s));
+  engine.step();
+  std::vector<double> wall, cpu;
+  for (int r = 0; r < repeats; ++r) {
+    Stopwatch clock;
+    const SceneSnapshot copy = make_snapshot(engine);
+    const StageTime t = clock.lap();
+    contacts = copy.contacts.size();
+    wall.push_back(t.wall_ms);
+    cpu.push_back(t.cpu_ms);
+  }
+  std::sort(wall.begin(), wall.end());
+  std::sort(cpu.begin(), cpu.end());
+  return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: %s N spheres|splats chains|nochains [WxH] [frames]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s N spheres|splats LAYERS [WxH] [frames]\n", argv[0]);
     return 2;
   }
   const size_t n = std::stoul(argv[1]);
   int width = 1600, height = 1000;
   if (argc > 4) std::sscanf(argv[4], "%dx%d", &width, &height);
-  const int frames = argc > 5 ? std::atoi(argv[5]) : 3;
+  const int frames = argc > 5 ? std::atoi(argv[5]) : 5;
   RenderView v;
   v.particle_style = std::string(argv[2]) == "splats" ? ParticleStyle::splats : ParticleStyle::spheres;
   v.color_by = ColorBy::contact_force;
-  v.layers.force_chains = std::string(argv[3]) == "chains";
-  SceneSnapshot s = lattice(n);
+  const std::string layers = argv[3];
+  if (layers == "chains" || layers == "nochains") {
+    v.layers.force_chains = layers == "chains";
+  } else {
+    std::vector<std::string> names;
+    std::stringstream in(layers);
+    for (std::string item; std::getline(in, item, ',');) names.push_back(item);
+    if (const std::string bad = set_layers_from_list(v.layers, names); !bad.empty()) {
+      std::fprintf(stderr, "unknown layer %s\n", bad.c_str());
+      return 2;
+    }
+    // The picture's furniture stays, as in a snapshot of a run, unless
+    // CALDEM_BENCH_BARE=1 (to see what it costs).
+    const char* bare = std::getenv("CALDEM_BENCH_BARE");
+    if (!bare || std::string(bare) != "1")
+      v.layers.tools = v.layers.cell_box = v.layers.annotation = v.layers.color_bar = true;
+  }
+  SceneSnapshot s = lattice(n, v.layers.bonds);
   app::OffscreenWindow offscreen(width, height);
   Scene scene;
-  double total = 0.0, first = 0.0;
+  if (const char* fxaa = std::getenv("CALDEM_BENCH_FXAA")) scene.renderer()->SetUseFXAA(std::string(fxaa) != "0");
+  std::vector<PictureStages> runs;
+  PictureStages first;
   for (int f = 0; f < frames + 1; ++f) {
     s.version = next_snapshot_version();
-    const auto t0 = std::chrono::steady_clock::now();
-    render_png(scene, offscreen.window(), s, v, width, height, "/tmp/caldem_render_benchmark.png");
-    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (f == 0) first = dt;  // shader compilation and first allocation
-    else total += dt;
+    const PictureStages p = profile_picture(scene, offscreen.window(), s, v, width, height,
+                                            "/tmp/caldem_render_benchmark_" + std::to_string(getpid()) + ".png");
+    if (f == 0) first = p;  // shader compilation and first allocation
+    else runs.push_back(p);
   }
+  size_t engine_contacts = 0;
+  const StageTime copy = snapshot_copy(s, 5, engine_contacts);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  std::printf("%zu particles, %zu contacts, %s, %s, %dx%d: first frame %.2f s, then %.2f s/frame; peak RSS %.0f MB\n",
-              s.size(), s.contacts.size(), argv[2], argv[3], width, height, first, total / frames,
-              usage.ru_maxrss / 1024.0);
+  std::printf("%zu particles, %zu contacts, %zu bonds, %s, layers %s, %dx%d, %s\n", s.size(), s.contacts.size(),
+              s.bonds.size(), argv[2], layers.c_str(), width, height, offscreen.gl_renderer().c_str());
+  std::printf("  first picture %.1f ms (shaders); %d more pictures; peak RSS %.0f MB\n", first.picture.wall_ms,
+              frames, usage.ru_maxrss / 1024.0);
+  std::printf("  snapshot copy out of an engine (%zu contacts)  %8.1f ms wall %8.1f ms cpu\n", engine_contacts,
+              copy.wall_ms, copy.cpu_ms);
+  std::fputs(format_summary(summarize(runs)).c_str(), stdout);
+  std::remove(("/tmp/caldem_render_benchmark_" + std::to_string(getpid()) + ".png").c_str());
   return 0;
 }
