@@ -86,9 +86,12 @@ add_executable(scenes_tests
   scenes/tools_layer_test.cpp
   scenes/plots_export_test.cpp
   scenes/render_spec_test.cpp
+  scenes/picture_reference_test.cpp
+  scenes/bench_lattice.cpp
 )
 caldem_link_offscreen(scenes_tests)
 target_link_libraries(scenes_tests PRIVATE GTest::gtest)
+target_compile_definitions(scenes_tests PRIVATE CALDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_include_directories(scenes_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 gtest_discover_tests(scenes_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit" ENVIRONMENT "${CALDEM_TEST_ENV}")
 add_test(NAME e2e.run_snapshots COMMAND ${CMAKE_COMMAND}
@@ -97,7 +100,7 @@ add_test(NAME e2e.run_snapshots COMMAND ${CMAKE_COMMAND}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/scenes/run_snapshots.cmake)
 set_tests_properties(e2e.run_snapshots PROPERTIES LABELS "e2e;slow" ENVIRONMENT "${CALDEM_TEST_ENV}")
 # The snapshot benchmark (docs/performance.md); built on request, not a test.
-add_executable(scenes_render_benchmark EXCLUDE_FROM_ALL scenes/render_benchmark.cpp scenes/scene_fixture.cpp)
+add_executable(scenes_render_benchmark EXCLUDE_FROM_ALL scenes/render_benchmark.cpp scenes/bench_lattice.cpp)
 caldem_link_offscreen(scenes_render_benchmark)
 target_include_directories(scenes_render_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 
@@ -126,4 +129,11 @@ if(TARGET caldem_widgets)
     set_tests_properties(gui.${gui_case} PROPERTIES LABELS "gui" TIMEOUT 180
       ENVIRONMENT "${CALDEM_TEST_ENV};QT_QPA_PLATFORM=xcb")
   endforeach()
+endif()
+
+# The live view's cost per frame under Xvfb (docs/rendering.md); built on request, not a test.
+if(TARGET caldem_widgets)
+  add_executable(view_benchmark EXCLUDE_FROM_ALL widgets/view_benchmark.cpp scenes/bench_lattice.cpp)
+  target_link_libraries(view_benchmark PRIVATE caldem_widgets Qt6::Test)
+  vtk_module_autoinit(TARGETS view_benchmark MODULES ${VTK_LIBRARIES})
 endif()
