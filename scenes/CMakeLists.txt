@@ -12,11 +12,15 @@ add_library(caldem_scenes STATIC
   camera.cpp
   scene.cpp
   frame_profile.cpp
+  vertex_cells.cpp
+  png_file.cpp
   plots.cpp
   vtk_export.cpp
   run_pictures.cpp
 )
-target_link_libraries(caldem_scenes PUBLIC caldem_core ${VTK_LIBRARIES})
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+target_link_libraries(caldem_scenes PUBLIC caldem_core ${VTK_LIBRARIES} PRIVATE PNG::PNG Threads::Threads)
 # Without the module initialisation VTK silently draws nothing: every target
 # that includes VTK headers needs it.
 vtk_module_autoinit(TARGETS caldem_scenes MODULES ${VTK_LIBRARIES})

@@ -35,20 +35,36 @@ constexpr std::array<Rgb, 6> kPhaseColors{{{0.30, 0.47, 0.74},
                                            {0.85, 0.78, 0.25},
                                            {0.55, 0.55, 0.55}}};
 
-vtkSmartPointer<vtkLookupTable> table_from_map(const std::string& name, double lo, double hi) {
-  auto lut = vtkSmartPointer<vtkLookupTable>::New();
+}  // namespace
+
+void fill_continuous_table(vtkLookupTable* lut, const std::string& name) {
   const int n = 256;
   lut->SetNumberOfTableValues(n);
   for (int k = 0; k < n; ++k) {
     const Rgb c = map_color(name, k / double(n - 1));
     lut->SetTableValue(k, c[0], c[1], c[2], 1.0);
   }
-  lut->SetRange(lo, hi);
   lut->Build();
-  return lut;
 }
 
+namespace {
+vtkSmartPointer<vtkLookupTable> table_from_map(const std::string& name, double lo, double hi) {
+  auto lut = vtkSmartPointer<vtkLookupTable>::New();
+  fill_continuous_table(lut, name);
+  lut->SetRange(lo, hi);
+  return lut;
+}
 }  // namespace
+
+DisplayUnit prefixed_unit(double largest, const std::string& si_unit) {
+  static const std::pair<double, const char*> prefixes[] = {{1e9, "G"}, {1e6, "M"}, {1e3, "k"}, {1.0, ""},
+                                                             {1e-3, "m"}, {1e-6, "\u00b5"}, {1e-9, "n"}};
+  largest = std::abs(largest);
+  if (!(largest > 0.0) || !std::isfinite(largest)) return {1.0, si_unit};
+  for (const auto& [factor, prefix] : prefixes)
+    if (largest >= factor) return {1.0 / factor, prefix + si_unit};
+  return {1e9, "n" + si_unit};
+}
 
 std::array<double, 3> map_color(const std::string& name, double t) {
   const std::vector<Rgb>& pts = control_points(name);
@@ -95,6 +111,17 @@ ParticleScalars particle_scalars(const SceneSnapshot& s, ColorBy by) {
     }
     for (size_t k = 0; k < n; ++k) out.values[k] = field[k] * scale;
   };
+  auto largest = [&](const std::vector<double>& field) {
+    double m = 0.0;
+    for (double x : field) m = std::max(m, std::abs(x));
+    return m;
+  };
+  auto prefixed = [&](const std::vector<double>& field, const char* quantity, const char* si_unit) {
+    const DisplayUnit unit = prefixed_unit(largest(field), si_unit);
+    from(field, unit.scale);
+    out.scale = unit.scale;
+    out.title = std::string(quantity) + " [" + unit.name + "]";
+  };
   switch (by) {
     case ColorBy::phase:
       for (size_t k = 0; k < n; ++k) out.values[k] = s.material[k];
@@ -102,10 +129,12 @@ ParticleScalars particle_scalars(const SceneSnapshot& s, ColorBy by) {
       break;
     case ColorBy::radius:
       from(s.radius, um);
+      out.scale = um;
       out.title = "radius [um]";
       break;
     case ColorBy::displacement:
       for (size_t k = 0; k < n; ++k) out.values[k] = norm(s.displacement[k]) * um;
+      out.scale = um;
       out.title = "displacement [um]";
       break;
     case ColorBy::velocity:
@@ -113,16 +142,14 @@ ParticleScalars particle_scalars(const SceneSnapshot& s, ColorBy by) {
       out.title = "speed [m/s]";
       break;
     case ColorBy::contact_force:
-      from(s.contact_force, 1e3);
-      out.title = "contact force [mN]";
+      prefixed(s.contact_force, "contact force", "N");
       break;
     case ColorBy::coordination:
       for (size_t k = 0; k < n && k < s.coordination.size(); ++k) out.values[k] = s.coordination[k];
       out.title = "coordination number";
       break;
     case ColorBy::stress:
-      from(s.stress, 1e-6);
-      out.title = "stress [MPa]";
+      prefixed(s.stress, "stress", "Pa");
       break;
     case ColorBy::temperature:
       from(s.temperature, 1.0);

@@ -4,16 +4,15 @@
 #include <cmath>
 
 #include <vtkActor.h>
-#include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
 #include <vtkLookupTable.h>
+#include <vtkOpenGLStickMapper.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
-#include <vtkCylinderSource.h>
-#include <vtkGlyph3DMapper.h>
-#include <vtkTransform.h>
-#include <vtkTransformPolyDataFilter.h>
+
+#include "scenes/vertex_cells.h"
 
 #include "scenes/color_map.h"
 #include "scenes/particles_layer.h"
@@ -45,12 +44,43 @@ ForceChains force_chains(const SceneSnapshot& s, double threshold, const ClipSpe
   return out;
 }
 
-ForceChainsLayer::ForceChainsLayer() : actor_(vtkSmartPointer<vtkActor>::New()) {}
+ForceChainsLayer::ForceChainsLayer()
+    : actor_(vtkSmartPointer<vtkActor>::New()),
+      poly_(vtkSmartPointer<vtkPolyData>::New()),
+      centres_(vtkSmartPointer<vtkPoints>::New()),
+      direction_(vtkSmartPointer<vtkFloatArray>::New()),
+      size_(vtkSmartPointer<vtkFloatArray>::New()),
+      force_(vtkSmartPointer<vtkFloatArray>::New()),
+      lut_(force_chain_lookup_table(0.0)) {
+  centres_->SetDataTypeToFloat();
+  direction_->SetName("direction");
+  direction_->SetNumberOfComponents(3);
+  size_->SetName("size");  // length, radius, unused: what vtkOpenGLStickMapper reads
+  size_->SetNumberOfComponents(3);
+  force_->SetName("force");
+  poly_->SetPoints(centres_);
+  poly_->GetPointData()->AddArray(direction_);
+  poly_->GetPointData()->AddArray(size_);
+  poly_->GetPointData()->AddArray(force_);
+  auto mapper = vtkSmartPointer<vtkOpenGLStickMapper>::New();
+  mapper->SetInputData(poly_);
+  mapper->SetOrientationArray("direction");
+  mapper->SetScaleArray("size");
+  mapper->SetLookupTable(lut_);
+  mapper->SetScalarModeToUsePointFieldData();
+  mapper->SelectColorArray("force");
+  mapper->UseLookupTableScalarRangeOn();
+  mapper->ScalarVisibilityOn();
+  actor_->SetMapper(mapper);
+  actor_->GetProperty()->SetAmbient(0.2);
+  actor_->GetProperty()->SetDiffuse(0.8);
+}
 
 void ForceChainsLayer::update(const SceneSnapshot& s, const RenderView& v) {
   const Key key{s.version, v.chain_threshold, v.chain_max_radius, v.clip};
   if (key_ && *key_ == key) return;
   key_ = key;
+  ++refills_;
 
   const ForceChains chains = force_chains(s, v.chain_threshold, v.clip);
   drawn_ = chains.contacts_drawn;
@@ -59,72 +89,46 @@ void ForceChainsLayer::update(const SceneSnapshot& s, const RenderView& v) {
   mean_radius = s.size() ? mean_radius / s.size() : 1e-6;
   constexpr double um = 1e6;
   const double max_radius_um = (v.chain_max_radius > 0.0 ? v.chain_max_radius : 0.35 * mean_radius) * um;
+  const DisplayUnit unit = prefixed_unit(chains.max_force, "N");
+  title_ = "contact force [" + unit.name + "]";
 
-  // One cylinder glyph per piece, placed at its midpoint, turned along it and
-  // scaled to (length, radius, radius): drawn by the glyph mapper from one
-  // cylinder, so no tube geometry is built on the CPU.
-  auto centres = vtkSmartPointer<vtkPoints>::New();
-  centres->SetNumberOfPoints(static_cast<vtkIdType>(chains.pieces.size()));
-  auto force = vtkSmartPointer<vtkDoubleArray>::New();
-  force->SetName("normalised_force");
-  force->SetNumberOfTuples(static_cast<vtkIdType>(chains.pieces.size()));
-  auto direction = vtkSmartPointer<vtkDoubleArray>::New();
-  direction->SetName("direction");
-  direction->SetNumberOfComponents(3);
-  direction->SetNumberOfTuples(static_cast<vtkIdType>(chains.pieces.size()));
-  auto scale = vtkSmartPointer<vtkDoubleArray>::New();
-  scale->SetName("scale");
-  scale->SetNumberOfComponents(3);
-  scale->SetNumberOfTuples(static_cast<vtkIdType>(chains.pieces.size()));
+  // One stick per piece: its midpoint, unit direction and (length, radius).
+  const auto n = static_cast<vtkIdType>(chains.pieces.size());
+  centres_->SetNumberOfPoints(n);
+  direction_->SetNumberOfTuples(n);
+  size_->SetNumberOfTuples(n);
+  force_->SetNumberOfTuples(n);
+  auto* centre = static_cast<float*>(centres_->GetVoidPointer(0));
+  float* dir = direction_->GetPointer(0);
+  float* size = size_->GetPointer(0);
+  float* force = force_->GetPointer(0);
   double lowest = 1.0;
-  for (size_t k = 0; k < chains.pieces.size(); ++k) {
+  for (vtkIdType k = 0; k < n; ++k) {
     const ChainPiece& p = chains.pieces[k];
     const Vec3 mid = 0.5 * (p.segment.a + p.segment.b) * um;
     const Vec3 d = (p.segment.b - p.segment.a) * um;
-    const vtkIdType id = static_cast<vtkIdType>(k);
-    centres->SetPoint(id, mid.x, mid.y, mid.z);
-    direction->SetTuple3(id, d.x, d.y, d.z);
+    const double length = norm(d);
+    const Vec3 unit_d = length > 0.0 ? (1.0 / length) * d : Vec3{1, 0, 0};
+    centre[3 * k] = float(mid.x), centre[3 * k + 1] = float(mid.y), centre[3 * k + 2] = float(mid.z);
+    dir[3 * k] = float(unit_d.x), dir[3 * k + 1] = float(unit_d.y), dir[3 * k + 2] = float(unit_d.z);
     // Line weight scaled by the normalised force (ge2022 fig. 9), with a floor
     // so the weak end of the network stays visible.
-    const double r = max_radius_um * std::max(0.12, p.normalised_force);
-    scale->SetTuple3(id, norm(d), r, r);
-    force->SetValue(id, p.normalised_force);
+    size[3 * k] = float(length);
+    size[3 * k + 1] = float(max_radius_um * std::max(0.12, p.normalised_force));
+    size[3 * k + 2] = 0.0f;
+    force[k] = float(p.normalised_force * chains.max_force * unit.scale);
     lowest = std::min(lowest, p.normalised_force);
   }
-  auto poly = vtkSmartPointer<vtkPolyData>::New();
-  poly->SetPoints(centres);
-  poly->GetPointData()->AddArray(force);
-  poly->GetPointData()->AddArray(direction);
-  poly->GetPointData()->AddArray(scale);
-
-  // A unit cylinder along x, centred at the origin (vtkCylinderSource is along y).
-  auto cylinder = vtkSmartPointer<vtkCylinderSource>::New();
-  cylinder->SetRadius(1.0);
-  cylinder->SetHeight(1.0);
-  cylinder->SetResolution(chains.pieces.size() > 100000 ? 6 : 10);
-  cylinder->CappingOn();
-  auto turn = vtkSmartPointer<vtkTransform>::New();
-  turn->RotateZ(-90.0);
-  auto along_x = vtkSmartPointer<vtkTransformPolyDataFilter>::New();
-  along_x->SetInputConnection(cylinder->GetOutputPort());
-  along_x->SetTransform(turn);
-
-  auto mapper = vtkSmartPointer<vtkGlyph3DMapper>::New();
-  mapper->SetInputData(poly);
-  mapper->SetSourceConnection(along_x->GetOutputPort());
-  mapper->SetOrientationArray("direction");
-  mapper->SetOrientationModeToDirection();
-  mapper->SetScaleArray("scale");
-  mapper->SetScaleModeToScaleByVectorComponents();
-  mapper->ScalingOn();
-  mapper->SetLookupTable(force_chain_lookup_table(std::min(lowest, 0.99)));
-  mapper->SetScalarModeToUsePointFieldData();
-  mapper->SelectColorArray("normalised_force");
-  mapper->UseLookupTableScalarRangeOn();
-  mapper->ScalarVisibilityOn();
-  actor_->SetMapper(mapper);
-  actor_->GetProperty()->SetAmbient(0.2);
-  actor_->GetProperty()->SetDiffuse(0.8);
+  centres_->Modified();
+  direction_->Modified();
+  size_->Modified();
+  force_->Modified();
+  set_vertex_cells(poly_, n);
+  poly_->Modified();
+  const double top = chains.max_force > 0.0 ? chains.max_force * unit.scale : 1.0;
+  lut_->SetRange(std::min(lowest, 0.99) * top, top);
 }
+
+ForceChainsLayer::~ForceChainsLayer() = default;
 
 }  // namespace caldem::scenes

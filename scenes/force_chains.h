@@ -1,10 +1,14 @@
-// Force chains: a tube between the centres of each pair in contact, its radius
-// and colour scaled by the normalised contact force F_i / max(F_1..F_Nc)
-// (ge2022 eqs. 34-35), above a threshold (a multiple of the mean force: 1
-// keeps the strong network). Pairs across a periodic boundary are split.
+// Force chains: a cylinder between the centres of each pair in contact, its
+// radius scaled by the normalised contact force F_i / max(F_1..F_Nc)
+// (ge2022 eqs. 34-35) and its colour by the force, above a threshold (a
+// multiple of the mean force: 1 keeps the strong network). Pairs across a
+// periodic boundary are split. The cylinders are impostors
+// (vtkOpenGLStickMapper): one point each, with its direction and size, in
+// float arrays refilled in place, shaded per pixel as a cylinder.
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <vtkSmartPointer.h>
@@ -14,6 +18,12 @@
 #include "scenes/snapshot.h"
 
 #include <vtkActor.h>
+#include <vtkLookupTable.h>
+
+class vtkFloatArray;
+class vtkLookupTable;
+class vtkPoints;
+class vtkPolyData;
 
 namespace caldem::scenes {
 
@@ -35,9 +45,14 @@ ForceChains force_chains(const SceneSnapshot& s, double threshold, const ClipSpe
 class ForceChainsLayer {
  public:
   ForceChainsLayer();
+  ~ForceChainsLayer();
   vtkActor* actor() const { return actor_; }
   void update(const SceneSnapshot& s, const RenderView& v);
   size_t contacts_drawn() const { return drawn_; }
+  int64_t refills() const { return refills_; }
+  // The chains' colours over the force in the bar's unit (title_ names it).
+  vtkLookupTable* lookup_table() const { return lut_; }
+  const std::string& scalar_title() const { return title_; }
 
  private:
   struct Key {
@@ -48,7 +63,13 @@ class ForceChainsLayer {
   };
   std::optional<Key> key_;
   vtkSmartPointer<vtkActor> actor_;
+  vtkSmartPointer<vtkPolyData> poly_;
+  vtkSmartPointer<vtkPoints> centres_;
+  vtkSmartPointer<vtkFloatArray> direction_, size_, force_;
+  vtkSmartPointer<vtkLookupTable> lut_;
+  std::string title_;
   size_t drawn_ = 0;
+  int64_t refills_ = 0;
 };
 
 }  // namespace caldem::scenes

@@ -3,6 +3,7 @@
 #include <time.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,9 +12,7 @@
 #include <vtkActorCollection.h>
 #include <vtkDataArray.h>
 #include <vtkDataSet.h>
-#include <vtkImageData.h>
 #include <vtkMapper.h>
-#include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -21,8 +20,8 @@
 #include <vtkScalarsToColors.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkWindowToImageFilter.h>
 
+#include "scenes/png_file.h"
 #include "scenes/scene.h"
 
 namespace caldem::scenes {
@@ -89,23 +88,14 @@ PictureStages profile_picture(Scene& scene, vtkRenderWindow* window, const Scene
   window->WaitForCompletion();
   out.redraw = clock.lap();
 
-  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->ShouldRerenderOff();
-  grab->Update();
+  const RgbImage image = read_window(window);
   out.readback = clock.lap();
-  auto png = vtkSmartPointer<vtkPNGWriter>::New();
-  png->SetInputConnection(grab->GetOutputPort());
-  png->WriteToMemoryOn();
-  png->Write();
+  const std::vector<uint8_t> bytes = encode_png(image);
+  out.png_bytes = static_cast<long long>(bytes.size());
   out.encode = clock.lap();
   {
-    vtkUnsignedCharArray* bytes = png->GetResult();
     const std::string tmp = path + ".tmp.png";
-    std::ofstream(tmp, std::ios::binary)
-        .write(reinterpret_cast<const char*>(bytes->GetPointer(0)), bytes->GetNumberOfValues());
+    std::ofstream(tmp, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     std::filesystem::rename(tmp, path);
   }
   out.write = clock.lap();

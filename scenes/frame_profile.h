@@ -40,6 +40,7 @@ struct PictureStages {
   StageTime encode;     // PNG encoding in memory
   StageTime write;      // the file written and renamed into place
   StageTime picture;    // render_png end to end, as a run draws a snapshot
+  long long png_bytes = 0;
 };
 
 // Draws `s` into `window` stage by stage (each stage waits for the GL to

@@ -6,34 +6,199 @@
 #include <stdexcept>
 
 #include <vtkActor.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCameraPass.h>
 #include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkLightsPass.h>
+#include <vtkLookupTable.h>
+#include <vtkOpaquePass.h>
+#include <vtkOpenGLFXAAPass.h>
+#include <vtkOpenGLSphereMapper.h>
+#include <vtkOverlayPass.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper2D.h>
+#include <vtkProperty.h>
 #include <vtkProperty2D.h>
 #include <vtkPropCollection.h>
-#include <vtkRendererCollection.h>
-#include <vtkLookupTable.h>
-#include <vtkPNGWriter.h>
+#include <vtkRenderPassCollection.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 #include <vtkScalarBarActor.h>
+#include <vtkSequencePass.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
-#include <vtkWindowToImageFilter.h>
+#include <vtkTranslucentPass.h>
 
 #include "scenes/camera.h"
+#include "scenes/png_file.h"
+#include "scenes/vertex_cells.h"
 
 namespace caldem::scenes {
+namespace {
+
+constexpr double kInk[3] = {0.1, 0.1, 0.1};
+constexpr std::array<double, 3> kHighlight{1.0, 0.0, 0.85};
+
+// Dark text on a light, slightly translucent box: readable over dark
+// particles and over the white background alike.
+void style_text(vtkTextProperty* p) {
+  p->SetColor(kInk[0], kInk[1], kInk[2]);
+  p->SetFontFamilyToArial();
+  p->ShadowOff();
+  p->BoldOff();
+  p->ItalicOff();
+  p->SetBackgroundColor(1.0, 1.0, 1.0);
+  p->SetBackgroundOpacity(0.8);
+}
+
+void style_bar(vtkScalarBarActor* bar) {
+  bar->SetOrientationToVertical();
+  bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  bar->SetWidth(0.07);
+  bar->SetHeight(0.76);
+  bar->SetNumberOfLabels(5);
+  bar->SetLabelFormat("%-#6.3g");
+  bar->UnconstrainedFontSizeOn();
+  bar->SetTextPositionToPrecedeScalarBar();  // labels left of the bar, inside the picture
+  bar->AnnotationTextScalingOff();
+  bar->SetDrawAnnotations(false);
+  // A light box behind bar, title and labels (the labels' own boxes would
+  // leave gaps between them).
+  bar->DrawBackgroundOn();
+  bar->GetBackgroundProperty()->SetColor(1.0, 1.0, 1.0);
+  bar->GetBackgroundProperty()->SetOpacity(0.8);
+  for (vtkTextProperty* p : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty(), bar->GetAnnotationTextProperty()}) {
+    style_text(p);
+    p->SetBackgroundOpacity(0.0);
+  }
+}
+
+// The pass sequence of every frame (see scene.h): the 3-D geometry under the
+// camera, optionally anti-aliased, then the 2-D overlays.
+vtkSmartPointer<vtkRenderPass> render_passes(bool antialias) {
+  auto geometry = vtkSmartPointer<vtkRenderPassCollection>::New();
+  geometry->AddItem(vtkSmartPointer<vtkLightsPass>::New());
+  geometry->AddItem(vtkSmartPointer<vtkOpaquePass>::New());
+  geometry->AddItem(vtkSmartPointer<vtkTranslucentPass>::New());
+  auto in_order = vtkSmartPointer<vtkSequencePass>::New();
+  in_order->SetPasses(geometry);
+  auto camera = vtkSmartPointer<vtkCameraPass>::New();
+  camera->SetDelegatePass(in_order);
+  auto frame = vtkSmartPointer<vtkRenderPassCollection>::New();
+  if (antialias) {
+    auto fxaa = vtkSmartPointer<vtkOpenGLFXAAPass>::New();
+    fxaa->SetDelegatePass(camera);
+    frame->AddItem(fxaa);
+  } else {
+    frame->AddItem(camera);
+  }
+  frame->AddItem(vtkSmartPointer<vtkOverlayPass>::New());
+  auto all = vtkSmartPointer<vtkSequencePass>::New();
+  all->SetPasses(frame);
+  return all;
+}
+
+// Before every frame: the particles drawn nearest the camera first.
+void on_render_start(vtkObject* caller, unsigned long, void* layer, void*) {
+  static_cast<ParticlesLayer*>(layer)->prepare_frame(static_cast<vtkRenderer*>(caller));
+}
+
+}  // namespace
+
+Legend::Legend(vtkRenderer* renderer, double x, double y)
+    : renderer_(renderer), anchor_(vtkSmartPointer<vtkCoordinate>::New()), title_(vtkSmartPointer<vtkTextActor>::New()) {
+  anchor_->SetCoordinateSystemToNormalizedViewport();
+  anchor_->SetValue(x, y);
+  title_->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+  title_->GetPositionCoordinate()->SetReferenceCoordinate(anchor_);
+  vtkTextProperty* text = title_->GetTextProperty();
+  style_text(text);
+  text->SetJustificationToLeft();
+  text->SetVerticalJustificationToTop();
+  title_->SetVisibility(false);
+  renderer_->AddViewProp(title_);
+}
+
+void Legend::show(const std::string& title, const std::vector<Entry>& entries) {
+  shown_ = static_cast<int>(entries.size());
+  title_->SetVisibility(shown_ > 0 && !title.empty());
+  title_->SetInput(title.c_str());
+  while (rows_.size() < entries.size()) {
+    Row r{vtkSmartPointer<vtkActor2D>::New(), vtkSmartPointer<vtkTextActor>::New()};
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper2D>::New();
+    mapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+    r.swatch->SetMapper(mapper);
+    for (vtkActor2D* a : {r.swatch.Get(), static_cast<vtkActor2D*>(r.name.Get())}) {
+      a->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+      a->GetPositionCoordinate()->SetReferenceCoordinate(anchor_);
+    }
+    vtkTextProperty* text = r.name->GetTextProperty();
+    style_text(text);
+    text->SetJustificationToLeft();
+    text->SetVerticalJustificationToCentered();
+    renderer_->AddViewProp(r.swatch);
+    renderer_->AddViewProp(r.name);
+    rows_.push_back(r);
+  }
+  for (size_t k = 0; k < rows_.size(); ++k) {
+    const bool used = k < entries.size();
+    rows_[k].swatch->SetVisibility(used);
+    rows_[k].name->SetVisibility(used);
+    if (!used) continue;
+    rows_[k].swatch->GetProperty()->SetColor(entries[k].rgb[0], entries[k].rgb[1], entries[k].rgb[2]);
+    rows_[k].name->SetInput(entries[k].name.c_str());
+  }
+  layout();
+}
+
+std::string Legend::entry_text(int k) const {
+  return k >= 0 && k < shown_ && rows_[k].name->GetInput() ? rows_[k].name->GetInput() : "";
+}
+
+void Legend::set_font_size(int pixels) {
+  font_pixels_ = pixels;
+  layout();
+}
+
+void Legend::layout() {
+  const double px = font_pixels_;
+  const double title = title_->GetVisibility() ? 1.5 * px : 0.0, line = 1.45 * px, side = 0.95 * px;
+  title_->GetTextProperty()->SetFontSize(font_pixels_);
+  title_->GetPositionCoordinate()->SetValue(0.0, 0.0);
+  for (size_t k = 0; k < rows_.size(); ++k) {
+    const double centre = -(title + (k + 0.5) * line);
+    auto square = vtkSmartPointer<vtkPoints>::New();
+    for (auto [x, y] : {std::pair{0.0, 0.0}, {side, 0.0}, {side, side}, {0.0, side}}) square->InsertNextPoint(x, y, 0.0);
+    auto cells = vtkSmartPointer<vtkCellArray>::New();
+    const vtkIdType corners[4] = {0, 1, 2, 3};
+    cells->InsertNextCell(4, corners);
+    auto poly = vtkSmartPointer<vtkPolyData>::New();
+    poly->SetPoints(square);
+    poly->SetPolys(cells);
+    static_cast<vtkPolyDataMapper2D*>(rows_[k].swatch->GetMapper())->SetInputData(poly);
+    rows_[k].swatch->GetPositionCoordinate()->SetValue(0.0, centre - side / 2);
+    rows_[k].name->GetTextProperty()->SetFontSize(font_pixels_ * 9 / 10);
+    rows_[k].name->GetPositionCoordinate()->SetValue(side + 0.5 * px, centre);
+  }
+}
 
 Scene::Scene()
     : renderer_(vtkSmartPointer<vtkRenderer>::New()),
       annotation_(vtkSmartPointer<vtkTextActor>::New()),
       color_bar_(vtkSmartPointer<vtkScalarBarActor>::New()),
-      legend_anchor_(vtkSmartPointer<vtkCoordinate>::New()),
-      legend_title_(vtkSmartPointer<vtkTextActor>::New()) {
+      chain_bar_(vtkSmartPointer<vtkScalarBarActor>::New()),
+      highlight_(vtkSmartPointer<vtkActor>::New()),
+      antialiased_(render_passes(true)),
+      plain_(render_passes(false)),
+      phase_legend_(renderer_, 0.82, 0.93),  // where the colour bar's title would be
+      layer_legend_(renderer_, 0.015, 0.16) {
   renderer_->SetBackground(1.0, 1.0, 1.0);  // white, like the figures of the papers
-  renderer_->UseFXAAOn();
+  renderer_->SetPass(antialiased_);
   renderer_->AddActor(particles_.actor());
   renderer_->AddActor(chains_.actor());
   renderer_->AddActor(bonds_.intact_actor());
@@ -41,48 +206,47 @@ Scene::Scene()
   renderer_->AddActor(tools_.cell_box());
   renderer_->AddViewProp(annotation_);
   renderer_->AddViewProp(color_bar_);
+  renderer_->AddViewProp(chain_bar_);
 
   vtkTextProperty* text = annotation_->GetTextProperty();
-  text->SetColor(0.1, 0.1, 0.1);
-  text->SetFontFamilyToArial();
+  style_text(text);
   text->SetJustificationToLeft();
   text->SetVerticalJustificationToTop();
   annotation_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   annotation_->GetPositionCoordinate()->SetValue(0.015, 0.975);
 
-  color_bar_->SetOrientationToVertical();
-  color_bar_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  style_bar(color_bar_);
   color_bar_->GetPositionCoordinate()->SetValue(0.86, 0.12);
-  color_bar_->SetWidth(0.07);
-  color_bar_->SetHeight(0.76);
-  color_bar_->SetNumberOfLabels(5);
-  color_bar_->SetLabelFormat("%-#6.3g");
-  color_bar_->UnconstrainedFontSizeOn();
-  color_bar_->SetTextPositionToPrecedeScalarBar();  // labels left of the bar, inside the picture
-  color_bar_->AnnotationTextScalingOff();
-  for (vtkTextProperty* p : {color_bar_->GetTitleTextProperty(), color_bar_->GetLabelTextProperty(),
-                             color_bar_->GetAnnotationTextProperty()}) {
-    p->SetColor(0.1, 0.1, 0.1);
-    p->SetFontFamilyToArial();
-    p->ShadowOff();
-    p->BoldOff();
-    p->ItalicOff();
-  }
+  style_bar(chain_bar_);
+  chain_bar_->GetPositionCoordinate()->SetValue(0.86, 0.12);
+  chain_bar_->SetVisibility(false);
 
-  // The legend's block starts where the colour bar's title would be.
-  legend_anchor_->SetCoordinateSystemToNormalizedViewport();
-  legend_anchor_->SetValue(0.82, 0.93);
-  legend_title_->SetInput("phase");
-  legend_title_->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
-  legend_title_->GetPositionCoordinate()->SetReferenceCoordinate(legend_anchor_);
-  vtkTextProperty* title = legend_title_->GetTextProperty();
-  title->SetColor(0.1, 0.1, 0.1);
-  title->SetFontFamilyToArial();
-  title->SetJustificationToLeft();
-  title->SetVerticalJustificationToTop();
-  legend_title_->SetVisibility(false);
-  renderer_->AddViewProp(legend_title_);
+  // The picked particle: a translucent halo around it.
+  auto halo_points = vtkSmartPointer<vtkPoints>::New();
+  halo_points->SetDataTypeToFloat();
+  auto halo_radius = vtkSmartPointer<vtkFloatArray>::New();
+  halo_radius->SetName("radius");
+  auto halo = vtkSmartPointer<vtkPolyData>::New();
+  halo->SetPoints(halo_points);
+  halo->GetPointData()->AddArray(halo_radius);
+  auto halo_mapper = vtkSmartPointer<vtkOpenGLSphereMapper>::New();
+  halo_mapper->SetInputData(halo);
+  halo_mapper->SetScaleArray("radius");
+  halo_mapper->ScalarVisibilityOff();
+  highlight_->SetMapper(halo_mapper);
+  highlight_->GetProperty()->SetColor(kHighlight[0], kHighlight[1], kHighlight[2]);
+  highlight_->GetProperty()->SetOpacity(0.45);
+  highlight_->SetVisibility(false);
+  highlight_->PickableOff();
+  renderer_->AddActor(highlight_);
+
+  auto observer = vtkSmartPointer<vtkCallbackCommand>::New();
+  observer->SetClientData(&particles_);
+  observer->SetCallback(on_render_start);
+  start_observer_ = renderer_->AddObserver(vtkCommand::StartEvent, observer);
 }
+
+Scene::~Scene() { renderer_->RemoveObserver(start_observer_); }
 
 std::string Scene::annotation_text(const SceneSnapshot& s) {
   char buf[512];
@@ -108,15 +272,20 @@ std::string Scene::annotation_text(const SceneSnapshot& s) {
   return text;
 }
 
+void Scene::set_display(const DisplayOptions& d) {
+  if (d.antialias != display_.antialias) renderer_->SetPass(d.antialias ? antialiased_ : plain_);
+  display_ = d;
+}
+
 void Scene::update(const SceneSnapshot& s, const RenderView& v) {
   const LayerSet& on = v.layers;
   particles_.actor()->SetVisibility(on.particles);
-  if (on.particles) particles_.update(s, v);
+  if (on.particles) particles_.update(s, v, display_.particle_scale);
   chains_.actor()->SetVisibility(on.force_chains);
   if (on.force_chains) chains_.update(s, v);
   bonds_.intact_actor()->SetVisibility(on.bonds);
   bonds_.broken_actor()->SetVisibility(on.bonds);
-  if (on.bonds) bonds_.update(s, v);
+  if (on.bonds) bonds_.update(s, v, display_.bond_width);
 
   tools_.update(s);
   tools_.cell_box()->SetVisibility(on.cell_box);
@@ -132,107 +301,96 @@ void Scene::update(const SceneSnapshot& s, const RenderView& v) {
       }
 
   annotation_->SetVisibility(on.annotation);
-  annotation_->SetInput(annotation_text(s).c_str());
+  const std::string text = annotation_text(s);
+  if (!annotation_->GetInput() || text != annotation_->GetInput()) annotation_->SetInput(text.c_str());
   const bool bar = on.color_bar && on.particles && particles_.lookup_table();
   const bool categories = bar && v.color_by == ColorBy::phase;
   color_bar_->SetVisibility(bar && !categories);
   if (bar && !categories) {
-    color_bar_->SetLookupTable(particles_.lookup_table());
-    color_bar_->SetTitle(particles_.scalar_title().c_str());
-    color_bar_->SetDrawAnnotations(false);
-    color_bar_->SetNumberOfLabels(5);
+    if (color_bar_->GetLookupTable() != particles_.lookup_table()) color_bar_->SetLookupTable(particles_.lookup_table());
+    if (!color_bar_->GetTitle() || particles_.scalar_title() != color_bar_->GetTitle()) color_bar_->SetTitle(particles_.scalar_title().c_str());
   }
-  update_phase_legend(categories);
-}
+  // The chains' force scale, left of the particles' bar when both show.
+  const bool chain_bar = on.color_bar && on.force_chains && chains_.contacts_drawn() > 0;
+  chain_bar_->SetVisibility(chain_bar);
+  if (chain_bar) {
+    if (chain_bar_->GetLookupTable() != chains_.lookup_table()) chain_bar_->SetLookupTable(chains_.lookup_table());
+    const std::string title = "chain " + chains_.scalar_title();
+    if (!chain_bar_->GetTitle() || title != chain_bar_->GetTitle()) chain_bar_->SetTitle(title.c_str());
+    const double x = bar && !categories ? 0.72 : 0.86;
+    if (chain_bar_->GetPositionCoordinate()->GetValue()[0] != x) chain_bar_->GetPositionCoordinate()->SetValue(x, 0.12);
+  }
 
-// One entry per annotated value of the phase table (scenes/color_map.h).
-void Scene::update_phase_legend(bool show) {
-  vtkScalarsToColors* lut = show ? particles_.lookup_table() : nullptr;
-  const int n = lut ? static_cast<int>(lut->GetNumberOfAnnotatedValues()) : 0;
-  legend_title_->SetVisibility(n > 0);
-  for (int k = 0; k < n || k < static_cast<int>(legend_.size()); ++k) {
-    if (k >= static_cast<int>(legend_.size())) {
-      LegendEntry e{vtkSmartPointer<vtkActor2D>::New(), vtkSmartPointer<vtkTextActor>::New()};
-      auto mapper = vtkSmartPointer<vtkPolyDataMapper2D>::New();
-      mapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
-      e.swatch->SetMapper(mapper);
-      for (vtkActor2D* a : {e.swatch.Get(), static_cast<vtkActor2D*>(e.name.Get())}) {
-        a->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
-        a->GetPositionCoordinate()->SetReferenceCoordinate(legend_anchor_);
-      }
-      vtkTextProperty* text = e.name->GetTextProperty();
-      text->SetColor(0.1, 0.1, 0.1);
-      text->SetFontFamilyToArial();
-      text->SetJustificationToLeft();
-      text->SetVerticalJustificationToCentered();
-      renderer_->AddViewProp(e.swatch);
-      renderer_->AddViewProp(e.name);
-      legend_.push_back(e);
+  std::vector<Legend::Entry> phases;
+  if (categories) {
+    vtkScalarsToColors* lut = particles_.lookup_table();
+    for (int k = 0; k < static_cast<int>(lut->GetNumberOfAnnotatedValues()); ++k) {
+      double rgba[4];
+      lut->GetIndexedColor(lut->GetAnnotatedValueIndex(lut->GetAnnotatedValue(k)), rgba);
+      phases.push_back({{rgba[0], rgba[1], rgba[2]}, lut->GetAnnotation(k)});
     }
-    LegendEntry& e = legend_[k];
-    const bool used = k < n;
-    e.swatch->SetVisibility(used);
-    e.name->SetVisibility(used);
-    if (!used) continue;
-    const vtkVariant value = lut->GetAnnotatedValue(k);
-    double rgba[4];
-    lut->GetIndexedColor(lut->GetAnnotatedValueIndex(value), rgba);
-    e.swatch->GetProperty()->SetColor(rgba[0], rgba[1], rgba[2]);
-    e.name->SetInput(lut->GetAnnotation(k).c_str());
   }
-  layout_phase_legend();
-}
-
-void Scene::layout_phase_legend() {
-  const double px = font_pixels_;
-  const double title = 1.5 * px, line = 1.45 * px, side = 0.95 * px;
-  legend_title_->GetTextProperty()->SetFontSize(font_pixels_);
-  legend_title_->GetPositionCoordinate()->SetValue(0.0, 0.0);
-  for (size_t k = 0; k < legend_.size(); ++k) {
-    const double centre = -(title + (k + 0.5) * line);
-    auto square = vtkSmartPointer<vtkPoints>::New();
-    for (auto [x, y] : {std::pair{0.0, 0.0}, {side, 0.0}, {side, side}, {0.0, side}}) square->InsertNextPoint(x, y, 0.0);
-    auto cells = vtkSmartPointer<vtkCellArray>::New();
-    const vtkIdType corners[4] = {0, 1, 2, 3};
-    cells->InsertNextCell(4, corners);
-    auto poly = vtkSmartPointer<vtkPolyData>::New();
-    poly->SetPoints(square);
-    poly->SetPolys(cells);
-    static_cast<vtkPolyDataMapper2D*>(legend_[k].swatch->GetMapper())->SetInputData(poly);
-    legend_[k].swatch->GetPositionCoordinate()->SetValue(0.0, centre - side / 2);
-    legend_[k].name->GetTextProperty()->SetFontSize(font_pixels_ * 9 / 10);
-    legend_[k].name->GetPositionCoordinate()->SetValue(side + 0.5 * px, centre);
+  phase_legend_.show("phase", phases);
+  std::vector<Legend::Entry> keys;
+  if (on.bonds && on.color_bar) {
+    keys.push_back({kBondColor, "bonds: " + std::to_string(bonds_.intact_drawn()) + " intact"});
+    if (bonds_.broken_drawn() > 0) keys.push_back({kBrokenBondColor, std::to_string(bonds_.broken_drawn()) + " broken"});
   }
+  layer_legend_.show("", keys);
 }
 
 void Scene::set_font_size(int pixels) {
+  if (pixels == font_pixels_ && annotation_->GetTextProperty()->GetFontSize() == pixels) return;
   annotation_->GetTextProperty()->SetFontSize(pixels);
-  color_bar_->GetTitleTextProperty()->SetFontSize(pixels);
-  color_bar_->GetLabelTextProperty()->SetFontSize(pixels * 9 / 10);
-  color_bar_->GetAnnotationTextProperty()->SetFontSize(pixels * 9 / 10);
+  for (vtkScalarBarActor* bar : {color_bar_.Get(), chain_bar_.Get()}) {
+    bar->GetTitleTextProperty()->SetFontSize(pixels);
+    bar->GetLabelTextProperty()->SetFontSize(pixels * 9 / 10);
+    bar->GetAnnotationTextProperty()->SetFontSize(pixels * 9 / 10);
+  }
   font_pixels_ = pixels;
-  layout_phase_legend();
+  phase_legend_.set_font_size(pixels);
+  layer_legend_.set_font_size(pixels);
 }
 
 void Scene::reset_camera(const SceneSnapshot& s, const RenderView& v) {
   apply_camera(renderer_, v, scene_bounds(s));
 }
 
+std::optional<uint32_t> Scene::pick(double display_x, double display_y) const {
+  // The ray through the pixel, from the near to the far clipping plane.
+  double ends[2][4];
+  for (int k = 0; k < 2; ++k) {
+    renderer_->SetDisplayPoint(display_x, display_y, k);
+    renderer_->DisplayToWorld();
+    renderer_->GetWorldPoint(ends[k]);
+    if (ends[k][3] != 0.0)
+      for (int c = 0; c < 3; ++c) ends[k][c] /= ends[k][3];
+  }
+  if (!particles_.actor()->GetVisibility()) return std::nullopt;
+  return particles_.pick({ends[0][0], ends[0][1], ends[0][2]},
+                         {ends[1][0] - ends[0][0], ends[1][1] - ends[0][1], ends[1][2] - ends[0][2]});
+}
+
+void Scene::highlight(const SceneSnapshot& s, std::optional<uint32_t> index) {
+  const bool show = index && *index < s.size();
+  highlight_->SetVisibility(show);
+  if (!show) return;
+  auto* poly = static_cast<vtkPolyData*>(static_cast<vtkOpenGLSphereMapper*>(highlight_->GetMapper())->GetInput());
+  constexpr double um = 1e6;
+  const Vec3 p = s.position[*index] * um;
+  poly->GetPoints()->SetNumberOfPoints(1);
+  poly->GetPoints()->SetPoint(0, p.x, p.y, p.z);
+  poly->GetPoints()->Modified();
+  auto* radius = static_cast<vtkFloatArray*>(poly->GetPointData()->GetArray("radius"));
+  radius->SetNumberOfTuples(1);
+  radius->SetValue(0, float(1.3 * s.radius[*index] * um * display_.particle_scale));
+  radius->Modified();
+  set_vertex_cells(poly, 1);
+  poly->Modified();
+}
+
 void write_window_png(vtkRenderWindow* window, const std::string& path) {
-  namespace fs = std::filesystem;
-  if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path());
-  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  const std::string tmp = path + ".tmp.png";
-  auto png = vtkSmartPointer<vtkPNGWriter>::New();
-  png->SetFileName(tmp.c_str());
-  png->SetInputConnection(grab->GetOutputPort());
-  png->Write();
-  if (png->GetErrorCode() != 0 || !fs::exists(tmp)) throw std::runtime_error("cannot write " + path);
-  fs::rename(tmp, path);
+  write_png(read_window(window), path);
 }
 
 void render_png(Scene& scene, vtkRenderWindow* window, const SceneSnapshot& s, const RenderView& v, int width,

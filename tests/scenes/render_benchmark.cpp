@@ -9,7 +9,10 @@
 // every layer is rebuilt, as during a run. It prints, per stage, the median
 // wall and CPU time over the frames after the first (which also compiles the
 // shaders), the spread, and the cost of the snapshot copy out of an engine
-// holding the same particles (scenes::make_snapshot).
+// holding the same particles (scenes::make_snapshot). To see what a part
+// costs: CALDEM_BENCH_BARE=1 leaves out tools, box, annotation and colour
+// bar; CALDEM_BENCH_FXAA=0 the anti-aliasing; CALDEM_BENCH_MSAA=N draws
+// with N samples a pixel instead.
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -25,6 +28,8 @@
 #include "bench_lattice.h"
 #include "scenes/frame_profile.h"
 #include "scenes/scene.h"
+
+#include <vtkRenderWindow.h>
 
 using namespace caldem;
 using namespace caldem::scenes;
@@ -104,7 +109,12 @@ int main(int argc, char** argv) {
   SceneSnapshot s = testing::benchmark_lattice(n, v.layers.bonds);
   app::OffscreenWindow offscreen(width, height);
   Scene scene;
-  if (const char* fxaa = std::getenv("CALDEM_BENCH_FXAA")) scene.renderer()->SetUseFXAA(std::string(fxaa) != "0");
+  if (const char* fxaa = std::getenv("CALDEM_BENCH_FXAA")) {
+    DisplayOptions d = scene.display();
+    d.antialias = std::string(fxaa) != "0";
+    scene.set_display(d);
+  }
+  if (const char* msaa = std::getenv("CALDEM_BENCH_MSAA")) offscreen.window()->SetMultiSamples(std::atoi(msaa));
   std::vector<PictureStages> runs;
   PictureStages first;
   for (int f = 0; f < frames + 1; ++f) {
@@ -125,6 +135,7 @@ int main(int argc, char** argv) {
   std::printf("  snapshot copy out of an engine (%zu contacts)  %8.1f ms wall %8.1f ms cpu\n", engine_contacts,
               copy.wall_ms, copy.cpu_ms);
   std::fputs(format_summary(summarize(runs)).c_str(), stdout);
+  std::printf("  PNG of %lld bytes\n", runs.empty() ? 0LL : runs.back().png_bytes);
   std::remove(("/tmp/caldem_render_benchmark_" + std::to_string(getpid()) + ".png").c_str());
   return 0;
 }

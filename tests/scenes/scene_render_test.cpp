@@ -108,6 +108,11 @@ TEST(SceneRender, SplatsDrawTheColourMapToo) {
   EXPECT_GT(count_pixels(im, is_viridis_high), 200);
 }
 
+// The bonds' colour (scenes/bonds_layer.h), shaded: dark teal.
+bool is_bond(unsigned char r, unsigned char g, unsigned char b) {
+  return g > r + 25 && b > r + 20 && std::abs(g - b) < 25 && g < 150;
+}
+
 TEST(SceneRender, BondsLayerDrawsIntactAndBrokenBonds) {
   SceneSnapshot s = lattice_snapshot();
   for (uint32_t k = 0; k + 1 < 6; ++k) s.bonds.push_back({k, k + 1, {0, 0}, 1.5e-6, true, {}});
@@ -116,33 +121,68 @@ TEST(SceneRender, BondsLayerDrawsIntactAndBrokenBonds) {
   v.layers.particles = false;
   v.layers.tools = false;
   v.layers.bonds = true;
+  v.layers.color_bar = false;  // no legend: the swatches have the bonds' colours too
   Scene scene;
   render_png(scene, window(), s, v, 400, 300, temp_path("bonds.png"));
   EXPECT_EQ(scene.bonds().intact_drawn(), 5u);
   EXPECT_EQ(scene.bonds().broken_drawn(), 1u);
   const Image im = read_png(temp_path("bonds.png"));
   auto magenta = [](unsigned char r, unsigned char g, unsigned char b) { return r > 120 && b > 60 && g < 60; };
-  auto beige = [](unsigned char r, unsigned char g, unsigned char b) { return r > 90 && g > 80 && b < g && r - b > 25; };
   EXPECT_GT(count_pixels(im, magenta), 20) << "the broken bond is not marked";
-  EXPECT_GT(count_pixels(im, beige), 100) << "intact bonds are not drawn";
+  EXPECT_GT(count_pixels(im, is_bond), 100) << "intact bonds are not drawn";
 }
 
-TEST(SceneCache, ChainThresholdChangeKeepsTheParticleMapper) {
+// Issue 36, item 10: 51 000 bonds drawn as tubes of the bond's radius buried
+// the particles. Drawn at 0.3 of it they leave the particles to be seen, and
+// the legend says what the colour is.
+TEST(SceneRender, BondsAreThinBesideTheParticlesAndNamedInTheLegend) {
+  SceneSnapshot s = lattice_snapshot();
+  for (const ContactLine& c : s.contacts) {
+    const double ri = s.radius[c.i], rj = s.radius[c.j];
+    s.bonds.push_back({c.i, c.j, c.shift, ri * rj / (ri + rj), true, {}});
+  }
+  RenderView v;
+  v.layers.bonds = true;
+  v.layers.tools = false;
+  v.layers.color_bar = false;
+  auto bond_pixels = [&](double width, const char* name) {
+    Scene scene;
+    DisplayOptions d;
+    d.bond_width = width;
+    scene.set_display(d);
+    render_png(scene, window(), s, v, 400, 300, temp_path(name));
+    return count_pixels(read_png(temp_path(name)), is_bond);
+  };
+  const int thin = bond_pixels(DisplayOptions{}.bond_width, "bonds_thin.png");
+  const int full = bond_pixels(1.0, "bonds_full.png");
+  EXPECT_GT(thin, 50) << "the bonds are not seen between the particles";
+  EXPECT_LT(thin, 0.5 * full) << "bonds of the default width cover as much as tubes of the bond's radius";
+
+  v.layers.color_bar = true;
+  Scene scene;
+  scene.update(s, v);
+  EXPECT_TRUE(scene.layer_legend().visible());
+  EXPECT_EQ(scene.layer_legend().entry_text(0), "bonds: " + std::to_string(s.bonds.size()) + " intact");
+}
+
+TEST(SceneCache, ChainThresholdChangeRefillsOnlyTheChains) {
   const SceneSnapshot s = lattice_snapshot();
   RenderView v;
   v.layers.force_chains = true;
   Scene scene;
   scene.update(s, v);
   vtkMapper* particles = scene.particles().actor()->GetMapper();
-  vtkMapper* chains = scene.force_chains().actor()->GetMapper();
+  const int64_t particle_fills = scene.particles().refills(), chain_fills = scene.force_chains().refills();
   v.chain_threshold = 0.5;
   scene.update(s, v);
-  EXPECT_EQ(scene.particles().actor()->GetMapper(), particles);
-  EXPECT_NE(scene.force_chains().actor()->GetMapper(), chains);
+  EXPECT_EQ(scene.particles().refills(), particle_fills);
+  EXPECT_EQ(scene.force_chains().refills(), chain_fills + 1);
   SceneSnapshot next = s;
   next.version = next_snapshot_version();
   scene.update(next, v);
-  EXPECT_NE(scene.particles().actor()->GetMapper(), particles);
+  EXPECT_EQ(scene.particles().refills(), particle_fills + 1);
+  // A new snapshot refills the arrays in place: the same mapper draws it.
+  EXPECT_EQ(scene.particles().actor()->GetMapper(), particles);
 }
 
 TEST(SceneRender, ClipSlabKeepsOnlyParticlesInside) {

@@ -1,0 +1,141 @@
+#include "scenes/png_file.h"
+
+#include <png.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include <vtkRenderWindow.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkSmartPointer.h>
+
+namespace caldem::scenes {
+namespace {
+
+// Measured on a 1600 x 1000 picture of 10 000 particles (docs/rendering.md):
+// level 1 28 ms and 911 kB, 2 30 ms and 883 kB, 3 40 ms and 849 kB;
+// vtkPNGWriter (all filters, level 5) 98 ms and 784 kB.
+constexpr int kZlibLevel = 2;
+
+void on_png_error(png_structp png, png_const_charp message) {
+  *static_cast<std::string*>(png_get_error_ptr(png)) = message;
+  png_longjmp(png, 1);
+}
+
+void on_png_warning(png_structp, png_const_charp) {}
+
+void append_bytes(png_structp png, png_bytep data, png_size_t length) {
+  auto* out = static_cast<std::vector<uint8_t>*>(png_get_io_ptr(png));
+  out->insert(out->end(), data, data + length);
+}
+
+void no_flush(png_structp) {}
+
+}  // namespace
+
+RgbImage read_window(vtkRenderWindow* window) {
+  RgbImage im;
+  const int* size = window->GetSize();
+  im.width = size[0];
+  im.height = size[1];
+  auto pixels = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  // The back buffer holds the frame just drawn (front = 0).
+  window->GetPixelData(0, 0, im.width - 1, im.height - 1, 0, pixels, 0);
+  im.rgb.assign(pixels->GetPointer(0), pixels->GetPointer(0) + static_cast<size_t>(im.width) * im.height * 3);
+  return im;
+}
+
+std::vector<uint8_t> encode_png(const RgbImage& image) {
+  std::vector<uint8_t> out;
+  std::string error;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, on_png_error, on_png_warning);
+  if (!png) throw std::runtime_error("libpng: cannot start a PNG");
+  png_infop info = png_create_info_struct(png);
+  std::vector<png_bytep> rows(image.height);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    throw std::runtime_error("libpng: " + (error.empty() ? std::string("out of memory") : error));
+  }
+  out.reserve(image.rgb.size() / 4);
+  png_set_write_fn(png, &out, append_bytes, no_flush);
+  png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_set_compression_level(png, kZlibLevel);
+  png_write_info(png, info);
+  for (int y = 0; y < image.height; ++y)  // OpenGL's rows go bottom-up, PNG's top-down
+    rows[y] = const_cast<png_bytep>(image.rgb.data() + static_cast<size_t>(image.height - 1 - y) * image.width * 3);
+  png_write_image(png, rows.data());
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return out;
+}
+
+void write_png(const RgbImage& image, const std::string& path) {
+  namespace fs = std::filesystem;
+  if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path());
+  const std::vector<uint8_t> bytes = encode_png(image);
+  const std::string tmp = path + ".tmp.png";
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  const bool written = f && std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+  if (f && std::fclose(f) != 0) throw std::runtime_error("cannot write " + path);
+  if (!written) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path);
+  }
+  fs::rename(tmp, path);
+}
+
+PngQueue::PngQueue() : worker_([this] { run(); }) {}
+
+PngQueue::~PngQueue() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  changed_.notify_all();
+  worker_.join();
+}
+
+void PngQueue::write(RgbImage image, std::string path) {
+  {
+    std::lock_guard lock(mutex_);
+    jobs_.push_back({std::move(image), std::move(path)});
+  }
+  changed_.notify_all();
+}
+
+void PngQueue::flush() {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [this] { return jobs_.empty() && !busy_; });
+  if (!error_.empty()) {
+    const std::string e = error_;
+    error_.clear();
+    throw std::runtime_error(e);
+  }
+}
+
+void PngQueue::run() {
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    changed_.wait(lock, [this] { return stop_ || !jobs_.empty(); });
+    if (jobs_.empty()) return;  // stopping, and nothing left to write
+    Job job = std::move(jobs_.front());
+    jobs_.pop_front();
+    busy_ = true;
+    lock.unlock();
+    std::string failed;
+    try {
+      write_png(job.image, job.path);
+    } catch (const std::exception& e) {
+      failed = e.what();
+    }
+    lock.lock();
+    busy_ = false;
+    if (!failed.empty() && error_.empty()) error_ = failed;
+    changed_.notify_all();
+  }
+}
+
+}  // namespace caldem::scenes
