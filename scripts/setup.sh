@@ -8,7 +8,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libyaml-cpp-dev libgtest-dev nlohmann-json3-dev
-  libvtk9-dev libosmesa6-dev libgl-dev
+  libvtk9-dev libosmesa6-dev libgl-dev libpng-dev
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev
   xvfb xauth
 )
