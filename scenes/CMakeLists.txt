@@ -14,6 +14,7 @@ add_library(caldem_scenes STATIC
   frame_profile.cpp
   vertex_cells.cpp
   png_file.cpp
+  readout.cpp
   plots.cpp
   vtk_export.cpp
   run_pictures.cpp

@@ -90,7 +90,7 @@ void ForceChainsLayer::update(const SceneSnapshot& s, const RenderView& v) {
   constexpr double um = 1e6;
   const double max_radius_um = (v.chain_max_radius > 0.0 ? v.chain_max_radius : 0.35 * mean_radius) * um;
   const DisplayUnit unit = prefixed_unit(chains.max_force, "N");
-  title_ = "contact force [" + unit.name + "]";
+  title_ = "force [" + unit.name + "]";
 
   // One stick per piece: its midpoint, unit direction and (length, radius).
   const auto n = static_cast<vtkIdType>(chains.pieces.size());

@@ -102,6 +102,7 @@ void ParticlesLayer::update(const SceneSnapshot& s, const RenderView& v, double 
     drawn_radius_.clear();
     drawn_value_.clear();
     index_.clear();
+    id_.clear();
     constexpr double um = 1e6;  // pictures are drawn in micrometres
     for (size_t k = 0; k < s.size(); ++k) {
       if (!in_slab(v.clip, s.position[k])) continue;
@@ -109,6 +110,7 @@ void ParticlesLayer::update(const SceneSnapshot& s, const RenderView& v, double 
       drawn_radius_.push_back(float(s.radius[k] * um * scale));
       drawn_value_.push_back(float(scalars.values[k]));
       index_.push_back(static_cast<uint32_t>(k));
+      id_.push_back(s.id[k]);
     }
     drawn_ = index_.size();
     order_.resize(drawn_);
@@ -228,11 +230,11 @@ void ParticlesLayer::prepare_frame(vtkRenderer* renderer) {
   sorted_ = true;
 }
 
-std::optional<uint32_t> ParticlesLayer::pick(const std::array<double, 3>& origin,
-                                              const std::array<double, 3>& direction) const {
+std::optional<ParticlesLayer::Picked> ParticlesLayer::pick(const std::array<double, 3>& origin,
+                                                            const std::array<double, 3>& direction) const {
   const double dd = direction[0] * direction[0] + direction[1] * direction[1] + direction[2] * direction[2];
   if (!(dd > 0.0)) return std::nullopt;
-  std::optional<uint32_t> hit;
+  std::optional<Picked> hit;
   double nearest = INFINITY;
   // Ray o + t d against each sphere |x - c| = r: the smaller root of
   // dd t^2 - 2 b t + (|o - c|^2 - r^2) = 0 with b = d . (c - o).
@@ -245,7 +247,7 @@ std::optional<uint32_t> ParticlesLayer::pick(const std::array<double, 3>& origin
     const double t = (b - std::sqrt(disc)) / dd;
     if (t > 0.0 && t < nearest) {
       nearest = t;
-      hit = index_[k];
+      hit = Picked{index_[k], id_[k]};
     }
   }
   return hit;

@@ -56,8 +56,12 @@ class ParticlesLayer {
   int64_t refills() const { return refills_; }
 
   // The drawn particle hit first by the ray from `origin` along `direction`
-  // (micrometres, the pictures' frame): its index in the snapshot.
-  std::optional<uint32_t> pick(const std::array<double, 3>& origin, const std::array<double, 3>& direction) const;
+  // (micrometres, the pictures' frame): its index in the snapshot last
+  // drawn, and its id.
+  struct Picked {
+    uint32_t index = 0, id = 0;
+  };
+  std::optional<Picked> pick(const std::array<double, 3>& origin, const std::array<double, 3>& direction) const;
 
  private:
   struct Key {
@@ -89,7 +93,7 @@ class ParticlesLayer {
   // depth order.
   std::vector<std::array<float, 3>> position_;
   std::vector<float> drawn_radius_, drawn_value_;
-  std::vector<uint32_t> index_;
+  std::vector<uint32_t> index_, id_;
   std::vector<uint32_t> order_;  // drawing order: order_[k] is the k-th drawn of the above
   std::array<double, 3> sorted_for_{0, 0, 0};  // the view direction of the last sort
   bool sorted_ = false;

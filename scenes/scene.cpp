@@ -67,15 +67,10 @@ void style_bar(vtkScalarBarActor* bar) {
   bar->SetTextPositionToPrecedeScalarBar();  // labels left of the bar, inside the picture
   bar->AnnotationTextScalingOff();
   bar->SetDrawAnnotations(false);
-  // A light box behind bar, title and labels (the labels' own boxes would
-  // leave gaps between them).
-  bar->DrawBackgroundOn();
-  bar->GetBackgroundProperty()->SetColor(1.0, 1.0, 1.0);
-  bar->GetBackgroundProperty()->SetOpacity(0.8);
-  for (vtkTextProperty* p : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty(), bar->GetAnnotationTextProperty()}) {
+  // Each label and the title on its own light box (the bar's own
+  // background box is drawn over its labels in VTK 9.1).
+  for (vtkTextProperty* p : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty(), bar->GetAnnotationTextProperty()})
     style_text(p);
-    p->SetBackgroundOpacity(0.0);
-  }
 }
 
 // The pass sequence of every frame (see scene.h): the 3-D geometry under the
@@ -196,7 +191,7 @@ Scene::Scene()
       antialiased_(render_passes(true)),
       plain_(render_passes(false)),
       phase_legend_(renderer_, 0.82, 0.93),  // where the colour bar's title would be
-      layer_legend_(renderer_, 0.015, 0.16) {
+      layer_legend_(renderer_, 0.015, 0.105) {
   renderer_->SetBackground(1.0, 1.0, 1.0);  // white, like the figures of the papers
   renderer_->SetPass(antialiased_);
   renderer_->AddActor(particles_.actor());
@@ -217,8 +212,12 @@ Scene::Scene()
 
   style_bar(color_bar_);
   color_bar_->GetPositionCoordinate()->SetValue(0.86, 0.12);
+  // The chains' bar at the left, below the annotation, its labels right of it.
   style_bar(chain_bar_);
-  chain_bar_->GetPositionCoordinate()->SetValue(0.86, 0.12);
+  chain_bar_->GetPositionCoordinate()->SetValue(0.015, 0.12);
+  chain_bar_->SetHeight(0.62);
+  chain_bar_->SetTextPositionToSucceedScalarBar();
+  chain_bar_->GetTitleTextProperty()->SetJustificationToLeft();  // not centred over the bar: off the picture's edge
   chain_bar_->SetVisibility(false);
 
   // The picked particle: a translucent halo around it.
@@ -310,15 +309,13 @@ void Scene::update(const SceneSnapshot& s, const RenderView& v) {
     if (color_bar_->GetLookupTable() != particles_.lookup_table()) color_bar_->SetLookupTable(particles_.lookup_table());
     if (!color_bar_->GetTitle() || particles_.scalar_title() != color_bar_->GetTitle()) color_bar_->SetTitle(particles_.scalar_title().c_str());
   }
-  // The chains' force scale, left of the particles' bar when both show.
+  // The chains' force scale.
   const bool chain_bar = on.color_bar && on.force_chains && chains_.contacts_drawn() > 0;
   chain_bar_->SetVisibility(chain_bar);
   if (chain_bar) {
     if (chain_bar_->GetLookupTable() != chains_.lookup_table()) chain_bar_->SetLookupTable(chains_.lookup_table());
     const std::string title = "chain " + chains_.scalar_title();
     if (!chain_bar_->GetTitle() || title != chain_bar_->GetTitle()) chain_bar_->SetTitle(title.c_str());
-    const double x = bar && !categories ? 0.72 : 0.86;
-    if (chain_bar_->GetPositionCoordinate()->GetValue()[0] != x) chain_bar_->GetPositionCoordinate()->SetValue(x, 0.12);
   }
 
   std::vector<Legend::Entry> phases;
@@ -356,7 +353,7 @@ void Scene::reset_camera(const SceneSnapshot& s, const RenderView& v) {
   apply_camera(renderer_, v, scene_bounds(s));
 }
 
-std::optional<uint32_t> Scene::pick(double display_x, double display_y) const {
+std::optional<ParticlesLayer::Picked> Scene::pick(double display_x, double display_y) const {
   // The ray through the pixel, from the near to the far clipping plane.
   double ends[2][4];
   for (int k = 0; k < 2; ++k) {

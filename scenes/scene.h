@@ -96,9 +96,9 @@ class Scene {
   static std::string annotation_text(const SceneSnapshot& s);
 
   // The drawn particle under a pixel of the renderer's viewport (display
-  // coordinates: x right, y up, in pixels), as its index in the snapshot
-  // last given to update; none when the ray meets no drawn particle.
-  std::optional<uint32_t> pick(double display_x, double display_y) const;
+  // coordinates: x right, y up, in pixels): its index in the snapshot last
+  // given to update, and its id; none when the ray meets no drawn particle.
+  std::optional<ParticlesLayer::Picked> pick(double display_x, double display_y) const;
   // Marks a particle of the snapshot (a ring of the highlight colour around
   // it), or none.
   void highlight(const SceneSnapshot& s, std::optional<uint32_t> index);

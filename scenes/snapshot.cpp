@@ -60,6 +60,7 @@ SceneSnapshot make_snapshot(const Engine& engine) {
   s.position.resize(n);
   s.displacement.resize(n);
   s.velocity = p.velocity;
+  s.force = p.force;
   for (size_t k = 0; k < n; ++k) {
     s.position[k] = {wrap(p.position[k].x, sc.box_x), wrap(p.position[k].y, sc.box_y), p.position[k].z};
     s.displacement[k] = p.unwrapped_position(k, sc.box_x, sc.box_y) - p.start_position[k];

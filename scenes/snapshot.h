@@ -67,6 +67,7 @@ struct SceneSnapshot {
   std::vector<uint16_t> material;
   std::vector<double> radius;
   std::vector<Vec3> position, displacement, velocity;  // m, m, m/s
+  std::vector<Vec3> force;            // N, net force on the particle at the last step (empty when unknown)
   std::vector<double> contact_force;  // N, sum of |F| over its contacts
   std::vector<int> coordination;      // number of touching particles
   std::vector<double> stress, temperature;  // per particle when an analysis fills them, else empty

@@ -11,6 +11,7 @@ add_library(caldem_widgets STATIC
   process_editor.cpp
   recipe_editor.cpp
   vtk_view.cpp
+  view_controls.cpp
   live_plots.cpp
   engine_worker.cpp
   run_pictures_gui.cpp

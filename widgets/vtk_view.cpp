@@ -3,6 +3,8 @@
 #include <QDateTime>
 #include <QElapsedTimer>
 #include <QImage>
+#include <QLabel>
+#include <QPainter>
 #include <QMouseEvent>
 #include <QTimer>
 #include <QOpenGLContext>
@@ -21,8 +23,10 @@
 #include <ctime>
 
 #include "scenes/camera.h"
+#include "scenes/readout.h"
 #include "scenes/tools_layer.h"
 #include "widgets/run_pictures_gui.h"
+#include "widgets/view_controls.h"
 
 namespace caldem::widgets {
 
@@ -33,6 +37,11 @@ namespace {
 constexpr size_t kSplatsWhileRunningAbove = 1000;
 // While running, the longest time between two frames, whatever the budget.
 constexpr qint64 kLongestFrameWaitMs = 10000;
+// Particles' opacity when ghosted under the force chains, and when translucent:
+// through ten ghosted particles a chain keeps (1 - 0.1)^10, a third, of its colour.
+constexpr double kGhostOpacity = 0.1, kTranslucentOpacity = 0.35;
+// A press and release closer than this (logical pixels) is a click, not a drag.
+constexpr int kClickSlop = 3;
 
 void on_make_current(vtkObject*, unsigned long, void* client, void*) {
   auto* w = static_cast<VtkWindow*>(client);
@@ -52,11 +61,32 @@ void on_is_direct(vtkObject*, unsigned long, void*, void* call) { *static_cast<i
 VtkView::VtkView(QWidget* parent) : QWidget(parent), window_(new VtkWindow()) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  QWidget* container = QWidget::createWindowContainer(window_, this);
-  container->setMinimumSize(320, 240);
-  container->setFocusPolicy(Qt::StrongFocus);
-  layout->addWidget(container);
+  layout->setSpacing(2);
+  controls_ = new ViewControls(window_, this);
+  container_ = QWidget::createWindowContainer(window_, this);
+  container_->setMinimumSize(320, 240);
+  container_->setFocusPolicy(Qt::StrongFocus);
+  readout_ = new QLabel("click a particle to read it", this);
+  readout_->setObjectName("view_readout");
+  readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  readout_->setStyleSheet("color: #444;");
+  layout->addWidget(controls_);
+  layout->addWidget(container_, 1);
+  layout->addWidget(readout_);
   connect(window_, &VtkWindow::snapshot_wanted, this, &VtkView::snapshot_wanted);
+  connect(window_, &VtkWindow::readout_changed, this, [this](const QString& text) {
+    readout_->setText(text.isEmpty() ? QString("click a particle to read it") : text);
+  });
+}
+
+QImage VtkView::grabFramebuffer() {
+  QImage out = grab().toImage();
+  const QImage frame = window_->grab_frame();
+  if (frame.isNull()) return out;
+  QPainter painter(&out);  // in logical pixels: the image keeps the widget's device pixel ratio
+  painter.drawImage(QRectF(QPointF(container_->pos()), QSizeF(container_->size())), frame,
+                    QRectF(0, 0, frame.width(), frame.height()));
+  return out;
 }
 
 VtkWindow::VtkWindow()
@@ -99,8 +129,36 @@ void VtkWindow::resizeGL(int w, int h) {
 
 RenderView VtkWindow::effective_view() const {
   RenderView v = view_;
-  if (running_ && snapshot_ && snapshot_->size() > kSplatsWhileRunningAbove) v.particle_style = ParticleStyle::splats;
+  const bool large = snapshot_ && snapshot_->size() > kSplatsWhileRunningAbove;
+  if ((running_ && large) || interacting_) v.particle_style = ParticleStyle::splats;
+  switch (particle_display_) {
+    case ParticleDisplay::automatic:
+      if (v.layers.force_chains) v.particle_opacity = std::min(v.particle_opacity, kGhostOpacity);
+      break;
+    case ParticleDisplay::solid: v.particle_opacity = 1.0; break;
+    case ParticleDisplay::translucent: v.particle_opacity = kTranslucentOpacity; break;
+    case ParticleDisplay::hidden: v.layers.particles = false; break;
+  }
   return v;
+}
+
+// Anti-aliasing is a full-screen pass: a software renderer spends it on the
+// engine's cores, so the running view and a dragged camera go without.
+scenes::DisplayOptions VtkWindow::effective_display() const {
+  scenes::DisplayOptions d = display_;
+  d.antialias = d.antialias && !running_ && !interacting_;
+  return d;
+}
+
+FrameTimes VtkWindow::frame_times() const {
+  FrameTimes t = totals_;
+  if (t.frames > 0) {
+    t.update /= t.frames;
+    t.render /= t.frames;
+    t.swap /= t.frames;
+    t.cpu /= t.frames;
+  }
+  return t;
 }
 
 namespace {
@@ -118,9 +176,12 @@ void VtkWindow::paintGL() {
   frame_start_wall_ms_ = QDateTime::currentMSecsSinceEpoch();
   frame_start_cpu_ms_ = thread_cpu_ms();
   prepare_scene();
+  update_ms_ = frame_clock_.nsecsElapsed() * 1e-6;
   window_->SetReadyForRendering(true);
   window_->Render();
   window_->SetReadyForRendering(false);
+  paint_end_ms_ = frame_clock_.nsecsElapsed() * 1e-6;
+  render_ms_ = paint_end_ms_ - update_ms_;
 }
 
 void VtkWindow::frame_swapped() {
@@ -129,6 +190,11 @@ void VtkWindow::frame_swapped() {
   last_paint_ms_ = frame_clock_.nsecsElapsed() * 1e-6;
   frame_clock_.invalidate();
   paint_ms_total_ += last_paint_ms_;
+  ++totals_.frames;
+  totals_.update += update_ms_;
+  totals_.render += render_ms_;
+  totals_.swap += last_paint_ms_ - paint_end_ms_;
+  totals_.cpu += thread_cpu_ms() - frame_start_cpu_ms_;
   const qint64 now = QDateTime::currentMSecsSinceEpoch();
   if (fps_window_start_ == 0) fps_window_start_ = now;
   ++fps_window_frames_;
@@ -171,6 +237,7 @@ void VtkWindow::ask_for_snapshot() {
 void VtkWindow::show_snapshot(std::shared_ptr<const scenes::SceneSnapshot> s) {
   snapshot_ = std::move(s);
   scene_dirty_ = true;
+  if (picked_id_) refresh_readout();
   if (!running_ || frame_budget_ >= 1.0) {
     update();
     return;
@@ -201,6 +268,20 @@ void VtkWindow::set_view(const RenderView& v) {
   update();
 }
 
+void VtkWindow::set_display(const scenes::DisplayOptions& d) {
+  if (d == display_) return;
+  display_ = d;
+  scene_dirty_ = true;
+  update();
+}
+
+void VtkWindow::set_particle_display(ParticleDisplay d) {
+  if (d == particle_display_) return;
+  particle_display_ = d;
+  scene_dirty_ = true;
+  update();
+}
+
 void VtkWindow::set_running(bool running) {
   if (running == running_) return;
   running_ = running;
@@ -217,6 +298,7 @@ void VtkWindow::apply_camera_preset(CameraPreset preset) {
 }
 
 void VtkWindow::prepare_scene() {
+  scene_->set_display(effective_display());
   if (snapshot_ && scene_dirty_) {
     const RenderView v = effective_view();
     scene_->update(*snapshot_, v);
@@ -224,12 +306,42 @@ void VtkWindow::prepare_scene() {
       scene_->reset_camera(*snapshot_, v);
       camera_set_ = true;
     }
+    const auto picked = picked_id_ ? scenes::index_of_id(*snapshot_, *picked_id_) : std::nullopt;
+    scene_->highlight(*snapshot_, picked);
     scene_dirty_ = false;
   }
-  // Anti-aliasing is a full-screen pass: a software renderer spends it on
-  // the engine's cores, so the running view goes without.
-  scene_->renderer()->SetUseFXAA(!running_);
   scene_->renderer()->ResetCameraClippingRange();
+}
+
+void VtkWindow::refresh_readout() {
+  const auto index = snapshot_ && picked_id_ ? scenes::index_of_id(*snapshot_, *picked_id_) : std::nullopt;
+  emit readout_changed(index ? QString::fromStdString(scenes::particle_readout(*snapshot_, *index)) : QString());
+}
+
+std::optional<uint32_t> VtkWindow::pick(QPoint at) {
+  if (!snapshot_) return std::nullopt;
+  // VTK's display coordinates: device pixels from the bottom left.
+  const double ratio = devicePixelRatio();
+  const double x = at.x() * ratio, y = (height() - at.y()) * ratio;
+  const auto hit = scene_->pick(x, y);
+  return hit ? std::optional<uint32_t>(hit->id) : std::nullopt;
+}
+
+void VtkWindow::clear_pick() {
+  picked_id_.reset();
+  scene_dirty_ = true;
+  emit readout_changed(QString());
+  update();
+}
+
+void VtkWindow::zoom(double factor) {
+  vtkCamera* cam = scene_->renderer()->GetActiveCamera();
+  // Dolly moves the camera nearer, which a parallel projection does not show:
+  // there the parallel scale (half the height seen) shrinks instead.
+  if (cam->GetParallelProjection()) cam->Zoom(factor);
+  else cam->Dolly(factor);
+  scene_->renderer()->ResetCameraClippingRange();
+  update();
 }
 
 QImage VtkWindow::grab_frame() {
@@ -260,16 +372,41 @@ bool VtkWindow::save_png(const QString& path) {
 }
 
 void VtkWindow::mousePressEvent(QMouseEvent* e) {
-  last_mouse_ = e->position().toPoint();
+  last_mouse_ = press_at_ = e->position().toPoint();
   dragging_ = e->button();
+  moved_ = false;
   pan_ = e->button() == Qt::MiddleButton || (e->button() == Qt::LeftButton && (e->modifiers() & Qt::ShiftModifier));
 }
 
-void VtkWindow::mouseReleaseEvent(QMouseEvent*) { dragging_ = Qt::NoButton; }
+void VtkWindow::mouseReleaseEvent(QMouseEvent* e) {
+  const bool click = dragging_ == Qt::LeftButton && !moved_ && !pan_;
+  dragging_ = Qt::NoButton;
+  if (interacting_) {  // the full picture again
+    interacting_ = false;
+    scene_dirty_ = true;
+    update();
+  }
+  if (!click) return;
+  const auto id = pick(e->position().toPoint());
+  if (!id) {
+    if (picked_id_) clear_pick();
+    return;
+  }
+  picked_id_ = *id;
+  scene_dirty_ = true;
+  refresh_readout();
+  update();
+}
 
 void VtkWindow::mouseMoveEvent(QMouseEvent* e) {
   if (dragging_ == Qt::NoButton) return;
   const QPoint p = e->position().toPoint();
+  if (!moved_ && (p - press_at_).manhattanLength() <= kClickSlop) return;  // still a click
+  if (!moved_ && running_ == false && !interacting_) {
+    interacting_ = true;  // the cheap picture while the camera moves
+    scene_dirty_ = true;
+  }
+  moved_ = true;
   const QPoint d = p - last_mouse_;
   last_mouse_ = p;
   vtkCamera* cam = scene_->renderer()->GetActiveCamera();
@@ -281,7 +418,9 @@ void VtkWindow::mouseMoveEvent(QMouseEvent* e) {
     cam->GetPosition(pos);
     cam->GetViewUp(up);
     const double dist = cam->GetDistance();
-    const double per_pixel = 2.0 * dist * std::tan(cam->GetViewAngle() * M_PI / 360.0) / std::max(1, height());
+    const double seen = cam->GetParallelProjection() ? 2.0 * cam->GetParallelScale()
+                                                     : 2.0 * dist * std::tan(cam->GetViewAngle() * M_PI / 360.0);
+    const double per_pixel = seen / std::max(1, height());
     double dir[3] = {fp[0] - pos[0], fp[1] - pos[1], fp[2] - pos[2]};
     double right[3] = {dir[1] * up[2] - dir[2] * up[1], dir[2] * up[0] - dir[0] * up[2], dir[0] * up[1] - dir[1] * up[0]};
     const double rn = std::sqrt(right[0] * right[0] + right[1] * right[1] + right[2] * right[2]);
@@ -298,15 +437,12 @@ void VtkWindow::mouseMoveEvent(QMouseEvent* e) {
     cam->Elevation(0.4 * d.y());
     cam->OrthogonalizeViewUp();
   } else if (dragging_ == Qt::RightButton) {
-    cam->Dolly(std::pow(1.01, -d.y()));
+    zoom(std::pow(1.01, -d.y()));
   }
   view_.camera = CameraPreset::custom;
   update();
 }
 
-void VtkWindow::wheelEvent(QWheelEvent* e) {
-  scene_->renderer()->GetActiveCamera()->Dolly(std::pow(1.1, e->angleDelta().y() / 120.0));
-  update();
-}
+void VtkWindow::wheelEvent(QWheelEvent* e) { zoom(std::pow(1.1, e->angleDelta().y() / 120.0)); }
 
 }  // namespace caldem::widgets

@@ -165,6 +165,59 @@ TEST(SceneRender, BondsAreThinBesideTheParticlesAndNamedInTheLegend) {
   EXPECT_EQ(scene.layer_legend().entry_text(0), "bonds: " + std::to_string(s.bonds.size()) + " intact");
 }
 
+// Issue 36, item 9: the force scale read "0.000777 mN". Forces of a few
+// micronewtons read in micronewtons, on the chains' own bar.
+TEST(SceneRender, ChainForceBarReadsInPrefixedUnits) {
+  SceneSnapshot s = lattice_snapshot();
+  for (ContactLine& c : s.contacts) c.force *= 1e-3;  // 1 to 6 uN
+  derive_particle_contact_fields(s);
+  RenderView v;
+  v.layers.force_chains = true;
+  v.color_by = ColorBy::contact_force;
+  Scene scene;
+  render_png(scene, window(), s, v, 640, 480, temp_path("chain_bar.png"));
+  ASSERT_TRUE(scene.chain_color_bar()->GetVisibility());
+  EXPECT_EQ(std::string(scene.chain_color_bar()->GetTitle()), "chain force [\u00b5N]");
+  const double* range = scene.force_chains().lookup_table()->GetRange();
+  EXPECT_NEAR(range[1], 6.0, 1e-9) << "the bar's top is the largest force, 6 uN";
+  EXPECT_EQ(std::string(scene.color_bar()->GetTitle()), "contact force [\u00b5N]");
+}
+
+// Issue 36, item 11: black text straight on dark particles could not be
+// read. The annotation and the colour bar's labels stand on light boxes.
+TEST(SceneRender, TextIsReadableOverDarkParticles) {
+  SceneSnapshot s = lattice_snapshot();
+  for (double& r : s.radius) r = 6e-6;  // touching: the particles fill the picture
+  RenderView v;
+  v.camera = CameraPreset::custom;  // close above the bed: particles behind every pixel
+  v.custom_camera.position = {30e-6, 30e-6, 100e-6};
+  v.custom_camera.focal_point = {30e-6, 30e-6, 0.0};
+  v.custom_camera.view_up = {0, 1, 0};
+  v.color_by = ColorBy::radius;
+  v.range = std::array<double, 2>{10e-6, 20e-6};  // all below the range: the map's darkest colour
+  v.layers.tools = v.layers.cell_box = false;
+  Scene scene;
+  render_png(scene, window(), s, v, 400, 300, temp_path("text_on_dark.png"));
+  const Image im = read_png(temp_path("text_on_dark.png"));
+  // The annotation's block (top left) and the bar's labels (left of the bar
+  // at the right), in pixels from the top left (the image's rows go bottom-up).
+  auto light_share = [&](int x0, int x1, int top, int bottom) {
+    int light = 0, all = 0;
+    for (int y = im.height - bottom; y < im.height - top; ++y)
+      for (int x = x0; x < x1; ++x, ++all) {
+        const unsigned char* p = im.at(x, y);
+        light += p[0] + p[1] + p[2] > 3 * 200;
+      }
+    return double(light) / all;
+  };
+  int dark = 0;  // the particles really are dark behind the text
+  for (int x = 0; x < im.width; ++x) dark += im.at(x, 150)[0] + im.at(x, 150)[1] + im.at(x, 150)[2] < 3 * 120;
+  ASSERT_GT(dark, 0.6 * im.width);
+  EXPECT_GT(light_share(8, 150, 8, 40), 0.6) << "no light box behind the annotation";
+  // Five labels of about 13 pixels in the 225 pixels of their column: ~30 %.
+  EXPECT_GT(light_share(334, 355, 40, 265), 0.2) << "no light box behind the colour bar's labels";
+}
+
 TEST(SceneCache, ChainThresholdChangeRefillsOnlyTheChains) {
   const SceneSnapshot s = lattice_snapshot();
   RenderView v;
