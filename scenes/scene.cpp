@@ -212,12 +212,12 @@ Scene::Scene()
 
   style_bar(color_bar_);
   color_bar_->GetPositionCoordinate()->SetValue(0.86, 0.12);
-  // The chains' bar at the left, below the annotation, its labels right of it.
+  // The chains' bar at the left, below the annotation, its labels right of
+  // it, far enough in for its title (centred over it) to fit.
   style_bar(chain_bar_);
-  chain_bar_->GetPositionCoordinate()->SetValue(0.015, 0.12);
+  chain_bar_->GetPositionCoordinate()->SetValue(0.06, 0.12);
   chain_bar_->SetHeight(0.62);
   chain_bar_->SetTextPositionToSucceedScalarBar();
-  chain_bar_->GetTitleTextProperty()->SetJustificationToLeft();  // not centred over the bar: off the picture's edge
   chain_bar_->SetVisibility(false);
 
   // The picked particle: a translucent halo around it.

@@ -131,6 +131,20 @@ if(TARGET caldem_widgets)
   endforeach()
 endif()
 
+# The live 3-D view under Xvfb: zoom, force chains, picking (issue 36).
+if(TARGET caldem_widgets)
+  add_executable(view_tests widgets/view_test.cpp scenes/bench_lattice.cpp)
+  set_target_properties(view_tests PROPERTIES AUTOMOC ON)
+  target_link_libraries(view_tests PRIVATE caldem_widgets Qt6::Test)
+  vtk_module_autoinit(TARGETS view_tests MODULES ${VTK_LIBRARIES})
+  foreach(view_case ZoomWorksInTheParallelCameras ForceChainsAreTheClearestThingWhenOn ClickReadsTheParticleUnderTheCursor)
+    add_test(NAME gui.view.${view_case}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/widgets/xvfb_run.sh $<TARGET_FILE:view_tests> ${view_case})
+    set_tests_properties(gui.view.${view_case} PROPERTIES LABELS "gui" TIMEOUT 180
+      ENVIRONMENT "${CALDEM_TEST_ENV};QT_QPA_PLATFORM=xcb")
+  endforeach()
+endif()
+
 # The live view's cost per frame under Xvfb (docs/rendering.md); built on request, not a test.
 if(TARGET caldem_widgets)
   add_executable(view_benchmark EXCLUDE_FROM_ALL widgets/view_benchmark.cpp scenes/bench_lattice.cpp)

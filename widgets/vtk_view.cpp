@@ -5,6 +5,7 @@
 #include <QImage>
 #include <QLabel>
 #include <QPainter>
+#include <QSizePolicy>
 #include <QMouseEvent>
 #include <QTimer>
 #include <QOpenGLContext>
@@ -37,9 +38,10 @@ namespace {
 constexpr size_t kSplatsWhileRunningAbove = 1000;
 // While running, the longest time between two frames, whatever the budget.
 constexpr qint64 kLongestFrameWaitMs = 10000;
-// Particles' opacity when ghosted under the force chains, and when translucent:
-// through ten ghosted particles a chain keeps (1 - 0.1)^10, a third, of its colour.
-constexpr double kGhostOpacity = 0.1, kTranslucentOpacity = 0.35;
+// Particles' opacity when ghosted under the force chains (drawn as splats,
+// one layer each), and when translucent: through ten ghosted particles a
+// chain keeps (1 - 0.06)^10, more than half, of its colour.
+constexpr double kGhostOpacity = 0.06, kTranslucentOpacity = 0.35;
 // A press and release closer than this (logical pixels) is a click, not a drag.
 constexpr int kClickSlop = 3;
 
@@ -70,6 +72,10 @@ VtkView::VtkView(QWidget* parent) : QWidget(parent), window_(new VtkWindow()) {
   readout_->setObjectName("view_readout");
   readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   readout_->setStyleSheet("color: #444;");
+  // Two lines whatever it reads, so a pick does not move the picture.
+  readout_->setWordWrap(true);
+  readout_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  readout_->setFixedHeight(2 * readout_->fontMetrics().lineSpacing() + 4);
   layout->addWidget(controls_);
   layout->addWidget(container_, 1);
   layout->addWidget(readout_);
@@ -133,7 +139,10 @@ RenderView VtkWindow::effective_view() const {
   if ((running_ && large) || interacting_) v.particle_style = ParticleStyle::splats;
   switch (particle_display_) {
     case ParticleDisplay::automatic:
-      if (v.layers.force_chains) v.particle_opacity = std::min(v.particle_opacity, kGhostOpacity);
+      if (v.layers.force_chains) {
+        v.particle_opacity = std::min(v.particle_opacity, kGhostOpacity);
+        v.particle_style = ParticleStyle::splats;  // a translucent sphere impostor is drawn twice, back and front
+      }
       break;
     case ParticleDisplay::solid: v.particle_opacity = 1.0; break;
     case ParticleDisplay::translucent: v.particle_opacity = kTranslucentOpacity; break;
@@ -176,6 +185,7 @@ void VtkWindow::paintGL() {
   frame_start_wall_ms_ = QDateTime::currentMSecsSinceEpoch();
   frame_start_cpu_ms_ = thread_cpu_ms();
   prepare_scene();
+  painting_version_ = snapshot_ ? snapshot_->version : 0;
   update_ms_ = frame_clock_.nsecsElapsed() * 1e-6;
   window_->SetReadyForRendering(true);
   window_->Render();
@@ -190,6 +200,7 @@ void VtkWindow::frame_swapped() {
   last_paint_ms_ = frame_clock_.nsecsElapsed() * 1e-6;
   frame_clock_.invalidate();
   paint_ms_total_ += last_paint_ms_;
+  shown_version_ = painting_version_;
   ++totals_.frames;
   totals_.update += update_ms_;
   totals_.render += render_ms_;
@@ -320,8 +331,10 @@ void VtkWindow::refresh_readout() {
 
 std::optional<uint32_t> VtkWindow::pick(QPoint at) {
   if (!snapshot_) return std::nullopt;
-  // VTK's display coordinates: device pixels from the bottom left.
+  // VTK's display coordinates: device pixels from the bottom left, of the
+  // window's size now (Qt calls resizeGL only before the next paint).
   const double ratio = devicePixelRatio();
+  window_->SetSize(static_cast<int>(width() * ratio), static_cast<int>(height() * ratio));
   const double x = at.x() * ratio, y = (height() - at.y()) * ratio;
   const auto hit = scene_->pick(x, y);
   return hit ? std::optional<uint32_t>(hit->id) : std::nullopt;

@@ -98,6 +98,8 @@ class VtkWindow : public QOpenGLWindow {
   int64_t frames() const { return frames_; }
   double mean_paint_ms() const { return frames_ > 0 ? paint_ms_total_ / frames_ : 0.0; }
   FrameTimes frame_times() const;
+  // The version of the snapshot in the last frame on screen (0 before the first).
+  uint64_t shown_version() const { return shown_version_; }
 
  signals:
   // While running: the view can draw a new snapshot now.
@@ -144,6 +146,7 @@ class VtkWindow : public QOpenGLWindow {
   bool want_scheduled_ = false;
   double update_ms_ = 0.0, render_ms_ = 0.0, paint_end_ms_ = 0.0;  // of the frame in flight
   FrameTimes totals_;
+  uint64_t painting_version_ = 0, shown_version_ = 0;
   RenderView effective_view() const;
   scenes::DisplayOptions effective_display() const;
   void frame_swapped();

@@ -218,6 +218,32 @@ TEST(SceneRender, TextIsReadableOverDarkParticles) {
   EXPECT_GT(light_share(334, 355, 40, 265), 0.2) << "no light box behind the colour bar's labels";
 }
 
+// Picking (issue 36, item 17): the pixel at a particle's projected centre
+// reads that particle when it is the nearest to the camera there.
+TEST(ScenePick, PixelOverAParticleReadsIt) {
+  const SceneSnapshot s = lattice_snapshot();
+  RenderView v;
+  v.camera = CameraPreset::top;  // every particle of the upper layer is seen whole from above
+  Scene scene;
+  render_png(scene, window(), s, v, 400, 300, temp_path("pick.png"));
+  vtkRenderer* ren = scene.renderer();
+  int checked = 0;
+  for (uint32_t k = 0; k < s.size(); ++k) {
+    if (s.position[k].z < 10e-6) continue;  // the lower layer, hidden below
+    ren->SetWorldPoint(s.position[k].x * 1e6, s.position[k].y * 1e6, s.position[k].z * 1e6, 1.0);
+    ren->WorldToDisplay();
+    double d[3];
+    ren->GetDisplayPoint(d);
+    const auto hit = scene.pick(d[0], d[1]);
+    ASSERT_TRUE(hit.has_value()) << "nothing under particle " << k;
+    EXPECT_EQ(hit->index, k);
+    EXPECT_EQ(hit->id, s.id[k]);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 36);
+  EXPECT_FALSE(scene.pick(2, 2).has_value()) << "a corner of the background reads a particle";
+}
+
 TEST(SceneCache, ChainThresholdChangeRefillsOnlyTheChains) {
   const SceneSnapshot s = lattice_snapshot();
   RenderView v;
