@@ -74,6 +74,7 @@ PictureStages profile_picture(Scene& scene, vtkRenderWindow* window, const Scene
     while (all->GetNumberOfItems() > 0) window->RemoveRenderer(all->GetFirstRenderer());
     window->AddRenderer(scene.renderer());
   }
+  window->SwapBuffersOff();  // as render_png: the frame is read where VTK draws it
   Stopwatch clock;
   scene.update(s, v);
   scene.reset_camera(s, v);

@@ -403,6 +403,10 @@ void render_png(Scene& scene, vtkRenderWindow* window, const SceneSnapshot& s, c
   // Text sizes follow the picture, so a 4k figure reads like a 1k one.
   const int font = std::max(12, height / 42);
   scene.set_font_size(font);
+  // The picture is read from the frame VTK draws into: copying it to a
+  // display framebuffer and on to the context's own (two full-size blits
+  // with the depth) would be for a screen there is none of.
+  window->SwapBuffersOff();
   window->Render();
   write_window_png(window, path);
 }

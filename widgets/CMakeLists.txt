@@ -12,6 +12,7 @@ add_library(caldem_widgets STATIC
   recipe_editor.cpp
   vtk_view.cpp
   view_controls.cpp
+  qt_render_window.cpp
   live_plots.cpp
   engine_worker.cpp
   run_pictures_gui.cpp

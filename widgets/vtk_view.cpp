@@ -9,6 +9,7 @@
 #include <QMouseEvent>
 #include <QTimer>
 #include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 
@@ -42,6 +43,8 @@ constexpr qint64 kLongestFrameWaitMs = 10000;
 // one layer each), and when translucent: through ten ghosted particles a
 // chain keeps (1 - 0.06)^10, more than half, of its colour.
 constexpr double kGhostOpacity = 0.06, kTranslucentOpacity = 0.35;
+// The running view's size on a software renderer (set_running_scale).
+constexpr double kSoftwareRunningScale = 0.5;
 // A press and release closer than this (logical pixels) is a click, not a drag.
 constexpr int kClickSlop = 3;
 
@@ -96,7 +99,7 @@ QImage VtkView::grabFramebuffer() {
 }
 
 VtkWindow::VtkWindow()
-    : QOpenGLWindow(QOpenGLWindow::NoPartialUpdate), window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()),
+    : QOpenGLWindow(QOpenGLWindow::NoPartialUpdate), window_(vtkSmartPointer<QtRenderWindow>::New()),
       scene_(std::make_unique<scenes::Scene>()) {
   window_->SetOwnContext(false);
   window_->SetForceMaximumHardwareLineWidth(1);
@@ -114,7 +117,6 @@ VtkWindow::VtkWindow()
   observe(vtkCommand::WindowSupportsOpenGLEvent, on_supports_gl);
   observe(vtkCommand::WindowIsDirectEvent, on_is_direct);
   window_->AddRenderer(scene_->renderer());
-  scene_->set_font_size(15);
   connect(this, &QOpenGLWindow::frameSwapped, this, &VtkWindow::frame_swapped);
 }
 
@@ -125,12 +127,35 @@ VtkWindow::~VtkWindow() {
 }
 
 void VtkWindow::initializeGL() {
-  window_->SetSize(width() * devicePixelRatio(), height() * devicePixelRatio());
+  apply_size();
   window_->OpenGLInitContext();
+  // A software renderer (Mesa's llvmpipe or softpipe) draws the running view
+  // at half the window's size in each direction: a quarter of the pixels,
+  // which are most of a frame's cost there (docs/rendering.md). A GPU draws
+  // it whole.
+  const auto* name = reinterpret_cast<const char*>(context()->functions()->glGetString(GL_RENDERER));
+  software_renderer_ = name && (std::strstr(name, "llvmpipe") || std::strstr(name, "softpipe"));
+  if (!running_scale_set_) running_scale_ = software_renderer_ ? kSoftwareRunningScale : 1.0;
 }
 
-void VtkWindow::resizeGL(int w, int h) {
-  window_->SetSize(w * devicePixelRatio(), h * devicePixelRatio());
+void VtkWindow::resizeGL(int, int) { apply_size(); }
+
+double VtkWindow::render_scale() const { return running_ || interacting_ ? running_scale_ : 1.0; }
+
+void VtkWindow::apply_size() {
+  const int w = static_cast<int>(width() * devicePixelRatio()), h = static_cast<int>(height() * devicePixelRatio());
+  const double scale = render_scale();
+  const int rw = std::max(1, static_cast<int>(std::lround(w * scale))), rh = std::max(1, static_cast<int>(std::lround(h * scale)));
+  const int* now = window_->GetSize();
+  if (now[0] != rw || now[1] != rh) window_->SetSize(rw, rh);
+  window_->set_output_size(w, h);
+  scene_->set_font_size(std::max(8, static_cast<int>(std::lround(15 * scale))));
+}
+
+void VtkWindow::set_running_scale(double scale) {
+  running_scale_ = std::clamp(scale, 0.25, 1.0);
+  running_scale_set_ = true;
+  update();
 }
 
 RenderView VtkWindow::effective_view() const {
@@ -309,6 +334,7 @@ void VtkWindow::apply_camera_preset(CameraPreset preset) {
 }
 
 void VtkWindow::prepare_scene() {
+  apply_size();
   scene_->set_display(effective_display());
   if (snapshot_ && scene_dirty_) {
     const RenderView v = effective_view();
@@ -331,10 +357,10 @@ void VtkWindow::refresh_readout() {
 
 std::optional<uint32_t> VtkWindow::pick(QPoint at) {
   if (!snapshot_) return std::nullopt;
-  // VTK's display coordinates: device pixels from the bottom left, of the
-  // window's size now (Qt calls resizeGL only before the next paint).
-  const double ratio = devicePixelRatio();
-  window_->SetSize(static_cast<int>(width() * ratio), static_cast<int>(height() * ratio));
+  // VTK's display coordinates: pixels of its frame from the bottom left, of
+  // the window's size now (Qt calls resizeGL only before the next paint).
+  apply_size();
+  const double ratio = devicePixelRatio() * render_scale();
   const double x = at.x() * ratio, y = (height() - at.y()) * ratio;
   const auto hit = scene_->pick(x, y);
   return hit ? std::optional<uint32_t>(hit->id) : std::nullopt;

@@ -31,6 +31,7 @@
 #include "core/io/render_spec.h"
 #include "scenes/scene.h"
 #include "scenes/snapshot.h"
+#include "widgets/qt_render_window.h"
 
 class QLabel;
 
@@ -70,6 +71,13 @@ class VtkWindow : public QOpenGLWindow {
   ParticleDisplay particle_display() const { return particle_display_; }
   // While running, large scenes draw as splats; paused, as the view asks.
   void set_running(bool running);
+  // While running (or while the camera is dragged), the frame is drawn at
+  // this fraction of the window's size in each direction and stretched into
+  // it: a quarter of the pixels at 0.5, the default on a software renderer
+  // (1 on a GPU).
+  void set_running_scale(double scale);
+  double running_scale() const { return running_scale_; }
+  bool software_renderer() const { return software_renderer_; }
   void apply_camera_preset(CameraPreset preset);
   // Zooms by `factor` (> 1 closer): a dolly in perspective, a smaller
   // parallel scale in the parallel projections.
@@ -118,7 +126,7 @@ class VtkWindow : public QOpenGLWindow {
   void wheelEvent(QWheelEvent* e) override;
 
  private:
-  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
+  vtkSmartPointer<QtRenderWindow> window_;
   std::unique_ptr<scenes::Scene> scene_;
   std::shared_ptr<const scenes::SceneSnapshot> snapshot_;
   RenderView view_;
@@ -137,6 +145,8 @@ class VtkWindow : public QOpenGLWindow {
   double paint_ms_total_ = 0.0;
   double last_paint_ms_ = 0.0;
   double frame_budget_ = 0.05;
+  double running_scale_ = 1.0;
+  bool running_scale_set_ = false, software_renderer_ = false;
   qint64 frame_start_wall_ms_ = 0;   // when the last frame began
   double frame_start_cpu_ms_ = 0.0;  // the GUI thread's CPU time then
   bool paint_scheduled_ = false;
@@ -155,6 +165,8 @@ class VtkWindow : public QOpenGLWindow {
   void schedule_paint();
   void prepare_scene();  // applies a new snapshot or view to the scene
   void refresh_readout();
+  double render_scale() const;  // running_scale_ while running or interacting, else 1
+  void apply_size();            // VTK's frame and the blit's output for the window's size now
 };
 
 // The widget the main window lays out: a row of view controls (particles,

@@ -135,7 +135,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "unknown layer %s\n", bad.c_str());
     return 2;
   }
-  v.layers.tools = v.layers.cell_box = v.layers.annotation = v.layers.color_bar = true;
+  // The picture's furniture, unless CALDEM_BENCH_BARE=1 (to see what it costs).
+  const char* bare = std::getenv("CALDEM_BENCH_BARE");
+  if (!bare || std::string(bare) != "1")
+    v.layers.tools = v.layers.cell_box = v.layers.annotation = v.layers.color_bar = true;
 
   auto* window = new TimedWindow();
   QWidget* container = QWidget::createWindowContainer(window);
@@ -170,7 +173,17 @@ int main(int argc, char** argv) {
     process_cpu.push_back(f.process_cpu);
     xcpu.push_back(f.xserver_cpu);
   };
+  caldem::widgets::FrameTimes at_start = window->frame_times();
   auto print = [&](const char* what) {
+    // The window's own split of its frames since the last print (means).
+    const caldem::widgets::FrameTimes all = window->frame_times();
+    const double n = static_cast<double>(all.frames - at_start.frames);
+    auto since = [&](double total_now, double total_then) {
+      return n > 0 ? (total_now * all.frames - total_then * at_start.frames) / n : 0.0;
+    };
+    std::printf("  %-28s window's split: update %5.1f, render %6.1f, swap %5.1f ms\n", "", since(all.update, at_start.update),
+                since(all.render, at_start.render), since(all.swap, at_start.swap));
+    at_start = all;
     const Summary l = summary(latency), p = summary(paint);
     std::printf("  %-28s frame %6.1f ms (%5.1f .. %5.1f): paint %6.1f, swap %5.1f; cpu: GUI thread %6.1f, process "
                 "%6.1f, X server %5.1f ms (mean)\n",
@@ -183,6 +196,7 @@ int main(int argc, char** argv) {
   for (int f = 0; f < frames; ++f) record(frame(new_snapshot));
   print("new snapshot each frame:");
   window->set_frame_budget(1.0);  // every snapshot drawn: the frame's cost, not the budget's pauses
+  if (const char* scale = std::getenv("CALDEM_VIEW_SCALE")) window->set_running_scale(std::atof(scale));
   window->set_running(true);     // the running view: splats above 1000 particles, no anti-aliasing
   for (int f = 0; f < frames; ++f) record(frame(new_snapshot));
   print("running, new snapshot:");
