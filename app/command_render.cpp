@@ -15,6 +15,7 @@
 #include "core/io/particle_files.h"
 #include "core/io/scenario_loader.h"
 #include "core/run/run_dir.h"
+#include "scenes/frame_profile.h"
 #include "scenes/scene.h"
 #include "scenes/snapshot.h"
 
@@ -42,12 +43,15 @@ displacements are zero (the CSV has no start positions).
   --color-by Q        phase, radius, displacement, velocity, contact_force,
                       coordination, stress, temperature
   --color-map MAP     viridis, plasma, coolwarm, grey
-  --range MIN,MAX     colour range in the colour bar's unit (default: data range)
+  --range MIN,MAX     colour range in SI (m, m/s, N, Pa, K), as a scenario's
+                      render: range (default: the data's range)
   --layers LIST       comma list of particles, force_chains, bonds, tools, box,
                       annotation, color_bar (replaces the view's layers)
   --particles STYLE   spheres (print quality) or splats (fast)
   --threshold T       force chains above T times the mean contact force (0: all)
   --size WxH          picture size in pixels (default 1600x1000)
+  --bench N           draw the picture N more times after the first and print
+                      what each stage of a picture costs (docs/rendering.md)
 )";
 
 struct RunState {
@@ -130,7 +134,7 @@ int command_render(const Args& args) {
     std::fputs(kRenderHelp, stdout);
     return args.empty() ? 2 : 0;
   }
-  std::string state, scenario_file, view_name, out, color_by, color_map, range, layers, style, threshold;
+  std::string state, scenario_file, view_name, out, color_by, color_map, range, layers, style, threshold, bench;
   int width = 1600, height = 1000;
   for (size_t k = 0; k < args.size(); ++k) {
     const std::string& a = args[k];
@@ -148,6 +152,7 @@ int command_render(const Args& args) {
       else if (a == "--layers") value(layers);
       else if (a == "--particles") value(style);
       else if (a == "--threshold") value(threshold);
+      else if (a == "--bench") value(bench);
       else if (a == "--size") {
         std::string size;
         value(size);
@@ -210,9 +215,27 @@ int command_render(const Args& args) {
     }
     if (!threshold.empty()) view.chain_threshold = std::stod(threshold);
 
+    scenes::Stopwatch clock;
     const scenes::SceneSnapshot snap = saved_state ? snapshot_of_saved(state, scenario_file) : snapshot_of(rs);
+    const scenes::StageTime load = clock.lap();
     OffscreenWindow offscreen(width, height);
     scenes::Scene scene;
+    if (!bench.empty()) {
+      const int repeats = std::stoi(bench);
+      if (repeats < 1) throw std::invalid_argument("--bench wants a number of pictures, at least 1");
+      std::vector<scenes::PictureStages> runs;
+      scenes::SceneSnapshot s = snap;
+      for (int k = 0; k <= repeats; ++k) {
+        s.version = scenes::next_snapshot_version();  // every layer refilled, as in a run
+        const scenes::PictureStages p = scenes::profile_picture(scene, offscreen.window(), s, view, width, height, out);
+        if (k > 0) runs.push_back(p);  // the first compiles the shaders
+      }
+      std::printf("%s: %zu particles, %zu contacts, %zu bonds, %s, %dx%d; state to snapshot %.1f ms\n",
+                  rs.scenario.name.c_str(), snap.size(), snap.contacts.size(), snap.bonds.size(),
+                  offscreen.gl_renderer().c_str(), width, height, load.wall_ms);
+      std::fputs(scenes::format_summary(scenes::summarize(runs)).c_str(), stdout);
+      return 0;
+    }
     scenes::render_png(scene, offscreen.window(), snap, view, width, height, out);
     std::printf("%s: %zu particles, %zu contacts, %s view, %s -> %s\n", rs.scenario.name.c_str(), snap.size(),
                 snap.contacts.size(), to_string(view.camera), to_string(view.color_by), out.c_str());

@@ -116,6 +116,15 @@ void PngQueue::flush() {
   }
 }
 
+void PngQueue::check() {
+  std::lock_guard lock(mutex_);
+  if (!error_.empty()) {
+    const std::string e = error_;
+    error_.clear();
+    throw std::runtime_error(e);
+  }
+}
+
 void PngQueue::run() {
   std::unique_lock lock(mutex_);
   for (;;) {

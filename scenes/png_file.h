@@ -42,6 +42,8 @@ class PngQueue {
   void write(RgbImage image, std::string path);
   // Waits until every queued picture is written; throws the first error.
   void flush();
+  // Throws the first error of a picture written so far, without waiting.
+  void check();
 
  private:
   struct Job {

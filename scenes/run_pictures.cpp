@@ -65,6 +65,7 @@ RunPictures::RunPictures(const Scenario& s, std::string out_dir, vtkRenderWindow
 }
 
 void RunPictures::on_output(const Engine& engine) {
+  png_.check();  // a snapshot that could not be written stops the run as it did when written here
   const PictureSchedule::Due due = schedule_.due(engine);
   const bool snapshot = due.snapshot, paraview = due.paraview;
   if (!snapshot && !paraview) return;
@@ -72,8 +73,8 @@ void RunPictures::on_output(const Engine& engine) {
   if (snapshot) {
     for (size_t v = 0; v < spec_.views.size(); ++v) {
       const std::string file = (fs::path("snapshots") / indexed_file(spec_.views[v].name, snapshot_index_, "png")).string();
-      render_png(*scenes_[v], window_, s, spec_.views[v], spec_.width, spec_.height,
-                 (fs::path(out_dir_) / file).string());
+      draw_picture(*scenes_[v], window_, s, spec_.views[v], spec_.width, spec_.height);
+      png_.write(read_window(window_), (fs::path(out_dir_) / file).string());
       files_.push_back(file);
     }
     ++snapshot_index_;
@@ -94,6 +95,7 @@ void RunPictures::on_output(const Engine& engine) {
 }
 
 void RunPictures::finish() {
+  png_.flush();
   if (!spec_.plots) return;
   std::vector<std::pair<std::string, Plot>> plots;
   const fs::path series = fs::path(out_dir_) / "timeseries.csv";

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/engine/engine.h"
+#include "scenes/png_file.h"
 #include "scenes/scene.h"
 #include "scenes/vtk_export.h"
 
@@ -52,6 +53,7 @@ class RunPictures {
   void on_output(const Engine& engine);
   // Plots of timeseries.csv and the process curves, once the runner has
   // written them: at the end of a run, or after it stopped with an error.
+  // Waits for the snapshots still being encoded.
   void finish();
   // Written so far, relative to the output directory.
   const std::vector<std::string>& files() const { return files_; }
@@ -66,6 +68,9 @@ class RunPictures {
   int snapshot_index_ = 0, paraview_index_ = 0;
   PvdSeries particles_pvd_, contacts_pvd_;
   std::vector<std::string> files_;
+  // Snapshots are drawn between two steps and encoded on the queue's
+  // thread while the run goes on (the PNG is about a quarter of a picture).
+  PngQueue png_;
 };
 
 }  // namespace caldem::scenes

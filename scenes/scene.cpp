@@ -62,7 +62,7 @@ void style_bar(vtkScalarBarActor* bar) {
   bar->SetWidth(0.07);
   bar->SetHeight(0.76);
   bar->SetNumberOfLabels(5);
-  bar->SetLabelFormat("%-#6.3g");
+  bar->SetLabelFormat("%-6.3g");  // 107, 53.3, 0: the unit has the prefix, the labels need no trailing zeros
   bar->UnconstrainedFontSizeOn();
   bar->SetTextPositionToPrecedeScalarBar();  // labels left of the bar, inside the picture
   bar->AnnotationTextScalingOff();
@@ -390,8 +390,8 @@ void write_window_png(vtkRenderWindow* window, const std::string& path) {
   write_png(read_window(window), path);
 }
 
-void render_png(Scene& scene, vtkRenderWindow* window, const SceneSnapshot& s, const RenderView& v, int width,
-                int height, const std::string& path) {
+void draw_picture(Scene& scene, vtkRenderWindow* window, const SceneSnapshot& s, const RenderView& v, int width,
+                  int height) {
   window->SetSize(width, height);
   if (!window->HasRenderer(scene.renderer())) {
     vtkRendererCollection* all = window->GetRenderers();
@@ -408,6 +408,11 @@ void render_png(Scene& scene, vtkRenderWindow* window, const SceneSnapshot& s, c
   // with the depth) would be for a screen there is none of.
   window->SwapBuffersOff();
   window->Render();
+}
+
+void render_png(Scene& scene, vtkRenderWindow* window, const SceneSnapshot& s, const RenderView& v, int width,
+                int height, const std::string& path) {
+  draw_picture(scene, window, s, v, width, height);
   write_window_png(window, path);
 }
 

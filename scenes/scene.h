@@ -134,6 +134,11 @@ class Scene {
   int font_pixels_ = 15;
 };
 
+// Draws the scene of one view into the window at width x height, for
+// reading back (read_window, png_file.h).
+void draw_picture(Scene& scene, vtkRenderWindow* window, const SceneSnapshot& s, const RenderView& v, int width,
+                  int height);
+
 // Renders the scene of one view into the window at width x height and writes
 // a PNG (to a temporary name, renamed into place).
 void render_png(Scene& scene, vtkRenderWindow* window, const SceneSnapshot& s, const RenderView& v, int width,

@@ -87,6 +87,7 @@ add_executable(scenes_tests
   scenes/plots_export_test.cpp
   scenes/render_spec_test.cpp
   scenes/picture_reference_test.cpp
+  scenes/png_file_test.cpp
   scenes/bench_lattice.cpp
 )
 caldem_link_offscreen(scenes_tests)
