@@ -166,9 +166,13 @@ add_executable(scenes_tests
   scenes/tools_layer_test.cpp
   scenes/plots_export_test.cpp
   scenes/render_spec_test.cpp
+  scenes/picture_reference_test.cpp
+  scenes/png_file_test.cpp
+  scenes/bench_lattice.cpp
 )
 caldem_link_offscreen(scenes_tests)
 target_link_libraries(scenes_tests PRIVATE GTest::gtest)
+target_compile_definitions(scenes_tests PRIVATE CALDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_include_directories(scenes_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 gtest_discover_tests(scenes_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit" ENVIRONMENT "${CALDEM_TEST_ENV}")
 add_test(NAME e2e.run_snapshots COMMAND ${CMAKE_COMMAND}
@@ -183,7 +187,7 @@ add_test(NAME e2e.movie_of_the_default_run COMMAND ${CMAKE_COMMAND}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/app/movie.cmake)
 set_tests_properties(e2e.movie_of_the_default_run PROPERTIES LABELS "e2e;slow" ENVIRONMENT "${CALDEM_TEST_ENV}")
 # The snapshot benchmark (docs/rendering.md); built on request, not a test.
-add_executable(scenes_render_benchmark EXCLUDE_FROM_ALL scenes/render_benchmark.cpp scenes/scene_fixture.cpp)
+add_executable(scenes_render_benchmark EXCLUDE_FROM_ALL scenes/render_benchmark.cpp scenes/bench_lattice.cpp)
 caldem_link_offscreen(scenes_render_benchmark)
 target_include_directories(scenes_render_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 
@@ -228,4 +232,25 @@ if(TARGET caldem_widgets)
   # The sweep dialog (widgets/sweep_dialog.h) and its wiring into the main window.
   caldem_gui_tests(sweep_dialog_tests widgets/sweep_dialog_test.cpp
       ListsTheVariantsAndOpensOneWithItsRun AFolderThatIsNotASweepIsRefusedWithItsReason)
+endif()
+
+# The live 3-D view under Xvfb: zoom, force chains, picking (issue 36).
+if(TARGET caldem_widgets)
+  add_executable(view_tests widgets/view_test.cpp scenes/bench_lattice.cpp)
+  set_target_properties(view_tests PROPERTIES AUTOMOC ON)
+  target_link_libraries(view_tests PRIVATE caldem_widgets Qt6::Test)
+  vtk_module_autoinit(TARGETS view_tests MODULES ${VTK_LIBRARIES})
+  foreach(view_case ZoomWorksInTheParallelCameras ForceChainsAreTheClearestThingWhenOn ClickReadsTheParticleUnderTheCursor)
+    add_test(NAME gui.view.${view_case}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/widgets/xvfb_run.sh $<TARGET_FILE:view_tests> ${view_case})
+    set_tests_properties(gui.view.${view_case} PROPERTIES LABELS "gui" TIMEOUT 180
+      ENVIRONMENT "${CALDEM_TEST_ENV};QT_QPA_PLATFORM=xcb")
+  endforeach()
+endif()
+
+# The live view's cost per frame under Xvfb (docs/rendering.md); built on request, not a test.
+if(TARGET caldem_widgets)
+  add_executable(view_benchmark EXCLUDE_FROM_ALL widgets/view_benchmark.cpp scenes/bench_lattice.cpp)
+  target_link_libraries(view_benchmark PRIVATE caldem_widgets Qt6::Test)
+  vtk_module_autoinit(TARGETS view_benchmark MODULES ${VTK_LIBRARIES})
 endif()
