@@ -88,9 +88,9 @@ Scenario peer_scenario(const std::string& data_file, int64_t dense_steps, bool e
                                         {{"restitution", 0.5}, {"friction", 0.4}, {"rolling_friction", 0.0},
                                          {"exponent", 1.5}, {"plasticity_ratio", 0.5}, {"surface_energy", 0.1},
                                          {"tensile_exponent", 1.5}}),
-                          "", {}});
+                          "", {}, {}});
   else
-    s.contacts.push_back({0, 0, "hertz_mindlin", {{"restitution", 0.5}, {"friction", 0.4}, {"rolling_friction", 0.0}}, "", {}});
+    s.contacts.push_back({0, 0, "hertz_mindlin", {{"restitution", 0.5}, {"friction", 0.4}, {"rolling_friction", 0.0}}, "", {}, {}});
   s.time_step.rayleigh_fraction = 0.2;
   s.neighbor_skin = 2e-6;
   s.run.steps = 3000 + dense_steps;

@@ -4,6 +4,7 @@ include(GoogleTest)
 # Fast unit and physics tests of the core.
 add_executable(core_tests
   core/bond/parallel_bond_test.cpp
+  core/bond/bond_reading_test.cpp
   core/contact/eepa_test.cpp
   core/contact/hertz_impact_test.cpp
   core/contact/linear_spring_test.cpp

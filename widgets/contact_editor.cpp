@@ -5,6 +5,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QVBoxLayout>
 
 namespace caldem::widgets {
@@ -136,6 +137,19 @@ void ContactEditor::build(const ScenarioDocument& doc, const Scenario& scenario)
     const std::string bond_model = spec ? spec->bond_model : "";
     box.bond->setCurrentText(bond_model.empty() ? "none" : QString::fromStdString(bond_model));
     bond_head->addRow("bond", box.bond);
+    box.reading = new QComboBox(group);
+    box.reading->setObjectName(QString("bond_reading_%1").arg(k));
+    {
+      const ContactModelDesc* d = find_bond_model(bond_model.empty() ? bond_models().front().name : bond_model);
+      const ChoiceDesc& c = d->choices.front();
+      for (const std::string& o : c.options) box.reading->addItem(QString::fromStdString(o));
+      box.reading->setToolTip(QString::fromStdString(c.help));
+      const auto it = spec ? spec->bond_choices.find(c.name) : std::map<std::string, std::string>::const_iterator{};
+      box.reading->setCurrentText(QString::fromStdString(spec && it != spec->bond_choices.end() ? it->second
+                                                                                             : c.default_option));
+    }
+    box.reading->setEnabled(!bond_model.empty());
+    bond_head->addRow("reading", box.reading);
     v->addLayout(bond_head);
     box.bond_params = new ParamForm(group);
     if (const ContactModelDesc* d = find_bond_model(bond_model)) box.bond_params->build(d->params, spec->bond_params);
@@ -153,11 +167,17 @@ void ContactEditor::build(const ScenarioDocument& doc, const Scenario& scenario)
       if (const ContactModelDesc* d = find_contact_model(m.toStdString())) params->build(d->params, {});
       emit model_changed(entry, m);
     });
-    connect(box.bond, &QComboBox::currentTextChanged, this, [this, entry, bond_params](const QString& m) {
+    QComboBox* reading = box.reading;
+    connect(box.bond, &QComboBox::currentTextChanged, this, [this, entry, bond_params, reading](const QString& m) {
       const ContactModelDesc* d = find_bond_model(m.toStdString());
       bond_params->build(d ? d->params : std::vector<ParamDesc>{}, {});
+      const QSignalBlocker quiet(reading);
+      if (d) reading->setCurrentText(QString::fromStdString(d->choices.front().default_option));
+      reading->setEnabled(d != nullptr);
       emit bond_model_changed(entry, d ? m : QString());
     });
+    connect(box.reading, &QComboBox::currentTextChanged, this,
+            [this, entry](const QString& r) { emit bond_param_edited(entry, "reading", r); });
     connect(box.preset, &QComboBox::currentIndexChanged, this, [this, entry](int index) {
       if (index > 0) emit preset_chosen(entry, index - 1);
     });
@@ -180,6 +200,7 @@ ContactSpec ContactEditor::spec(size_t entry, int a, int b) const {
   if (box.bond->currentText() != "none") {
     s.bond_model = box.bond->currentText().toStdString();
     s.bond_params = box.bond_params->values();
+    s.bond_choices["reading"] = box.reading->currentText().toStdString();
   }
   return s;
 }

@@ -68,6 +68,7 @@ class ContactEditor : public QWidget {
     QPushButton* remove = nullptr;
     ParamForm* params = nullptr;
     ParamForm* bond_params = nullptr;
+    QComboBox* reading = nullptr;  // the bond law's reading (bond/parallel_bond.h)
     std::vector<std::pair<int, int>> pairs;
   };
   QVBoxLayout* layout_;

@@ -41,16 +41,54 @@ const std::vector<ContactModelDesc>& bond_models() {
          "thermal conductivity of the bond material"},
         {"radius", dim::length, "um", 0.0, 0.0, inf, true, true,
          "bonded disk radius R^D of every bond of this pair (schreiner2023 table 9); 0: the radius each bond was made with"},
+        {"normal_modulus", dim::pressure, "GPa", 0.0, 0.0, inf, true, true,
+         "reading libes: bond Young's modulus E, axial stiffness E A / L0 (LIBES bond_gran's S_n)"},
+        {"shear_modulus", dim::pressure, "GPa", 0.0, 0.0, inf, true, true,
+         "reading libes: bond shear modulus G, shear stiffness G A / L0 (LIBES bond_gran's S_t)"},
+        {"relaxation_time", dim::time, "ns", 0.0, 0.0, inf, true, true,
+         "reading relaxation: bond relaxation time tau_b (alpha per step = exp(-dt / tau_b)); 0: elastic"},
     };
   };
+  const std::vector<ChoiceDesc> readings = {
+      {"reading",
+       {"liggghts", "libes", "relaxation"},
+       "liggghts",
+       "liggghts: eqs. 8-12 as LIGGGHTS's bond_gran, alpha per step on every load (time-step dependent); "
+       "libes: LIBES's bond_gran, total normal force E A (L - L0) / L0, alpha per step on shear and moments; "
+       "relaxation: a Maxwell bond with relaxation time tau_b, independent of the time step"}};
   static const std::vector<ContactModelDesc> models = {
       {"hertzian_bond", "gimenez2018 eqs. 8-14 (Potyondy and Cundall 2004), bond radius eq. 7",
        "Binder bridges with local non-viscous damping alpha; pair them with a frictionless hertz_mindlin contact.",
-       params(1.0)},
+       params(1.0), readings},
       {"parallel_bond", "ge2022 eqs. 17-26 (Potyondy and Cundall 2004), bond radius eq. 28",
-       "Parallel bonds of the carbon-binder phase beside an EEPA or Hertz contact.", params(1.0)},
+       "Parallel bonds of the carbon-binder phase beside an EEPA or Hertz contact.", params(1.0), readings},
   };
   return models;
+}
+
+std::string bond_reading_problem(const std::string& reading, const std::map<std::string, double>& given) {
+  auto value = [&](const char* key) {
+    const auto it = given.find(key);
+    return it == given.end() ? 0.0 : it->second;
+  };
+  const bool moduli = value("normal_modulus") > 0.0 || value("shear_modulus") > 0.0;
+  const bool relaxation_time = value("relaxation_time") > 0.0;
+  const auto damping = given.find("damping");
+  if (reading == "libes") {
+    if (!(value("normal_modulus") > 0.0 && value("shear_modulus") > 0.0))
+      return "reading libes needs 'normal_modulus' and 'shear_modulus' (Pa; its stiffnesses are E A / L0 and "
+             "G A / L0, LIBES bond_gran)";
+    if (relaxation_time) return "'relaxation_time' belongs to reading relaxation, not libes";
+    return {};
+  }
+  if (moduli) return "'normal_modulus' and 'shear_modulus' belong to reading libes, not " + reading;
+  if (reading == "relaxation") {
+    if (damping != given.end() && damping->second != 1.0)
+      return "reading relaxation takes 'relaxation_time', not 'damping' (its alpha per step is exp(-dt / tau_b))";
+    return {};
+  }
+  if (relaxation_time) return "'relaxation_time' belongs to reading relaxation, not " + reading;
+  return {};
 }
 
 const ContactModelDesc* find_bond_model(const std::string& name) {
@@ -91,6 +129,11 @@ void append_table(std::ostringstream& out, const ContactModelDesc& m) {
         << (p.min_inclusive && std::isfinite(p.min) ? '[' : '(') << shown(p.min, p) << ", " << shown(p.max, p)
         << (p.max_inclusive && std::isfinite(p.max) ? ']' : ')') << " | " << p.help << " |\n";
   out << "\n";
+  for (const ChoiceDesc& c : m.choices) {
+    out << "`" << c.name << "`: one of";
+    for (const std::string& o : c.options) out << " `" << o << "`" << (o == c.default_option ? " (default)" : "");
+    out << ". " << c.help << ".\n\n";
+  }
 }
 
 }  // namespace

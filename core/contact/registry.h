@@ -29,11 +29,21 @@ struct ParamDesc {
   std::string check(double v) const;
 };
 
+// A named choice among words (a bond law's `reading`): the loader takes one of
+// `options`, the default when the key is absent.
+struct ChoiceDesc {
+  std::string name;
+  std::vector<std::string> options;
+  std::string default_option;
+  std::string help;
+};
+
 struct ContactModelDesc {
   std::string name;
   std::string citation;
   std::string help;
   std::vector<ParamDesc> params;
+  std::vector<ChoiceDesc> choices;
 };
 
 const std::vector<ContactModelDesc>& contact_models();
@@ -46,6 +56,12 @@ const ContactModelDesc* find_bond_model(const std::string& name);
 // The registries as Markdown (docs/models.md, `caldem help models`): per law
 // its citation and a table of its parameters with unit, default and range.
 std::string models_markdown();
+
+// What is wrong with a bond law's reading and the parameters given with it
+// (bond/parallel_bond.h): the libes reading needs both moduli, relaxation_time
+// belongs to the relaxation reading, which takes no per-step damping; "" when
+// nothing is. `given` holds the parameters the file names (before defaults).
+std::string bond_reading_problem(const std::string& reading, const std::map<std::string, double>& given);
 
 // Fills every parameter the model has and the map lacks with its default.
 std::map<std::string, double> with_defaults(const ContactModelDesc& model,

@@ -64,7 +64,7 @@ int Engine::bond_batch(const uint32_t* list, size_t count, uint32_t zone) {
   ParticleArrays& p = state_.particles;
   const double lx = scenario_.box_x, ly = scenario_.box_y;
   struct Lanes {
-    double dx[kBatch], dy[kBatch], dz[kBatch], ri[kBatch], rj[kBatch], rb[kBatch];
+    double dx[kBatch], dy[kBatch], dz[kBatch], ri[kBatch], rj[kBatch], rb[kBatch], l0[kBatch];
     double vix[kBatch], viy[kBatch], viz[kBatch], vjx[kBatch], vjy[kBatch], vjz[kBatch];
     double wix[kBatch], wiy[kBatch], wiz[kBatch], wjx[kBatch], wjy[kBatch], wjz[kBatch];
     double fn[kBatch], tw[kBatch], sx[kBatch], sy[kBatch], sz[kBatch], mx[kBatch], my[kBatch], mz[kBatch];  // load
@@ -88,7 +88,7 @@ int Engine::bond_batch(const uint32_t* list, size_t count, uint32_t zone) {
     const uint32_t k = list[q], i = b.i[k], j = b.j[k];
     const Vec3 d = separation(p.position[i], p.position[j], b.shift[k], lx, ly);
     L.dx[q] = d.x, L.dy[q] = d.y, L.dz[q] = d.z;
-    L.ri[q] = p.radius[i], L.rj[q] = p.radius[j], L.rb[q] = b.radius[k];
+    L.ri[q] = p.radius[i], L.rj[q] = p.radius[j], L.rb[q] = b.radius[k], L.l0[q] = b.rest_length[k];
     L.vix[q] = p.velocity[i].x, L.viy[q] = p.velocity[i].y, L.viz[q] = p.velocity[i].z;
     L.vjx[q] = p.velocity[j].x, L.vjy[q] = p.velocity[j].y, L.vjz[q] = p.velocity[j].z;
     L.wix[q] = p.angular_velocity[i].x, L.wiy[q] = p.angular_velocity[i].y, L.wiz[q] = p.angular_velocity[i].z;
@@ -125,6 +125,8 @@ int Engine::bond_batch(const uint32_t* list, size_t count, uint32_t zone) {
     kin.relative_spin = w_j - w_i;
     kin.radius = L.rb[q];
     kin.dt = dt;
+    kin.length = g.length;
+    kin.rest_length = L.l0[q];
     BondLoad load{L.fn[q], L.tw[q], {L.sx[q], L.sy[q], L.sz[q]}, {L.mx[q], L.my[q], L.mz[q]}};
     const BondResult r = evaluate_bond(kin, laws[L.law[q]], load);
     L.fn[q] = load.normal_force, L.tw[q] = load.twist_moment;

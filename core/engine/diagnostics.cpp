@@ -71,14 +71,10 @@ Diagnostics Engine::diagnostics() const {
   const BondArrays& bonds = state_.bonds;
   for (size_t k = 0; k < bonds.size(); ++k) {
     if (!bonds.intact[k]) continue;
-    const BondParams& law = model_.bond_law(bonds.law[k]);
-    const double r = bonds.radius[k];
-    const double area = std::numbers::pi * r * r, inertia = 0.25 * std::numbers::pi * r * r * r * r;
+    const BondStiffness stiff = bond_stiffness(model_.bond_law(bonds.law[k]), bonds.radius[k], bonds.rest_length[k]);
     const BondLoad& l = bonds.load[k];
-    d.elastic_energy += 0.5 * l.normal_force * l.normal_force / (law.normal_stiffness * area) +
-                        0.5 * norm2(l.shear_force) / (law.shear_stiffness * area) +
-                        0.5 * l.twist_moment * l.twist_moment / (law.shear_stiffness * 2.0 * inertia) +
-                        0.5 * norm2(l.bending_moment) / (law.normal_stiffness * inertia);
+    d.elastic_energy += 0.5 * l.normal_force * l.normal_force / stiff.axial + 0.5 * norm2(l.shear_force) / stiff.shear +
+                        0.5 * l.twist_moment * l.twist_moment / stiff.twist + 0.5 * norm2(l.bending_moment) / stiff.bend;
   }
   d.bonds_intact = static_cast<int64_t>(state_.bonds.intact_count());
   d.bonds_broken = static_cast<int64_t>(state_.broken_bonds.size());

@@ -54,7 +54,7 @@ void Engine::set_up() {
     initial_bed_top_ = std::max(initial_bed_top_, p.position.z + p.radius);
   }
   dt_ = resolve_time_step(scenario_);
-  model_ = Model(scenario_, material_used_);
+  model_ = Model(scenario_, material_used_, dt_);
   enable_plastic_histories();
   initialise_particles();
   initialise_bonds();
@@ -94,6 +94,19 @@ void Engine::adopt(State state, const EngineContinuation& from) {
   if (from.reference_position.size() != n || from.wall_range.size() != fresh.walls.size() ||
       from.wall_range_valid.size() != fresh.walls.size())
     refuse("its continuation data are of another size");
+  // Files before version 5 lack the bonds' rest lengths; only the libes
+  // reading uses them (the others never read them, so any value resumes them
+  // bit for bit: the current length).
+  if (state.bonds.rest_length.size() != state.bonds.size()) {
+    for (size_t cell = 0; cell < model_.materials() * model_.materials(); ++cell)
+      if (model_.bond_law(cell).reading == BondReading::libes)
+        refuse("its bonds have no rest lengths (a state file before version 5), which the libes reading needs");
+    BondArrays& b = state.bonds;
+    b.rest_length.resize(b.size());
+    for (size_t k = 0; k < b.size(); ++k)
+      b.rest_length[k] = norm(separation(state.particles.position[b.i[k]], state.particles.position[b.j[k]], b.shift[k],
+                                         scenario_.box_x, scenario_.box_y));
+  }
   state_ = std::move(state);
   enable_plastic_histories();  // a file has EEPA's part only when some contact has one
   neighbors_.restore(from, state_);

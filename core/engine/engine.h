@@ -102,7 +102,7 @@ class Engine {
   void set_model(Model model);
   // The Model of `edited`, a copy of this engine's scenario with other
   // contact entries, for set_model (checked against the materials in use).
-  Model model_for(const Scenario& edited) const { return Model(edited, material_used_); }
+  Model model_for(const Scenario& edited) const { return Model(edited, material_used_, dt_); }
 
   // Sets every particle's radius (by current index) between steps, with mass
   // and moment of inertia from its material's density. The neighbour list

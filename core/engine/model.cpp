@@ -1,5 +1,6 @@
 #include "core/engine/model.h"
 
+#include "core/contact/registry.h"
 #include "core/engine/engine.h"
 
 namespace caldem {
@@ -23,7 +24,8 @@ size_t law_named(const std::string& name) {
 
 }  // namespace
 
-BondParams bond_params(const ContactSpec& spec) {
+// A reading without the parameters it needs is an error (contact/registry.h).
+BondParams bond_params(const ContactSpec& spec, double dt) {
   const auto& p = spec.bond_params;
   BondParams b;
   b.normal_stiffness = p.at("normal_stiffness");
@@ -33,10 +35,17 @@ BondParams bond_params(const ContactSpec& spec) {
   b.damping = p.at("damping");
   b.conductivity = p.at("conductivity");
   b.disk_radius = param_or(p, "radius", 0.0);
-  return b;
+  b.normal_modulus = param_or(p, "normal_modulus", 0.0);
+  b.shear_modulus = param_or(p, "shear_modulus", 0.0);
+  b.relaxation_time = param_or(p, "relaxation_time", 0.0);
+  const auto choice = spec.bond_choices.find("reading");
+  const std::string reading = choice == spec.bond_choices.end() ? "liggghts" : choice->second;
+  if (const std::string problem = bond_reading_problem(reading, p); !problem.empty()) throw SimulationError(problem);
+  b.reading = bond_reading_of(reading);
+  return with_time_step(b, dt);
 }
 
-Model::Model(const Scenario& scenario, const std::vector<uint8_t>& material_used) {
+Model::Model(const Scenario& scenario, const std::vector<uint8_t>& material_used, double dt) {
   n_materials_ = scenario.materials.size();
   const size_t cells = n_materials_ * n_materials_;
   law_.assign(cells, 0);
@@ -62,7 +71,7 @@ Model::Model(const Scenario& scenario, const std::vector<uint8_t>& material_used
         any_rolling_ = any_rolling_ || Law::rolling(derived);
         any_plastic_ = any_plastic_ || Law::kPlasticHistory;
         if (!c.bond_model.empty()) {
-          bond_laws_[k] = bond_params(c);
+          bond_laws_[k] = bond_params(c, dt);
           bond_law_defined_[k] = 1;
         }
       }

@@ -49,7 +49,8 @@ class Model {
   // Throws SimulationError when a scenario's model name is not registered or a
   // pair of materials that can meet (of `material_used`, and with each wall
   // and tool) has no contact entry.
-  Model(const Scenario& scenario, const std::vector<uint8_t>& material_used);
+  // dt: the time step, for the bond laws' per-step constants (bond/parallel_bond.h).
+  Model(const Scenario& scenario, const std::vector<uint8_t>& material_used, double dt);
 
   size_t materials() const { return n_materials_; }
   size_t index(int a, int b) const { return static_cast<size_t>(a) * n_materials_ + b; }
@@ -113,7 +114,8 @@ class Model {
   std::vector<uint8_t> bond_law_defined_;
 };
 
-// A bond law's derived constants from its contact entry (bond/parallel_bond.h).
-BondParams bond_params(const ContactSpec& spec);
+// A bond law's derived constants from its contact entry, for the time step dt
+// (bond/parallel_bond.h).
+BondParams bond_params(const ContactSpec& spec, double dt);
 
 }  // namespace caldem

@@ -60,6 +60,7 @@ void Engine::initialise_bonds() {
   b.image_shift.resize(m);
   b.shift.resize(m);
   b.radius.resize(m);
+  b.rest_length.resize(m);
   b.law.resize(m);
   b.intact.assign(m, 1);
   b.load.assign(m, BondLoad{});
@@ -85,6 +86,7 @@ void Engine::initialise_bonds() {
                             " but their contact entry has no 'bond' law");
     const double disk = model_.bond_law(b.law[k]).disk_radius;
     b.radius[k] = disk > 0.0 ? disk : init.radius;
+    b.rest_length[k] = norm(d + Vec3{wx * scenario_.box_x, wy * scenario_.box_y, 0.0});
   }
 }
 
@@ -137,11 +139,11 @@ void Engine::check_stiff_time_step() const {
     const uint32_t i = b.i[k], j = b.j[k];
     const BondParams& law = model_.bond_law(b.law[k]);
     const double r = b.radius[k];
-    const double area = std::numbers::pi * r * r, inertia = 0.25 * std::numbers::pi * r * r * r * r;
     const double m_star = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
     const double i_star = 1.0 / (p.inv_inertia[i] + p.inv_inertia[j]);
-    const double k_lin = std::max(law.normal_stiffness, law.shear_stiffness) * area;
-    const double k_rot = std::max(law.normal_stiffness * inertia, law.shear_stiffness * 2.0 * inertia);
+    const BondStiffness stiff = bond_stiffness(law, r, b.rest_length[k]);
+    const double k_lin = std::max(stiff.axial, stiff.shear);
+    const double k_rot = std::max(stiff.bend, stiff.twist);
     const double omega = std::sqrt(std::max(k_lin / m_star, k_rot / i_star));
     if (omega > omega_max) {
       omega_max = omega;

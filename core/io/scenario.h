@@ -56,6 +56,7 @@ struct ContactSpec {
   std::map<std::string, double> params;
   std::string bond_model;  // empty: bonds of this pair carry no load
   std::map<std::string, double> bond_params;
+  std::map<std::string, std::string> bond_choices;  // the bond law's choices ("reading"); absent: the default
 };
 
 // A solid bond between two particles (by index in Scenario::particles) with

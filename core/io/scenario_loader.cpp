@@ -284,7 +284,26 @@ void read_contacts(const YamlField& root, Scenario& s) {
         bond_model.fail("unknown bond model '" + bond_model.text() + "' (known: " + known + ")");
       }
       spec.bond_model = bdesc->name;
-      spec.bond_params = read_model_params(*bond, *bdesc, {"model"});
+      spec.bond_params = read_model_params(*bond, *bdesc, {"model", "reading"});
+      std::map<std::string, double> given;
+      for (const auto& [key, value] : bond->entries())
+        if (key != "model" && key != "reading") given[key] = spec.bond_params.at(key);
+      for (const ChoiceDesc& choice : bdesc->choices) {
+        std::string chosen = choice.default_option;
+        if (auto f = bond->find(choice.name)) {
+          chosen = f->text();
+          bool known = false;
+          std::string options;
+          for (const std::string& o : choice.options) {
+            known = known || o == chosen;
+            options += (options.empty() ? "" : ", ") + o;
+          }
+          if (!known) f->fail("unknown " + choice.name + " '" + chosen + "' (known: " + options + ")");
+        }
+        spec.bond_choices[choice.name] = chosen;
+      }
+      if (const std::string problem = bond_reading_problem(spec.bond_choices["reading"], given); !problem.empty())
+        bond->fail(problem);
     }
     const bool any = pair[0].text() == "*" || pair[1].text() == "*";
     if (any) {

@@ -159,6 +159,7 @@ std::string encode_state(const State& s, double box_x, double box_y, const Engin
   w.array(id_a), w.array(id_b), w.array(b.i), w.array(b.j), w.array(image_shift), w.array(b.shift);
   w.array(b.radius), w.array(b.law), w.array(b.intact), w.array(b.load), w.array(bond_force);
   w.array(std::vector<Vec3>{}), w.array(bond_torque_on_j), w.array(b.heat_flow);
+  w.array(b.rest_length);  // version 5
   w.value(static_cast<uint64_t>(s.walls.size()));
   for (const WallState& wall : s.walls) write_wall(w, wall, p.size());
   w.value(static_cast<uint64_t>(s.tools.size()));
@@ -220,10 +221,11 @@ SavedState decode_state(const std::string& bytes, const std::string& label) {
   r.array(b.law, "bond law"), r.array(b.intact, "bond intact"), r.array(b.load, "bond load");
   r.array(bond_force, "bond force"), r.array(bond_torque_on_i, "bond torque i"), r.array(bond_torque_on_j, "bond torque j");
   r.array(b.heat_flow, "bond heat");
+  if (version >= 5) r.array(b.rest_length, "bond rest length");  // older files: the engine fills them (Engine::adopt)
   const size_t nb = b.i.size();
   if (id_a.size() != nb || id_b.size() != nb || b.j.size() != nb || image_shift.size() != nb || b.shift.size() != nb ||
       b.radius.size() != nb || b.law.size() != nb || b.intact.size() != nb || b.load.size() != nb ||
-      bond_force.size() != nb || bond_torque_on_j.size() != nb)
+      bond_force.size() != nb || bond_torque_on_j.size() != nb || (version >= 5 && b.rest_length.size() != nb))
     throw std::runtime_error(label + ": inconsistent bond array lengths");
   b.image_shift.resize(nb);
   for (size_t k = 0; k < nb; ++k) {

@@ -35,6 +35,9 @@
 //   version 4 does the same for the bonds: owner order, torque_on_i empty.
 //   The bond ids are written from the particles' ids (the engine keeps the
 //   ends by index), the image shift as i32 (the engine holds it in i8).
+//   version 5 adds after the bonds' heat_flow their rest lengths L0 (f64
+//   array, the centre distance at creation; bond/parallel_bond.h's libes
+//   reading).
 // Version 1 files (no continuation) are still read, for analysis and
 // pictures; resuming needs version 2 or later (a pair or bond list of an older
 // version is put in owner order on resuming).
@@ -50,7 +53,7 @@
 
 namespace caldem {
 
-inline constexpr uint32_t kStateFileVersion = 4;
+inline constexpr uint32_t kStateFileVersion = 5;
 
 struct SavedState {
   State state;

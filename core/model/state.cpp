@@ -101,6 +101,7 @@ void BondArrays::permute(const std::vector<uint32_t>& order, std::byte* scratch,
   apply_order(image_shift, order, scratch);
   apply_order(shift, order, scratch);
   apply_order(radius, order, scratch);
+  apply_order(rest_length, order, scratch);
   apply_order(law, order, scratch);
   apply_order(intact, order, scratch);
   apply_order(heat_flow, order, scratch);

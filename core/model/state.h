@@ -164,6 +164,7 @@ struct BondArrays {
   std::vector<std::array<int8_t, 2>> image_shift;  // image of j relative to i, unwrapped (constant)
   std::vector<std::array<int8_t, 2>> shift;        // the same in wrapped coordinates, now
   std::vector<double> radius;
+  std::vector<double> rest_length;                  // L0: centre distance at creation, m (the libes reading)
   std::vector<uint16_t> law;                        // index into the engine's bond laws
   std::vector<uint8_t> intact;
   std::vector<BondLoad> load;  // after the last bond pass

@@ -49,23 +49,31 @@ std::unique_ptr<Engine> make_engine(const Scenario& scenario, const std::string&
 // (phi = alpha phi' + dphi, as the dissipate factor of LIGGGHTS's granular
 // bond): a bond's load then relaxes as alpha^steps, with the time constant
 // dt / (1 - alpha). Over a run much longer than that the bonds are dashpots
-// that carry no static load, and the result depends on the time step.
+// that carry no static load, and the result depends on the time step. Users
+// who take alpha from a paper need to know. The libes reading relaxes only the
+// shear force and the moments so; the relaxation reading has no per-step alpha.
 std::vector<std::string> bond_damping_warnings(const Scenario& s, double dt, int64_t steps) {
   std::vector<std::string> out;
   for (const ContactSpec& c : s.contacts) {
     if (c.bond_model.empty()) continue;
+    const auto reading = c.bond_choices.find("reading");
+    const bool libes = reading != c.bond_choices.end() && reading->second == "libes";
+    if (reading != c.bond_choices.end() && reading->second == "relaxation") continue;
     const auto it = c.bond_params.find("damping");
     if (it == c.bond_params.end() || !(it->second < 1.0)) continue;
     const double relax_steps = 1.0 / (1.0 - it->second);
     if (steps < 100 * relax_steps) continue;
-    char line[400];
+    char line[560];
     std::snprintf(line, sizeof line,
-                  "bond damping %g between %s and %s (gimenez2018 eq. 12, applied every step) relaxes bond loads "
-                  "with a time constant of %.3g steps = %.3g s, against a run of up to %lld steps: the bonds act as "
-                  "dashpots that carry no static load, and results depend on the time step (damping 1 keeps them "
-                  "elastic)",
+                  "bond damping %g between %s and %s (gimenez2018 eq. 12, applied every step) relaxes %s "
+                  "with a time constant of %.3g steps = %.3g s, against a run of up to %lld steps: %s, and results "
+                  "depend on the time step (damping 1 keeps them elastic; 'reading: relaxation' with a "
+                  "'relaxation_time' does not depend on it)",
                   it->second, s.materials[c.material_a].name.c_str(), s.materials[c.material_b].name.c_str(),
-                  relax_steps, relax_steps * dt, static_cast<long long>(steps));
+                  libes ? "the bonds' shear forces and moments" : "bond loads", relax_steps, relax_steps * dt,
+                  static_cast<long long>(steps),
+                  libes ? "the bonds resist shear, bending and twist as dashpots"
+                        : "the bonds act as dashpots that carry no static load");
     out.push_back(line);
   }
   return out;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 
 #include "core/engine/engine.h"
 #include "core/io/scenario_loader.h"
@@ -48,11 +49,17 @@ TEST(Resume, CompactedBedContinuesBitForBit) {
 
 // A bonded lattice thrown at the floor across the periodic boundary: bonds,
 // wall contacts and the bond image shifts go through the save.
-TEST(Resume, BondedClusterContinuesBitForBit) {
+Scenario bonded_cluster(const std::string& reading = "liggghts") {
   Scenario s = test::bare(0.5, 0.3, 60e-6, 0.02);
   s.contacts[0].bond_model = "parallel_bond";
   s.contacts[0].bond_params = {{"normal_stiffness", 1e13}, {"shear_stiffness", 1e13}, {"tensile_strength", 2e6},
                                {"shear_strength", 2e6},    {"damping", 1.0},        {"conductivity", 0.0}};
+  s.contacts[0].bond_choices["reading"] = reading;
+  if (reading == "libes") {  // E A / L0 = S_n A at L0 = 10.2 um; alpha relaxes shear and moments
+    s.contacts[0].bond_params["normal_modulus"] = 1.02e8;
+    s.contacts[0].bond_params["shear_modulus"] = 1.02e8;
+    s.contacts[0].bond_params["damping"] = 0.999;
+  }
   const double r = 5e-6, a = 10.2e-6;
   auto index = [](int x, int y, int z) { return static_cast<uint32_t>((z * 3 + y) * 3 + x); };
   for (int z = 0; z < 3; ++z)
@@ -68,10 +75,47 @@ TEST(Resume, BondedClusterContinuesBitForBit) {
         if (z < 2) s.bonds.push_back({index(x, y, z), index(x, y, z + 1), 0.5 * r});
       }
   s.walls = {test::floor_wall(0.0)};
+  return s;
+}
+
+TEST(Resume, BondedClusterContinuesBitForBit) {
   int64_t rebuilds = 0;
-  const auto [straight, resumed] = run_and_resume(s, 1500, 3000, rebuilds);
+  const auto [straight, resumed] = run_and_resume(bonded_cluster(), 1500, 3000, rebuilds);
   EXPECT_GT(rebuilds, 0);
   EXPECT_TRUE(straight == resumed);
+}
+
+// The libes reading's bonds keep their rest lengths in the file (version 5).
+TEST(Resume, LibesBondsKeepTheirRestLengthsAndContinueBitForBit) {
+  int64_t rebuilds = 0;
+  const auto [straight, resumed] = run_and_resume(bonded_cluster("libes"), 1500, 3000, rebuilds);
+  EXPECT_GT(rebuilds, 0);
+  EXPECT_TRUE(straight == resumed);
+}
+
+// A state without rest lengths (files before version 5) resumes the readings
+// that do not use them bit for bit, and is refused for the libes reading.
+TEST(Resume, AStateWithoutRestLengthsIsRefusedOnlyForLibes) {
+  for (const std::string reading : {"liggghts", "libes"}) {
+    const Scenario s = bonded_cluster(reading);
+    Engine straight(s);
+    straight.run(500);
+    State saved = straight.state();
+    saved.bonds.rest_length.clear();
+    const EngineContinuation c = straight.continuation();
+    if (reading == "libes") {
+      EXPECT_THROW(Engine(s, saved, c), SimulationError);
+      continue;
+    }
+    Engine resumed(s, saved, c);
+    straight.run(500);
+    resumed.run(500);
+    const State &a = straight.state(), &b = resumed.state();  // the rest lengths differ, nothing else
+    EXPECT_EQ(0, std::memcmp(a.particles.position.data(), b.particles.position.data(), a.particles.size() * sizeof(Vec3)));
+    EXPECT_EQ(0, std::memcmp(a.particles.angular_velocity.data(), b.particles.angular_velocity.data(),
+                             a.particles.size() * sizeof(Vec3)));
+    EXPECT_EQ(0, std::memcmp(a.bonds.load.data(), b.bonds.load.data(), a.bonds.size() * sizeof(BondLoad)));
+  }
 }
 
 // A state whose pairs are not grouped by their particle i (as versions 1 and
