@@ -12,6 +12,7 @@
 
 #include "app/commands.h"
 #include "core/generate/electrode_builder.h"
+#include "core/generate/size_distribution.h"
 #include "core/io/atomic_file.h"
 #include "core/io/scenario_loader.h"
 #include "core/io/yaml_reader.h"
@@ -127,6 +128,7 @@ ordered_json structure_json(const ElectrodeStructure& e, const Scenario& s, doub
     quantiles.push_back(row);
   }
   j["size_quantiles"] = quantiles;
+  j["warnings"] = size_fit_warnings(r);
   if (r.bonds) {
     const double volume = r.box_x * r.box_y * r.thickness;
     ordered_json b = {{"criterion", r.bonds->criterion == BondCriterion::gimenez2018 ? "gimenez2018" : "ge2022"},
@@ -204,6 +206,8 @@ int command_generate(const Args& args) {
     }
     if (threads > 0) omp_set_num_threads(threads);
     const std::string dir = out.empty() ? (fs::path("caldem-out") / (s.name + "-electrode")).string() : out;
+    const std::vector<std::string> warnings = size_fit_warnings(*s.electrode);
+    for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     if (!s.electrode->import) print_plan(plan_electrode(s), s);
     const auto t0 = std::chrono::steady_clock::now();
     const ElectrodeStructure e = build_electrode(s, &std::cerr);

@@ -6,6 +6,7 @@
 #include "app/commands.h"
 #include "app/offscreen.h"
 #include "core/engine/engine.h"
+#include "core/generate/size_distribution.h"
 #include "core/io/scenario_loader.h"
 #include "core/io/yaml_reader.h"
 #include "core/run/prepare.h"
@@ -160,6 +161,8 @@ int command_check(const Args& args) {
       const Scenario s = load_scenario_file(file);
       std::printf("%s: ok (%s, %zu particles, %zu walls)\n", file.c_str(), s.name.c_str(), s.particles.size(),
                   s.walls.size());
+      if (s.electrode)
+        for (const std::string& w : size_fit_warnings(*s.electrode)) std::printf("%s: warning: %s\n", file.c_str(), w.c_str());
     } catch (const std::exception& e) {
       std::fprintf(stderr, "%s\n", e.what());
       ++bad;

@@ -18,12 +18,24 @@ struct SizeClass {
   double volume_fraction = 0.0;  // of the phase's particle volume; the classes sum to 1
 };
 
-// Quantiles of the volume distribution (x10,3, x50,3, x90,3), fitted by a
-// log-normal and cut into `classes` classes (five in gimenez2018 §3.2).
+// Quantiles of the volume distribution (x10,3, x50,3, x90,3), through which a
+// two-piece log-normal passes exactly, cut into `classes` equal-volume classes
+// (five in gimenez2018 §3.2) with diameters by `class_diameter`
+// (generate/size_distribution.h).
 struct QuantileSpec {
   double x10 = 0.0, x50 = 0.0, x90 = 0.0;
   int classes = 5;
+  enum class ClassDiameter { volume_median, number_preserving };
+  ClassDiameter class_diameter = ClassDiameter::volume_median;
+  // exact: the two-piece log-normal through the three quantiles; log_normal:
+  // the least-squares log-normal (caldem's rule before, with number_preserving
+  // the classes of the documented ge2022 and schreiner2023 runs).
+  enum class Fit { exact, log_normal };
+  Fit fit = Fit::exact;
 };
+
+// The classes of a quantile recipe (generate/size_distribution.cpp).
+std::vector<SizeClass> classes_of(const QuantileSpec& q);
 
 struct PhaseRecipe {
   std::string name;

@@ -40,9 +40,11 @@ std::vector<double> fractions_summing_to_one(const YamlField& f, size_t expected
 }
 
 // size: {diameter: d} | {diameters: [...], volume_fractions|number_fractions: [...]}
-//     | {x10: , x50: , x90: , classes: 5}
+//     | {x10: , x50: , x90: , classes: 5, class_diameter: volume_median | number_preserving,
+//        fit: exact | log_normal}
 void read_size(const YamlField& f, PhaseRecipe& phase) {
-  f.allow_only({"diameter", "diameters", "volume_fractions", "number_fractions", "x10", "x50", "x90", "classes"});
+  f.allow_only({"diameter", "diameters", "volume_fractions", "number_fractions", "x10", "x50", "x90", "classes",
+                "class_diameter", "fit"});
   if (auto d = f.find("diameter")) {
     phase.classes = {{d->quantity(dim::length, 0.0), 1.0}};
     return;
@@ -70,8 +72,18 @@ void read_size(const YamlField& f, PhaseRecipe& phase) {
     q.classes = static_cast<int>(c->integer());
     if (q.classes < 1 || q.classes > 50) c->fail("must be in [1, 50]");
   }
+  if (auto c = f.find("class_diameter")) {
+    const std::string rule = c->text();
+    if (rule == "number_preserving") q.class_diameter = QuantileSpec::ClassDiameter::number_preserving;
+    else if (rule != "volume_median") c->fail("unknown class_diameter '" + rule + "' (known: volume_median, number_preserving)");
+  }
+  if (auto c = f.find("fit")) {
+    const std::string fit = c->text();
+    if (fit == "log_normal") q.fit = QuantileSpec::Fit::log_normal;
+    else if (fit != "exact") c->fail("unknown fit '" + fit + "' (known: exact, log_normal)");
+  }
   phase.quantiles = q;
-  phase.classes = discretise(fit_log_normal(q.x10, q.x50, q.x90), q.classes);
+  phase.classes = classes_of(q);
 }
 
 PhaseRecipe read_phase(const YamlField& f, const Scenario& s, bool importing) {

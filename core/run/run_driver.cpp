@@ -6,6 +6,7 @@
 #include <omp.h>
 #include <ostream>
 
+#include "core/generate/size_distribution.h"
 #include "core/io/atomic_file.h"
 #include "core/io/state_file.h"
 
@@ -90,6 +91,8 @@ RunDriver::RunDriver(const Scenario& scenario, Options options) : options_(std::
   stats_.first_step = engine_->state().step;
   stats_.resumed_from = options_.resume_from;
   stats_.warnings = bond_damping_warnings(engine_->scenario(), engine_->time_step(), engine_->total_steps());
+  if (engine_->scenario().electrode)
+    for (const std::string& w : size_fit_warnings(*engine_->scenario().electrode)) stats_.warnings.push_back(w);
   series_ = std::make_unique<TimeSeries>(*engine_);
   process_ = make_recorder(engine_->scenario().process, *engine_);
   record();

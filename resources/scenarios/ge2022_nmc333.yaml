@@ -29,7 +29,10 @@ electrode:
     - name: nmc333
       material: nmc333
       mass_fraction: 0.90
-      size: {x10: 5 um, x50: 9 um, x90: 15 um, classes: 5}
+      # The size classes of the run in docs/validation.md: the least-squares log-normal
+      # with number-preserving diameters (their x10,3 lies below the recipe's; the
+      # default, exact fit with volume-median classes, keeps x10 / x50 / x90).
+      size: {x10: 5 um, x50: 9 um, x90: 15 um, classes: 5, fit: log_normal, class_diameter: number_preserving}
     - name: carbon_black
       mass_fraction: 0.05
       density: 2.0 g/cm3

@@ -34,7 +34,10 @@ electrode:
     - name: nmc622
       material: nmc622
       mass_fraction: 0.955
-      size: {x10: 5 um, x50: 10 um, x90: 17 um, classes: 5}
+      # The size classes of the run in docs/validation.md: the least-squares log-normal
+      # with number-preserving diameters (their x10,3 lies below the recipe's; the
+      # default, exact fit with volume-median classes, keeps x10 / x50 / x90).
+      size: {x10: 5 um, x50: 10 um, x90: 17 um, classes: 5, fit: log_normal, class_diameter: number_preserving}
     - name: cbd
       material: cbd
       mass_fraction: 0.045

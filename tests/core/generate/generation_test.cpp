@@ -1,4 +1,5 @@
 // Growth packing and the whole recipe-to-structure path on a small electrode.
+#include <algorithm>
 #include <fstream>
 #include <numbers>
 
@@ -86,6 +87,43 @@ TEST(ElectrodeGeneration, HitsPorosityAndThicknessAndIsDeterministic) {
     EXPECT_EQ(a.particles[k].position.z, b.particles[k].position.z);
   }
   EXPECT_EQ(a.bonds.size(), b.bonds.size());
+}
+
+// Volume-weighted quantile of built spheres: the smallest diameter at which
+// the cumulative sphere volume reaches p (laser diffraction's x_p,3 of the set).
+double built_quantile(const std::vector<ParticleInit>& particles, double p) {
+  std::vector<double> d;
+  for (const ParticleInit& q : particles) d.push_back(2.0 * q.radius);
+  std::sort(d.begin(), d.end());
+  double total = 0.0, cumulative = 0.0;
+  for (double x : d) total += x * x * x;
+  for (double x : d) {
+    cumulative += x * x * x;
+    if (cumulative >= p * total) return x;
+  }
+  return d.back();
+}
+
+// The built structure's x10,3 / x50,3 / x90,3 are the recipe's within 2 %, for
+// a nearly log-normal recipe (gimenez2018 C1), a broad log-normal one and one
+// that no log-normal passes through (3 / 7 / 14 um).
+TEST(ElectrodeGeneration, BuiltStructureHasTheRecipesVolumeQuantiles) {
+  for (const char* size : {"{x10: 4.03 um, x50: 5.99 um, x90: 8.94 um, classes: 5}",
+                           "{x10: 2 um, x50: 5 um, x90: 12.5 um, classes: 5}",
+                           "{x10: 3 um, x50: 7 um, x90: 14 um, classes: 5}"}) {
+    std::string text = kRecipe;
+    test::replace_once(text, "{diameters: [5 um, 8 um], volume_fractions: [0.4, 0.6]}", size);
+    test::replace_once(text, "box: {x: 40 um, y: 40 um}", "box: {x: 50 um, y: 50 um}");
+    test::replace_once(text, "monte_carlo_points: 200000, slices: 4, grid_spacing: 0.5 um",
+                       "monte_carlo_points: 20000, slices: 2, grid_spacing: 2 um");  // the sizes are the claim
+    const Scenario s = load_scenario_text(text, "small.yaml", ".");
+    const QuantileSpec& q = *s.electrode->phases[0].quantiles;
+    const ElectrodeStructure e = build_electrode(s);
+    ASSERT_GT(e.particles.size(), 50u) << size;
+    EXPECT_NEAR(built_quantile(e.particles, 0.1) / q.x10, 1.0, 0.02) << size;
+    EXPECT_NEAR(built_quantile(e.particles, 0.5) / q.x50, 1.0, 0.02) << size;
+    EXPECT_NEAR(built_quantile(e.particles, 0.9) / q.x90, 1.0, 0.02) << size;
+  }
 }
 
 TEST(ElectrodeGeneration, ReportsARisingFractionThatEndsAtOne) {
