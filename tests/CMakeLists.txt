@@ -125,7 +125,8 @@ if(TARGET caldem_widgets)
       ProcessParameterEditChangesOnlyThatValueInTheFile BadProcessValueShowsItsMessageAndWritesNothing
       CompactionStagesAreATableOfKindAndValue ChoosingAProcessWritesItsSectionAndNoneTakesItOut
       GenerateCanBeCancelledAndLeavesTheScenarioAsItWas GenerateOnASmallRecipeSetsTheParticleCount
-      ContactPresetFillsTheModelAndItsParameters ContactPairsAreAddedAndRemovedInTheFile
+      ContactPresetFillsTheModelAndItsParameters BondReadingIsChosenAndWrittenIntoTheFile
+      ContactPairsAreAddedAndRemovedInTheFile
       PhasesAreAddedAndRemovedInTheFile IntegerFieldsAcceptWholeNumbersOnly RunWithARenderSectionWritesItsPictures
       OpenStateContinuesTheSavedRunBitForBit)
     add_test(NAME gui.${gui_case}

@@ -674,6 +674,31 @@ output: {every: 50}
     QCOMPARE(w.document().rewrites(), 0);
   }
 
+  // The bond law's reading (bond/parallel_bond.h) is a choice beside the bond
+  // model: written into the file as it is chosen, carried by the entry's spec
+  // to the engine.
+  void BondReadingIsChosenAndWrittenIntoTheFile() {
+    MainWindow w;
+    w.set_ask_on_close(false);
+    w.show();
+    QVERIFY(w.open_file(example("gimenez2018_v1_indentation.yaml")));
+    auto* contacts = w.contact_editor();
+    auto* reading = w.findChild<QComboBox*>("bond_reading_0");
+    QVERIFY(reading);
+    QCOMPARE(reading->currentText(), QString("liggghts"));
+    type_into(contacts->bond_params(0)->field("damping")->edit(), "1");
+    reading->setCurrentText("relaxation");
+    type_into(contacts->bond_params(0)->field("relaxation_time")->edit(), "300 us");
+    QVERIFY(contacts->problem_label()->isHidden());
+    QTemporaryDir dir;
+    const QString out = dir.filePath("reading.yaml");
+    QVERIFY(w.save_to(out));
+    const caldem::Scenario s = caldem::load_scenario_file(out.toStdString());
+    QCOMPARE(s.contacts.front().bond_choices.at("reading"), std::string("relaxation"));
+    QCOMPARE(s.contacts.front().bond_params.at("relaxation_time"), 300e-6);
+    QCOMPARE(contacts->spec(0, 0, 0).bond_choices.at("reading"), std::string("relaxation"));
+  }
+
   void ContactPairsAreAddedAndRemovedInTheFile() {
     MainWindow w;
     w.set_ask_on_close(false);
