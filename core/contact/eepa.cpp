@@ -48,7 +48,8 @@ const ContactModelDesc& Eepa::describe() {
           {"tangential_stiffness_multiplier", dim::none, "-", 1.0, 0.0, inf, false, true, "zeta_tm (eq. 12)"},
           {"adhesive_stiffness", dim::none, "N/m^X", 0.0, 0.0, inf, true, true,
            "k_adh; 0 derives it from the surface energy"},
-      }};
+      },
+      {}};
   return row;
 }
 

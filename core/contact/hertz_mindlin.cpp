@@ -40,7 +40,8 @@ const ContactModelDesc& HertzMindlin::describe() {
           {"friction", dim::none, "-", 0.4, 0.0, inf, true, true, "sliding friction coefficient mu"},
           {"rolling_friction", dim::none, "-", 0.0, 0.0, inf, true, true,
            "rolling friction coefficient mu_r (torque mu_r F_n r)"},
-      }};
+      },
+      {}};
   return row;
 }
 

@@ -63,7 +63,8 @@ struct LinearSpring {
             {"friction", dim::none, "-", 0.4, 0.0, inf, true, true, "sliding friction mu"},
             {"rolling_friction", dim::none, "-", 0.0, 0.0, inf, true, true,
              "rolling friction mu_r (torque mu_r k_n delta r)"},
-        }};
+        },
+        {}};
     return row;
   }
   static Params derive(const Material&, const Material&, const double* v) {
