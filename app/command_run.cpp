@@ -8,6 +8,7 @@
 #include "app/offscreen.h"
 #include "core/engine/engine.h"
 #include "core/engine/time_step.h"
+#include "core/generate/size_distribution.h"
 #include "core/io/scenario_loader.h"
 #include "core/io/yaml_reader.h"
 #include "core/run/interrupt.h"
@@ -201,6 +202,8 @@ int command_check(const Args& args) {
                   s.walls.size());
       for (const std::string& w : time_step_warnings(s, resolve_time_step(s)))
         std::printf("%s: warning: %s\n", file.c_str(), w.c_str());
+      if (s.electrode)
+        for (const std::string& w : size_fit_warnings(*s.electrode)) std::printf("%s: warning: %s\n", file.c_str(), w.c_str());
     } catch (const std::exception& e) {
       std::fprintf(stderr, "%s\n", e.what());
       ++bad;

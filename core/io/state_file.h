@@ -38,6 +38,9 @@
 //   version 5 puts in the reserved field a CRC-32 (zlib's) of every byte after
 //   the 16 bytes of the header; a file whose bytes do not match it is refused
 //   (a flipped byte would otherwise resume as a different state).
+//   version 6 adds after the bonds' heat_flow their rest lengths L0 (f64
+//   array, the centre distance at creation; bond/parallel_bond.h's libes
+//   reading).
 // Version 1 files (no continuation) are still read, for analysis and
 // pictures; resuming needs version 2 or later (a pair or bond list of an older
 // version is put in owner order on resuming).
@@ -53,7 +56,7 @@
 
 namespace caldem {
 
-inline constexpr uint32_t kStateFileVersion = 5;
+inline constexpr uint32_t kStateFileVersion = 6;
 
 struct SavedState {
   State state;

@@ -159,7 +159,14 @@ class GuiUserTest : public QObject {
     QDir::setCurrent(dir.path());
     run_headless("small.yaml", "headless");
     QDir::setCurrent(here);
-    QVERIFY(read(dir.filePath("headless/summary.json")).find("\"source_file\": \"small.yaml\"") != std::string::npos);
+    // caldem run names the scenario by its absolute path; a summary of an
+    // older run named it as typed, relative to the folder the run started in.
+    const QString summary = dir.filePath("headless/summary.json");
+    const std::string absolute = "\"source_file\": \"" + QFileInfo(file).absoluteFilePath().toStdString() + "\"";
+    std::string text = read(summary);
+    const size_t at = text.find(absolute);
+    QVERIFY(at != std::string::npos);
+    write(summary, text.replace(at, absolute.size(), "\"source_file\": \"small.yaml\""));
     TestWindow w;
     QVERIFY(w.open_state(dir.filePath("headless/states/state_000000200.cdst")));
     QCOMPARE(QFileInfo(QString::fromStdString(w.document().file())).canonicalFilePath(),
