@@ -241,6 +241,7 @@ void Engine::pair_loop(Evaluate&& evaluate_law) {
           prefetch_lines(touching + next, ahead);
           prefetch_lines(pairs.history.spring.data() + next, ahead * sizeof(Vec3));
         }
+        if (begin == end) continue;  // a block without pairs (its arrays may be empty: no null to memcpy)
         // The overlap test, the releases (rare), then the list of touching pairs.
         if (overlap_test(pi, pj, reinterpret_cast<const int8_t*>(shift), &x[0].x, radius, touching, now, begin, end, lx, ly))
           for_each_release(touching, now, begin, end, [&pairs, slot, cross](size_t k) {

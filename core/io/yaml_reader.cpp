@@ -74,7 +74,8 @@ class TreeCheck {
     } else if (node.IsMap()) {
       std::map<std::string, YAML::Mark> seen;
       for (auto it = node.begin(); it != node.end(); ++it) {
-        const YAML::Node& key = it->first;
+        // Copies: yaml-cpp's iterator hands out a proxy that ends with the expression.
+        const YAML::Node key = it->first, value = it->second;
         if (!key.IsScalar())
           throw ScenarioError(file_, line_of(key.Mark()), column_of(key.Mark()), path,
                               "a key must be a single name, not a list or a map");
@@ -85,7 +86,7 @@ class TreeCheck {
           throw ScenarioError(file_, line_of(key.Mark()), column_of(key.Mark()), child,
                               "duplicate key '" + name + "' (first at line " + std::to_string(line_of(first->second)) +
                                   ", column " + std::to_string(column_of(first->second)) + ")");
-        visit(it->second, child, depth + 1);
+        visit(value, child, depth + 1);
       }
     }
   }
