@@ -11,6 +11,7 @@ add_library(caldem_core STATIC
   analysis/coordination.cpp
   analysis/fabric.cpp
   analysis/fits.cpp
+  analysis/overlaps.cpp
   analysis/force_chains.cpp
   analysis/stress.cpp
   analysis/tortuosity.cpp
@@ -39,6 +40,7 @@ add_library(caldem_core STATIC
   model/state.cpp
   neighbor/neighbor_list.cpp
   process/analysis.cpp
+  process/nip.cpp
   process/process.cpp
   process/process_registry.cpp
   run/prepare.cpp

@@ -22,6 +22,7 @@ add_executable(core_tests
   core/model/state_test.cpp
   core/io/units_test.cpp
   core/process/process_test.cpp
+  core/process/nip_test.cpp
   core/process/process_registry_test.cpp
   core/io/scenario_errors_test.cpp
   core/analysis/porosity_test.cpp

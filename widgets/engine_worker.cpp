@@ -101,6 +101,12 @@ LiveSample EngineWorker::live_sample() const {
         sample.has_plate = true;
         sample.plate_z = st.walls[w].z;
         sample.plate_force = std::abs(st.walls[w].force.z);
+        // A nip's plate: against the element's position along the nip (geometry/nip.h).
+        if (!sc.walls[w].stages.empty() && sc.walls[w].stages.front().kind == WallStage::Kind::nip) {
+          const WallStage& nip = sc.walls[w].stages.front();
+          sample.curve = ProcessCurve::nip;
+          sample.plate_z = nip.x_start + nip.speed * st.time;
+        }
         break;
       }
   }
@@ -292,6 +298,8 @@ void EngineWorker::write_outputs(const std::string& error) {
   stats.wall_seconds = stepping_seconds_;
   stats.threads = omp_get_max_threads();
   stats.error = error;
+  stats.overlaps_json = series_->overlaps_json(*engine_);
+  if (const std::string w = series_->overlap_warning(*engine_); !w.empty()) stats.warnings.push_back(w);
   QStringList files;
   try {
     ensure_directory(out_dir_);
@@ -301,7 +309,7 @@ void EngineWorker::write_outputs(const std::string& error) {
     };
     if (process_) {
       for (const std::string& f : process_->write(out_dir_, stats.process_json)) files << QString::fromStdString(f);
-      stats.warnings = process_->warnings();
+      for (const std::string& w : process_->warnings()) stats.warnings.push_back(w);
     }
     put("timeseries.csv", series_->csv());
     put("particles_final.csv", particles_csv(*engine_));

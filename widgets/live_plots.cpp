@@ -128,6 +128,8 @@ void LivePlots::label_process(ProcessCurve curve) {
                                                          "punch face [um]", "punch force"}
                    : curve == ProcessCurve::roll ? Labels{"Process: roll force (z) against the roll axis position",
                                                           "roll axis x [um]", "roll force"}
+                   : curve == ProcessCurve::nip  ? Labels{"Process: roll force on the element against its position along the nip",
+                                                          "position along the nip [um]", "roll force"}
                                                  : Labels{"Process: plate force against plate position",
                                                           "plate position [um]", "plate force"};
   process_.chart->setTitle(l.title);

@@ -18,8 +18,9 @@ class QLogValueAxis;
 namespace caldem::widgets {
 
 // What the process plot shows: the plate (a wall facing down), the punch or
-// the roll (the scenario's first tool).
-enum class ProcessCurve { plate, punch, roll };
+// the roll (the scenario's first tool), or the roll over a nip element
+// against the element's position along the nip (process/nip.h).
+enum class ProcessCurve { plate, punch, roll, nip };
 
 struct LiveSample {
   double time = 0.0;  // s
@@ -28,7 +29,7 @@ struct LiveSample {
   double contacts = 0.0, bonds_intact = 0.0, bonds_broken = 0.0;
   bool has_plate = false;
   double plate_z = 0.0, plate_force = 0.0;  // m, N (pushing on the particles: positive)
-  ProcessCurve curve = ProcessCurve::plate;  // plate_z is the punch face or the roll axis x for a tool
+  ProcessCurve curve = ProcessCurve::plate;  // plate_z is the punch face, the roll axis x, the nip position
   double max_overlap = 0.0;                 // m
 };
 

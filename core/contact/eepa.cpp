@@ -18,6 +18,7 @@ EepaParams derive_eepa(const Material& a, const Material& b, const EepaInput& in
   p.X = input.tensile_exponent;
   p.zeta_tm = input.tangential_stiffness_multiplier;
   p.k_adh = input.adhesive_stiffness;
+  p.k1_linear = input.linear_stiffness_factor;
   p.zeta = linear_damping_ratio(input.restitution);
   p.friction = input.friction;
   p.rolling_friction = input.rolling_friction;

@@ -14,8 +14,13 @@
 // pull-off force f_min = f0 - 3/2 pi dgamma R* at delta_min^n = delta_p^n + (f_min - f0)/k2,
 // and k_adh = (f0 - f_min) / delta_min^X, so the adhesive branch passes through
 // (delta_min, f_min) and returns to f0 at separation.
-// Loading stiffness (eq. 5): k1 = E* R* / 2 for n = 1 (eq. 5 as printed,
-// 2 E* R* / 4), k1 = 4/3 E* sqrt(R*) for n > 1. Damping (eqs. 7-8):
+// Loading stiffness (eq. 5): k1 = c E* R* for n = 1, with c the parameter
+// linear_stiffness_factor: 1/2 reads eq. 5 as printed (2 E* R* / 4), 2 is
+// the linear branch of the Edinburgh model in LIGGGHTS (normal_model_edinburgh.h,
+// by the group that made the EEPA); ge2022 runs n = 1.5 only, and its n > 1
+// branch is misprinted too (4/3 sqrt(R* E*) for 4/3 E* sqrt(R*)), so the
+// printed n = 1 factor is no firm reading (docs/validation.md, the foil
+// problem). k1 = 4/3 E* sqrt(R*) for n > 1. Damping (eqs. 7-8):
 // beta_n = 2 zeta sqrt(m* k) with k = k1 for n = 1 and the tangent stiffness
 // n k1 delta^(n-1) for n > 1. Tangential stiffness (eq. 12): zeta_tm k1 for
 // n = 1, zeta_tm 8 G* sqrt(R* delta) for n > 1, incremental (eqs. 10-11) with
@@ -43,12 +48,14 @@ struct EepaInput {
   double tensile_exponent = 1.5;    // X
   double tangential_stiffness_multiplier = 1.0;  // zeta_tm
   double adhesive_stiffness = 0.0;  // k_adh, N/m^X; 0: from the surface energy
+  double linear_stiffness_factor = 0.5;  // c of k1 = c E* R* for n = 1
 };
 
 struct EepaParams {
   double E_star = 0.0, G_star = 0.0;
   double n = 1.5, lambda_p = 0.5, f0 = 0.0, surface_energy = 0.0, X = 1.5, zeta_tm = 1.0;
   double k_adh = 0.0;
+  double k1_linear = 0.5;  // c of k1 = c E* R* for n = 1
   double zeta = 0.0;  // damping ratio from the restitution (restitution.h)
   double friction = 0.0, rolling_friction = 0.0;
   // n, X, n - 1 and X / n all whole or half-whole in [0, 3] (eepa_half_whole):
@@ -85,7 +92,7 @@ inline double eepa_power(double x, double sqrt_x, double e) {
 inline double eepa_power(double x, double e) { return eepa_power<false>(x, std::sqrt(x), e); }
 
 inline double eepa_k1(const EepaParams& p, double R_star) {
-  return p.n == 1.0 ? 0.5 * p.E_star * R_star : (4.0 / 3.0) * p.E_star * std::sqrt(R_star);
+  return p.n == 1.0 ? p.k1_linear * p.E_star * R_star : (4.0 / 3.0) * p.E_star * std::sqrt(R_star);
 }
 
 // The hysteretic force f_hys for overlap delta with the stored delta_p^n

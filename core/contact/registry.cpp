@@ -46,6 +46,8 @@ const std::vector<ContactModelDesc>& contact_models() {
             "zeta_tm (eq. 12)"},
            {"adhesive_stiffness", dim::none, "N/m^X", 0.0, 0.0, inf, true, true,
             "k_adh; 0 derives it from the surface energy"},
+           {"linear_stiffness_factor", dim::none, "-", 0.5, 0.0, inf, false, true,
+            "n = 1 only: k1 = factor x E* R* (eq. 5; 0.5 as printed, 2 in LIGGGHTS's Edinburgh model)"},
        }},
   };
   return models;

@@ -172,6 +172,7 @@ EepaInput eepa_input(const ContactSpec& spec) {
   in.tensile_exponent = param(p, "tensile_exponent");
   in.tangential_stiffness_multiplier = param(p, "tangential_stiffness_multiplier");
   in.adhesive_stiffness = param(p, "adhesive_stiffness");
+  in.linear_stiffness_factor = param_or(p, "linear_stiffness_factor", in.linear_stiffness_factor);
   return in;
 }
 
@@ -1271,8 +1272,10 @@ void Engine::gather_block(size_t begin, size_t end) {
 }
 
 // Plane wall w on particles [begin, end): the same law as a sphere of
-// infinite radius and mass, R* = r, m* = m. Returns the sum of the forces on
-// the particles.
+// infinite radius and mass, R* = r, m* = m; the wall's material moves along
+// x at its surface velocity (a slipping roll over a nip element,
+// process/nip.h; 0 for every other wall, which gives the same bits as
+// before it existed). Returns the sum of the forces on the particles.
 template <class Evaluate>
 Vec3 Engine::wall_block(size_t w, size_t begin, size_t end, Evaluate& evaluate_law, double& max_ratio) {
   ParticleArrays& p = state_.particles;
@@ -1280,7 +1283,7 @@ Vec3 Engine::wall_block(size_t w, size_t begin, size_t end, Evaluate& evaluate_l
   WallState& wall = state_.walls[w];
   const double s = spec.normal_sign;
   const Vec3 normal{0.0, 0.0, -s};
-  const Vec3 wall_velocity{0.0, 0.0, wall.velocity};
+  const Vec3 wall_velocity{spec.surface_velocity_x, 0.0, wall.velocity};
   Vec3 sum;
   for (size_t k = begin; k < end; ++k) {
     const size_t slot = k - wall.first;  // the window covers [begin, end) (finish_forces)
@@ -1523,12 +1526,22 @@ void Engine::heat_conduction() {
   }
 }
 
-void Engine::check_state() const {
+void Engine::check_state() {
   if (!state_finite_) {
     std::ostringstream s;
     s << "the state became NaN or infinite at step " << state_.step << " (t = " << state_.time
       << " s); the time step " << dt_ << " s may be too large";
     throw SimulationError(s.str());
+  }
+  // checks.on_overlap: warn counts the steps beyond the limit and leaves the
+  // ratios to the census of the output rows (analysis/overlaps.h): working
+  // out every pair's ratio each step would cost as much as a third of the step.
+  if (scenario_.checks.on_overlap == CheckSpec::OnOverlap::warn) {
+    if (pair_overlap_excess_ > 0.0 || max_overlap_ratio_ > scenario_.checks.max_overlap_fraction) {
+      if (overlap_excess_.steps++ == 0) overlap_excess_.first_step = state_.step;
+      overlap_excess_.largest_surface_ratio = std::max(overlap_excess_.largest_surface_ratio, max_overlap_ratio_);
+    }
+    return;
   }
   double ratio = max_overlap_ratio_;
   if (pair_overlap_excess_ > 0.0)  // some pair exceeds the limit: its ratio, for the message

@@ -91,6 +91,16 @@ class Engine {
   // are the same either way.
   void keep_pair_results(bool on) { keep_pair_results_ = on; }
 
+  // With checks.on_overlap: warn, the steps (since this engine was made) in
+  // which some overlap exceeded checks.max_overlap_fraction, the first of
+  // them, and the largest ratio at a wall or tool in those steps.
+  struct OverlapExcess {
+    int64_t steps = 0;
+    int64_t first_step = -1;
+    double largest_surface_ratio = 0.0;
+  };
+  const OverlapExcess& overlap_excess() const { return overlap_excess_; }
+
   // Replaces the contact parameters of a pair of materials between steps.
   void set_contact(const ContactSpec& spec);
 
@@ -176,6 +186,7 @@ class Engine {
   // division per contact; the ratio is worked out only when it is exceeded).
   double max_overlap_ratio_ = 0.0;
   double pair_overlap_excess_ = -INFINITY;
+  OverlapExcess overlap_excess_;
   bool heat_ = false;
   bool profiling_ = false;
   StageSeconds stage_seconds_;
@@ -215,7 +226,7 @@ class Engine {
   // does for contacts; returns nonzero when one of them broke.
   int bond_batch(const uint32_t* list, size_t count, uint32_t zone);
   void heat_conduction();
-  void check_state() const;
+  void check_state();
   void compute_forces();
 };
 

@@ -2,11 +2,18 @@
 
 #include <cmath>
 
+#include "core/geometry/nip.h"
+
 namespace caldem {
 
 namespace {
 bool stage_over(const WallStage& st, const WallState& w, int64_t step, double time, double dt) {
   if (st.kind == WallStage::Kind::move_to) return w.z == st.target;
+  // A nip stage of no set length: until the element is past the narrowest
+  // gap and free of the roll.
+  if (st.kind == WallStage::Kind::nip && st.steps < 0 && st.duration < 0.0)
+    return st.x_start + st.speed * time > 0.0 && step > w.stage_start_step && w.force.x == 0.0 &&
+           w.force.y == 0.0 && w.force.z == 0.0;
   if (st.kind == WallStage::Kind::until_force) return std::abs(w.force.z) >= st.target_force;
   if (st.kind == WallStage::Kind::until_free)
     return step > w.stage_start_step && w.force.x == 0.0 && w.force.y == 0.0 && w.force.z == 0.0;
@@ -41,6 +48,14 @@ void advance_wall(const std::vector<WallStage>& stages, WallState& wall, int64_t
     case WallStage::Kind::hold:
       wall.velocity = 0.0;
       break;
+    case WallStage::Kind::nip: {
+      // The element's position is a function of the time since the process
+      // began (geometry/nip.h), so successive nip stages share one path.
+      const double z = roll_surface_height(st.radius, st.target, st.x_start + st.speed * (time + dt));
+      wall.velocity = (z - wall.z) / dt;
+      wall.z = z;
+      break;
+    }
     case WallStage::Kind::move_to: {
       const double gap = st.target - wall.z;
       const double stride = st.speed * dt;

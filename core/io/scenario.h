@@ -33,15 +33,22 @@ struct ParticleInit {
 // until_force moves at `velocity` until the particles push on the wall with at
 // least `target_force` (a pressure stage of a compaction); until_free moves at
 // `velocity` until no particle touches it any more (the release).
+// nip puts the wall at the height of a roll's surface over an element that
+// travels through the nip (geometry/nip.h): the element is at x_start + speed t
+// from the roll axis at time t, the roll's lowest point at `target` above the
+// collector. A nip stage without steps or time ends once the element is past
+// the narrowest gap and the wall touches no particle (process/nip.h).
 struct WallStage {
-  enum class Kind { velocity, move_to, hold, until_force, until_free };
+  enum class Kind { velocity, move_to, hold, until_force, until_free, nip };
   Kind kind = Kind::hold;
   double velocity = 0.0;   // m/s along the motion axis, for velocity, until_force, until_free
   double target_force = 0.0;  // N, for until_force
-  double target = 0.0;     // m, for Kind::move_to
-  double speed = 0.0;      // m/s (> 0), for Kind::move_to
+  double target = 0.0;     // m, for Kind::move_to; the gap for Kind::nip
+  double speed = 0.0;      // m/s (> 0), for Kind::move_to; the web speed for Kind::nip
   int64_t steps = -1;      // duration in steps, or -1
   double duration = -1.0;  // duration in s, or -1
+  double radius = 0.0;     // m, the roll's, for Kind::nip
+  double x_start = 0.0;    // m, the element's position along the nip at t = 0, for Kind::nip
 };
 
 // A plane wall z = const. The collector faces up (+z), a plate faces down (-z).
@@ -52,6 +59,9 @@ struct WallSpec {
   int normal_sign = +1;  // +1: particles live above the wall, -1: below
   std::vector<WallStage> stages;
   double temperature = -1.0;  // K, held fixed for heat conduction; < 0: adiabatic
+  // The wall's surface moves along x at this speed while the plane stays: a
+  // roll surface that slips over the element of a nip (process/nip.h).
+  double surface_velocity_x = 0.0;  // m/s
 };
 
 // Parameters of one contact law for one pair of materials, by name, in SI.
@@ -100,8 +110,15 @@ struct OutputSpec {
   int64_t state_every = 0;  // steps between saved states in states/ (core/io/state_file.h); 0: none
 };
 
+// What a run does when an overlap exceeds max_overlap_fraction of the smaller
+// radius (of the particle's radius at a wall): stop with an error (the
+// default), or go on and count such steps, and at each output row the contacts
+// beyond each of a few fractions (analysis/overlaps.h) into timeseries.csv and
+// summary.json, as EDEM, which has no such check, would carry on.
 struct CheckSpec {
-  double max_overlap_fraction = 0.5;  // of the smaller radius: beyond it, the run stops
+  enum class OnOverlap { stop, warn };
+  double max_overlap_fraction = 0.5;
+  OnOverlap on_overlap = OnOverlap::stop;
 };
 
 struct Scenario {

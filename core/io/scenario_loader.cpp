@@ -362,8 +362,16 @@ void read_time_and_run(const YamlField& root, Scenario& s) {
     s.neighbor_skin = nb->at("skin").quantity(dim::length, 0.0);
   }
   if (auto ch = root.find("checks")) {
-    ch->allow_only({"max_overlap_fraction"});
-    s.checks.max_overlap_fraction = ch->at("max_overlap_fraction").quantity(dim::none, 0.0);
+    ch->allow_only({"max_overlap_fraction", "on_overlap"});
+    if (auto f = ch->find("max_overlap_fraction")) s.checks.max_overlap_fraction = f->quantity(dim::none, 0.0);
+    if (auto o = ch->find("on_overlap")) {
+      const std::string v = o->text();
+      if (v == "stop") s.checks.on_overlap = CheckSpec::OnOverlap::stop;
+      else if (v == "warn") s.checks.on_overlap = CheckSpec::OnOverlap::warn;
+      else o->fail("must be 'stop' (end the run with an error) or 'warn' (go on, and count the overlaps beyond "
+                   "max_overlap_fraction in timeseries.csv and summary.json)");
+    }
+    if (!ch->has("max_overlap_fraction") && !ch->has("on_overlap")) ch->fail("give max_overlap_fraction or on_overlap");
   }
 }
 

@@ -16,6 +16,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/csv.h"
 #include "core/process/analysis.h"
+#include "core/process/nip.h"
 
 namespace caldem {
 
@@ -371,6 +372,7 @@ void set_up_process(const ProcessSpec& process, Scenario& s) {
     case ProcessSpec::Kind::compaction: set_up_compaction(process.compaction, s); return;
     case ProcessSpec::Kind::indentation: set_up_indentation(process.indentation, s); return;
     case ProcessSpec::Kind::roll: set_up_roll(process.roll, s); return;
+    case ProcessSpec::Kind::nip: set_up_nip(process.nip, s); return;
   }
 }
 
@@ -384,6 +386,10 @@ bool process_done(const ProcessSpec& process, const Engine& engine) {
     }
     case ProcessSpec::Kind::indentation:
     case ProcessSpec::Kind::roll: return wall_motion_done(s.tool_stages[0], engine.state().tools[0]);
+    case ProcessSpec::Kind::nip: {
+      const int w = wall_index(s, process.nip.plate);
+      return wall_motion_done(s.walls[w], engine.state().walls[w]);
+    }
   }
   return false;
 }
@@ -394,6 +400,7 @@ std::unique_ptr<ProcessRecorder> make_recorder(const ProcessSpec& process, const
     case ProcessSpec::Kind::compaction: return std::make_unique<CompactionRecorder>(process, engine);
     case ProcessSpec::Kind::indentation: return std::make_unique<IndentationRecorder>(process, engine);
     case ProcessSpec::Kind::roll: return std::make_unique<RollRecorder>(process, engine);
+    case ProcessSpec::Kind::nip: return make_nip_recorder(process, engine);
   }
   return nullptr;
 }

@@ -121,10 +121,46 @@ ProcessDesc roll() {
   return d;
 }
 
+ProcessDesc nip() {
+  using S = ProcessSpec;
+  ProcessDesc d{"nip", S::Kind::nip, "calender nip (element through the gap)", "schreiner2023 §5.2; issue 32",
+                "The bed is one element of the web travelling through the nip of a roll: the plate is the roll's "
+                "surface above it at each instant, then the element springs back free; writes nip.csv (thickness "
+                "by the bucket method, pressure, inertial number along the nip) with the thickness after "
+                "springback and the line load.",
+                {}, {}, {}};
+  d.names.push_back(name("plate", ProcessName::Of::wall, "plate",
+                         "the wall (facing down) that is the roll's surface over the element", &S::nip,
+                         &NipSpec::plate));
+  d.numbers.push_back(number({"radius", dim::length, "mm", 0.2, 0.0, inf, false, true,
+                              "roll radius (schreiner2023: 400 mm diameter)"},
+                             true, &S::nip, &NipSpec::radius));
+  d.numbers.push_back(number({"gap", dim::length, "um", 40e-6, 0.0, inf, false, true,
+                              "roll gap: the roll's lowest point above the collector"},
+                             true, &S::nip, &NipSpec::gap));
+  d.numbers.push_back(number({"web_speed", dim::velocity, "m/s", 30.0, 0.0, inf, false, true,
+                              "speed of the web (and the element) through the nip"},
+                             true, &S::nip, &NipSpec::web_speed));
+  d.numbers.push_back(number({"slip", dim::none, "-", 0.0, -1.0, inf, true, true,
+                              "(roll surface speed - web speed) / web speed; 0: rolling without slip"},
+                             false, &S::nip, &NipSpec::slip));
+  d.numbers.push_back(number({"springback_time", dim::time, "us", 10e-6, 0.0, inf, true, true,
+                              "time the element springs back free after the roll has left it"},
+                             false, &S::nip, &NipSpec::springback_time));
+  ProcessNumber buckets;
+  buckets.desc = {"buckets", dim::none, "-", 0, 0, inf, true, true,
+                  "strips along x of the bucket method; 0: about 100 um each (the paper's 0.1 mm)"};
+  buckets.integer = true;
+  buckets.get = [](const ProcessSpec& s) { return static_cast<double>(s.nip.buckets); };
+  buckets.set = [](ProcessSpec& s, double v) { s.nip.buckets = static_cast<int>(v); };
+  d.numbers.push_back(buckets);
+  return d;
+}
+
 }  // namespace
 
 const std::vector<ProcessDesc>& processes() {
-  static const std::vector<ProcessDesc> rows = {compaction(), indentation(), roll()};
+  static const std::vector<ProcessDesc> rows = {compaction(), indentation(), roll(), nip()};
   return rows;
 }
 

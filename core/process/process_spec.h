@@ -37,12 +37,26 @@ struct RollSpec {
   int buckets = 50;             // thickness profile bins along x (bucket method)
 };
 
+// A periodic element of the web through a calender nip (process/nip.h): the
+// plate is the roll's surface over the element while it passes, then the
+// element springs back free.
+struct NipSpec {
+  std::string plate = "plate";  // the wall facing down that is the roll's surface
+  double radius = 0.2;          // m (schreiner2023: a roll of 400 mm diameter)
+  double gap = 0.0;             // m above the collector, at the narrowest point
+  double web_speed = 1.0;       // m/s, of the web and the element through the nip
+  double slip = 0.0;            // (roll surface speed - web speed) / web speed
+  double springback_time = 10e-6;  // s, free after the roll has left the element
+  int buckets = 0;              // strips of the bucket method; 0: about 100 um each (schreiner2023 §5.2)
+};
+
 struct ProcessSpec {
-  enum class Kind { none, compaction, indentation, roll };
+  enum class Kind { none, compaction, indentation, roll, nip };
   Kind kind = Kind::none;
   CompactionSpec compaction;
   IndentationSpec indentation;
   RollSpec roll;
+  NipSpec nip;
   double quasi_static_limit = 1e-3;  // inertial number (GDR MiDi 2004)
 };
 

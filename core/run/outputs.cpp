@@ -31,6 +31,12 @@ TimeSeries::TimeSeries(const Engine& engine) {
     columns_.push_back("temperature_mean [K]");
     columns_.push_back("temperature_std [K]");
   }
+  with_overlaps_ = s.checks.on_overlap == CheckSpec::OnOverlap::warn;
+  if (with_overlaps_) {
+    columns_.push_back("largest_overlap_ratio");
+    for (double f : overlap_census_fractions()) columns_.push_back("pairs_over_" + number(f));
+    for (double f : overlap_census_fractions()) columns_.push_back("surface_contacts_over_" + number(f));
+  }
 }
 
 void TimeSeries::record(const Engine& engine) {
@@ -55,7 +61,18 @@ void TimeSeries::record(const Engine& engine) {
     row.push_back(d.temperature_mean);
     row.push_back(d.temperature_std);
   }
+  if (with_overlaps_) {
+    last_ = overlap_census(engine);
+    if (rows_.empty() || last_.largest_ratio() > deepest_.largest_ratio()) deepest_ = last_;
+    row.push_back(last_.largest_ratio());
+    for (int64_t n : last_.pairs_over) row.push_back(static_cast<double>(n));
+    for (int64_t n : last_.surface_over) row.push_back(static_cast<double>(n));
+  }
   rows_.push_back(std::move(row));
+}
+
+std::string TimeSeries::overlaps_json(const Engine& engine) const {
+  return with_overlaps_ ? overlap_summary_json(engine, deepest_, last_) : std::string();
 }
 
 std::string TimeSeries::csv() const { return csv_table(columns_, rows_); }
@@ -144,6 +161,7 @@ std::string summary_json(const Engine& engine, const RunStats& stats) {
         {axis, st.tools[t].z}, {"force_x_N", st.tools[t].force.x}, {"force_z_N", st.tools[t].force.z}};
   }
   j["final"] = fin;
+  if (!stats.overlaps_json.empty()) j["overlaps"] = nlohmann::ordered_json::parse(stats.overlaps_json);
   if (!stats.process_json.empty()) j["process"] = nlohmann::ordered_json::parse(stats.process_json);
   if (!stats.warnings.empty()) j["warnings"] = stats.warnings;
   return j.dump(2) + "\n";

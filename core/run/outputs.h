@@ -5,16 +5,21 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis/overlaps.h"
 #include "core/engine/engine.h"
 
 namespace caldem {
 
 class TimeSeries {
  public:
-  // The columns of the engine's scenario: its walls, bonds and heat.
+  // The columns of the engine's scenario: its walls, bonds and heat; with
+  // checks.on_overlap: warn, the overlap census of each row (analysis/overlaps.h).
   explicit TimeSeries(const Engine& engine);
   void record(const Engine& engine);
   std::string csv() const;
+  // summary.json's "overlaps" (checks.on_overlap: warn), else empty.
+  std::string overlaps_json(const Engine& engine) const;
+  std::string overlap_warning(const Engine& engine) const { return caldem::overlap_warning(engine, deepest_); }
   size_t rows() const { return rows_.size(); }
   const std::vector<std::string>& columns() const { return columns_; }
   const std::vector<std::vector<double>>& data() const { return rows_; }
@@ -22,7 +27,8 @@ class TimeSeries {
  private:
   std::vector<std::string> columns_;
   std::vector<std::vector<double>> rows_;
-  bool with_bonds_ = false, with_heat_ = false;
+  bool with_bonds_ = false, with_heat_ = false, with_overlaps_ = false;
+  OverlapCensus deepest_, last_;
 };
 
 std::string particles_csv(const Engine& engine);
@@ -37,6 +43,7 @@ struct RunStats {
   int threads = 1;
   std::string error;  // empty when the run finished
   std::string process_json;  // the process's numbers (process/process.h), a JSON object
+  std::string overlaps_json;  // TimeSeries::overlaps_json
   std::vector<std::string> warnings;
 };
 

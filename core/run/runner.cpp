@@ -28,6 +28,8 @@ void write_outputs(const Engine& engine, const TimeSeries& series, RunStats stat
                    const std::string& dir, std::vector<std::string>& files) {
   namespace fs = std::filesystem;
   files = {"timeseries.csv", "particles_final.csv", "summary.json"};
+  stats.overlaps_json = series.overlaps_json(engine);
+  if (const std::string w = series.overlap_warning(engine); !w.empty()) stats.warnings.push_back(w);
   if (process) {
     for (const std::string& f : process->write(dir, stats.process_json)) files.push_back(f);
     for (const std::string& w : process->warnings()) stats.warnings.push_back(w);
@@ -163,6 +165,7 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   result.stats.steps = engine.state().step;
   result.stats.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
   write_outputs(engine, series, result.stats, process.get(), options.out_dir, result.files);
+  if (const std::string w = series.overlap_warning(engine); !w.empty()) result.stats.warnings.push_back(w);
   if (process)
     for (const std::string& w : process->warnings()) result.stats.warnings.push_back(w);
   if (options.progress)

@@ -78,6 +78,15 @@ TEST_F(ScenarioErrors, UnknownKeyNamesTheKeyAndLine) {
   EXPECT_NE(e.message.find("unknown key 'seeed'"), std::string::npos) << e.what();
 }
 
+TEST_F(ScenarioErrors, OnOverlapIsStopOrWarn) {
+  const Scenario s = load_scenario_file(write(kValid + std::string("checks: {on_overlap: warn}\n")));
+  EXPECT_EQ(s.checks.on_overlap, CheckSpec::OnOverlap::warn);
+  EXPECT_EQ(s.checks.max_overlap_fraction, 0.5);  // the default limit, which warn counts against
+  const ScenarioError e = error_of(kValid + std::string("checks: {on_overlap: maybe}\n"));
+  EXPECT_EQ(e.key, "checks.on_overlap");
+  EXPECT_NE(e.message.find("'stop'"), std::string::npos) << e.what();
+}
+
 TEST_F(ScenarioErrors, WrongTypeNamesTheKey) {
   const ScenarioError e = error_of(replace(kValid, "seed: 3", "seed: three"));
   EXPECT_EQ(e.line, 3);

@@ -1,0 +1,122 @@
+#include "core/analysis/overlaps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "core/geometry/tools.h"
+
+namespace caldem {
+
+const std::vector<double>& overlap_census_fractions() {
+  static const std::vector<double> f = {0.1, 0.25, 0.5, 0.75, 0.95, 1.0};
+  return f;
+}
+
+namespace {
+
+void count(double ratio, std::vector<int64_t>& over) {
+  const std::vector<double>& f = overlap_census_fractions();
+  for (size_t i = 0; i < f.size() && ratio > f[i]; ++i) ++over[i];
+}
+
+}  // namespace
+
+OverlapCensus overlap_census(const Engine& engine) {
+  const Scenario& sc = engine.scenario();
+  const State& st = engine.state();
+  const ParticleArrays& p = st.particles;
+  const PairArrays& pairs = st.pairs;
+  const size_t nf = overlap_census_fractions().size();
+  OverlapCensus c;
+  c.step = st.step;
+  c.pairs_over.assign(nf, 0);
+  c.surface_over.assign(nf, 0);
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    const double overlap = pair_overlap(st, k, sc.box_x, sc.box_y);
+    if (overlap <= 0.0) continue;
+    const double ratio = overlap / std::min(p.radius[pairs.i[k]], p.radius[pairs.j[k]]);
+    c.largest_pair_ratio = std::max(c.largest_pair_ratio, ratio);
+    count(ratio, c.pairs_over);
+  }
+  auto surface = [&c](double overlap, double r) {
+    if (overlap <= 0.0) return;
+    c.largest_surface_ratio = std::max(c.largest_surface_ratio, overlap / r);
+    count(overlap / r, c.surface_over);
+  };
+  for (size_t w = 0; w < sc.walls.size() && w < st.walls.size(); ++w)
+    for (size_t k = 0; k < p.size(); ++k)
+      surface(p.radius[k] - sc.walls[w].normal_sign * (p.position[k].z - st.walls[w].z), p.radius[k]);
+  // Tools as the engine meets them (engine.cpp, tool_block): the roll at the
+  // particles' unwrapped x, the punch at the nearest image.
+  for (size_t t = 0; t < sc.tools.size() && t < st.tools.size(); ++t) {
+    const ToolSpec& spec = sc.tools[t];
+    const bool roll = spec.kind == ToolSpec::Kind::roll;
+    ToolState tool;
+    tool.x = roll ? st.tools[t].z : spec.axis_x;
+    tool.z = roll ? spec.z : st.tools[t].z;
+    for (size_t k = 0; k < p.size(); ++k) {
+      const Vec3& x = p.position[k];
+      double dx = x.x - tool.x;
+      if (roll) {
+        dx += p.image[k][0] * sc.box_x;
+        surface(roll_contact(spec, tool, x, p.radius[k], dx).overlap, p.radius[k]);
+      } else {
+        dx -= sc.box_x * std::round(dx / sc.box_x);
+        double dy = x.y - spec.axis_y;
+        dy -= sc.box_y * std::round(dy / sc.box_y);
+        surface(punch_contact(spec, tool, x, p.radius[k], dx, dy).overlap, p.radius[k]);
+      }
+    }
+  }
+  return c;
+}
+
+std::string overlap_summary_json(const Engine& engine, const OverlapCensus& worst, const OverlapCensus& last) {
+  const CheckSpec& checks = engine.scenario().checks;
+  const Engine::OverlapExcess& ex = engine.overlap_excess();
+  auto census = [](const OverlapCensus& c) {
+    nlohmann::ordered_json j;
+    j["step"] = c.step;
+    j["largest_pair_ratio"] = c.largest_pair_ratio;
+    j["largest_surface_ratio"] = c.largest_surface_ratio;
+    j["pairs_over"] = c.pairs_over;
+    j["surface_contacts_over"] = c.surface_over;
+    return j;
+  };
+  nlohmann::ordered_json j;
+  j["on_overlap"] = checks.on_overlap == CheckSpec::OnOverlap::warn ? "warn" : "stop";
+  j["max_overlap_fraction"] = checks.max_overlap_fraction;
+  j["steps_over_limit"] = ex.steps;
+  j["first_step_over_limit"] = ex.first_step;
+  j["largest_surface_ratio_over_limit"] = ex.largest_surface_ratio;
+  j["fractions"] = overlap_census_fractions();
+  j["deepest_output_row"] = census(worst);
+  j["last_output_row"] = census(last);
+  return j.dump();
+}
+
+std::string overlap_warning(const Engine& engine, const OverlapCensus& worst) {
+  const Engine::OverlapExcess& ex = engine.overlap_excess();
+  if (ex.steps == 0) return {};
+  const std::vector<double>& f = overlap_census_fractions();
+  std::string beyond;
+  for (size_t i = 0; i < f.size(); ++i) {
+    char part[64];
+    std::snprintf(part, sizeof part, "%s%lld pairs and %lld wall or tool contacts beyond %g", i ? ", " : "",
+                  static_cast<long long>(worst.pairs_over[i]), static_cast<long long>(worst.surface_over[i]), f[i]);
+    beyond += part;
+  }
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "checks.on_overlap is warn: in %lld steps from step %lld some overlap exceeded %g of the smaller "
+                "radius; the deepest output row (step %lld) had an overlap of %.3g of it and ",
+                static_cast<long long>(ex.steps), static_cast<long long>(ex.first_step),
+                engine.scenario().checks.max_overlap_fraction, static_cast<long long>(worst.step),
+                worst.largest_ratio());
+  return line + beyond;
+}
+
+}  // namespace caldem
