@@ -121,6 +121,10 @@ const ProcessCurve kProcessCurves[] = {
      "line_load [N/m]", 1.0, "line load [N/m]"},
     {"thickness_profile.csv", "thickness_profile", "thickness along x", "x [m]", 1e6, "x [um]", "thickness [m]", 1e6,
      "thickness [um]"},
+    {"nip.csv", "nip_thickness", "thickness along the nip", "x [m]", 1e3, "position along the nip [mm]",
+     "thickness [m]", 1e6, "thickness [um]"},
+    {"nip.csv", "nip_pressure", "roll pressure along the nip", "x [m]", 1e3, "position along the nip [mm]",
+     "pressure [Pa]", 1e-6, "pressure [MPa]"},
 };
 
 }  // namespace

@@ -36,10 +36,10 @@ CsvTable read_csv_table(const std::string& path);  // throws naming the file and
 std::vector<std::pair<std::string, Plot>> timeseries_plots(const CsvTable& t, const std::string& label);
 
 // The curves of a process file (compaction.csv, indentation.csv,
-// calendering.csv, thickness_profile.csv; process/process.h) against the
+// calendering.csv, thickness_profile.csv, nip.csv; process/process.h) against the
 // quantity they are read by rather than time: pressure against porosity,
 // force against depth, line load against the roll's position, thickness
-// along x. Keyed by file stems ("indentation_force_depth"); none for other files.
+// along x or along the nip. Keyed by file stems ("indentation_force_depth"); none for other files.
 std::vector<std::pair<std::string, Plot>> process_plots(const std::string& file_name, const CsvTable& t,
                                                         const std::string& label);
 // The process files process_plots knows.

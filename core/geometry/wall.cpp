@@ -10,10 +10,12 @@ namespace {
 bool stage_over(const WallStage& st, const WallState& w, int64_t step, double time, double dt) {
   if (st.kind == WallStage::Kind::move_to) return w.z == st.target;
   // A nip stage of no set length: until the element is past the narrowest
-  // gap and free of the roll.
-  if (st.kind == WallStage::Kind::nip && st.steps < 0 && st.duration < 0.0)
-    return st.x_start + st.speed * time > 0.0 && step > w.stage_start_step && w.force.x == 0.0 &&
-           w.force.y == 0.0 && w.force.z == 0.0;
+  // gap and free of the roll, or at x_end (a particle knocked loose may
+  // follow the rising roll).
+  if (st.kind == WallStage::Kind::nip && st.steps < 0 && st.duration < 0.0) {
+    const double x = st.x_start + st.speed * time;
+    return x >= st.x_end || (x > 0.0 && w.force.x == 0.0 && w.force.y == 0.0 && w.force.z == 0.0);
+  }
   if (st.kind == WallStage::Kind::until_force) return std::abs(w.force.z) >= st.target_force;
   if (st.kind == WallStage::Kind::until_free)
     return step > w.stage_start_step && w.force.x == 0.0 && w.force.y == 0.0 && w.force.z == 0.0;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -37,7 +38,8 @@ struct ParticleInit {
 // travels through the nip (geometry/nip.h): the element is at x_start + speed t
 // from the roll axis at time t, the roll's lowest point at `target` above the
 // collector. A nip stage without steps or time ends once the element is past
-// the narrowest gap and the wall touches no particle (process/nip.h).
+// the narrowest gap and the wall touches no particle, or at the latest at
+// x_end (process/nip.h).
 struct WallStage {
   enum class Kind { velocity, move_to, hold, until_force, until_free, nip };
   Kind kind = Kind::hold;
@@ -49,6 +51,7 @@ struct WallStage {
   double duration = -1.0;  // duration in s, or -1
   double radius = 0.0;     // m, the roll's, for Kind::nip
   double x_start = 0.0;    // m, the element's position along the nip at t = 0, for Kind::nip
+  double x_end = std::numeric_limits<double>::infinity();  // m, where a nip stage of no set length ends at the latest
 };
 
 // A plane wall z = const. The collector faces up (+z), a plate faces down (-z).

@@ -65,9 +65,13 @@ void set_up_nip(const NipSpec& n, Scenario& s) {
   const double x_start = -roll_surface_reach(n.radius, n.gap, top + 0.02 * r_max);
   plate.z = roll_surface_height(n.radius, n.gap, x_start);
   plate.surface_velocity_x = n.slip * n.web_speed;
+  // Past the gap the roll leaves the element once it touches no particle, at
+  // the latest where its surface is back above the bed's initial top.
+  WallStage through = nip_stage(n, x_start);
+  through.x_end = -x_start;
   WallStage springback = nip_stage(n, x_start);
   springback.duration = n.springback_time;
-  plate.stages = {nip_stage(n, x_start), springback};
+  plate.stages = {through, springback};
 }
 
 namespace {

@@ -135,8 +135,8 @@ ProcessDesc nip() {
   d.numbers.push_back(number({"radius", dim::length, "mm", 0.2, 0.0, inf, false, true,
                               "roll radius (schreiner2023: 400 mm diameter)"},
                              true, &S::nip, &NipSpec::radius));
-  d.numbers.push_back(number({"gap", dim::length, "um", 40e-6, 0.0, inf, false, true,
-                              "roll gap: the roll's lowest point above the collector"},
+  d.numbers.push_back(number({"gap", dim::length, "um", 15e-6, 0.0, inf, false, true,
+                              "roll gap: the roll's lowest point above the collector, below the bed's top"},
                              true, &S::nip, &NipSpec::gap));
   d.numbers.push_back(number({"web_speed", dim::velocity, "m/s", 30.0, 0.0, inf, false, true,
                               "speed of the web (and the element) through the nip"},

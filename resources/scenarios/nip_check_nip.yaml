@@ -11,7 +11,7 @@ seed: 32
 materials:
   grain:
     density: 2.5 g/cm3
-    youngs_modulus: 1 GPa
+    youngs_modulus: 5 GPa
     poisson_ratio: 0.3
   aluminium:
     density: 2.70 g/cm3
@@ -51,7 +51,7 @@ contacts:
     friction: 0.4
     rolling_friction: 0.01
     exponent: 1.5
-    plasticity_ratio: 0.5
+    plasticity_ratio: 0.85
     bond: {model: parallel_bond, normal_stiffness: 1e13 N/m3, shear_stiffness: 1e13 N/m3,
            tensile_strength: 50 MPa, shear_strength: 50 MPa}
   - between: [grain, aluminium]   # the foil holds the bed (there is no gravity)
@@ -74,7 +74,7 @@ process:
   nip:
     plate: roll
     radius: 50 mm
-    gap: 28 um
+    gap: 32 um
     web_speed: 10 m/s
     springback_time: 100 us
     buckets: 1            # the element is one 100 um strip

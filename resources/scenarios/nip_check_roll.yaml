@@ -1,7 +1,7 @@
 # The nip model checked against the full roll (issue 32, docs/validation.md):
 # a cohesive bed small and soft enough that a whole roll pass is affordable.
 # This file is the full roll: a 100 um x 100 um element of a generated
-# electrode-like bed (one phase of 8-13 um spheres, EEPA with plasticity,
+# electrode-like bed (one phase of 8-13 um spheres, EEPA with plasticity ratio 0.85,
 # elastic parallel bonds) repeated 60 times into a 6 mm bed, rolled once by a
 # 50 mm roll without slip at 10 m/s. nip_check_nip.yaml runs the same element
 # through the same nip. Compare the thickness after springback in
@@ -15,7 +15,7 @@ seed: 32
 materials:
   grain:
     density: 2.5 g/cm3
-    youngs_modulus: 1 GPa
+    youngs_modulus: 5 GPa
     poisson_ratio: 0.3
   aluminium:
     density: 2.70 g/cm3
@@ -31,7 +31,7 @@ electrode:
   thickness: 40 um
   porosity: 0.45
   finish: plate
-  repeat_x: 60
+  repeat_x: 50
   phases:
     - name: grain
       material: grain
@@ -52,7 +52,7 @@ contacts:
     friction: 0.4
     rolling_friction: 0.01
     exponent: 1.5
-    plasticity_ratio: 0.5
+    plasticity_ratio: 0.85
     bond: {model: parallel_bond, normal_stiffness: 1e13 N/m3, shear_stiffness: 1e13 N/m3,
            tensile_strength: 50 MPa, shear_strength: 50 MPa}
   - between: [grain, aluminium]   # the foil holds the bed (there is no gravity)
@@ -74,11 +74,11 @@ contacts:
 process:
   roll:
     radius: 50 mm
-    gap: 28 um
+    gap: 32 um
     line_speed: 10 m/s
-    travel: 6.1 mm        # from clear of the bed until the axis is over 5 mm
+    travel: 5.1 mm        # from clear of the bed until the axis is over 4.2 mm
     material: steel
-    buckets: 60           # 100 um strips, the element's length
+    buckets: 50           # 100 um strips, the element's length
 
 time_step: {rayleigh_fraction: 0.2}
 run: {steps: 2000000}
