@@ -99,6 +99,12 @@ LiveSample EngineWorker::live_sample() const {
         sample.has_plate = true;
         sample.plate_z = st.walls[w].z;
         sample.plate_force = std::abs(st.walls[w].force.z);
+        // A nip's plate: against the element's position along the nip (geometry/nip.h).
+        if (!sc.walls[w].stages.empty() && sc.walls[w].stages.front().kind == WallStage::Kind::nip) {
+          const WallStage& nip = sc.walls[w].stages.front();
+          sample.curve = ProcessCurve::nip;
+          sample.plate_z = nip.x_start + nip.speed * st.time;
+        }
         break;
       }
   }

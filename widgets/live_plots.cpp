@@ -170,6 +170,8 @@ void LivePlots::label_process(ProcessCurve curve) {
                                                          "punch force"}
                    : curve == ProcessCurve::roll ? Labels{"Force on the roll (z) against its axis x",
                                                           "roll axis x [um]", "roll force"}
+                   : curve == ProcessCurve::nip  ? Labels{"Roll force on the element against its position along the nip",
+                                                          "position along the nip [um]", "roll force"}
                                                  : Labels{"Force on the plate against its height",
                                                           "plate position [um]", "plate force"};
   process_.chart->setTitle(l.title);

@@ -20,6 +20,7 @@ EepaParams derive_eepa(const Material& a, const Material& b, const EepaInput& in
   p.X = input.tensile_exponent;
   p.zeta_tm = input.tangential_stiffness_multiplier;
   p.k_adh = input.adhesive_stiffness;
+  p.k1_linear = input.linear_stiffness_factor;
   p.zeta = linear_damping_ratio(input.restitution);
   p.friction = input.friction;
   p.rolling_friction = input.rolling_friction;
@@ -48,6 +49,8 @@ const ContactModelDesc& Eepa::describe() {
           {"tangential_stiffness_multiplier", dim::none, "-", 1.0, 0.0, inf, false, true, "zeta_tm (eq. 12)"},
           {"adhesive_stiffness", dim::none, "N/m^X", 0.0, 0.0, inf, true, true,
            "k_adh; 0 derives it from the surface energy"},
+          {"linear_stiffness_factor", dim::none, "-", 0.5, 0.0, inf, false, true,
+           "n = 1 only: k1 = factor x E* R* (eq. 5; 0.5 as printed, 2 in LIGGGHTS's Edinburgh model)"},
       },
       {}};
   return row;

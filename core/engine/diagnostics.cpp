@@ -10,12 +10,22 @@ namespace caldem {
 
 using namespace engine_detail;
 
-void Engine::check_state() const {
+void Engine::check_state() {
   if (!state_finite_) {
     std::ostringstream s;
     s << "the state became NaN or infinite at step " << state_.step << " (t = " << state_.time
       << " s); the time step " << dt_ << " s may be too large";
     throw SimulationError(s.str());
+  }
+  // checks.on_overlap: warn counts the steps beyond the limit and leaves the
+  // ratios to the census of the output rows (analysis/overlaps.h): working
+  // out every pair's ratio each step would cost as much as a third of the step.
+  if (scenario_.checks.on_overlap == CheckSpec::OnOverlap::warn) {
+    if (pair_overlap_excess_ > 0.0 || max_overlap_ratio_ > scenario_.checks.max_overlap_fraction) {
+      if (overlap_excess_.steps++ == 0) overlap_excess_.first_step = state_.step;
+      overlap_excess_.largest_surface_ratio = std::max(overlap_excess_.largest_surface_ratio, max_overlap_ratio_);
+    }
+    return;
   }
   double ratio = max_overlap_ratio_;
   if (pair_overlap_excess_ > 0.0)  // some pair exceeds the limit: its ratio, for the message

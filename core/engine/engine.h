@@ -109,6 +109,16 @@ class Engine {
   // contact entries, for set_model (checked against the materials in use).
   Model model_for(const Scenario& edited) const { return Model(edited, material_used_, dt_); }
 
+  // With checks.on_overlap: warn, the steps (since this engine was made) in
+  // which some overlap exceeded checks.max_overlap_fraction, the first of
+  // them, and the largest ratio at a wall or tool in those steps.
+  struct OverlapExcess {
+    int64_t steps = 0;
+    int64_t first_step = -1;
+    double largest_surface_ratio = 0.0;
+  };
+  const OverlapExcess& overlap_excess() const { return overlap_excess_; }
+
   // Sets every particle's radius (by current index) between steps, with mass
   // and moment of inertia from its material's density. The neighbour list
   // accounts for the growth (growth packing, gimenez2018 §3.2).
@@ -181,6 +191,7 @@ class Engine {
   // division per contact; the ratio is worked out only when it is exceeded).
   double max_overlap_ratio_ = 0.0;
   double pair_overlap_excess_ = -INFINITY;
+  OverlapExcess overlap_excess_;
   bool heat_ = false;
   bool profiling_ = false;
   StageSeconds stage_seconds_;
@@ -220,7 +231,7 @@ class Engine {
   // does for contacts; returns nonzero when one of them broke.
   int bond_batch(const uint32_t* list, size_t count, uint32_t zone);
   void heat_conduction();
-  void check_state() const;
+  void check_state();
   void compute_forces();
 };
 

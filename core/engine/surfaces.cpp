@@ -51,7 +51,9 @@ void Engine::gather_block(size_t begin, size_t end) {
 }
 
 // Plane wall w on particles [begin, end): the same law as a sphere of
-// infinite radius and mass, R* = r, m* = m. Returns the sum of the forces on
+// infinite radius and mass, R* = r, m* = m; the wall's material moves along
+// x at its surface velocity (a slipping roll over a nip element,
+// process/nip.h; 0 for every other wall). Returns the sum of the forces on
 // the particles.
 template <class Evaluate>
 Vec3 Engine::wall_block(size_t w, size_t begin, size_t end, Evaluate& evaluate_law, double& max_ratio) {
@@ -60,7 +62,7 @@ Vec3 Engine::wall_block(size_t w, size_t begin, size_t end, Evaluate& evaluate_l
   WallState& wall = state_.walls[w];
   const double s = spec.normal_sign;
   const Vec3 normal{0.0, 0.0, -s};
-  const Vec3 wall_velocity{0.0, 0.0, wall.velocity};
+  const Vec3 wall_velocity{spec.surface_velocity_x, 0.0, wall.velocity};
   Vec3 sum;
   for (size_t k = begin; k < end; ++k) {
     const size_t slot = k - wall.first;  // the window covers [begin, end) (finish_forces)

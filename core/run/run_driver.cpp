@@ -242,6 +242,8 @@ void RunDriver::write_outputs() {
   RunStats stats = stats_;
   stats.steps = engine_->state().step;
   files_ = {"timeseries.csv", "particles_final.csv", "summary.json"};
+  stats.overlaps_json = series_->overlaps_json(*engine_);
+  if (const std::string w = series_->overlap_warning(*engine_); !w.empty()) stats.warnings.push_back(w);
   if (process_) {
     for (const std::string& f : process_->write(dir, stats.process_json)) files_.push_back(f);
     for (const std::string& w : process_->warnings()) stats.warnings.push_back(w);

@@ -541,6 +541,8 @@ def run_variant(v, args, work):
             found.append(("hang", f"run: over {60 * t} s and not stopped by SIGTERM"))
         elif timed_out and not (rc == 143 and outputs_written(out_dir)):
             found.append(("hang", f"run: over {60 * t} s, SIGTERM gave exit {rc} without the outputs"))
+        elif timed_out:  # a long run stopped at the time limit, its outputs written: what SIGTERM promises
+            notes.append("stopped by SIGTERM at the time limit")
         elif crashed(rc, err):
             found.append(("crash", f"run: exit {rc}: {last_lines(err)}"))
         elif rc == 1:
