@@ -11,6 +11,7 @@ add_library(caldem_widgets STATIC
   material_editor.cpp
   flow_layout.cpp
   process_editor.cpp
+  gravity_editor.cpp
   recipe_editor.cpp
   vtk_view.cpp
   view_controls.cpp

@@ -479,6 +479,11 @@ QWidget* MainWindow::build_editors() {
     change("remove " + QString::fromStdString(path_text(p)), [&] { doc_.remove(p); });
     process_restructured();
   });
+  connect(process_, &ProcessEditor::gravity_edited, this, [this](const QStringList& components) {
+    const QString problem = edit_gravity(components);
+    process_->gravity_editor()->show_verdict(problem);
+  });
+  connect(process_, &ProcessEditor::rigid_changed, this, &MainWindow::set_wall_rigid);
   connect(process_, &ProcessEditor::key_swapped, this,
           [this](const YamlPath& from, const YamlPath& to, const QString& text) {
             change("give " + QString::fromStdString(path_text(to)), [&] {

@@ -231,6 +231,12 @@ class MainWindow : public QMainWindow {
   void restore_document(const std::string& text, const QString& what);
   // Returns the loader's message when the document no longer resolves.
   QString edit_scalar(const YamlPath& path, const QString& text, bool resolve_now);
+  // The scenario's gravity (ProcessEditor's gravity editor): the document with
+  // the new components is read by the core loader first, and the edit is
+  // refused (the loader's message returned, the document unchanged) when it
+  // brings a problem. No components: the key goes.
+  QString edit_gravity(const QStringList& components);
+  void set_wall_rigid(int wall, bool rigid);
   void contact_changed(int entry, const QString& what);
   // After an entry or a phase was added or removed: resolved again, the editor rebuilt.
   void contacts_restructured(const QString& what);

@@ -139,6 +139,67 @@ QString MainWindow::edit_scalar(const YamlPath& path, const QString& text, bool 
   }
 }
 
+QString MainWindow::edit_gravity(const QStringList& components) {
+  const YamlPath key{std::string("gravity")};
+  auto apply = [&](ScenarioDocument& d) {
+    // Off is the key taken out, not zeros written: a file without gravity
+    // means none, and setting then clearing it gives back the file as it was.
+    if (components.isEmpty()) return d.remove(key);
+    if (d.sequence_size(key) == 3) {  // each component in place
+      for (int k = 0; k < 3; ++k) d.set_scalar({std::string("gravity"), k}, components[k].toStdString());
+      return;
+    }
+    YAML::Node g(YAML::NodeType::Sequence);
+    g.SetStyle(YAML::EmitterStyle::Flow);
+    for (const QString& c : components) g.push_back(c.toStdString());
+    d.set_node(key, g);
+  };
+  const QString what = components.isEmpty() ? QString("gravity off") : "gravity = [" + components.join(", ") + "]";
+  ScenarioDocument candidate = doc_;  // edits clone the tree: doc_ is not touched
+  try {
+    apply(candidate);
+    candidate.resolve();
+  } catch (const std::exception& e) {
+    // Refused for a problem this edit brings; one the document had before is
+    // not blamed on the gravity (it is shown where it was made).
+    QString before;
+    try {
+      doc_.resolve();
+    } catch (const std::exception& b) {
+      before = b.what();
+    }
+    if (before != e.what()) {
+      show_message(what + " refused: " + e.what(), true);
+      return e.what();
+    }
+  }
+  change(what, [&] { apply(doc_); });
+  try {
+    scenario_ = doc_.resolve();
+    show_message(what + ": it applies at the next Reset");
+  } catch (const std::exception& e) {
+    show_message(e.what(), true);
+  }
+  return {};
+}
+
+void MainWindow::set_wall_rigid(int wall, bool rigid) {
+  const YamlPath path{std::string("walls"), wall, std::string("rigid")};
+  const QString name = QString::fromStdString(doc_.scalar({std::string("walls"), wall, std::string("name")}));
+  // Unticked, the key goes: a wall is not rigid unless its entry says so.
+  const QString what = QString("wall %1 %2").arg(name, rigid ? "rigid" : "not rigid");
+  change(what, [&] {
+    if (rigid) doc_.set_scalar(path, "true");
+    else doc_.remove(path);
+  });
+  try {
+    scenario_ = doc_.resolve();
+    show_message(what + ": it applies at the next Reset");
+  } catch (const std::exception& e) {
+    show_message(e.what(), true);
+  }
+}
+
 void MainWindow::recipe_restructured(const QString& what) {
   QString problem;
   try {

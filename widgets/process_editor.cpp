@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
 #include <QGroupBox>
@@ -154,6 +155,10 @@ QComboBox* ProcessEditor::name_combo(const std::string& key) const {
   return nullptr;
 }
 
+QCheckBox* ProcessEditor::rigid_box(int wall) const {
+  return wall >= 0 && static_cast<size_t>(wall) < rigid_.size() ? rigid_[wall] : nullptr;
+}
+
 void ProcessEditor::show_problem(const QString& problem) {
   if (problem_) problem_->show_message(problem);
 }
@@ -166,7 +171,12 @@ void ProcessEditor::build(const ScenarioDocument& doc, const Scenario& scenario)
   names_.clear();
   stages_ = nullptr;
   stage_message_ = nullptr;
+  rigid_.clear();
   layout_->addWidget(process_group(doc, scenario));
+  gravity_ = new GravityEditor(this);
+  gravity_->build(doc);
+  connect(gravity_, &GravityEditor::edited, this, &ProcessEditor::gravity_edited);
+  layout_->addWidget(gravity_);
   add_wall_groups(doc, scenario);
   layout_->addStretch(1);
 }
@@ -457,6 +467,15 @@ void ProcessEditor::add_wall_groups(const ScenarioDocument& doc, const Scenario&
     connect(z_form, &ParamForm::edited, this, [this, wall](const QString&, double, const QString& text) {
       emit scalar_edited({std::string("walls"), wall, std::string("z")}, text);
     });
+    auto* rigid = new QCheckBox("rigid (infinitely stiff)", group);
+    rigid->setObjectName(QString("wall_rigid_%1").arg(wall));
+    rigid->setToolTip("rigid: true: the wall's compliance drops out of the contact law's effective modulus (the "
+                      "particle's alone), instead of faking a rigid wall with an enormous Young's modulus; its "
+                      "material still gives the law and the pair's other parameters");
+    rigid->setChecked(w.rigid);
+    connect(rigid, &QCheckBox::toggled, this, [this, wall](bool on) { emit rigid_changed(wall, on); });
+    v->addWidget(rigid);
+    rigid_.push_back(rigid);
     const YAML::Node motion = walls[i]["motion"];
     const size_t stages = motion && motion.IsSequence() ? motion.size() : 0;
     for (size_t j = 0; j < stages && j < w.stages.size(); ++j)

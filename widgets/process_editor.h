@@ -3,7 +3,8 @@
 // or tool material, its numbers as typed fields with units and validation
 // next to them, and for a compaction its stages as a small table of kind and
 // value. Below it each wall of the scenario with its height and its list of
-// motion stages, built from the wall-stage rows of the same registry. No
+// motion stages and whether it is rigid, built from the wall-stage rows of the
+// same registry; between the two the scenario's gravity (gravity_editor.h). No
 // process is written here: adding one to the registry adds it to the editor.
 // Edits are reported as key paths into the document (scenario_document.h).
 #pragma once
@@ -12,9 +13,11 @@
 
 #include "core/io/scenario.h"
 #include "core/process/process_registry.h"
+#include "widgets/gravity_editor.h"
 #include "widgets/param_form.h"
 #include "widgets/scenario_document.h"
 
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QPushButton;
@@ -38,6 +41,8 @@ class ProcessEditor : public QWidget {
   QTableWidget* stage_table() const { return stages_; }
   QLabel* stage_message() const { return stage_message_; }
   QLabel* problem_label() const { return problem_; }
+  GravityEditor* gravity_editor() const { return gravity_; }
+  QCheckBox* rigid_box(int wall) const;
 
  signals:
   void scalar_edited(const caldem::widgets::YamlPath& path, const QString& file_text);
@@ -46,6 +51,9 @@ class ProcessEditor : public QWidget {
   // One key given instead of another (indentation: depth_fraction or max_depth).
   void key_swapped(const caldem::widgets::YamlPath& old_path, const caldem::widgets::YamlPath& new_path,
                    const QString& file_text);
+  // Forwarded from the gravity editor: the three components, or none (no gravity).
+  void gravity_edited(const QStringList& components);
+  void rigid_changed(int wall, bool rigid);
 
  private:
   QVBoxLayout* layout_;
@@ -56,6 +64,8 @@ class ProcessEditor : public QWidget {
   QTableWidget* stages_ = nullptr;
   MessageLabel* stage_message_ = nullptr;
   MessageLabel* problem_ = nullptr;
+  GravityEditor* gravity_ = nullptr;
+  std::vector<QCheckBox*> rigid_;
 
   QWidget* process_group(const ScenarioDocument& doc, const Scenario& scenario);
   QWidget* stage_table(const ProcessDesc& desc, const std::vector<CompactionStage>& stages, const YamlPath& base);
