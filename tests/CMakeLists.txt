@@ -232,6 +232,11 @@ if(TARGET caldem_widgets)
       OutputFolderIsAbsoluteAndSaveAsStartsOutsideTheExamples MaterialsAreEditedInPlaceAndCheckedByTheirRows
       StatusGivesTheTimeLeftAndTheOutputTabTheStateInterval UndoRedoAndTheKeysOfADesktopProgram
       PlotReadoutGivesTheForceAndPorosityAtTheCursor ExportWritesAPictureOfTheChosenSizeAndThePlots)
+  # Gravity and rigid walls in the Process tab (issue 38).
+  caldem_gui_tests(widgets_body_tests widgets/gui_body_test.cpp
+      GravityTypedIsWrittenAsThatKeyAlone GravityOfTheWrongDimensionIsRefusedWithTheLoadersMessage
+      RigidTickedWritesItAndUntickedTakesItOut AFileWithGravityAndRigidShowsThem
+      RunWithGravityGivesTheParticlesOfCaldemRun)
   # The sweep dialog (widgets/sweep_dialog.h) and its wiring into the main window.
   caldem_gui_tests(sweep_dialog_tests widgets/sweep_dialog_test.cpp
       ListsTheVariantsAndOpensOneWithItsRun AFolderThatIsNotASweepIsRefusedWithItsReason)
