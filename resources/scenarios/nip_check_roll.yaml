@@ -7,8 +7,8 @@
 # through the same nip. Compare the thickness after springback in
 # thickness_profile.csv over 1.5-3.3 mm (away from the bed's start and from
 # where the roll stands at the end) with the nip's thickness_after_springback.
-# 22 850 spheres: runs in 15-20 min on 2 cores (161 002 steps, 1 199 s of CPU
-# time with 2 threads).
+# 22 850 spheres: runs in 15-20 min on 2 cores (161 002 steps,
+# 1 199 s of CPU time with 2 threads).
 caldem: 1
 name: nip-check-roll
 seed: 32
