@@ -41,7 +41,7 @@ void interrupt_children() {
   }
 }
 
-int run_caldem(const std::vector<std::string>& args, const std::string& log) {
+int spawn_caldem(const std::vector<std::string>& args, const std::string& log) {
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   std::vector<std::string> argv_s = {self};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
@@ -55,7 +55,12 @@ int run_caldem(const std::vector<std::string>& args, const std::string& log) {
   pid_t pid = -1;
   const int rc = posix_spawn(&pid, self.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return 127;
+  return rc == 0 ? pid : -1;
+}
+
+int run_caldem(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = spawn_caldem(args, log);
+  if (pid < 0) return 127;
   remember(pid, true);
   int status = 0;
   while (waitpid(pid, &status, 0) < 0)

@@ -10,6 +10,10 @@
 
 namespace caldem::app {
 
+// Starts `caldem ARGS...` (this program) with its stdout and stderr into
+// `log`; returns its pid, or -1 when it could not start.
+int spawn_caldem(const std::vector<std::string>& args, const std::string& log);
+
 // Runs `caldem ARGS...` with its stdout and stderr into `log` and waits for
 // it. Returns its exit code, 128 + the signal when it was killed, 127 when it
 // could not start.

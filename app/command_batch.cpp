@@ -1,7 +1,5 @@
 // caldem batch: several scenarios headless, each in a child `caldem run`, so a
 // crash or a failed run of one never stops the others.
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/arguments.h"
+#include "app/child_runs.h"
 #include "app/commands.h"
 #include "app/offscreen.h"
 #include "core/io/atomic_file.h"
@@ -71,20 +70,8 @@ void name_jobs(std::vector<Job>& jobs, const std::string& out) {
 
 pid_t start_run(const Job& j, int threads) {
   fs::create_directories(j.dir);
-  const std::string self = fs::read_symlink("/proc/self/exe").string();
-  const std::string log = (fs::path(j.dir) / "run.log").string();
-  std::vector<std::string> argv_s = {self, "run", j.file, "--out", j.dir, "--threads", std::to_string(threads)};
-  std::vector<char*> argv;
-  for (std::string& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, self.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  return rc == 0 ? pid : -1;
+  return spawn_caldem({"run", j.file, "--out", j.dir, "--threads", std::to_string(threads)},
+                      (fs::path(j.dir) / "run.log").string());
 }
 
 std::string last_line(const std::string& file) {

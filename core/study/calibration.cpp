@@ -18,12 +18,6 @@ namespace caldem {
 
 namespace {
 
-std::string trim(const std::string& s) {
-  const size_t a = s.find_first_not_of(" \t");
-  if (a == std::string::npos) return "";
-  return s.substr(a, s.find_last_not_of(" \t") - a + 1);
-}
-
 // "0.25 GPa" -> "GPa"; "3e9" -> "".
 std::string unit_of(const std::string& text) {
   const char* begin = text.c_str();

@@ -3,16 +3,11 @@
 #include <cstdio>
 
 #include "core/io/yaml_reader.h"
+#include "core/study/text_table.h"
 
 namespace caldem {
 
 namespace {
-
-std::string trim(const std::string& s) {
-  const size_t a = s.find_first_not_of(" \t");
-  if (a == std::string::npos) return "";
-  return s.substr(a, s.find_last_not_of(" \t") - a + 1);
-}
 
 std::string describe_values(const std::vector<SweepAxis>& axes, const std::vector<std::string>& values) {
   std::string out;

@@ -6,13 +6,13 @@
 
 namespace caldem {
 
-namespace {
-
 std::string trim(const std::string& s) {
   const size_t a = s.find_first_not_of(" \t\r");
   if (a == std::string::npos) return "";
   return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
 }
+
+namespace {
 
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> cells;

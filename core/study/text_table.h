@@ -25,6 +25,10 @@ struct TextTable {
 // has no header, or a row has another number of cells than the header.
 TextTable read_text_table(const std::string& file);
 
+// The text without the spaces, tabs and carriage returns at its ends (cells,
+// and the study commands' KEY=VALUE arguments).
+std::string trim(const std::string& s);
+
 // A CSV field, quoted when it holds a comma, a quote or a line break.
 std::string csv_field(const std::string& text);
 
