@@ -236,6 +236,11 @@ void RunDriver::set_out_dir(const std::string& dir) {
   out_dir_made_ = false;
 }
 
+void RunDriver::release_out_dir() {
+  folder_.reset();
+  out_dir_made_ = false;
+}
+
 void RunDriver::write_outputs() {
   const std::string& dir = options_.out_dir;
   if (!out_dir_made_) take_out_dir();

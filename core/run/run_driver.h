@@ -79,6 +79,9 @@ class RunDriver {
   const std::string& out_dir() const { return options_.out_dir; }
   // Another output folder for what the run writes from now on.
   void set_out_dir(const std::string& dir);
+  // Lets go of the output folder's lock (.caldem.lock) once its outputs are
+  // written, for a driver that lives on (the GUI's); a later write takes it again.
+  void release_out_dir();
   // Wall-clock seconds spent in advance() so far.
   double stepping_seconds() const { return stepping_seconds_; }
 

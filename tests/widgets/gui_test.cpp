@@ -1,5 +1,6 @@
 // GUI tests of caldem-gui's main window, run under Xvfb by tests/widgets/xvfb_run.sh
 // (the test command starts its own X server, so CI needs no display).
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -291,6 +292,8 @@ output: {every: 50}
   void RunToTheEndWritesTheFilesOfCaldemRun() {
     QTemporaryDir dir;
     const QString file = small_scenario(dir, 300);
+    // Saved states and the render: section's snapshots too: both runs go through the run driver.
+    write(file, with_replaced(read(file), "output: {every: 50}", "output: {every: 50, state_every: 100}"));
     TestWindow w;
     QVERIFY(w.open_file(file));
     w.set_output_dir(dir.filePath("gui"));
@@ -305,6 +308,26 @@ output: {every: 50}
     // summary.json: the same values apart from the wall-clock ones.
     QCOMPARE(without_clock(read(dir.filePath("gui/summary.json"))),
              without_clock(read(dir.filePath("headless/summary.json"))));
+    // The runner's files (pictures and ParaView files are the program's, from
+    // scenes/: caldem run writes them offscreen, the GUI through its own window),
+    // and the saved states byte for byte.
+    auto files_in = [](const QString& root) {
+      QStringList out;
+      for (const auto& e : std::filesystem::recursive_directory_iterator(root.toStdString()))
+        if (e.is_regular_file())
+          out << QString::fromStdString(std::filesystem::relative(e.path(), root.toStdString()).string());
+      out.sort();
+      return out;
+    };
+    const QStringList gui = files_in(dir.filePath("gui")), headless = files_in(dir.filePath("headless"));
+    for (const QString& f : headless) QVERIFY2(gui.contains(f), qPrintable(f));
+    for (const QString& f : gui)
+      QVERIFY2(headless.contains(f) || f.startsWith("plots/") || f.startsWith("snapshots/") || f.startsWith("paraview/"),
+               qPrintable(f));
+    QVERIFY(headless.contains("states/state_000000200.cdst"));
+    QVERIFY(std::any_of(gui.begin(), gui.end(), [](const QString& f) { return f.startsWith("snapshots/"); }));
+    for (const QString& f : gui)
+      if (f.startsWith("states/")) QCOMPARE(read(dir.filePath("gui/" + f)), read(dir.filePath("headless/" + f)));
   }
 
   void RecipeImpliesAParticleCountAsTheUserTypes() {
