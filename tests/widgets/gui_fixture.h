@@ -65,7 +65,7 @@ inline void type_into(QLineEdit* edit, const QString& text) {
 
 // A small case that runs to its end in a second or two (compaction_snapshots
 // on a quarter of its footprint).
-inline QString small_scenario(const QTemporaryDir& dir, int steps) {
+inline QString small_scenario(const QTemporaryDir& dir, long long steps) {
   std::string text = read(example("compaction_snapshots.yaml"));
   text = with_replaced(text, "count: 1200", "count: 250");
   text = with_replaced(text, "box: {x: 120 um, y: 120 um}", "box: {x: 60 um, y: 60 um}");

@@ -412,7 +412,7 @@ class GuiUserTest : public QObject {
   void StatusGivesTheTimeLeftAndTheOutputTabTheStateInterval() {
     QTemporaryDir dir;
     TestWindow w;
-    const QString file = small_scenario(dir, 100000000);
+    const QString file = small_scenario(dir, 10'000'000'000LL);
     QVERIFY(w.open_file(file));
     w.show_editor("Output");
     ParamField* states = w.output_form()->field("state every");
@@ -424,7 +424,8 @@ class GuiUserTest : public QObject {
     w.run();
     auto* eta = w.findChild<QLabel*>("status_eta");
     QTRY_VERIFY_WITH_TIMEOUT(eta->text().endsWith(" left"), 30000);
-    // 10^8 steps at any speed this machine reaches: hours.
+    // 10^10 steps of 250 particles: hours even at 10^6 steps/s (this bed runs
+    // at about 3*10^4 on one core; 10^8 steps were under an hour on a fast one).
     QVERIFY2(eta->text().contains(" h "), qPrintable(eta->text()));
     w.pause();
     QVERIFY(wait_stopped(w));
