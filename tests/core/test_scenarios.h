@@ -1,6 +1,7 @@
 // Small scenarios built in code for the physics tests.
 #pragma once
 
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -35,6 +36,17 @@ inline ParticleInit sphere(Vec3 x, double r, Vec3 v = {}, Vec3 w = {}) {
 }
 
 inline WallSpec floor_wall(double z = 0.0) { return {"collector", z, 0, +1, {}}; }
+
+// What f throws (its what()), "" when it throws nothing: for tests of the
+// messages of bad input.
+inline std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
 
 // Replaces the first `from` in a scenario's text; a text without it is a
 // broken test, not a pass.

@@ -14,6 +14,7 @@
 #include "core/io/scenario_loader.h"
 #include "core/study/calibration.h"
 #include "core/study/figures.h"
+#include "tests/core/test_scenarios.h"
 
 namespace caldem {
 namespace {
@@ -22,14 +23,7 @@ namespace fs = std::filesystem;
 
 const std::string kLadder = std::string(CALDEM_RESOURCE_DIR) + "/scenarios/compaction_ladder.yaml";
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 std::string write_temp(const std::string& name, const std::string& text) {
   const fs::path p = fs::temp_directory_path() / ("caldem_cal_" + std::to_string(::getpid()) + "_" + name);

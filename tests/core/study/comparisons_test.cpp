@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "core/study/comparisons.h"
+#include "tests/core/test_scenarios.h"
 
 namespace caldem {
 namespace {
@@ -17,14 +18,7 @@ namespace fs = std::filesystem;
 
 const std::string kTable = std::string(CALDEM_RESOURCE_DIR) + "/validation/comparisons.yaml";
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 TEST(ComparisonTable, TheProjectsTableLoadsAndEveryRowChecksInBothModes) {
   const ComparisonTable t = read_comparison_table(kTable);

@@ -19,14 +19,7 @@ namespace fs = std::filesystem;
 
 const std::string kLadder = std::string(CALDEM_RESOURCE_DIR) + "/scenarios/compaction_ladder.yaml";
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 TEST(KeyPath, ParsesKeysAndIndices) {
   const KeyPath p = parse_key_path("contacts[1].bond.normal_stiffness");
