@@ -257,7 +257,9 @@ void EngineWorker::run(int64_t steps) {
   }
   publish(false, rate);
   if (error.empty() && driver_->at_end() && !driver_->finished()) write_outputs();
-  if (!error.empty()) driver_->release_out_dir();  // a stopped run wrote its last state's outputs
+  // A run that stopped or reached its end lets go of its folder (the driver
+  // lives on for Reset): no .caldem.lock left behind, whether or not the writes succeeded.
+  if (!error.empty() || driver_->at_end()) driver_->release_out_dir();
   emit stopped();
 }
 
@@ -278,7 +280,6 @@ void EngineWorker::write_outputs() {
   QStringList files;
   try {
     for (const std::string& f : driver_->finish()) files << QString::fromStdString(f);
-    driver_->release_out_dir();  // the run is over: no .caldem.lock left in the folder
   } catch (const std::exception& e) {
     emit failed(QString("cannot write the outputs: %1").arg(e.what()));
     return;
