@@ -40,8 +40,9 @@ const char* kCalibrateHelp = R"(caldem calibrate SCENARIO --target FILE --free K
                  [--check] --out DIR
 
 Adjusts the free keys of SCENARIO (paths as in caldem sweep, bounds with units:
---free materials.am.youngs_modulus=[0.25 GPa,4 GPa]) so that its run matches
-the target, and writes a report.
+--free materials.am.youngs_modulus=[0.25 GPa,4 GPa]; keys that take one value
+are tied by commas: --free "KEY1,KEY2=[LO,HI]") so that its run matches the
+target, and writes a report.
   --target FILE   a table of figures, columns figure,value[,weight] (figure
                   names as in sweep_summary.csv: F_max [N], W_el/W_tot,
                   springback [%], porosity_at_300_bar, ...), minimising
@@ -139,7 +140,9 @@ void parse(const Args& args, Options& o) {
   if (o.out.empty() && !o.check_only) throw StudyError("--out", "give the folder to keep the evaluations in");
   for (size_t i = 0; i < o.free.size(); ++i)
     for (size_t j = 0; j < i; ++j)
-      if (o.free[i].key_text == o.free[j].key_text) throw StudyError(o.free[i].origin, "this key is free twice");
+      for (const std::string& a : o.free[i].key_texts)
+        for (const std::string& b : o.free[j].key_texts)
+          if (a == b) throw StudyError(o.free[i].origin, "the key " + a + " is free twice");
 }
 
 // FNV-1a: the scenario a folder of evaluations belongs to.
@@ -174,7 +177,7 @@ class Calibration {
  public:
   Calibration(const Options& o, const ScenarioTree& tree, const Scenario& base, const Target& target)
       : o_(o), tree_(tree), base_(base), target_(target), slots_(o.settings.jobs) {
-    for (const FreeParameter& p : o.free) axes_.push_back({p.key_text, p.key, {}, p.origin});
+    axes_ = free_axes(o.free);
     threads_ = o.threads > 0 ? o.threads : threads_per_job(o.settings.jobs);
   }
 
@@ -251,7 +254,7 @@ class Calibration {
     {
       // yaml-cpp promises nothing for one tree read from several threads.
       std::lock_guard<std::mutex> g(tree_lock_);
-      Variant v = make_variant(tree_, axes_, values, name);
+      Variant v = make_variant(tree_, axes_, axis_values(o_.free, values), name);
       // No pictures: the report draws what it needs from the runs' files.
       YAML::Node render(YAML::NodeType::Map);
       render["plots"] = "false";
@@ -669,12 +672,11 @@ int command_calibrate(const Args& args) {
     target = read_target(o.target, base, o.columns);
     // Both corners of the bounds load: a unit or range the scenario rejects
     // is reported now, not after a run.
-    std::vector<SweepAxis> axes;
-    for (const FreeParameter& p : o.free) axes.push_back({p.key_text, p.key, {}, p.origin});
+    const std::vector<SweepAxis> axes = free_axes(o.free);
     for (const bool upper : {false, true}) {
       std::vector<std::string> values;
       for (const FreeParameter& p : o.free) values.push_back(p.text(upper ? p.hi : p.lo));
-      make_variant(tree, axes, values, upper ? "upper bounds" : "lower bounds");
+      make_variant(tree, axes, axis_values(o.free, values), upper ? "upper bounds" : "lower bounds");
     }
     try {
       check_search_method(o.settings.method);
@@ -753,9 +755,7 @@ int command_calibrate(const Args& args) {
     if (std::find(figs.begin(), figs.end(), f.figure) == figs.end()) figs.push_back(f.figure);
   try {
     write_file_atomically((fs::path(o.out) / "evaluations.csv").string(), evaluations_csv(o, c.all_kept(), figs));
-    std::vector<SweepAxis> axes;
-    for (const FreeParameter& p : o.free) axes.push_back({p.key_text, p.key, {}, p.origin});
-    const Variant bv = make_variant(tree, axes, best->values, "best");
+    const Variant bv = make_variant(tree, free_axes(o.free), axis_values(o.free, best->values), "best");
     write_file_atomically((fs::path(o.out) / "best_scenario.yaml").string(),
                           "# The best point of caldem calibrate (" + best->dir + ")\n" + bv.tree.text());
     std::vector<std::string> plot_files;

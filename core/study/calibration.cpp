@@ -61,10 +61,22 @@ FreeParameter parse_free_argument(const std::string& argument) {
   const size_t eq = argument.find('=');
   if (eq == std::string::npos) throw StudyError(arg, "expected KEY=[LO,HI] (no '=')");
   p.key_text = trim(argument.substr(0, eq));
-  try {
-    p.key = parse_key_path(p.key_text);
-  } catch (const StudyError& e) {
-    throw StudyError(arg, e.what());
+  std::vector<std::string> texts;
+  for (size_t from = 0;;) {
+    const size_t comma = p.key_text.find(',', from);
+    texts.push_back(trim(p.key_text.substr(from, comma == std::string::npos ? std::string::npos : comma - from)));
+    if (comma == std::string::npos) break;
+    from = comma + 1;
+  }
+  p.key_texts = texts;
+  for (size_t i = 0; i < texts.size(); ++i) {
+    for (size_t j = 0; j < i; ++j)
+      if (texts[i] == texts[j]) throw StudyError(arg, "the key " + texts[i] + " is given twice");
+    try {
+      (i == 0 ? p.key : p.tied.emplace_back()) = parse_key_path(texts[i]);
+    } catch (const StudyError& e) {
+      throw StudyError(arg, e.what());
+    }
   }
   const std::string range = trim(argument.substr(eq + 1));
   if (range.size() < 2 || range.front() != '[' || range.back() != ']')
@@ -97,8 +109,10 @@ FreeParameter parse_free_argument(const std::string& argument) {
   return p;
 }
 
-std::optional<double> start_value(const FreeParameter& p, const ScenarioTree& tree) {
-  const std::optional<std::string> text = tree.get(p.key);
+namespace {
+
+std::optional<double> start_value_of(const FreeParameter& p, const KeyPath& key, const ScenarioTree& tree) {
+  const std::optional<std::string> text = tree.get(key);
   if (!text) return std::nullopt;
   Quantity q;
   try {
@@ -117,6 +131,34 @@ std::optional<double> start_value(const FreeParameter& p, const ScenarioTree& tr
   if (v < p.lo || v > p.hi)
     throw StudyError(p.origin, "the scenario's value '" + *text + "' (the start of the search) is outside the bounds");
   return v;
+}
+
+}  // namespace
+
+std::optional<double> start_value(const FreeParameter& p, const ScenarioTree& tree) {
+  const std::optional<double> v = start_value_of(p, p.key, tree);
+  for (const KeyPath& k : p.tied) {
+    const std::optional<double> w = start_value_of(p, k, tree);
+    // Tied keys move together, so they must start together too.
+    if (w.has_value() != v.has_value() || (v && std::abs(*w - *v) > 1e-12 * std::abs(*v)))
+      throw StudyError(p.origin, "the tied keys start at different values in the scenario: give them one value");
+  }
+  return v;
+}
+
+std::vector<SweepAxis> free_axes(const std::vector<FreeParameter>& free) {
+  std::vector<SweepAxis> axes;
+  for (const FreeParameter& p : free) {
+    axes.push_back({p.key_text, p.key, {}, p.origin});
+    for (const KeyPath& k : p.tied) axes.push_back({p.key_text, k, {}, p.origin});
+  }
+  return axes;
+}
+
+std::vector<std::string> axis_values(const std::vector<FreeParameter>& free, const std::vector<std::string>& values) {
+  std::vector<std::string> out;
+  for (size_t k = 0; k < free.size(); ++k) out.insert(out.end(), 1 + free[k].tied.size(), values.at(k));
+  return out;
 }
 
 Target read_target(const std::string& file, const Scenario& scenario, const std::string& columns) {

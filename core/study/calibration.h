@@ -21,15 +21,18 @@
 
 #include "core/model/scenario.h"
 #include "core/study/scenario_tree.h"
+#include "core/study/sweep.h"
 
 namespace caldem {
 
 struct FreeParameter {
-  std::string key_text;
+  std::string key_text;  // as written: one key, or several tied ones "A,B"
   KeyPath key;
-  std::string origin;         // the --free argument as given
-  double lo = 0.0, hi = 0.0;  // in `unit`
-  std::string unit;           // as written ("GPa"); empty for bare numbers
+  std::vector<KeyPath> tied;           // further keys set to the same value (gimenez2018's one S_b for S_n and S_t)
+  std::vector<std::string> key_texts;  // every key, the first and the tied ones
+  std::string origin;                  // the --free argument as given
+  double lo = 0.0, hi = 0.0;           // in `unit`
+  std::string unit;                    // as written ("GPa"); empty for bare numbers
   bool log_scale = true;
 
   double value(double u) const;  // u in [0, 1] -> a value in `unit`
@@ -38,15 +41,22 @@ struct FreeParameter {
   std::string text(double value) const;
 };
 
-// "KEY=[LO,HI]" (units allowed: "[0.25 GPa, 4 GPa]"). Throws StudyError
-// naming the argument on a missing bracket, an empty range (LO >= HI),
-// bounds of different dimensions or a malformed key.
+// "KEY=[LO,HI]" (units allowed: "[0.25 GPa, 4 GPa]"), or "KEY1,KEY2=[LO,HI]"
+// for keys that take one value. Throws StudyError naming the argument on a
+// missing bracket, an empty range (LO >= HI), bounds of different
+// dimensions, a malformed key or a key given twice.
 FreeParameter parse_free_argument(const std::string& argument);
 
 // The parameter's value in the scenario, in its unit: the search starts
 // there. nullopt when the file does not write the key; throws StudyError
-// when the value is of another dimension or outside the bounds.
+// when the value is of another dimension or outside the bounds, or when tied
+// keys start at different values.
 std::optional<double> start_value(const FreeParameter& p, const ScenarioTree& tree);
+
+// The free parameters as sweep axes, one per key (tied keys each get one),
+// and the values of one point spread onto those axes.
+std::vector<SweepAxis> free_axes(const std::vector<FreeParameter>& free);
+std::vector<std::string> axis_values(const std::vector<FreeParameter>& free, const std::vector<std::string>& values);
 
 struct FigureTarget {
   std::string figure;  // as in figure_names ("F_max [N]")
