@@ -30,6 +30,9 @@ scenarios:
   ../scenarios/gimenez2018_v1_indentation.yaml: {time: 1 min}
   ../scenarios/gimenez2018_c1_indentation.yaml: {time: 10-30 min}
   ../scenarios/gimenez2018_v2_indentation.yaml: {time: 30 min}
+  ../scenarios/gimenez2018_c1_indentation_calibrated.yaml: {time: 1.5 min}
+  ../scenarios/gimenez2018_v1_indentation_calibrated.yaml: {time: 4 s}
+  ../scenarios/gimenez2018_v2_indentation_calibrated.yaml: {time: 1.5 min}
   ../scenarios/ge2022_compaction.yaml:
     time: 15 min
     quick:
@@ -110,6 +113,25 @@ comparisons:
   - {scenario: ../scenarios/gimenez2018_v2_indentation.yaml, figure: W_el/W_tot, paper: 0.31, tolerance: 0.03,
      cite: "gimenez2018 table 3, V2 W_el/W_tot (experiment, +- 0.03)", modes: [full],
      not_run: 30 min on 2 cores; --full runs it}
+  # The paper's procedure redone: bonds calibrated on C1 (caldem calibrate,
+  # docs/validation.md), V1 and V2 predicted with them unchanged. The C1 rows
+  # are the fit itself, the V1 and V2 rows the prediction.
+  - {scenario: ../scenarios/gimenez2018_c1_indentation_calibrated.yaml, figure: "F_max [N]", paper: 40.05 mN,
+     tolerance: 6.47 mN, cite: "gimenez2018 table 3, C1 F_max (experiment); the calibration's target",
+     modes: [full], not_run: 1.5 min on 2 cores; --full runs it}
+  - {scenario: ../scenarios/gimenez2018_c1_indentation_calibrated.yaml, figure: W_el/W_tot, paper: 0.33,
+     tolerance: 0.07, cite: "gimenez2018 table 3, C1 W_el/W_tot (experiment); the calibration's target",
+     modes: [full], not_run: 1.5 min on 2 cores; --full runs it}
+  - {scenario: ../scenarios/gimenez2018_v1_indentation_calibrated.yaml, figure: "F_max [N]", paper: 62.71 mN,
+     tolerance: 11.56 mN, cite: "gimenez2018 table 3, V1 F_max (experiment), predicted with C1's calibrated bonds"}
+  - {scenario: ../scenarios/gimenez2018_v1_indentation_calibrated.yaml, figure: W_el/W_tot, paper: 0.30,
+     tolerance: 0.02, cite: "gimenez2018 table 3, V1 W_el/W_tot (experiment), predicted"}
+  - {scenario: ../scenarios/gimenez2018_v2_indentation_calibrated.yaml, figure: "F_max [N]", paper: 27.11 mN,
+     tolerance: 6.25 mN, cite: "gimenez2018 table 3, V2 F_max (experiment), predicted with C1's calibrated bonds",
+     modes: [full], not_run: 1.5 min on 2 cores; --full runs it}
+  - {scenario: ../scenarios/gimenez2018_v2_indentation_calibrated.yaml, figure: W_el/W_tot, paper: 0.31,
+     tolerance: 0.03, cite: "gimenez2018 table 3, V2 W_el/W_tot (experiment), predicted",
+     modes: [full], not_run: 1.5 min on 2 cores; --full runs it}
   # ge2022 gives no uncertainty; 0.01 is this table's choice.
   - {scenario: ../scenarios/ge2022_compaction.yaml, figure: porosity_at_300_bar, paper: 0.601, tolerance: 0.01,
      cite: "ge2022 table 2, 1 - phi_Par = 1 - 0.399 at 300 bar (binder counted as pore)"}
