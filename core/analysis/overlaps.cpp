@@ -45,26 +45,15 @@ OverlapCensus overlap_census(const Scenario& sc, const State& st) {
   for (size_t w = 0; w < sc.walls.size() && w < st.walls.size(); ++w)
     for (size_t k = 0; k < p.size(); ++k)
       surface(p.radius[k] - sc.walls[w].normal_sign * (p.position[k].z - st.walls[w].z), p.radius[k]);
-  // Tools as the engine meets them (engine.cpp, tool_block): the roll at the
-  // particles' unwrapped x, the punch at the nearest image.
+  // Tools as the engine meets them (tool_contact).
   for (size_t t = 0; t < sc.tools.size() && t < st.tools.size(); ++t) {
     const ToolSpec& spec = sc.tools[t];
-    const bool roll = spec.kind == ToolSpec::Kind::roll;
-    ToolState tool;
-    tool.x = roll ? st.tools[t].z : spec.axis_x;
-    tool.z = roll ? spec.z : st.tools[t].z;
+    const ToolState tool = tool_state_at(spec, st.tools[t].z);
     for (size_t k = 0; k < p.size(); ++k) {
-      const Vec3& x = p.position[k];
-      double dx = x.x - tool.x;
-      if (roll) {
-        dx += p.image[k][0] * sc.box_x;
-        surface(roll_contact(spec, tool, x, p.radius[k], dx).overlap, p.radius[k]);
-      } else {
-        dx -= sc.box_x * std::round(dx / sc.box_x);
-        double dy = x.y - spec.axis_y;
-        dy -= sc.box_y * std::round(dy / sc.box_y);
-        surface(punch_contact(spec, tool, x, p.radius[k], dx, dy).overlap, p.radius[k]);
-      }
+      double dx = 0.0;
+      const ToolContact tc =
+          tool_contact(spec, tool, p.position[k], p.radius[k], p.image[k][0], sc.box_x, sc.box_y, &dx);
+      surface(tc.overlap, p.radius[k]);
     }
   }
   return c;

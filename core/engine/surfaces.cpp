@@ -96,41 +96,20 @@ Vec3 Engine::tool_block(size_t t, size_t begin, size_t end, Evaluate& evaluate_l
   ParticleArrays& p = state_.particles;
   const ToolSpec& spec = scenario_.tools[t];
   WallState& motion = state_.tools[t];
-  const bool roll = spec.kind == ToolSpec::Kind::roll;
-  ToolState tool;
-  tool.x = roll ? motion.z : spec.axis_x;
-  tool.z = roll ? spec.z : motion.z;
+  const ToolState tool = tool_state_at(spec, motion.z);
   const double lx = scenario_.box_x, ly = scenario_.box_y;
   Vec3 sum;
   for (size_t k = begin; k < end; ++k) {
     const size_t slot = k - motion.first;  // the window covers [begin, end) (finish_forces)
     const Vec3& x = p.position[k];
     const double r = p.radius[k];
-    // The punch is centred in the cell and narrower than it, so particles
-    // meet its nearest periodic image. The roll passes once over the cell and
-    // its nip is often longer than the cell: it has no images, and meets the
-    // particles at their unwrapped x, so a particle it pushes ahead across
-    // the boundary stays ahead of it instead of reappearing under it.
-    double dx = x.x - tool.x;
-    if (roll) dx += p.image[k][0] * lx;
-    else dx -= lx * std::round(dx / lx);
-    ToolContact tc;
-    if (roll) {
-      tc = roll_contact(spec, tool, x, r, dx);
-    } else {
-      double dy = x.y - spec.axis_y;
-      dy -= ly * std::round(dy / ly);
-      tc = punch_contact(spec, tool, x, r, dx, dy);
-    }
+    double dx = 0.0;
+    const ToolContact tc = tool_contact(spec, tool, x, r, p.image[k][0], lx, ly, &dx);
     if (tc.overlap <= 0.0) {
       if (motion.touching[slot]) motion.release(slot);
       continue;
     }
-    Vec3 surface_velocity{0.0, 0.0, motion.velocity};
-    if (roll) {
-      const Vec3 arm{dx + (tc.point.x - x.x), 0.0, tc.point.z - (tool.z + spec.radius)};
-      surface_velocity = Vec3{motion.velocity, 0.0, 0.0} + cross(Vec3{0.0, spec.angular_velocity, 0.0}, arm);
-    }
+    const Vec3 surface_velocity = tool_surface_velocity(spec, tool, motion.velocity, tc, x, dx);
     const ContactKinematics c = surface_kinematics(tc.normal, tc.overlap, r, p.inv_mass[k], p.velocity[k],
                                                    p.angular_velocity[k], surface_velocity, dt_);
     ContactHistory h = motion.history.get(slot);

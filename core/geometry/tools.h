@@ -82,4 +82,45 @@ inline ToolContact roll_contact(const ToolSpec& t, const ToolState& s, const Vec
   return out;
 }
 
+// Where the tool stands: the one coordinate its process moves (WallState::z
+// holds it) is the roll's axis x or the punch's face height.
+inline ToolState tool_state_at(const ToolSpec& t, double moved) {
+  const bool roll = t.kind == ToolSpec::Kind::roll;
+  ToolState s;
+  s.x = roll ? moved : t.axis_x;
+  s.z = roll ? t.z : moved;
+  return s;
+}
+
+// The contact of a sphere with the tool as every caller meets it (the engine,
+// the decomposed run, the overlap census). The punch is centred in the cell
+// and narrower than it, so a particle meets its nearest periodic image. The
+// roll passes once over the cell and its nip is often longer than the cell:
+// it has no images and meets the particle at its unwrapped x (`image_x`
+// periodic images of `lx`), so a particle it pushes ahead across the boundary
+// stays ahead of it instead of reappearing under it. `*dx` gets the centre's
+// x offset from the axis as met.
+inline ToolContact tool_contact(const ToolSpec& t, const ToolState& s, const Vec3& c, double r, int image_x, double lx,
+                                double ly, double* dx) {
+  *dx = c.x - s.x;
+  if (t.kind == ToolSpec::Kind::roll) {
+    *dx += image_x * lx;
+    return roll_contact(t, s, c, r, *dx);
+  }
+  *dx -= lx * std::round(*dx / lx);
+  double dy = c.y - t.axis_y;
+  dy -= ly * std::round(dy / ly);
+  return punch_contact(t, s, c, r, *dx, dy);
+}
+
+// The velocity of the tool's surface at contact `tc` of the sphere at `c`
+// (met at offset dx): the punch moves along z at `velocity`; the roll moves
+// along x at `velocity` and turns about +y, so its surface also has ω × arm.
+inline Vec3 tool_surface_velocity(const ToolSpec& t, const ToolState& s, double velocity, const ToolContact& tc,
+                                  const Vec3& c, double dx) {
+  if (t.kind != ToolSpec::Kind::roll) return {0.0, 0.0, velocity};
+  const Vec3 arm{dx + (tc.point.x - c.x), 0.0, tc.point.z - (s.z + t.radius)};
+  return Vec3{velocity, 0.0, 0.0} + cross(Vec3{0.0, t.angular_velocity, 0.0}, arm);
+}
+
 }  // namespace caldem

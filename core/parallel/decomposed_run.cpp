@@ -1100,29 +1100,13 @@ void Decomposed::finish(bool kick) {
         surface_velocity = {spec.surface_velocity_x, 0.0, surface.velocity};
       } else {
         const ToolSpec& spec = sc_.tools[w - n_walls_];
-        const bool roll = spec.kind == ToolSpec::Kind::roll;
-        ToolState tool;
-        tool.x = roll ? surface.z : spec.axis_x;
-        tool.z = roll ? spec.z : surface.z;
-        const double lx = sc_.box_x, ly = sc_.box_y;
-        double dx = x.x - tool.x;
-        if (roll) dx += p_.image[k][0] * lx;
-        else dx -= lx * std::round(dx / lx);
-        ToolContact tc;
-        if (roll) {
-          tc = roll_contact(spec, tool, x, r, dx);
-        } else {
-          double dy = x.y - spec.axis_y;
-          dy -= ly * std::round(dy / ly);
-          tc = punch_contact(spec, tool, x, r, dx, dy);
-        }
+        const ToolState tool = tool_state_at(spec, surface.z);
+        double dx = 0.0;
+        const ToolContact tc = tool_contact(spec, tool, x, r, p_.image[k][0], sc_.box_x, sc_.box_y, &dx);
         overlap = tc.overlap;
         normal = tc.normal;
         surface_velocity = {0.0, 0.0, surface.velocity};
-        if (roll && overlap > 0.0) {
-          const Vec3 arm{dx + (tc.point.x - x.x), 0.0, tc.point.z - (tool.z + spec.radius)};
-          surface_velocity = Vec3{surface.velocity, 0.0, 0.0} + cross(Vec3{0.0, spec.angular_velocity, 0.0}, arm);
-        }
+        if (overlap > 0.0) surface_velocity = tool_surface_velocity(spec, tool, surface.velocity, tc, x, dx);
       }
       if (overlap <= 0.0) {
         if (wall_touch_[w][k]) wall_h_[w][k] = ContactHistory{}, wall_f_[w][k] = Vec3{}, wall_touch_[w][k] = 0;
