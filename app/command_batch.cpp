@@ -17,6 +17,7 @@
 #include "app/child_runs.h"
 #include "app/commands.h"
 #include "app/offscreen.h"
+#include "app/study_plots.h"
 #include "core/io/atomic_file.h"
 #include "core/io/scenario_loader.h"
 #include "scenes/plots.h"
@@ -37,6 +38,7 @@ scenario is reported and the others go on. At the end:
   DIR/batch_summary.csv   scenario, file, status, exit code, wall time,
                           particles, steps, contacts, kinetic energy, plate force
   DIR/plots/overview_<curve>.png   the same curve of every scenario on one plot
+                          (time series and process curves: force-depth, ...)
 Exit code 1 if any scenario failed.
   --threads N   OpenMP threads per run (default: cores / jobs)
 )";
@@ -117,39 +119,6 @@ std::string batch_summary_csv(const std::vector<Job>& jobs) {
         << csv_field(j.dir) << '\n';
   }
   return out.str();
-}
-
-// The same time-series column of every finished scenario on one plot.
-std::vector<std::string> overview_plots(const std::vector<Job>& jobs, const std::string& out) {
-  std::map<std::string, scenes::Plot> by_stem;
-  std::vector<std::string> order;
-  for (const Job& j : jobs) {
-    const fs::path series = fs::path(j.dir) / "timeseries.csv";
-    if (!fs::exists(series)) continue;
-    try {
-      for (auto& [stem, plot] : scenes::timeseries_plots(scenes::read_csv_table(series.string()), j.name)) {
-        auto [it, fresh] = by_stem.try_emplace(stem, plot);
-        if (fresh) {
-          order.push_back(stem);
-        } else {
-          it->second.curves.push_back(plot.curves.front());
-        }
-      }
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "caldem batch: %s\n", e.what());
-    }
-  }
-  std::vector<std::string> files;
-  if (order.empty()) return files;
-  OffscreenWindow offscreen(1200, 800);
-  for (const std::string& stem : order) {
-    scenes::Plot& plot = by_stem[stem];
-    plot.title += " (" + std::to_string(plot.curves.size()) + (plot.curves.size() == 1 ? " scenario)" : " scenarios)");
-    const std::string file = (fs::path("plots") / ("overview_" + stem + ".png")).string();
-    scenes::render_plot_png(by_stem[stem], offscreen.window(), 1200, 800, (fs::path(out) / file).string());
-    files.push_back(file);
-  }
-  return files;
 }
 
 }  // namespace
@@ -239,7 +208,9 @@ int command_batch(const Args& args) {
   std::printf("%zu of %zu scenarios finished; summary in %s\n", jobs.size() - failed, jobs.size(),
               (fs::path(out) / "batch_summary.csv").c_str());
   try {
-    for (const std::string& f : overview_plots(jobs, out)) std::printf("  %s\n", f.c_str());
+    std::vector<LabelledRun> runs;
+    for (const Job& j : jobs) runs.push_back({j.name, j.dir});
+    for (const std::string& f : overlay_plots(runs, out, "overview_")) std::printf("  %s\n", f.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "caldem batch: no overview plots: %s\n", e.what());
   }

@@ -103,6 +103,8 @@ list(LENGTH rows n)
 if(NOT n EQUAL 3)
   message(FATAL_ERROR "batch_summary.csv has ${n} rows: ${rows}")
 endif()
-if(NOT EXISTS ${OUT}/batch/batch-good/summary.json OR NOT EXISTS ${OUT}/batch/plots/overview_plate_force_z.png)
-  message(FATAL_ERROR "the good scenario of the batch has no outputs or no overview plot")
+if(NOT EXISTS ${OUT}/batch/batch-good/summary.json OR NOT EXISTS ${OUT}/batch/plots/overview_plate_force_z.png
+   OR NOT EXISTS ${OUT}/batch/plots/overview_compaction_pressure_porosity.png)
+  message(FATAL_ERROR "the good scenario of the batch has no outputs, no overview plot or no overview of its "
+                      "process curve")
 endif()
