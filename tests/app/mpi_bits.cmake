@@ -12,8 +12,10 @@ endif()
 set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
 set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
 file(REMOVE_RECURSE ${OUT})
+# Each run gets 5 min (seconds when the machine is free), so a hang names
+# its rank count instead of ending in ctest's timeout.
 execute_process(COMMAND ${CALDEM} run ${SCENARIO} --out ${OUT}/single --threads 2
-                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+                RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET TIMEOUT 300)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "caldem run ${SCENARIO} failed (${rc}): ${err}")
 endif()
@@ -21,7 +23,7 @@ string(REPLACE "," ";" NPS "${NPS}")
 foreach(np ${NPS})
   set(out ${OUT}/np${np})
   execute_process(COMMAND ${MPIEXEC} --oversubscribe -np ${np} ${CALDEM} run ${SCENARIO} --out ${out} --threads 1
-                  RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE log)
+                  RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE log TIMEOUT 300)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "mpirun -np ${np} caldem run ${SCENARIO} failed (${rc}): ${err}${log}")
   endif()

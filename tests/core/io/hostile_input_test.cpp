@@ -237,8 +237,8 @@ TEST_F(Hostile, BoxOf1e308MetresIsRefused) {
 // Item 7: a 5 MB name made a 30-step run take 20 s; items 10 and 11: a name
 // that is a path or not UTF-8.
 TEST_F(Hostile, NameIsAShortNameNotAPath) {
-  for (const std::string name : {std::string(5'000'000, 'n'), std::string("../../x"), std::string("/tmp/x"),
-                                 std::string("a/b"), std::string(".."), std::string("tab\there")}) {
+  for (const std::string& name : {std::string(5'000'000, 'n'), std::string("../../x"), std::string("/tmp/x"),
+                                  std::string("a/b"), std::string(".."), std::string("tab\there")}) {
     const ScenarioError e = error_of(with(kBase, "name: hostile", "name: \"" + name + "\""));
     EXPECT_EQ(e.key, "name") << name.substr(0, 20);
     EXPECT_EQ(e.line, 2);
