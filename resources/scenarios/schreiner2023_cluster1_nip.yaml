@@ -30,10 +30,10 @@
 # 500 x 250 um: the time step is set by table 9's NMC-NMC bonds (5.8e-11 s) and
 # the roll touches the element over about 4 mm (2.2 mm to the gap, 1.8 mm
 # after it), so one pass with its 10 us of springback is about 2.5e6 steps.
-# Time: about 1 hour on 2 cores, estimated from its first 273 000 steps at
-# 2.9 ms of CPU time each (2 threads, the shared machine; 2.6 ms before the
-# roll presses, 3.3 ms at 9 % compression); the thicker rows of the sweep cost
-# up to 4.5 times as much (about 33 h on 2 cores for all 12). That the
+# Time: about 18 min on 2 cores, estimated from 2 247 447 of its 2 647 447
+# steps, resumed at step 400 000, at 0.79 ms of CPU time each (1 766 s, 2
+# threads, 15 min 46 s on the quiet machine); the thicker rows of the sweep
+# cost up to 4.9 times as much (about 11 h on 2 cores for all 12). That the
 # thickness does not depend on the element's size is not shown yet
 # (docs/validation.md).
 caldem: 1

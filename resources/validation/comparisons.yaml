@@ -40,7 +40,7 @@ scenarios:
       note: a 100 x 100 um footprint instead of 150 x 150 um (0.44 of the particles)
   ../scenarios/schreiner2023_cluster1_gap.yaml: {time: 5 min (it stops at 8 % compression)}
   ../scenarios/schreiner2023_cluster1_roll.yaml: {time: 5-8.5 days on 2 cores}
-  ../scenarios/schreiner2023_cluster1_nip.yaml: {time: about 1 h on 2 cores (estimated)}
+  ../scenarios/schreiner2023_cluster1_nip.yaml: {time: about 18 min on 2 cores (estimated)}
   ../scenarios/default.yaml:
     command: run+analyze
     time: 1 min (0.5 um voxels 3 min)
@@ -153,7 +153,7 @@ comparisons:
   - {scenario: ../scenarios/schreiner2023_cluster1_nip.yaml, figure: "thickness_after_calendering [m]",
      paper: 39.44 um, tolerance: 2.9 um,
      cite: "schreiner2023 table 2, cluster 1 at a 37.23 um gap: 54.44 um measured less the foil",
-     modes: [full], not_run: about 1 h on 2 cores; --full runs it}
+     modes: [full], not_run: about 18 min on 2 cores; --full runs it}
 
   # Tortuosity against porosity of compacted random sphere packings.
   - {scenario: ../scenarios/default.yaml, figure: "analysis/series.json:/bruggeman_tau_mean/b", paper: -0.53,
