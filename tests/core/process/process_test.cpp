@@ -150,6 +150,49 @@ TEST(Roll, ContactGeometryOfTheCylinder) {
   EXPECT_LT(c.overlap, 2e-6 - (0.4 - std::sqrt(0.16 - 1e-6)) + 1e-8);
 }
 
+TEST(Tools, PunchMeetsTheNearestImageTheRollTheUnwrappedParticle) {
+  const double lx = 100e-6, ly = 100e-6, r = 5e-6;
+  ToolSpec punch;
+  punch.radius = 20e-6;
+  punch.axis_x = 50e-6;
+  punch.axis_y = 50e-6;
+  const ToolState ps = tool_state_at(punch, 12e-6);  // the face at z = 12 um
+  EXPECT_DOUBLE_EQ(ps.x, 50e-6);
+  EXPECT_DOUBLE_EQ(ps.z, 12e-6);
+  // A sphere at x = 140 um is the image at 40 um: 10 um off the axis, under
+  // the face, 3 um into it. Its image count does not matter to the punch.
+  double dx = 0.0;
+  ToolContact c = tool_contact(punch, ps, {140e-6, 50e-6, 10e-6}, r, 3, lx, ly, &dx);
+  EXPECT_NEAR(dx, -10e-6, 1e-18);
+  EXPECT_NEAR(c.overlap, 3e-6, 1e-15);
+  EXPECT_DOUBLE_EQ(c.normal.z, 1.0);
+  const Vec3 v = tool_surface_velocity(punch, ps, -0.02, c, {140e-6, 50e-6, 10e-6}, dx);
+  EXPECT_EQ(v.x, 0.0);
+  EXPECT_EQ(v.z, -0.02);
+  // The roll at x = 1 mm meets a sphere at x = 50 um with 10 images, i.e. at
+  // 1.05 mm unwrapped: 50 um ahead of its axis.
+  ToolSpec roll;
+  roll.kind = ToolSpec::Kind::roll;
+  roll.radius = 0.2;
+  roll.z = 8e-6;
+  roll.angular_velocity = 150.0;
+  const ToolState rs = tool_state_at(roll, 1e-3);
+  EXPECT_DOUBLE_EQ(rs.x, 1e-3);
+  EXPECT_DOUBLE_EQ(rs.z, 8e-6);
+  c = tool_contact(roll, rs, {50e-6, 50e-6, 5e-6}, r, 10, lx, ly, &dx);
+  EXPECT_NEAR(dx, 50e-6, 1e-18);
+  EXPECT_NEAR(c.overlap, r - (std::hypot(50e-6, 8e-6 + 0.2 - 5e-6) - 0.2), 1e-15);
+  // Its surface moves at the line speed plus omega x arm; at 30 m/s and
+  // 150 rad/s of a 0.2 m radius the lowest point is at rest (no slip): at the
+  // contact, 50 um ahead, u_x = 30 - 150 (0.2 - ...) ~ 0 and u_z = -150 * 50 um.
+  const Vec3 u = tool_surface_velocity(roll, rs, 30.0, c, {50e-6, 50e-6, 5e-6}, dx);
+  const double arm_x = dx + (c.point.x - 50e-6), arm_z = c.point.z - (8e-6 + 0.2);
+  EXPECT_NEAR(u.x, 30.0 + 150.0 * arm_z, 1e-12);
+  EXPECT_NEAR(u.z, -150.0 * arm_x, 1e-12);
+  EXPECT_NEAR(u.x, 0.0, 1e-3);
+  EXPECT_NEAR(u.z, -150.0 * 50e-6, 1e-5);
+}
+
 // A row of nine spheres 11 um apart on the floor of the 100 um cell of `s`,
 // under a 1 mm roll of the particles' material set up at `gap` and `speed`.
 Scenario roll_over_a_row(Scenario s, double gap, double speed) {
