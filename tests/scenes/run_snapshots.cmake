@@ -90,7 +90,9 @@ string(REPLACE "name: compaction-snapshots" "name: batch-good" good "${text}")
 string(REPLACE "snapshot_every: 1000" "snapshot_every: 0" good "${good}")
 string(REGEX REPLACE "\n  movie: [^\n]*" "" good "${good}")  # no snapshots, no movie
 file(WRITE ${OUT}/good.yaml "${good}")
-execute_process(COMMAND ${CALDEM} batch ${OUT}/bad.yaml ${OUT}/good.yaml --jobs 2 --out ${OUT}/batch
+# A small indentation beside them: its force-depth curve gets an overview too.
+set(indentation ${CMAKE_CURRENT_LIST_DIR}/../data/mpi_indentation.yaml)
+execute_process(COMMAND ${CALDEM} batch ${OUT}/bad.yaml ${OUT}/good.yaml ${indentation} --jobs 2 --out ${OUT}/batch
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(rc EQUAL 0)
   message(FATAL_ERROR "a batch with a bad scenario exited 0: ${out}")
@@ -100,11 +102,11 @@ if(NOT out MATCHES "bad: FAILED" OR NOT out MATCHES "batch-good: finished")
 endif()
 file(STRINGS ${OUT}/batch/batch_summary.csv rows)
 list(LENGTH rows n)
-if(NOT n EQUAL 3)
+if(NOT n EQUAL 4)
   message(FATAL_ERROR "batch_summary.csv has ${n} rows: ${rows}")
 endif()
 if(NOT EXISTS ${OUT}/batch/batch-good/summary.json OR NOT EXISTS ${OUT}/batch/plots/overview_plate_force_z.png
-   OR NOT EXISTS ${OUT}/batch/plots/overview_compaction_pressure_porosity.png)
+   OR NOT EXISTS ${OUT}/batch/plots/overview_indentation_force_depth.png)
   message(FATAL_ERROR "the good scenario of the batch has no outputs, no overview plot or no overview of its "
                       "process curve")
 endif()
