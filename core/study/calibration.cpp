@@ -68,16 +68,16 @@ FreeParameter parse_free_argument(const std::string& argument) {
     if (comma == std::string::npos) break;
     from = comma + 1;
   }
-  p.key_texts = texts;
   for (size_t i = 0; i < texts.size(); ++i) {
     for (size_t j = 0; j < i; ++j)
       if (texts[i] == texts[j]) throw StudyError(arg, "the key " + texts[i] + " is given twice");
     try {
-      (i == 0 ? p.key : p.tied.emplace_back()) = parse_key_path(texts[i]);
+      p.keys.push_back(parse_key_path(texts[i]));
     } catch (const StudyError& e) {
       throw StudyError(arg, e.what());
     }
   }
+  p.key_texts = std::move(texts);
   const std::string range = trim(argument.substr(eq + 1));
   if (range.size() < 2 || range.front() != '[' || range.back() != ']')
     throw StudyError(arg, "expected the bounds in brackets, [LO,HI], got '" + range + "'");
@@ -136,9 +136,9 @@ std::optional<double> start_value_of(const FreeParameter& p, const KeyPath& key,
 }  // namespace
 
 std::optional<double> start_value(const FreeParameter& p, const ScenarioTree& tree) {
-  const std::optional<double> v = start_value_of(p, p.key, tree);
-  for (const KeyPath& k : p.tied) {
-    const std::optional<double> w = start_value_of(p, k, tree);
+  const std::optional<double> v = start_value_of(p, p.keys.front(), tree);
+  for (size_t i = 1; i < p.keys.size(); ++i) {
+    const std::optional<double> w = start_value_of(p, p.keys[i], tree);
     // Tied keys move together, so they must start together too.
     if (w.has_value() != v.has_value() || (v && std::abs(*w - *v) > 1e-12 * std::abs(*v)))
       throw StudyError(p.origin, "the tied keys start at different values in the scenario: give them one value");
@@ -148,16 +148,14 @@ std::optional<double> start_value(const FreeParameter& p, const ScenarioTree& tr
 
 std::vector<SweepAxis> free_axes(const std::vector<FreeParameter>& free) {
   std::vector<SweepAxis> axes;
-  for (const FreeParameter& p : free) {
-    axes.push_back({p.key_text, p.key, {}, p.origin});
-    for (const KeyPath& k : p.tied) axes.push_back({p.key_text, k, {}, p.origin});
-  }
+  for (const FreeParameter& p : free)
+    for (const KeyPath& k : p.keys) axes.push_back({p.key_text, k, {}, p.origin});
   return axes;
 }
 
 std::vector<std::string> axis_values(const std::vector<FreeParameter>& free, const std::vector<std::string>& values) {
   std::vector<std::string> out;
-  for (size_t k = 0; k < free.size(); ++k) out.insert(out.end(), 1 + free[k].tied.size(), values.at(k));
+  for (size_t k = 0; k < free.size(); ++k) out.insert(out.end(), free[k].keys.size(), values.at(k));
   return out;
 }
 

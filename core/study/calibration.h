@@ -27,12 +27,13 @@ namespace caldem {
 
 struct FreeParameter {
   std::string key_text;  // as written: one key, or several tied ones "A,B"
-  KeyPath key;
-  std::vector<KeyPath> tied;           // further keys set to the same value (gimenez2018's one S_b for S_n and S_t)
-  std::vector<std::string> key_texts;  // every key, the first and the tied ones
-  std::string origin;                  // the --free argument as given
-  double lo = 0.0, hi = 0.0;           // in `unit`
-  std::string unit;                    // as written ("GPa"); empty for bare numbers
+  // Every key the value goes into (more than one when tied: gimenez2018's one
+  // S_b for S_n and S_t), and each as written.
+  std::vector<KeyPath> keys;
+  std::vector<std::string> key_texts;
+  std::string origin;         // the --free argument as given
+  double lo = 0.0, hi = 0.0;  // in `unit`
+  std::string unit;           // as written ("GPa"); empty for bare numbers
   bool log_scale = true;
 
   double value(double u) const;  // u in [0, 1] -> a value in `unit`

@@ -79,7 +79,7 @@ TEST(FreeParameter, TiedKeysTakeOneValueAndMustStartTogether) {
   const ScenarioTree t = ScenarioTree::load_file(lattice);
   const FreeParameter p =
       parse_free_argument("contacts[0].bond.normal_stiffness, contacts[0].bond.shear_stiffness=[1e12,1e14]");
-  ASSERT_EQ(p.tied.size(), 1u);
+  ASSERT_EQ(p.keys.size(), 2u);
   EXPECT_EQ(p.key_texts,
             (std::vector<std::string>{"contacts[0].bond.normal_stiffness", "contacts[0].bond.shear_stiffness"}));
   EXPECT_DOUBLE_EQ(*start_value(p, t), 5e12);
@@ -90,11 +90,11 @@ TEST(FreeParameter, TiedKeysTakeOneValueAndMustStartTogether) {
   const std::vector<std::string> values = axis_values({e, p}, {"1 GPa", "2e13 N/m3"});
   EXPECT_EQ(values, (std::vector<std::string>{"1 GPa", "2e13 N/m3", "2e13 N/m3"}));
   const Variant v = make_variant(t, axes, values, "tied");
-  EXPECT_EQ(*v.tree.get(p.key), "2e13 N/m3");
-  EXPECT_EQ(*v.tree.get(p.tied[0]), "2e13 N/m3");
+  EXPECT_EQ(*v.tree.get(p.keys[0]), "2e13 N/m3");
+  EXPECT_EQ(*v.tree.get(p.keys[1]), "2e13 N/m3");
   // Keys that start apart would move from two starts at once: refused.
   ScenarioTree apart = t;
-  apart.set(p.tied[0], "6e12 N/m3");
+  apart.set(p.keys[1], "6e12 N/m3");
   EXPECT_NE(error_of([&] { start_value(p, apart); }).find("tied keys start at different values"), std::string::npos);
   EXPECT_NE(error_of([] { parse_free_argument("a.b,a.b=[1,2]"); }).find("the key a.b is given twice"),
             std::string::npos);
