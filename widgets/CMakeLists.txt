@@ -22,6 +22,7 @@ add_library(caldem_widgets STATIC
   main_window.cpp
   main_window_edits.cpp
   main_window_files.cpp
+  main_window_run.cpp
   sweep_dialog.cpp
 )
 target_link_libraries(caldem_widgets PUBLIC caldem_scenes caldem_core Qt6::Widgets Qt6::OpenGLWidgets Qt6::Charts)

@@ -34,6 +34,7 @@ class QSpinBox;
 class QSplitter;
 class QTabWidget;
 class QTimer;
+class QToolBar;
 class QUndoStack;
 
 namespace caldem::widgets {
@@ -191,6 +192,8 @@ class MainWindow : public QMainWindow {
 
   void build_menus();
   void build_toolbar();
+  void build_run_controls(QToolBar* bar);  // Run, Pause, Step N, Reset and Space
+  void start_threads();                    // the engine's and the pictures' threads
   QWidget* build_editors();
   QWidget* build_view_panel();
   QWidget* build_output_tab();
