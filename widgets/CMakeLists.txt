@@ -22,6 +22,7 @@ add_library(caldem_widgets STATIC
   main_window.cpp
   main_window_edits.cpp
   main_window_files.cpp
+  main_window_menus.cpp
   main_window_run.cpp
   sweep_dialog.cpp
 )
