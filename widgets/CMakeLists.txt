@@ -20,6 +20,7 @@ add_library(caldem_widgets STATIC
   engine_worker.cpp
   run_pictures_gui.cpp
   main_window.cpp
+  main_window_editors.cpp
   main_window_edits.cpp
   main_window_files.cpp
   main_window_menus.cpp

@@ -7,6 +7,12 @@
 // it for Undo; a value the user typed that is not valid stays red in its
 // field, and Save, Run, Step, Reset and Generate refuse to go on while one is
 // shown (the scenario does not have it), saying which.
+//
+// Its definitions by what the user sees: main_window.cpp (construction,
+// layout, view controls, status bar), main_window_menus.cpp (menus, tool
+// bar), main_window_editors.cpp (the editors' tabs), main_window_edits.cpp
+// (the document's edits, Undo, Generate), main_window_files.cpp (files,
+// exports) and main_window_run.cpp (run controls, the engine).
 #pragma once
 
 #include <atomic>
