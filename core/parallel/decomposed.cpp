@@ -1,0 +1,159 @@
+// The decomposed run's set-up from a scenario and its step (decomposed.h):
+// Engine::step's stages on one rank's particles.
+#include "core/parallel/decomposed.h"
+
+#include <numbers>
+#include <sstream>
+
+#include "core/engine/time_step.h"
+#include "core/geometry/wall.h"
+#include "core/parallel/collectives.h"
+
+namespace caldem::decomposed_detail {
+
+Decomposed::Decomposed(const Scenario& scenario, MPI_Comm comm, const SavedState* from) : sc_(scenario), comm_(comm) {
+  MPI_Comm_rank(comm_, &me_);
+  MPI_Comm_size(comm_, &P_);
+  n_total_ = sc_.particles.size();
+  std::vector<uint8_t> used(sc_.materials.size(), 0);
+  for (const ParticleInit& q : sc_.particles) used[q.material] = 1;
+  dt_ = resolve_time_step(sc_);
+  model_ = Model(sc_, used, dt_);
+  rolling_ = model_.any_rolling();
+  total_steps_ = sc_.run.steps > 0 ? sc_.run.steps : static_cast<int64_t>(std::ceil(sc_.run.time / dt_ - 1e-9));
+  double d_min = INFINITY;
+  for (const ParticleInit& q : sc_.particles) d_min = std::min(d_min, 2.0 * q.radius);
+  skin_ = sc_.neighbor_skin > 0.0 ? sc_.neighbor_skin : 0.25 * d_min;
+  n_walls_ = sc_.walls.size();
+  walls_.resize(n_walls_ + sc_.tools.size());
+  for (size_t w = 0; w < n_walls_; ++w) walls_[w].z = sc_.walls[w].z;
+  for (size_t t = 0; t < sc_.tools.size(); ++t)
+    walls_[n_walls_ + t].z = sc_.tools[t].kind == ToolSpec::Kind::roll ? sc_.tools[t].axis_x : sc_.tools[t].z;
+  wall_h_.resize(walls_.size());
+  wall_f_.resize(walls_.size());
+  wall_touch_.resize(walls_.size());
+  if (from) {
+    adopt(*from);
+    return;
+  }
+  // Before the first rebuild rank r holds a share of the ids (index = id, as
+  // the single process has them); the first rebuild gives them to their slabs.
+  const size_t lo = n_total_ * me_ / P_, hi = n_total_ * (me_ + 1) / P_;
+  resize_owned(hi - lo);
+  for (size_t k = 0; k < hi - lo; ++k) {
+    const ParticleInit& init = sc_.particles[lo + k];
+    const double r = init.radius;
+    const double mass = sc_.materials[init.material].density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    p_.id[k] = static_cast<uint32_t>(lo + k);
+    g_[k] = static_cast<uint32_t>(lo + k);
+    p_.material[k] = static_cast<uint16_t>(init.material);
+    p_.radius[k] = r;
+    p_.inv_mass[k] = 1.0 / mass;
+    p_.inv_inertia[k] = 1.0 / (0.4 * mass * r * r);
+    p_.position[k] = init.position;
+    p_.image[k] = {0, 0};
+    p_.velocity[k] = init.velocity;
+    p_.angular_velocity[k] = init.angular_velocity;
+    p_.start_position[k] = init.position;
+  }
+  // Engine::initialise_bonds: load-free at their separation across the
+  // nearest image; each rank keeps those with an end among its first share.
+  for (size_t k = 0; k < sc_.bonds.size(); ++k) {
+    const BondInit& init = sc_.bonds[k];
+    const uint32_t a = std::min(init.a, init.b), c = std::max(init.a, init.b);
+    if (!((a >= lo && a < hi) || (c >= lo && c < hi))) continue;
+    const Vec3 d = sc_.particles[c].position - sc_.particles[a].position;
+    const double wx = -std::round(d.x / sc_.box_x), wy = -std::round(d.y / sc_.box_y);
+    HeldBond bond{};
+    bond.id = static_cast<uint32_t>(k), bond.a = a, bond.b = c;
+    bond.image_shift = {static_cast<int8_t>(wx), static_cast<int8_t>(wy)};
+    bond.law = static_cast<uint16_t>(model_.index(sc_.particles[a].material, sc_.particles[c].material));
+    const double disk = model_.bond_law(bond.law).disk_radius;
+    bond.radius = disk > 0.0 ? disk : init.radius;
+    bond.rest_length = norm(d + Vec3{wx * sc_.box_x, wy * sc_.box_y, 0.0});
+    bond.intact = 1;
+    bonds_.push_back(bond);
+  }
+  rebuild();
+  pair_pass();
+  bond_pass();
+  gather_cross();
+  finish(false);
+}
+
+void Decomposed::resize_owned(size_t n) {
+  p_.resize(n);
+  g_.resize(n);
+  n_own_ = n;
+  for (size_t w = 0; w < walls_.size(); ++w) {
+    wall_h_[w].assign(n, ContactHistory{});
+    wall_f_[w].assign(n, Vec3{});
+    wall_touch_[w].assign(n, 0);
+  }
+}
+
+void Decomposed::check_state() {
+  if (!finite_) {
+    std::ostringstream s;
+    s << "the state became NaN or infinite at step " << step_ << " (t = " << time_ << " s); the time step " << dt_
+      << " s may be too large";
+    throw SimulationError(s.str());
+  }
+  double ratio = surface_ratio_;
+  if (pair_excess_ > 0.0) {  // largest_pair_overlap_ratio over the pairs here, then the ranks
+    double worst = 0.0;
+    for (size_t k = 0; k < pi_.size(); ++k) {
+      if (!touching_[k]) continue;
+      const double r_sum = p_.radius[pi_[k]] + p_.radius[pj_[k]];
+      const double overlap =
+          r_sum -
+          std::sqrt(norm2(separation(p_.position[pi_[k]], p_.position[pj_[k]], shift_[k], sc_.box_x, sc_.box_y)));
+      if (overlap > 0.0) worst = std::max(worst, overlap / std::min(p_.radius[pi_[k]], p_.radius[pj_[k]]));
+    }
+    ratio = std::max(ratio, all_max(worst, comm_));
+  }
+  if (ratio > sc_.checks.max_overlap_fraction) {
+    std::ostringstream s;
+    s << "runaway overlap at step " << step_ << " (t = " << time_ << " s): an overlap of " << ratio
+      << " of the smaller radius exceeds checks.max_overlap_fraction = " << sc_.checks.max_overlap_fraction
+      << "; the time step may be too large, the tool too fast or the load too high";
+    throw SimulationError(s.str());
+  }
+}
+
+// Engine::step, decomposed.
+void Decomposed::step() {
+  const double h = 0.5 * dt_;
+  const Vec3 h_gravity = h * sc_.gravity;
+  const bool gravity = sc_.gravity.x != 0.0 || sc_.gravity.y != 0.0 || sc_.gravity.z != 0.0;
+  double max_d2 = 0.0;
+  for (size_t k = 0; k < n_own_; ++k) {
+    p_.velocity[k] += (h * p_.inv_mass[k]) * p_.force[k];
+    if (gravity) p_.velocity[k] += h_gravity;
+    p_.angular_velocity[k] += (h * p_.inv_inertia[k]) * p_.torque[k];
+    p_.position[k] += dt_ * p_.velocity[k];
+    max_d2 = std::max(max_d2, norm2(p_.position[k] - reference_[k]));
+  }
+  max_d2 = all_max(max_d2, comm_);
+  const bool rebuild_due = std::sqrt(max_d2) + 0.0 > 0.5 * skin_;  // NeighborList::exceeds_skin, radii constant
+  for (size_t w = 0; w < walls_.size(); ++w)
+    advance_wall(w < n_walls_ ? sc_.walls[w].stages : sc_.tool_stages[w - n_walls_], walls_[w], step_, time_, dt_);
+  if (rebuild_due) rebuild();
+  else forward_ghosts();
+  pair_pass();
+  bond_pass();
+  gather_cross();
+  finish(true);
+  time_ += dt_;
+  ++step_;
+  check_state();
+}
+
+std::array<int64_t, 2> Decomposed::traffic() const {
+  int64_t v[2] = {migrated_, most_ghosts_};
+  MPI_Allreduce(MPI_IN_PLACE, &v[0], 1, MPI_INT64_T, MPI_SUM, comm_);
+  MPI_Allreduce(MPI_IN_PLACE, &v[1], 1, MPI_INT64_T, MPI_MAX, comm_);
+  return {v[0], v[1]};
+}
+
+}  // namespace caldem::decomposed_detail

@@ -1,0 +1,307 @@
+// What the files of the decomposed run share (core/parallel/, private; the
+// interface is decomposed_run.h): the records that travel between ranks and
+// the class that steps one rank's part of the bed. Its stages live in files
+// of their own: exchange.cpp (migration, the single process's order,
+// ghosts), pair_search.cpp (the pairs of the cell walk), force_passes.cpp
+// (pairs and bonds), surfaces.cpp (walls and tools, the second half kick),
+// states.cpp (the gathered state, saved states and their resume) and
+// decomposed.cpp (set-up and the step); decomposed_run.cpp drives it.
+//
+// Each rank steps its own particles with the engine's arithmetic, particle by particle, and
+// adds every force to a particle in the order the single process adds it:
+// the single process's pair order is its cell order (neighbor/neighbor_list.h)
+// restricted to the pairs a rank holds, so each rank sorts its pairs by the
+// key of that order (the global index of i, of the particle that found the
+// pair, and the place of the other in the finder's stencil).
+#pragma once
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "core/engine/engine.h"
+#include "core/engine/engine_internal.h"
+#include "core/io/state_file.h"
+#include "core/model/scenario.h"
+#include "core/parallel/decomposed_run.h"
+
+namespace caldem::decomposed_detail {
+
+using engine_detail::kBlock;
+
+// ---- The neighbour grid and cell order of NeighborList (neighbor_list.cpp:
+// wrap_and_sort, derive_bands, cell_index, cell_coords), the same
+// arithmetic. The ctest `mpi` tests compare the bits with the single process,
+// so a change of the cell order there that is not made here fails them. ----
+struct Grid {
+  int nx = 1, ny = 1, nz = 1;
+  double hx = 0, hy = 0, hz = 0, z0 = 0;
+  std::vector<int> band_first, band_layers;
+  static constexpr double kBandParticles = 8192;
+  static constexpr int kFirstDownwardBand = 3;
+  static constexpr double kMinCellBudget = 1 << 22, kCellsPerParticle = 16.0;
+
+  size_t cells() const { return static_cast<size_t>(nx) * ny * nz; }
+
+  void derive_bands(size_t n) {
+    band_first.resize(nz);
+    band_layers.assign(nz, 0);
+    const double per_layer = std::max(1.0, static_cast<double>(n) / nz);
+    const int high = std::max(2, static_cast<int>(std::ceil(kBandParticles / per_layer)));
+    for (int first = 0; first < nz;) {
+      int layers = first == 0 ? 1 : first == 1 ? 2 : high;
+      if (first >= kFirstDownwardBand && nz - (first + layers) < high) layers = nz - first;
+      layers = std::min(layers, nz - first);
+      for (int l = first; l < first + layers; ++l) band_first[l] = first;
+      band_layers[first] = layers;
+      first += layers;
+    }
+  }
+
+  void set_up(double r_min, double r_max, double z_min, double z_max, size_t n, double skin, double box_x,
+              double box_y) {
+    const double ratio = r_max / r_min;
+    const double k_split = std::clamp(std::floor(ratio), 1.0, 4.0);
+    double h = (2.0 * r_max + skin) / k_split;
+    const double budget = std::max(kMinCellBudget, kCellsPerParticle * static_cast<double>(n));
+    auto cells_of = [&](double side) {
+      return std::max(1.0, std::floor(box_x / side)) * std::max(1.0, std::floor(box_y / side)) *
+             (std::floor((z_max - z_min) / side) + 1.0);
+    };
+    while (cells_of(h) > budget) h *= 1.25;
+    nx = std::max(1, static_cast<int>(box_x / h));
+    ny = std::max(1, static_cast<int>(box_y / h));
+    if (ny > 1) ny -= ny % 2;
+    hx = box_x / nx;
+    hy = box_y / ny;
+    hz = h;
+    z0 = z_min;
+    nz = std::max(1, static_cast<int>((z_max - z_min) / h) + 1);
+    derive_bands(n);
+  }
+
+  size_t cell_index(int cx, int cy, int cz) const {
+    const size_t per_layer = static_cast<size_t>(nx) * ny;
+    const int half = ny / 2, first = band_first[cz], layers = band_layers[first];
+    const bool back = cy >= half;
+    const int rows = back ? ny - half : half;
+    const size_t before = first * per_layer + (back ? static_cast<size_t>(layers) * half * nx : 0);
+    const int layer_in_half = back && first >= kFirstDownwardBand ? first + layers - 1 - cz : cz - first;
+    return before + (static_cast<size_t>(layer_in_half) * rows + (cy - (back ? half : 0))) * nx + cx;
+  }
+  std::array<int, 3> coords_of(const Vec3& x) const {
+    return {std::min(nx - 1, static_cast<int>(x.x / hx)), std::min(ny - 1, static_cast<int>(x.y / hy)),
+            std::min(nz - 1, static_cast<int>((x.z - z0) / hz))};
+  }
+  std::array<int, 3> reach_of(double r, double skin) const {
+    const double reach = 2.0 * r + skin;
+    return {static_cast<int>(std::ceil(reach / hx)), static_cast<int>(std::ceil(reach / hy)),
+            static_cast<int>(std::ceil(reach / hz))};
+  }
+};
+
+// What travels between ranks.
+
+// A particle that changes owner at a rebuild (no forces: they are spent by
+// the first half kick and summed anew after the rebuild).
+struct Moving {
+  uint32_t id, g;  // g: the particle's index in the single process's order
+  uint16_t material, pad = 0;
+  int32_t image[2];
+  double radius, inv_mass, inv_inertia;
+  Vec3 position, velocity, angular_velocity, start_position;
+};
+
+// A ghost: what the pair search and the laws read of a particle of another rank.
+struct GhostInit {
+  uint32_t id, g;
+  uint16_t material, pad = 0;
+  int32_t image[2];
+  double radius, inv_mass, inv_inertia;
+  Vec3 position, velocity, angular_velocity;
+};
+
+// What changes of a ghost every step.
+struct GhostMotion {
+  Vec3 position, velocity, angular_velocity;
+};
+
+// A contact's history, keyed as the single process keys it across rebuilds
+// (NeighborList::contact_key): the ids and the image shift in unwrapped
+// coordinates, which do not change when particles wrap or change rank.
+struct HeldContact {
+  uint32_t a, b;  // ids, a < b
+  int32_t sx, sy;
+  ContactHistory h;
+  bool operator<(const HeldContact& o) const { return std::tie(a, b, sx, sy) < std::tie(o.a, o.b, o.sx, o.sy); }
+  bool same_key(const HeldContact& o) const { return a == o.a && b == o.b && sx == o.sx && sy == o.sy; }
+};
+
+// A particle's contact with wall w.
+struct WallSlot {
+  uint32_t id, w;
+  ContactHistory h;
+  Vec3 force;
+};
+
+// A solid bond, as each rank that owns one of its ends holds it (both
+// evaluate it, the same bits; the owner of i, the lower id, records its
+// breakage and gives it to the outputs). `id` is its index in the scenario:
+// the single process keeps a particle's bonds in that order (a stable sort
+// by i at every rebuild, Engine::refresh_bonds).
+struct HeldBond {
+  BondLoad load;
+  double radius, rest_length;
+  uint32_t id, a, b;  // particle ids, a < b
+  std::array<int8_t, 2> image_shift;
+  uint16_t law;
+  uint8_t intact;
+};
+
+// A bond that broke, with the single process's order of its record: the
+// step, then the bond order (g of i, id).
+struct BrokenRecord {
+  BrokenBond rec;
+  uint32_t gi, id;
+};
+
+// For the gathered state: a pair as the single process lists it, by global indices.
+struct PairRecord {
+  ContactHistory h;
+  PairArrays::Force result;
+  uint32_t gi, gj;
+  int8_t shift[2];
+  uint8_t touching, pad = 0;
+};
+
+// For a saved state: what else the single process keeps of a particle.
+struct Spent {
+  Vec3 force, torque, reference;
+  uint32_t g;
+};
+
+// The force of a particle on wall w, for the sum in block order.
+struct WallForce {
+  uint32_t g, w;
+  Vec3 f;
+};
+
+class Decomposed {
+ public:
+  // From the scenario, or continuing a saved state of it (every rank has
+  // read the file; each takes its part).
+  Decomposed(const Scenario& scenario, MPI_Comm comm, const SavedState* from = nullptr);
+  // Collective: rank 0 writes the state in the single process's order, with
+  // what a run needs to resume it bit for bit (on any number of ranks, or as
+  // one process).
+  void save(const std::string& path) const;
+  void step();
+  int64_t steps_done() const { return step_; }
+  const std::vector<WallState>& walls() const { return walls_; }  // the same on every rank
+  double time() const { return time_; }
+  int64_t total_steps() const { return total_steps_; }
+  bool at_end() const { return step_ >= total_steps_; }
+  double time_step() const { return dt_; }
+  int64_t rebuilds() const { return rebuilds_; }
+  // Collective: rank 0 gets the state in the single process's order (the
+  // parts that the outputs read) and its diagnostics.
+  void gathered(State& out, Diagnostics& d, bool whole = false) const;
+  int rank() const { return me_; }
+  size_t particles() const { return n_total_; }
+  // Collective: the particles that changed rank over the run, and the most
+  // ghosts a rank held after a rebuild.
+  std::array<int64_t, 2> traffic() const;
+
+ private:
+  const Scenario& sc_;
+  MPI_Comm comm_;
+  int me_ = 0, P_ = 1;
+  size_t n_total_ = 0;
+  double dt_ = 0, skin_ = 0;
+  Model model_;
+  int64_t step_ = 0, total_steps_ = 0, rebuilds_ = 0;
+  double time_ = 0;
+  bool rolling_ = false;
+
+  // Owned particles [0, n_own), then ghosts, in the single process's order
+  // (ascending g) each.
+  ParticleArrays p_;
+  std::vector<uint32_t> g_;
+  size_t n_own_ = 0;
+  std::vector<Vec3> reference_;
+  // The walls, then the tools (surface w of the engine's model: wall w, tool
+  // w - n_walls_): z, velocity, stage and the total force, the same on every rank.
+  std::vector<WallState> walls_;
+  size_t n_walls_ = 0;
+  // Per wall, per owned particle: its contact (history, force, flag).
+  std::vector<std::vector<ContactHistory>> wall_h_;
+  std::vector<std::vector<Vec3>> wall_f_;
+  std::vector<std::vector<uint8_t>> wall_touch_;
+
+  Grid grid_;
+  std::vector<uint32_t> cell_start_;         // the single process's cell starts at the last rebuild
+  double r_max_ = 0.0;                       // the largest radius at the last rebuild
+  std::vector<int> column_first_;            // rank s owns cell columns [column_first_[s], column_first_[s + 1])
+  std::vector<std::vector<uint32_t>> send_;  // owned particles whose ghosts rank s holds, in g order
+  std::vector<size_t> ghost_from_;           // ghosts of rank s from p_ index ghost_from_[s]
+
+  // The pairs with an owned end, in the single process's order.
+  std::vector<uint32_t> pi_, pj_;  // local indices
+  std::vector<std::array<int8_t, 2>> shift_;
+  std::vector<ContactHistory> hist_;
+  std::vector<uint8_t> touching_;
+  std::vector<PairArrays::Force> result_;  // of the last pass, zero for a pair not touching (saved states)
+  // The force pass's zones (Engine::derive_zones): the zone of each fixed
+  // block of the single process's order, the same on every rank. A pair's j
+  // end in another zone than its i is added after every in-zone end, in pair
+  // order (the engine's cross slots and gather).
+  size_t zones_ = 1;
+  std::vector<uint32_t> block_zone_;
+  struct CrossEnd {
+    uint32_t k;  // the owned particle
+    Vec3 on_i, torque_on_j;
+  };
+  std::vector<CrossEnd> cross_;
+  uint32_t zone_of(uint32_t local) const { return zones_ == 1 ? 0 : block_zone_[g_[local] / kBlock]; }
+  void derive_zones(double r_max);
+
+  std::vector<HeldBond> bonds_;  // with an owned end, in the single process's bond order
+  std::vector<uint32_t> bi_, bj_;
+  std::vector<std::array<int8_t, 2>> bshift_;
+  std::vector<CrossEnd> bond_cross_;
+  std::vector<BrokenRecord> broken_;
+  double longest_bond_ = 0.0;  // centre distance of the bonded ends, all ranks, at the rebuild
+  void measure_bonds();
+  void place_bonds(std::vector<HeldBond>& received);
+  void bond_pass();
+  void gather_cross();
+
+  int64_t migrated_ = 0, most_ghosts_ = 0;
+  double pair_max_fn_ = 0, pair_excess_ = -INFINITY, surface_ratio_ = 0;
+  bool finite_ = true;
+
+  bool owned(uint32_t k) const { return k < n_own_; }
+  int owner_of_column(int c) const {
+    return static_cast<int>(std::upper_bound(column_first_.begin(), column_first_.end(), c) - column_first_.begin()) -
+           1;
+  }
+  void rebuild();
+  void migrate(std::vector<HeldContact>& held, std::vector<HeldBond>& bonds_in);
+  void order_owned();
+  void exchange_ghosts();
+  void forward_ghosts();
+  void find_pairs(const std::vector<HeldContact>& held);
+  void pair_pass();
+  void finish(bool kick);
+  void check_state();
+  void resize_owned(size_t n);
+  void adopt(const SavedState& from);
+};
+
+}  // namespace caldem::decomposed_detail

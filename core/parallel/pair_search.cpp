@@ -1,0 +1,137 @@
+// The decomposed run's pair search (decomposed.h): the single process's cell
+// walk over one rank's particles and ghosts, in the single process's pair order.
+#include "core/parallel/decomposed.h"
+
+#include "core/parallel/collectives.h"
+
+namespace caldem::decomposed_detail {
+
+// NeighborList::find_pairs on this rank's particles (owned and ghosts, whole
+// cells): per cell its stencil's candidates in the stencil's order, each
+// particle of the cell tested against them by the same rule (found from the
+// larger particle, ties by index, here the global index g, and image), the
+// pairs with an owned end kept. The single process lists a particle's pairs
+// in the order they were found: sorting by (g of i, g of the finder, place in
+// the finder's stencil) gives its order restricted to the pairs here.
+void Decomposed::find_pairs(const std::vector<HeldContact>& held) {
+  const size_t n = p_.size();
+  const size_t cells = grid_.cells();
+  std::vector<uint32_t> cell(n), start(cells + 1, 0), sorted(n);
+  for (size_t k = 0; k < n; ++k) {
+    const auto [cx, cy, cz] = grid_.coords_of(p_.position[k]);
+    cell[k] = static_cast<uint32_t>(grid_.cell_index(cx, cy, cz));
+    ++start[cell[k] + 1];
+  }
+  for (size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+  for (size_t k = 0; k < n; ++k) sorted[k] = static_cast<uint32_t>(k);
+  std::sort(sorted.begin(), sorted.end(),
+            [&](uint32_t a, uint32_t b) { return cell[a] != cell[b] ? cell[a] < cell[b] : g_[a] < g_[b]; });
+  struct Found {
+    uint32_t gi, gf, place;  // the sort key
+    uint32_t i, j;
+    int8_t sx, sy;
+  };
+  std::vector<Found> found;
+  struct Candidate {
+    Vec3 x;
+    double r;
+    uint32_t k;
+    uint8_t ahead;
+    std::array<int8_t, 2> image;
+    std::array<int, 3> offset;
+  };
+  std::vector<Candidate> stencil;
+  auto wrap = [](int c, int n, int& w) {
+    w = c >= 0 && c < n ? 0 : static_cast<int>(std::floor(static_cast<double>(c) / n));
+    return c - w * n;
+  };
+  const double box_x = sc_.box_x, box_y = sc_.box_y;
+  for (size_t c = 0; c < cells; ++c) {
+    const uint32_t a = start[c], b = start[c + 1];
+    if (a == b) continue;
+    // The cell's coordinates, from any of its particles.
+    const auto [cx, cy, cz] = grid_.coords_of(p_.position[sorted[a]]);
+    double r_small = INFINITY, r_large = 0.0;
+    for (uint32_t q = a; q < b; ++q)
+      r_small = std::min(r_small, p_.radius[sorted[q]]), r_large = std::max(r_large, p_.radius[sorted[q]]);
+    const std::array<int, 3> cell_reach = grid_.reach_of(r_large, skin_);
+    const auto [rx, ry, rz] = cell_reach;
+    stencil.clear();
+    for (int dz = -rz; dz <= rz; ++dz) {
+      const int z = cz + dz;
+      if (z < 0 || z >= grid_.nz) continue;
+      for (int dy = -ry; dy <= ry; ++dy) {
+        int wy;
+        const int y = wrap(cy + dy, grid_.ny, wy);
+        for (int dx = -rx; dx <= rx; ++dx) {
+          int wx;
+          const int x = wrap(cx + dx, grid_.nx, wx);
+          const size_t other = grid_.cell_index(x, y, z);
+          const Vec3 shift{wx * box_x, wy * box_y, 0.0};
+          const uint8_t ahead = wx > 0 || (wx == 0 && wy > 0);
+          for (uint32_t q = start[other]; q < start[other + 1]; ++q) {
+            const uint32_t k = sorted[q];
+            stencil.push_back({p_.position[k] + shift,
+                               p_.radius[k],
+                               k,
+                               ahead,
+                               {static_cast<int8_t>(wx), static_cast<int8_t>(wy)},
+                               {dx, dy, dz}});
+          }
+        }
+      }
+    }
+    for (uint32_t q = a; q < b; ++q) {
+      const uint32_t i = sorted[q];
+      const std::array<int, 3> reach = grid_.reach_of(p_.radius[i], skin_);
+      const bool own_reach = reach != cell_reach;
+      const Vec3& xi = p_.position[i];
+      const double ri = p_.radius[i];
+      for (size_t s = 0; s < stencil.size(); ++s) {
+        const Candidate& cand = stencil[s];
+        const uint32_t j = cand.k;
+        if (!owned(i) && !owned(j)) continue;
+        const double rj = cand.r;
+        const bool from_here = (rj < ri) | ((rj == ri) & ((g_[j] > g_[i]) | ((g_[j] == g_[i]) & (cand.ahead != 0))));
+        const double dx = cand.x.x - xi.x, dy = cand.x.y - xi.y, dz = cand.x.z - xi.z;
+        const double range = ri + rj + skin_;
+        bool pass = from_here & (dx * dx + dy * dy + dz * dz < range * range);
+        if (own_reach)
+          pass = pass & (std::abs(cand.offset[0]) <= reach[0]) & (std::abs(cand.offset[1]) <= reach[1]) &
+                 (std::abs(cand.offset[2]) <= reach[2]);
+        if (!pass) continue;
+        Found f{0, g_[i], static_cast<uint32_t>(s), i, j, cand.image[0], cand.image[1]};
+        if (p_.id[j] < p_.id[i]) {
+          std::swap(f.i, f.j);
+          f.sx = static_cast<int8_t>(-f.sx);
+          f.sy = static_cast<int8_t>(-f.sy);
+        }
+        f.gi = g_[f.i];
+        found.push_back(f);
+      }
+    }
+  }
+  std::sort(found.begin(), found.end(), [](const Found& x, const Found& y) {
+    return std::tie(x.gi, x.gf, x.place) < std::tie(y.gi, y.gf, y.place);
+  });
+  const size_t m = found.size();
+  pi_.resize(m), pj_.resize(m), shift_.resize(m), hist_.assign(m, ContactHistory{}), touching_.assign(m, 0);
+  result_.assign(m, PairArrays::Force{});
+  for (size_t k = 0; k < m; ++k) {
+    const Found& f = found[k];
+    pi_[k] = f.i, pj_[k] = f.j, shift_[k] = {f.sx, f.sy};
+    // restore_contacts: the history of the same contact, if one was held.
+    HeldContact key{p_.id[f.i],
+                    p_.id[f.j],
+                    f.sx + p_.image[f.i][0] - p_.image[f.j][0],
+                    f.sy + p_.image[f.i][1] - p_.image[f.j][1],
+                    {}};
+    const auto it = std::lower_bound(held.begin(), held.end(), key);
+    if (it != held.end() && it->same_key(key)) {
+      hist_[k] = it->h;
+      touching_[k] = 1;
+    }
+  }
+}
+
+}  // namespace caldem::decomposed_detail
