@@ -50,6 +50,7 @@ add_library(caldem_core STATIC
   model/render_spec.cpp
   model/scenario.cpp
   model/state.cpp
+  neighbor/cell_grid.cpp
   neighbor/neighbor_list.cpp
   process/analysis.cpp
   process/nip.cpp

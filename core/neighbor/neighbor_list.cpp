@@ -102,103 +102,27 @@ ContactHistory NeighborList::carried_history(size_t s) const {
   return h;
 }
 
-// The bands of nz_ layers holding n particles: layer 0 alone, layers 1-2,
-// then from layer 3 on bands of at least kBandParticles particles (by the
-// mean per layer), at least two layers each; the top band takes in what is
-// left over, so that it is the highest (a top wall's window lies in it).
-void NeighborList::derive_bands(size_t n) {
-  band_first_.resize(nz_);
-  band_layers_.assign(nz_, 0);
-  const double per_layer = std::max(1.0, static_cast<double>(n) / nz_);
-  const int high = std::max(2, static_cast<int>(std::ceil(kBandParticles / per_layer)));
-  for (int first = 0; first < nz_;) {
-    int layers = first == 0 ? 1 : first == 1 ? 2 : high;
-    if (first >= kFirstDownwardBand && nz_ - (first + layers) < high) layers = nz_ - first;  // the rest
-    layers = std::min(layers, nz_ - first);
-    for (int l = first; l < first + layers; ++l) band_first_[l] = first;
-    band_layers_[first] = layers;
-    first += layers;
-  }
-}
-
-// Within its band, cell (cx, cy, cz) lies in the front half of the rows
-// (cy < ny / 2), whose layers go upwards, or in the back half, whose layers
-// go upwards in the two bottom bands and downwards in the others; each layer
-// row by row, x fastest.
-size_t NeighborList::cell_index(int cx, int cy, int cz) const {
-  const size_t per_layer = static_cast<size_t>(nx_) * ny_;
-  const int half = ny_ / 2, first = band_first_[cz], layers = band_layers_[first];
-  const bool back = cy >= half;
-  const int rows = back ? ny_ - half : half;
-  const size_t before = first * per_layer + (back ? static_cast<size_t>(layers) * half * nx_ : 0);
-  const int layer_in_half = back && first >= kFirstDownwardBand ? first + layers - 1 - cz : cz - first;
-  return before + (static_cast<size_t>(layer_in_half) * rows + (cy - (back ? half : 0))) * nx_ + cx;
-}
-
-std::array<int, 3> NeighborList::cell_coords(size_t cell) const {
-  const size_t per_layer = static_cast<size_t>(nx_) * ny_;
-  const int half = ny_ / 2, first = band_first_[cell / per_layer], layers = band_layers_[first];
-  size_t rest = cell - first * per_layer;
-  const size_t front_cells = static_cast<size_t>(layers) * half * nx_;
-  const bool back = rest >= front_cells;
-  if (back) rest -= front_cells;
-  const int rows = back ? ny_ - half : half;
-  const size_t row = rest / nx_;
-  const int layer_in_half = static_cast<int>(row / rows);
-  return {static_cast<int>(rest % nx_), static_cast<int>(row % rows) + (back ? half : 0),
-          back && first >= kFirstDownwardBand ? first + layers - 1 - layer_in_half : first + layer_in_half};
-}
-
 void NeighborList::wrap_and_sort(State& state, double box_x, double box_y) {
   ParticleArrays& p = state.particles;
   const size_t n = p.size();
   double r_min = INFINITY, r_max = 0.0, z_min = INFINITY, z_max = -INFINITY;
   for (size_t k = 0; k < n; ++k) {
     Vec3& x = p.position[k];
-    const double wx = std::floor(x.x / box_x), wy = std::floor(x.y / box_y);
-    x.x -= wx * box_x;
-    x.y -= wy * box_y;
-    if (x.x >= box_x) x.x -= box_x;  // guard the rounding of x = -tiny
-    if (x.y >= box_y) x.y -= box_y;
-    p.image[k][0] += static_cast<int32_t>(wx);
-    p.image[k][1] += static_cast<int32_t>(wy);
+    wrap_into_box(x, p.image[k], box_x, box_y);
     r_min = std::min(r_min, p.radius[k]);
     r_max = std::max(r_max, p.radius[k]);
     z_min = std::min(z_min, x.z);
     z_max = std::max(z_max, x.z);
   }
   r_max_ = r_max;
-  // Cells: the largest range over k, k = r_max / r_min clamped to [1, 4].
-  const double ratio = r_max / r_min;
-  const double k_split = std::clamp(std::floor(ratio), 1.0, 4.0);
-  double h = (2.0 * r_max + skin_) / k_split;
-  // At most kMaxCells(n) cells, so the grid's memory follows the particles,
-  // not the extent of the bed (a wide box of small particles, a tall one):
-  // larger cells are still exact, the search scans them by their size.
-  const double budget = std::max(kMinCellBudget, kCellsPerParticle * static_cast<double>(n));
-  auto cells_of = [&](double side) {
-    return std::max(1.0, std::floor(box_x / side)) * std::max(1.0, std::floor(box_y / side)) *
-           (std::floor((z_max - z_min) / side) + 1.0);
-  };
-  while (cells_of(h) > budget) h *= 1.25;
-  nx_ = std::max(1, static_cast<int>(box_x / h));
-  ny_ = std::max(1, static_cast<int>(box_y / h));
-  if (ny_ > 1) ny_ -= ny_ % 2;  // two halves of the same rows (cells a little wider in y)
-  hx_ = box_x / nx_;
-  hy_ = box_y / ny_;
-  hz_ = h;
-  z0_ = z_min;
-  nz_ = std::max(1, static_cast<int>((z_max - z_min) / h) + 1);
-  derive_bands(n);
-  const size_t cells = static_cast<size_t>(nx_) * ny_ * nz_;
+  grid_.size_for(r_min, r_max, z_min, z_max, n, skin_, box_x, box_y);
+  const size_t cells = grid_.cells();
 
   cell_of_.resize(n);
   cell_start_.assign(cells + 1, 0);
   for (size_t k = 0; k < n; ++k) {
-    const int cx = std::min(nx_ - 1, static_cast<int>(p.position[k].x / hx_));
-    const int cy = std::min(ny_ - 1, static_cast<int>(p.position[k].y / hy_));
-    const int cz = std::min(nz_ - 1, static_cast<int>((p.position[k].z - z0_) / hz_));
-    cell_of_[k] = static_cast<uint32_t>(cell_index(cx, cy, cz));
+    const auto [cx, cy, cz] = grid_.coords_of(p.position[k]);
+    cell_of_[k] = static_cast<uint32_t>(grid_.cell_index(cx, cy, cz));
     ++cell_start_[cell_of_[k] + 1];
   }
   for (size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
@@ -213,9 +137,9 @@ std::array<size_t, 2> NeighborList::z_range(double z_lo, double z_hi, double rea
   if (cell_start_.empty()) return {0, 0};
   const double margin = reach + skin_;  // radius, displacement and growth since the rebuild
   auto layer = [this](double z) {
-    return static_cast<int>(std::clamp(std::floor((z - z0_) / hz_), 0.0, static_cast<double>(nz_ - 1)));
+    return static_cast<int>(std::clamp(std::floor((z - grid_.z0) / grid_.hz), 0.0, static_cast<double>(grid_.nz - 1)));
   };
-  if (z_hi + margin < z0_) return {0, 0};
+  if (z_hi + margin < grid_.z0) return {0, 0};
   // The cells of layers lo to hi (cell_index): from the front half's first
   // cell of layer lo to the back half's last of the layer of lo to hi that
   // comes last in hi's band: hi in the two bottom bands, whose back halves go
@@ -225,9 +149,9 @@ std::array<size_t, 2> NeighborList::z_range(double z_lo, double z_hi, double rea
   // it reaches no lower than its band's first (beyond those, whole bands).
   if (restored_) return {0, cell_start_.back()};
   const int lo = z_lo == -INFINITY ? 0 : layer(z_lo - margin);
-  const int hi = z_hi == INFINITY ? nz_ - 1 : layer(z_hi + margin);
-  const int last = band_first_[hi] >= kFirstDownwardBand ? std::max(lo, band_first_[hi]) : hi;
-  return {cell_start_[cell_index(0, 0, lo)], cell_start_[cell_index(nx_ - 1, ny_ - 1, last) + 1]};
+  const int hi = z_hi == INFINITY ? grid_.nz - 1 : layer(z_hi + margin);
+  const int last = grid_.band_first[hi] >= CellGrid::kFirstDownwardBand ? std::max(lo, grid_.band_first[hi]) : hi;
+  return {cell_start_[grid_.cell_index(0, 0, lo)], cell_start_[grid_.cell_index(grid_.nx - 1, grid_.ny - 1, last) + 1]};
 }
 
 // flag[k] = 1 when candidate k of a cell's stencil (Stencil)
@@ -252,13 +176,7 @@ void NeighborList::flag_candidates(const Stencil& c, size_t count, uint32_t i, c
   const int8_t* __restrict oy = c.offset[1].data();
   const int8_t* __restrict oz = c.offset[2].data();
   for (size_t k = 0; k < count; ++k) {
-    const double rj = r[k];
-    const uint32_t j = jj[k];
-    const bool from_here = (rj < ri) | ((rj == ri) & ((j > i) | ((j == i) & (ahead[k] != 0))));
-    // The same operations as Vec3 d = (x_j + image offset) - x_i and norm2(d).
-    const double dx = x[k] - xi.x, dy = y[k] - xi.y, dz = z[k] - xi.z;
-    const double range = ri + rj + skin;
-    bool pass = from_here & (dx * dx + dy * dy + dz * dz < range * range);
+    bool pass = finds_pair(i, xi, ri, jj[k], x[k], y[k], z[k], r[k], ahead[k] != 0, skin);
     if constexpr (kReach)
       pass = pass & (std::abs(ox[k]) <= reach[0]) & (std::abs(oy[k]) <= reach[1]) & (std::abs(oz[k]) <= reach[2]);
     flag[k] = pass;
@@ -279,7 +197,7 @@ void NeighborList::find_pairs(State& state, double box_x, double box_y) {
   const int threads = omp_get_max_threads();
   if (static_cast<int>(thread_pairs_.size()) < threads) thread_pairs_.resize(threads), thread_stencil_.resize(threads);
   for (auto& buffer : thread_pairs_) buffer.clear();
-  const size_t cells = static_cast<size_t>(nx_) * ny_ * nz_;
+  const size_t cells = grid_.cells();
 
 #pragma omp parallel if (n >= kParallelMinimum)
   {
@@ -289,24 +207,14 @@ void NeighborList::find_pairs(State& state, double box_x, double box_y) {
     std::vector<Candidate> out;
     out.swap(thread_pairs_[omp_get_thread_num()]);
     Stencil& stencil = thread_stencil_[omp_get_thread_num()];
-    // The cells a particle of radius r scans, on each axis.
-    auto reach_of = [this](double r) {
-      const double reach = 2.0 * r + skin_;
-      return std::array<int, 3>{static_cast<int>(std::ceil(reach / hx_)), static_cast<int>(std::ceil(reach / hy_)),
-                                static_cast<int>(std::ceil(reach / hz_))};
-    };
-    // A cell index wrapped into [0, n), and the image it lies in.
-    auto wrap = [](int c, int n, int& w) {
-      w = c >= 0 && c < n ? 0 : static_cast<int>(std::floor(static_cast<double>(c) / n));
-      return c - w * n;
-    };
+    auto reach_of = [this](double r) { return grid_.reach_of(r, skin_); };
     // Cells in ascending order per thread: the buffers in thread order list
     // the pairs in particle order, as a loop over the particles would.
 #pragma omp for schedule(static)
     for (size_t cell = 0; cell < cells; ++cell) {
       const uint32_t a = cell_start_[cell], b = cell_start_[cell + 1];
       if (a == b) continue;
-      const auto [cx, cy, cz] = cell_coords(cell);
+      const auto [cx, cy, cz] = grid_.cell_coords(cell);
       double r_small = INFINITY, r_large = 0.0;
       for (uint32_t i = a; i < b; ++i)
         r_small = std::min(r_small, p.radius[i]), r_large = std::max(r_large, p.radius[i]);
@@ -318,20 +226,20 @@ void NeighborList::find_pairs(State& state, double box_x, double box_y) {
       stencil.count = 0;
       for (int dz = -rz; dz <= rz; ++dz) {
         const int z = cz + dz;
-        if (z < 0 || z >= nz_) continue;
+        if (z < 0 || z >= grid_.nz) continue;
         for (int dy = -ry; dy <= ry; ++dy) {
           int wy;
-          const int y = wrap(cy + dy, ny_, wy);
-          const size_t row = cell_index(0, y, z);
+          const int y = CellGrid::wrap(cy + dy, grid_.ny, wy);
+          const size_t row = grid_.cell_index(0, y, z);
           // The cells of a row are contiguous: away from the x boundary the
           // whole stencil row is one range.
-          if (!mixed && cx - rx >= 0 && cx + rx < nx_) {
+          if (!mixed && cx - rx >= 0 && cx + rx < grid_.nx) {
             stencil.append(p, cell_start_[row + cx - rx], cell_start_[row + cx + rx + 1], 0, wy, box_x, box_y);
             continue;
           }
           for (int dx = -rx; dx <= rx; ++dx) {
             int wx;
-            const int x = wrap(cx + dx, nx_, wx);
+            const int x = CellGrid::wrap(cx + dx, grid_.nx, wx);
             const size_t from = stencil.count;
             stencil.append(p, cell_start_[row + x], cell_start_[row + x + 1], wx, wy, box_x, box_y);
             if (mixed) stencil.mark(from, {dx, dy, dz});
@@ -434,8 +342,9 @@ void NeighborList::restore(State& state) {
   count_starts(pairs.i, state.particles.size(), owned_start_);
   build_partners(state);
   cell_start_ = from.cell_start;
-  nx_ = from.cells[0], ny_ = from.cells[1], nz_ = from.cells[2];
-  hx_ = from.grid[0], hy_ = from.grid[1], hz_ = from.grid[2], z0_ = from.grid[3], r_max_ = from.grid[4];
+  grid_.nx = from.cells[0], grid_.ny = from.cells[1], grid_.nz = from.cells[2];
+  grid_.hx = from.grid[0], grid_.hy = from.grid[1], grid_.hz = from.grid[2], grid_.z0 = from.grid[3];
+  r_max_ = from.grid[4];
   rebuilds_ = from.rebuilds;
   restored_ = true;
 }
@@ -474,16 +383,17 @@ void NeighborList::Stencil::mark(size_t from, const std::array<int, 3>& cell_off
     std::fill(offset[axis].begin() + from, offset[axis].begin() + count, static_cast<int8_t>(cell_offset[axis]));
 }
 
-// A particle flung out of the domain (a runaway the other checks miss) would
-// overflow the image counters and the cell grid: the run stops with the
-// state as it was, before the rebuild changes anything.
+bool NeighborList::in_domain(const Vec3& x, double box_x, double box_y) {
+  return std::abs(x.x / box_x) <= limits::kWrapsPerBox && std::abs(x.y / box_y) <= limits::kWrapsPerBox &&
+         std::abs(x.z) <= kFarZ;
+}
+
+// The run stops with the state as it was, before the rebuild changes anything.
 void NeighborList::check_domain(const State& state, double box_x, double box_y) const {
   const ParticleArrays& p = state.particles;
   for (size_t k = 0; k < p.size(); ++k) {
     const Vec3& x = p.position[k];
-    if (std::abs(x.x / box_x) <= limits::kWrapsPerBox && std::abs(x.y / box_y) <= limits::kWrapsPerBox &&
-        std::abs(x.z) <= kFarZ)
-      continue;
+    if (in_domain(x, box_x, box_y)) continue;
     std::ostringstream s;
     s << "particle " << p.id[k] << " left the domain at step " << state.step << " (t = " << state.time
       << " s): position (" << x.x << ", " << x.y << ", " << x.z << ") m; the time step may be too large or a "
@@ -504,8 +414,8 @@ void NeighborList::rebuild(State& state, double box_x, double box_y) {
   out.reference_position = state.particles.position;
   out.reference_radius = state.particles.radius;
   out.cell_start = cell_start_;
-  out.cells = {nx_, ny_, nz_};
-  out.grid = {hx_, hy_, hz_, z0_, r_max_};
+  out.cells = {grid_.nx, grid_.ny, grid_.nz};
+  out.grid = {grid_.hx, grid_.hy, grid_.hz, grid_.z0, r_max_};
   out.rebuilds = rebuilds_;
 }
 

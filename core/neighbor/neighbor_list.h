@@ -18,7 +18,7 @@
 //
 // Cell order: the particles are sorted by cell, and the cells are ordered in
 // bands of cell layers in z, from the bottom up: layer 0, layers 1-2, then
-// bands of at least kBandParticles particles each (derive_bands). Within a
+// bands of at least kBandParticles particles each (CellGrid::derive_bands). Within a
 // band come first the cells of the front half of the rows in y
 // (y < L_y / 2), layer by layer upwards, then those of the back half, layer
 // by layer upwards in the two bottom bands and downwards above them; each
@@ -52,6 +52,7 @@
 #include <vector>
 
 #include "core/model/state.h"
+#include "core/neighbor/cell_grid.h"
 
 namespace caldem {
 
@@ -99,6 +100,26 @@ class NeighborList {
   const std::vector<uint32_t>& partner_start() const { return partner_start_; }
   const std::vector<uint32_t>& partners() const { return partners_; }
 
+  // Whether a position is within limits::kWrapsPerBox box lengths in x and y
+  // and kFarZ in z: one beyond (a particle flung out, a runaway the other
+  // checks miss) would overflow the image counters and the cell grid.
+  static bool in_domain(const Vec3& x, double box_x, double box_y);
+
+  // Whether particle i (centre xi, radius ri) lists its pair with candidate j
+  // of its stencil (centre (xj, yj, zj) in the candidate's image): each pair
+  // is found once, from its larger particle, ties by index and then by the
+  // image that lies ahead, and only when closer than r_i + r_j + skin. The
+  // indices may be of any order both ends share (the decomposed run's
+  // global indices). No branch: flag_candidates vectorises its loop over it.
+  static bool finds_pair(uint32_t i, const Vec3& xi, double ri, uint32_t j, double xj, double yj, double zj, double rj,
+                         bool ahead, double skin) {
+    const bool from_here = (rj < ri) | ((rj == ri) & ((j > i) | ((j == i) & ahead)));
+    // The same operations as Vec3 d = (x_j + image offset) - x_i and norm2(d).
+    const double dx = xj - xi.x, dy = yj - xi.y, dz = zj - xi.z;
+    const double range = ri + rj + skin;
+    return from_here & (dx * dx + dy * dy + dz * dz < range * range);
+  }
+
  private:
   // A contact's key within the bucket of its i's id (old_start_): the id of j
   // and the image shift in unwrapped coordinates.
@@ -112,23 +133,10 @@ class NeighborList {
   double skin_ = 0.0;
   int64_t rebuilds_ = 0;
 
-  // Cell grid (ny_ even, or 1: the two halves of the width have the same rows).
-  int nx_ = 1, ny_ = 1, nz_ = 1;
-  double hx_ = 0, hy_ = 0, hz_ = 0, z0_ = 0;
+  CellGrid grid_;
   bool restored_ = false;  // cells and particles as a state file had them, until the next rebuild
   double r_max_ = 0;
-  std::vector<uint32_t> cell_of_, cell_start_, order_;
-  // The cell order (see the top): cell (cx, cy, cz) has index cell_index();
-  // the band of layer l starts at layer band_first_[l] and has
-  // band_layers_[band_first_[l]] layers, and its cells start at index
-  // band_first_[l] * nx * ny. Bands from kFirstDownwardBand on have their back
-  // halves' layers downwards.
-  static constexpr double kBandParticles = 8192;
-  static constexpr int kFirstDownwardBand = 3;
-  std::vector<int> band_first_, band_layers_;
-  void derive_bands(size_t n);
-  size_t cell_index(int cx, int cy, int cz) const;
-  std::array<int, 3> cell_coords(size_t cell) const;
+  std::vector<uint32_t> cell_of_, cell_start_, order_;  // the cell order (see the top): CellGrid
 
   // Per-thread pair buffers, concatenated in thread order.
   struct Candidate {
@@ -177,13 +185,11 @@ class NeighborList {
 
   std::vector<uint32_t> owned_start_, partner_start_, partners_, fill_;
 
-  // Throws SimulationError for a particle beyond limits::kWrapsPerBox box
-  // lengths in x or y, or kFarZ in z, before a rebuild changes the state.
+  // Throws SimulationError for a particle outside in_domain, before a
+  // rebuild changes the state.
   void check_domain(const State& state, double box_x, double box_y) const;
   static constexpr double kFarZ = 1000.0;  // m: 100 times the geometry's limit (io/limits.h)
-  // The cell grid has at most max(kMinCellBudget, kCellsPerParticle n) cells.
-  static constexpr double kMinCellBudget = 1 << 22, kCellsPerParticle = 16.0;
-  void save_contacts(State& state);  // into the storage of state.pairs.force
+  void save_contacts(State& state);        // into the storage of state.pairs.force
   void wrap_and_sort(State& state, double box_x, double box_y);
   void find_pairs(State& state, double box_x, double box_y);
   void restore_contacts(State& state);

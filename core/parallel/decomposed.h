@@ -29,82 +29,12 @@
 #include "core/engine/engine_internal.h"
 #include "core/io/state_file.h"
 #include "core/model/scenario.h"
+#include "core/neighbor/cell_grid.h"
 #include "core/parallel/decomposed_run.h"
 
 namespace caldem::decomposed_detail {
 
 using engine_detail::kBlock;
-
-// ---- The neighbour grid and cell order of NeighborList (neighbor_list.cpp:
-// wrap_and_sort, derive_bands, cell_index, cell_coords), the same
-// arithmetic. The ctest `mpi` tests compare the bits with the single process,
-// so a change of the cell order there that is not made here fails them. ----
-struct Grid {
-  int nx = 1, ny = 1, nz = 1;
-  double hx = 0, hy = 0, hz = 0, z0 = 0;
-  std::vector<int> band_first, band_layers;
-  static constexpr double kBandParticles = 8192;
-  static constexpr int kFirstDownwardBand = 3;
-  static constexpr double kMinCellBudget = 1 << 22, kCellsPerParticle = 16.0;
-
-  size_t cells() const { return static_cast<size_t>(nx) * ny * nz; }
-
-  void derive_bands(size_t n) {
-    band_first.resize(nz);
-    band_layers.assign(nz, 0);
-    const double per_layer = std::max(1.0, static_cast<double>(n) / nz);
-    const int high = std::max(2, static_cast<int>(std::ceil(kBandParticles / per_layer)));
-    for (int first = 0; first < nz;) {
-      int layers = first == 0 ? 1 : first == 1 ? 2 : high;
-      if (first >= kFirstDownwardBand && nz - (first + layers) < high) layers = nz - first;
-      layers = std::min(layers, nz - first);
-      for (int l = first; l < first + layers; ++l) band_first[l] = first;
-      band_layers[first] = layers;
-      first += layers;
-    }
-  }
-
-  void set_up(double r_min, double r_max, double z_min, double z_max, size_t n, double skin, double box_x,
-              double box_y) {
-    const double ratio = r_max / r_min;
-    const double k_split = std::clamp(std::floor(ratio), 1.0, 4.0);
-    double h = (2.0 * r_max + skin) / k_split;
-    const double budget = std::max(kMinCellBudget, kCellsPerParticle * static_cast<double>(n));
-    auto cells_of = [&](double side) {
-      return std::max(1.0, std::floor(box_x / side)) * std::max(1.0, std::floor(box_y / side)) *
-             (std::floor((z_max - z_min) / side) + 1.0);
-    };
-    while (cells_of(h) > budget) h *= 1.25;
-    nx = std::max(1, static_cast<int>(box_x / h));
-    ny = std::max(1, static_cast<int>(box_y / h));
-    if (ny > 1) ny -= ny % 2;
-    hx = box_x / nx;
-    hy = box_y / ny;
-    hz = h;
-    z0 = z_min;
-    nz = std::max(1, static_cast<int>((z_max - z_min) / h) + 1);
-    derive_bands(n);
-  }
-
-  size_t cell_index(int cx, int cy, int cz) const {
-    const size_t per_layer = static_cast<size_t>(nx) * ny;
-    const int half = ny / 2, first = band_first[cz], layers = band_layers[first];
-    const bool back = cy >= half;
-    const int rows = back ? ny - half : half;
-    const size_t before = first * per_layer + (back ? static_cast<size_t>(layers) * half * nx : 0);
-    const int layer_in_half = back && first >= kFirstDownwardBand ? first + layers - 1 - cz : cz - first;
-    return before + (static_cast<size_t>(layer_in_half) * rows + (cy - (back ? half : 0))) * nx + cx;
-  }
-  std::array<int, 3> coords_of(const Vec3& x) const {
-    return {std::min(nx - 1, static_cast<int>(x.x / hx)), std::min(ny - 1, static_cast<int>(x.y / hy)),
-            std::min(nz - 1, static_cast<int>((x.z - z0) / hz))};
-  }
-  std::array<int, 3> reach_of(double r, double skin) const {
-    const double reach = 2.0 * r + skin;
-    return {static_cast<int>(std::ceil(reach / hx)), static_cast<int>(std::ceil(reach / hy)),
-            static_cast<int>(std::ceil(reach / hz))};
-  }
-};
 
 // What travels between ranks.
 
@@ -244,7 +174,7 @@ class Decomposed {
   std::vector<std::vector<Vec3>> wall_f_;
   std::vector<std::vector<uint8_t>> wall_touch_;
 
-  Grid grid_;
+  CellGrid grid_;                            // the single process's (core/neighbor/cell_grid.h), from the whole bed
   std::vector<uint32_t> cell_start_;         // the single process's cell starts at the last rebuild
   double r_max_ = 0.0;                       // the largest radius at the last rebuild
   std::vector<int> column_first_;            // rank s owns cell columns [column_first_[s], column_first_[s + 1])

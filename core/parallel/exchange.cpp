@@ -5,7 +5,6 @@
 
 #include <sstream>
 
-#include "core/io/limits.h"
 #include "core/parallel/collectives.h"
 
 namespace caldem::decomposed_detail {
@@ -17,9 +16,7 @@ void Decomposed::rebuild() {
   // check_domain: a particle flung out stops the run on every rank.
   double bad = INFINITY;
   for (size_t k = 0; k < n_own_; ++k) {
-    const Vec3& x = p_.position[k];
-    if (!(std::abs(x.x / sc_.box_x) <= limits::kWrapsPerBox && std::abs(x.y / sc_.box_y) <= limits::kWrapsPerBox &&
-          std::abs(x.z) <= 1000.0))
+    if (!NeighborList::in_domain(p_.position[k], sc_.box_x, sc_.box_y))
       bad = std::min(bad, static_cast<double>(p_.id[k]));
   }
   bad = all_min(bad, comm_);
@@ -45,13 +42,7 @@ void Decomposed::rebuild() {
   double r_min = INFINITY, r_max = 0.0, z_min = INFINITY, z_max = -INFINITY;
   for (size_t k = 0; k < n_own_; ++k) {
     Vec3& x = p_.position[k];
-    const double wx = std::floor(x.x / sc_.box_x), wy = std::floor(x.y / sc_.box_y);
-    x.x -= wx * sc_.box_x;
-    x.y -= wy * sc_.box_y;
-    if (x.x >= sc_.box_x) x.x -= sc_.box_x;
-    if (x.y >= sc_.box_y) x.y -= sc_.box_y;
-    p_.image[k][0] += static_cast<int32_t>(wx);
-    p_.image[k][1] += static_cast<int32_t>(wy);
+    wrap_into_box(x, p_.image[k], sc_.box_x, sc_.box_y);
     r_min = std::min(r_min, p_.radius[k]);
     r_max = std::max(r_max, p_.radius[k]);
     z_min = std::min(z_min, x.z);
@@ -59,7 +50,7 @@ void Decomposed::rebuild() {
   }
   r_min = all_min(r_min, comm_), r_max = all_max(r_max, comm_);
   z_min = all_min(z_min, comm_), z_max = all_max(z_max, comm_);
-  grid_.set_up(r_min, r_max, z_min, z_max, n_total_, skin_, sc_.box_x, sc_.box_y);
+  grid_.size_for(r_min, r_max, z_min, z_max, n_total_, skin_, sc_.box_x, sc_.box_y);
   if (grid_.nx < P_) {
     std::ostringstream s;
     s << "the box cannot be cut into " << P_ << " slabs: its neighbour grid has " << grid_.nx

@@ -41,10 +41,6 @@ void Decomposed::find_pairs(const std::vector<HeldContact>& held) {
     std::array<int, 3> offset;
   };
   std::vector<Candidate> stencil;
-  auto wrap = [](int c, int n, int& w) {
-    w = c >= 0 && c < n ? 0 : static_cast<int>(std::floor(static_cast<double>(c) / n));
-    return c - w * n;
-  };
   const double box_x = sc_.box_x, box_y = sc_.box_y;
   for (size_t c = 0; c < cells; ++c) {
     const uint32_t a = start[c], b = start[c + 1];
@@ -62,10 +58,10 @@ void Decomposed::find_pairs(const std::vector<HeldContact>& held) {
       if (z < 0 || z >= grid_.nz) continue;
       for (int dy = -ry; dy <= ry; ++dy) {
         int wy;
-        const int y = wrap(cy + dy, grid_.ny, wy);
+        const int y = CellGrid::wrap(cy + dy, grid_.ny, wy);
         for (int dx = -rx; dx <= rx; ++dx) {
           int wx;
-          const int x = wrap(cx + dx, grid_.nx, wx);
+          const int x = CellGrid::wrap(cx + dx, grid_.nx, wx);
           const size_t other = grid_.cell_index(x, y, z);
           const Vec3 shift{wx * box_x, wy * box_y, 0.0};
           const uint8_t ahead = wx > 0 || (wx == 0 && wy > 0);
@@ -91,11 +87,8 @@ void Decomposed::find_pairs(const std::vector<HeldContact>& held) {
         const Candidate& cand = stencil[s];
         const uint32_t j = cand.k;
         if (!owned(i) && !owned(j)) continue;
-        const double rj = cand.r;
-        const bool from_here = (rj < ri) | ((rj == ri) & ((g_[j] > g_[i]) | ((g_[j] == g_[i]) & (cand.ahead != 0))));
-        const double dx = cand.x.x - xi.x, dy = cand.x.y - xi.y, dz = cand.x.z - xi.z;
-        const double range = ri + rj + skin_;
-        bool pass = from_here & (dx * dx + dy * dy + dz * dz < range * range);
+        bool pass = NeighborList::finds_pair(g_[i], xi, ri, g_[j], cand.x.x, cand.x.y, cand.x.z, cand.r,
+                                             cand.ahead != 0, skin_);
         if (own_reach)
           pass = pass & (std::abs(cand.offset[0]) <= reach[0]) & (std::abs(cand.offset[1]) <= reach[1]) &
                  (std::abs(cand.offset[2]) <= reach[2]);
