@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <numbers>
 
 #include "core/engine/engine_internal.h"
+#include "core/engine/setup.h"
 #include "core/engine/time_step.h"
 
 namespace caldem {
@@ -42,17 +42,10 @@ void Engine::release_scenario_lists() {
 }
 
 void Engine::set_up() {
-  if (scenario_.particles.empty()) throw SetUpError("particles", "the scenario has no particles");
-  material_used_.assign(scenario_.materials.size(), 0);
+  material_used_ = materials_used(scenario_);
   initial_bed_top_ = 0.0;
-  for (size_t k = 0; k < scenario_.particles.size(); ++k) {
-    const ParticleInit& p = scenario_.particles[k];
-    if (p.material < 0 || static_cast<size_t>(p.material) >= material_used_.size())
-      throw SetUpError("particles", "particle " + std::to_string(k) + " has material " + std::to_string(p.material) +
-                                        "; the scenario has " + std::to_string(material_used_.size()) + " materials");
-    material_used_[p.material] = 1;
+  for (const ParticleInit& p : scenario_.particles)
     initial_bed_top_ = std::max(initial_bed_top_, p.position.z + p.radius);
-  }
   dt_ = resolve_time_step(scenario_);
   model_ = Model(scenario_, material_used_, dt_);
   enable_plastic_histories();
@@ -60,9 +53,7 @@ void Engine::set_up() {
   initialise_bonds();
   initialise_heat();
   check_stiff_time_step();
-  double d_min = INFINITY;
-  for (double r : state_.particles.radius) d_min = std::min(d_min, 2.0 * r);
-  neighbors_.set_skin(scenario_.neighbor_skin > 0.0 ? scenario_.neighbor_skin : 0.25 * d_min);
+  neighbors_.set_skin(neighbor_skin(scenario_));
 }
 
 // A saved state continues where it stopped: its particle order, pair list and
@@ -132,10 +123,7 @@ void Engine::adopt(State state) {
         std::max(pair_max_normal_force_, pair_normal_force(state_, k, scenario_.box_x, scenario_.box_y));
 }
 
-int64_t Engine::total_steps() const {
-  if (scenario_.run.steps > 0) return scenario_.run.steps;
-  return static_cast<int64_t>(std::ceil(scenario_.run.time / dt_ - 1e-9));
-}
+int64_t Engine::total_steps() const { return run_steps(scenario_, dt_); }
 
 void Engine::set_model(Model model) {
   if (model.materials() != model_.materials())
@@ -147,13 +135,8 @@ void Engine::set_model(Model model) {
 
 void Engine::set_radii(const std::vector<double>& radius_by_index) {
   ParticleArrays& p = state_.particles;
-  for (size_t k = 0; k < p.size(); ++k) {
-    const double r = radius_by_index[k];
-    const double mass = scenario_.materials[p.material[k]].density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
-    p.radius[k] = r;
-    p.inv_mass[k] = 1.0 / mass;
-    p.inv_inertia[k] = 1.0 / (0.4 * mass * r * r);
-  }
+  for (size_t k = 0; k < p.size(); ++k)
+    set_solid_sphere(p, k, radius_by_index[k], scenario_.materials[p.material[k]].density);
 }
 
 // One step of velocity Verlet. While profiling (caldem bench --profile on),

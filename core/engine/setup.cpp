@@ -1,5 +1,8 @@
 // Setting up an engine from a scenario: particles, walls and tools, bonds, and the time-step
-// checks of stiff contact laws, stiff bonds and heat conduction.
+// checks of stiff contact laws, stiff bonds and heat conduction; the per-particle and
+// per-bond parts are free functions (setup.h) that the decomposed run calls too.
+#include "core/engine/setup.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -12,25 +15,82 @@ namespace caldem {
 
 using namespace engine_detail;
 
+std::vector<uint8_t> materials_used(const Scenario& scenario) {
+  if (scenario.particles.empty()) throw SetUpError("particles", "the scenario has no particles");
+  std::vector<uint8_t> used(scenario.materials.size(), 0);
+  for (size_t k = 0; k < scenario.particles.size(); ++k) {
+    const ParticleInit& p = scenario.particles[k];
+    if (p.material < 0 || static_cast<size_t>(p.material) >= used.size())
+      throw SetUpError("particles", "particle " + std::to_string(k) + " has material " + std::to_string(p.material) +
+                                        "; the scenario has " + std::to_string(used.size()) + " materials");
+    used[p.material] = 1;
+  }
+  return used;
+}
+
+void set_solid_sphere(ParticleArrays& p, size_t k, double r, double density) {
+  const double mass = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  p.radius[k] = r;
+  p.inv_mass[k] = 1.0 / mass;
+  p.inv_inertia[k] = 1.0 / (0.4 * mass * r * r);
+}
+
+void place_particle(ParticleArrays& p, size_t k, uint32_t id, const ParticleInit& init, const Material& material) {
+  p.id[k] = id;
+  p.material[k] = static_cast<uint16_t>(init.material);
+  set_solid_sphere(p, k, init.radius, material.density);
+  p.position[k] = init.position;
+  p.image[k] = {0, 0};
+  p.velocity[k] = init.velocity;
+  p.angular_velocity[k] = init.angular_velocity;
+  p.start_position[k] = init.position;
+}
+
+BondStart bond_start(const Scenario& scenario, const Model& model, size_t k) {
+  const BondInit& init = scenario.bonds[k];
+  const size_t n = scenario.particles.size();
+  if (init.a >= n || init.b >= n || init.a == init.b)
+    throw SetUpError("bonds", "bond " + std::to_string(k) + " joins particles " + std::to_string(init.a) + " and " +
+                                  std::to_string(init.b) + ", which do not exist or are the same");
+  BondStart bond;
+  bond.a = std::min(init.a, init.b);
+  bond.b = std::max(init.a, init.b);
+  const Vec3 d = scenario.particles[bond.b].position - scenario.particles[bond.a].position;
+  const double wx = -std::round(d.x / scenario.box_x), wy = -std::round(d.y / scenario.box_y);
+  if (std::abs(wx) > 100.0 || std::abs(wy) > 100.0)
+    throw SetUpError("bonds", "bond " + std::to_string(k) + " joins particles " + std::to_string(bond.a) + " and " +
+                                  std::to_string(bond.b) + ", which are more than 100 periodic cells apart");
+  bond.image_shift = {static_cast<int8_t>(wx), static_cast<int8_t>(wy)};
+  const int ma = scenario.particles[bond.a].material, mb = scenario.particles[bond.b].material;
+  bond.law = static_cast<uint16_t>(model.index(ma, mb));
+  if (!model.bond_law_defined(bond.law))
+    throw SetUpError("bonds", "bonds join " + scenario.materials[ma].name + " and " + scenario.materials[mb].name +
+                                  " but their contact entry has no 'bond' law");
+  const double disk = model.bond_law(bond.law).disk_radius;
+  bond.radius = disk > 0.0 ? disk : init.radius;
+  bond.rest_length = norm(d + Vec3{wx * scenario.box_x, wy * scenario.box_y, 0.0});
+  return bond;
+}
+
+double neighbor_skin(const Scenario& scenario) {
+  if (scenario.neighbor_skin > 0.0) return scenario.neighbor_skin;
+  double d_min = INFINITY;
+  for (const ParticleInit& p : scenario.particles) d_min = std::min(d_min, 2.0 * p.radius);
+  return 0.25 * d_min;
+}
+
+int64_t run_steps(const Scenario& scenario, double dt) {
+  if (scenario.run.steps > 0) return scenario.run.steps;
+  return static_cast<int64_t>(std::ceil(scenario.run.time / dt - 1e-9));
+}
+
 void Engine::initialise_particles() {
   ParticleArrays& p = state_.particles;
   const size_t n = scenario_.particles.size();
   p.resize(n);
   for (size_t k = 0; k < n; ++k) {
     const ParticleInit& init = scenario_.particles[k];
-    const Material& mat = scenario_.materials[init.material];
-    const double r = init.radius;
-    const double mass = mat.density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
-    p.id[k] = static_cast<uint32_t>(k);
-    p.material[k] = static_cast<uint16_t>(init.material);
-    p.radius[k] = r;
-    p.inv_mass[k] = 1.0 / mass;
-    p.inv_inertia[k] = 1.0 / (0.4 * mass * r * r);
-    p.position[k] = init.position;
-    p.image[k] = {0, 0};
-    p.velocity[k] = init.velocity;
-    p.angular_velocity[k] = init.angular_velocity;
-    p.start_position[k] = init.position;
+    place_particle(p, k, static_cast<uint32_t>(k), init, scenario_.materials[init.material]);
   }
   state_.walls.resize(scenario_.walls.size());
   for (size_t w = 0; w < scenario_.walls.size(); ++w) {
@@ -55,7 +115,6 @@ void Engine::initialise_particles() {
 void Engine::initialise_bonds() {
   BondArrays& b = state_.bonds;
   const size_t m = scenario_.bonds.size();
-  const size_t n = scenario_.particles.size();
   b.i.resize(m);
   b.j.resize(m);
   b.image_shift.resize(m);
@@ -66,28 +125,14 @@ void Engine::initialise_bonds() {
   b.intact.assign(m, 1);
   b.load.assign(m, BondLoad{});
   for (size_t k = 0; k < m; ++k) {
-    const BondInit& init = scenario_.bonds[k];
-    if (init.a >= n || init.b >= n || init.a == init.b)
-      throw SetUpError("bonds", "bond " + std::to_string(k) + " joins particles " + std::to_string(init.a) + " and " +
-                                    std::to_string(init.b) + ", which do not exist or are the same");
     // Before the first rebuild a particle's index is its id.
-    const uint32_t a = std::min(init.a, init.b), c = std::max(init.a, init.b);
-    b.i[k] = a;
-    b.j[k] = c;
-    const Vec3 d = scenario_.particles[c].position - scenario_.particles[a].position;
-    const double wx = -std::round(d.x / scenario_.box_x), wy = -std::round(d.y / scenario_.box_y);
-    if (std::abs(wx) > 100.0 || std::abs(wy) > 100.0)
-      throw SetUpError("bonds", "bond " + std::to_string(k) + " joins particles " + std::to_string(a) + " and " +
-                                    std::to_string(c) + ", which are more than 100 periodic cells apart");
-    b.image_shift[k] = {static_cast<int8_t>(wx), static_cast<int8_t>(wy)};
-    const int ma = scenario_.particles[a].material, mb = scenario_.particles[c].material;
-    b.law[k] = static_cast<uint16_t>(law_index(ma, mb));
-    if (!model_.bond_law_defined(b.law[k]))
-      throw SetUpError("bonds", "bonds join " + scenario_.materials[ma].name + " and " + scenario_.materials[mb].name +
-                                    " but their contact entry has no 'bond' law");
-    const double disk = model_.bond_law(b.law[k]).disk_radius;
-    b.radius[k] = disk > 0.0 ? disk : init.radius;
-    b.rest_length[k] = norm(d + Vec3{wx * scenario_.box_x, wy * scenario_.box_y, 0.0});
+    const BondStart bond = bond_start(scenario_, model_, k);
+    b.i[k] = bond.a;
+    b.j[k] = bond.b;
+    b.image_shift[k] = bond.image_shift;
+    b.law[k] = bond.law;
+    b.radius[k] = bond.radius;
+    b.rest_length[k] = bond.rest_length;
   }
 }
 

@@ -2,9 +2,9 @@
 // Engine::step's stages on one rank's particles.
 #include "core/parallel/decomposed.h"
 
-#include <numbers>
 #include <sstream>
 
+#include "core/engine/setup.h"
 #include "core/engine/time_step.h"
 #include "core/geometry/wall.h"
 #include "core/parallel/collectives.h"
@@ -15,15 +15,11 @@ Decomposed::Decomposed(const Scenario& scenario, MPI_Comm comm, const SavedState
   MPI_Comm_rank(comm_, &me_);
   MPI_Comm_size(comm_, &P_);
   n_total_ = sc_.particles.size();
-  std::vector<uint8_t> used(sc_.materials.size(), 0);
-  for (const ParticleInit& q : sc_.particles) used[q.material] = 1;
   dt_ = resolve_time_step(sc_);
-  model_ = Model(sc_, used, dt_);
+  model_ = Model(sc_, materials_used(sc_), dt_);
   rolling_ = model_.any_rolling();
-  total_steps_ = sc_.run.steps > 0 ? sc_.run.steps : static_cast<int64_t>(std::ceil(sc_.run.time / dt_ - 1e-9));
-  double d_min = INFINITY;
-  for (const ParticleInit& q : sc_.particles) d_min = std::min(d_min, 2.0 * q.radius);
-  skin_ = sc_.neighbor_skin > 0.0 ? sc_.neighbor_skin : 0.25 * d_min;
+  total_steps_ = run_steps(sc_, dt_);
+  skin_ = neighbor_skin(sc_);
   n_walls_ = sc_.walls.size();
   walls_.resize(n_walls_ + sc_.tools.size());
   for (size_t w = 0; w < n_walls_; ++w) walls_[w].z = sc_.walls[w].z;
@@ -42,35 +38,21 @@ Decomposed::Decomposed(const Scenario& scenario, MPI_Comm comm, const SavedState
   resize_owned(hi - lo);
   for (size_t k = 0; k < hi - lo; ++k) {
     const ParticleInit& init = sc_.particles[lo + k];
-    const double r = init.radius;
-    const double mass = sc_.materials[init.material].density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
-    p_.id[k] = static_cast<uint32_t>(lo + k);
+    place_particle(p_, k, static_cast<uint32_t>(lo + k), init, sc_.materials[init.material]);
     g_[k] = static_cast<uint32_t>(lo + k);
-    p_.material[k] = static_cast<uint16_t>(init.material);
-    p_.radius[k] = r;
-    p_.inv_mass[k] = 1.0 / mass;
-    p_.inv_inertia[k] = 1.0 / (0.4 * mass * r * r);
-    p_.position[k] = init.position;
-    p_.image[k] = {0, 0};
-    p_.velocity[k] = init.velocity;
-    p_.angular_velocity[k] = init.angular_velocity;
-    p_.start_position[k] = init.position;
   }
-  // Engine::initialise_bonds: load-free at their separation across the
-  // nearest image; each rank keeps those with an end among its first share.
+  // Engine::initialise_bonds; each rank keeps those with an end among its
+  // first share, and checks them all (a bad bond stops every rank).
   for (size_t k = 0; k < sc_.bonds.size(); ++k) {
-    const BondInit& init = sc_.bonds[k];
-    const uint32_t a = std::min(init.a, init.b), c = std::max(init.a, init.b);
+    const BondStart start = bond_start(sc_, model_, k);
+    const uint32_t a = start.a, c = start.b;
     if (!((a >= lo && a < hi) || (c >= lo && c < hi))) continue;
-    const Vec3 d = sc_.particles[c].position - sc_.particles[a].position;
-    const double wx = -std::round(d.x / sc_.box_x), wy = -std::round(d.y / sc_.box_y);
     HeldBond bond{};
     bond.id = static_cast<uint32_t>(k), bond.a = a, bond.b = c;
-    bond.image_shift = {static_cast<int8_t>(wx), static_cast<int8_t>(wy)};
-    bond.law = static_cast<uint16_t>(model_.index(sc_.particles[a].material, sc_.particles[c].material));
-    const double disk = model_.bond_law(bond.law).disk_radius;
-    bond.radius = disk > 0.0 ? disk : init.radius;
-    bond.rest_length = norm(d + Vec3{wx * sc_.box_x, wy * sc_.box_y, 0.0});
+    bond.image_shift = start.image_shift;
+    bond.law = start.law;
+    bond.radius = start.radius;
+    bond.rest_length = start.rest_length;
     bond.intact = 1;
     bonds_.push_back(bond);
   }
