@@ -6,12 +6,14 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "core/engine/parallel.h"
 #include "core/math/vec3.h"
+#include "core/model/state.h"
 
 namespace caldem::engine_detail {
 
@@ -52,6 +54,22 @@ inline void prefetch_lines(const void* begin, size_t bytes) {
 inline void prefetch_vec3(const Vec3* v) {
   __builtin_prefetch(&v->x);
   __builtin_prefetch(&v->z);
+}
+
+// Velocity Verlet's half kick of particle k by h = dt / 2: v += h F / m (and
+// h g where there is gravity, a body force), w += h T / I. The decomposed run
+// (core/parallel/) kicks with it too.
+inline void half_kick(ParticleArrays& p, size_t k, double h, const Vec3& h_gravity, bool gravity) {
+  p.velocity[k] += (h * p.inv_mass[k]) * p.force[k];
+  if (gravity) p.velocity[k] += h_gravity;
+  p.angular_velocity[k] += (h * p.inv_inertia[k]) * p.torque[k];
+}
+
+// Whether particle k's position and velocity are numbers (no NaN, no infinity).
+inline bool finite_motion(const ParticleArrays& p, size_t k) {
+  const Vec3& x = p.position[k];
+  const Vec3& v = p.velocity[k];
+  return std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
 }
 
 // Deterministic sum of f(k) over k < n: partial sums over fixed blocks in

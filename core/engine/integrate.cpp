@@ -30,9 +30,7 @@ void Engine::half_kick_and_drift() {
     for (size_t c; chunk_queue_.take(cursor, c);) {
       const size_t end = std::min(n, (c + 1) * kBlock);
       for (size_t k = c * kBlock; k < end; ++k) {
-        p.velocity[k] += (h * p.inv_mass[k]) * p.force[k];
-        if (gravity) p.velocity[k] += h_gravity;
-        p.angular_velocity[k] += (h * p.inv_inertia[k]) * p.torque[k];
+        half_kick(p, k, h, h_gravity, gravity);
         p.position[k] += dt_ * p.velocity[k];
         if (have_reference) {
           max_d2 = std::max(max_d2, norm2(p.position[k] - reference[k]));

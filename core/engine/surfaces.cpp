@@ -207,12 +207,8 @@ void Engine::surfaces_and_kick(bool kick, Evaluate&& law) {
       }
       if (!kick) continue;
       for (size_t k = begin; k < end; ++k) {
-        p.velocity[k] += (h * p.inv_mass[k]) * p.force[k];
-        if (gravity) p.velocity[k] += h_gravity;
-        p.angular_velocity[k] += (h * p.inv_inertia[k]) * p.torque[k];
-        const Vec3& x = p.position[k];
-        const Vec3& v = p.velocity[k];
-        finite = finite && std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
+        half_kick(p, k, h, h_gravity, gravity);
+        finite = finite && finite_motion(p, k);
       }
     }
   }

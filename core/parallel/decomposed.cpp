@@ -110,9 +110,7 @@ void Decomposed::step() {
   const bool gravity = sc_.gravity.x != 0.0 || sc_.gravity.y != 0.0 || sc_.gravity.z != 0.0;
   double max_d2 = 0.0;
   for (size_t k = 0; k < n_own_; ++k) {
-    p_.velocity[k] += (h * p_.inv_mass[k]) * p_.force[k];
-    if (gravity) p_.velocity[k] += h_gravity;
-    p_.angular_velocity[k] += (h * p_.inv_inertia[k]) * p_.torque[k];
+    engine_detail::half_kick(p_, k, h, h_gravity, gravity);
     p_.position[k] += dt_ * p_.velocity[k];
     max_d2 = std::max(max_d2, norm2(p_.position[k] - reference_[k]));
   }

@@ -57,6 +57,35 @@ struct GhostInit {
   Vec3 position, velocity, angular_velocity;
 };
 
+// Particle k of p as it travels, with its index g in the single process's
+// order; and a record put into place k of p (g is the caller's).
+inline Moving as_moving(const ParticleArrays& p, size_t k, uint32_t g) {
+  return {p.id[k],
+          g,
+          p.material[k],
+          0,
+          {p.image[k][0], p.image[k][1]},
+          p.radius[k],
+          p.inv_mass[k],
+          p.inv_inertia[k],
+          p.position[k],
+          p.velocity[k],
+          p.angular_velocity[k],
+          p.start_position[k]};
+}
+inline GhostInit as_ghost(const ParticleArrays& p, size_t k, uint32_t g) {
+  const Moving m = as_moving(p, k, g);
+  return {m.id,       m.g,           m.material, 0,          {m.image[0], m.image[1]}, m.radius,
+          m.inv_mass, m.inv_inertia, m.position, m.velocity, m.angular_velocity};
+}
+template <class Record>  // Moving or GhostInit
+void put(ParticleArrays& p, size_t k, const Record& q) {
+  p.id[k] = q.id, p.material[k] = q.material, p.image[k] = {q.image[0], q.image[1]};
+  p.radius[k] = q.radius, p.inv_mass[k] = q.inv_mass, p.inv_inertia[k] = q.inv_inertia;
+  p.position[k] = q.position, p.velocity[k] = q.velocity, p.angular_velocity[k] = q.angular_velocity;
+  if constexpr (requires { q.start_position; }) p.start_position[k] = q.start_position;
+}
+
 // What changes of a ghost every step.
 struct GhostMotion {
   Vec3 position, velocity, angular_velocity;
@@ -211,6 +240,8 @@ class Decomposed {
   void place_bonds(std::vector<HeldBond>& received);
   void bond_pass();
   void gather_cross();
+  void add_to_ends(uint32_t i, uint32_t j, const Vec3& force_on_i, const Vec3& torque_on_i, const Vec3& torque_on_j,
+                   std::vector<CrossEnd>& cross);
 
   int64_t migrated_ = 0, most_ghosts_ = 0;
   double pair_max_fn_ = 0, pair_excess_ = -INFINITY, surface_ratio_ = 0;

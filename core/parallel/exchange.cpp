@@ -90,18 +90,7 @@ void Decomposed::migrate(std::vector<HeldContact>& held, std::vector<HeldBond>& 
   std::vector<std::pair<uint32_t, int>> leaving;
   for (size_t k = 0; k < n_own_; ++k) {
     if (dest[k] == me_) continue;
-    out[dest[k]].push_back({p_.id[k],
-                            g_[k],
-                            p_.material[k],
-                            0,
-                            {p_.image[k][0], p_.image[k][1]},
-                            p_.radius[k],
-                            p_.inv_mass[k],
-                            p_.inv_inertia[k],
-                            p_.position[k],
-                            p_.velocity[k],
-                            p_.angular_velocity[k],
-                            p_.start_position[k]});
+    out[dest[k]].push_back(as_moving(p_, k, g_[k]));
     for (size_t w = 0; w < walls_.size(); ++w)
       if (wall_touch_[w][k])
         slots_out[dest[k]].push_back({p_.id[k], static_cast<uint32_t>(w), wall_h_[w][k], wall_f_[w][k]});
@@ -130,10 +119,8 @@ void Decomposed::migrate(std::vector<HeldContact>& held, std::vector<HeldBond>& 
   for (size_t k = 0; k < n_own_; ++k) {
     if (dest[k] != me_) continue;
     if (kept != k) {
-      p_.id[kept] = p_.id[k], g_[kept] = g_[k], p_.material[kept] = p_.material[k], p_.image[kept] = p_.image[k];
-      p_.radius[kept] = p_.radius[k], p_.inv_mass[kept] = p_.inv_mass[k], p_.inv_inertia[kept] = p_.inv_inertia[k];
-      p_.position[kept] = p_.position[k], p_.velocity[kept] = p_.velocity[k];
-      p_.angular_velocity[kept] = p_.angular_velocity[k], p_.start_position[kept] = p_.start_position[k];
+      put(p_, kept, as_moving(p_, k, g_[k]));
+      g_[kept] = g_[k];
       for (size_t w = 0; w < walls_.size(); ++w)
         wall_h_[w][kept] = wall_h_[w][k], wall_f_[w][kept] = wall_f_[w][k], wall_touch_[w][kept] = wall_touch_[w][k];
     }
@@ -150,10 +137,8 @@ void Decomposed::migrate(std::vector<HeldContact>& held, std::vector<HeldBond>& 
   for (size_t a = 0; a < in.size(); ++a) {
     const Moving& m = in[a];
     const size_t k = kept + a;
-    p_.id[k] = m.id, g_[k] = m.g, p_.material[k] = m.material, p_.image[k] = {m.image[0], m.image[1]};
-    p_.radius[k] = m.radius, p_.inv_mass[k] = m.inv_mass, p_.inv_inertia[k] = m.inv_inertia;
-    p_.position[k] = m.position, p_.velocity[k] = m.velocity, p_.angular_velocity[k] = m.angular_velocity;
-    p_.start_position[k] = m.start_position;
+    put(p_, k, m);
+    g_[k] = m.g;
     arrived.push_back({m.id, static_cast<uint32_t>(k)});
   }
   std::sort(arrived.begin(), arrived.end());
@@ -256,17 +241,7 @@ void Decomposed::exchange_ghosts() {
     for (int s = 0; s < P_; ++s) {
       if (s == me_ || !ghost_of(column, s)) continue;
       send_[s].push_back(static_cast<uint32_t>(k));
-      out[s].push_back({p_.id[k],
-                        g_[k],
-                        p_.material[k],
-                        0,
-                        {p_.image[k][0], p_.image[k][1]},
-                        p_.radius[k],
-                        p_.inv_mass[k],
-                        p_.inv_inertia[k],
-                        p_.position[k],
-                        p_.velocity[k],
-                        p_.angular_velocity[k]});
+      out[s].push_back(as_ghost(p_, k, g_[k]));
     }
   }
   // The counts per source, to place each source's ghosts in a run.
@@ -281,11 +256,8 @@ void Decomposed::exchange_ghosts() {
   p_.resize(n);
   g_.resize(n);
   for (size_t a = 0; a < in.size(); ++a) {
-    const GhostInit& q = in[a];
-    const size_t k = n_own_ + a;
-    p_.id[k] = q.id, g_[k] = q.g, p_.material[k] = q.material, p_.image[k] = {q.image[0], q.image[1]};
-    p_.radius[k] = q.radius, p_.inv_mass[k] = q.inv_mass, p_.inv_inertia[k] = q.inv_inertia;
-    p_.position[k] = q.position, p_.velocity[k] = q.velocity, p_.angular_velocity[k] = q.angular_velocity;
+    put(p_, n_own_ + a, in[a]);
+    g_[n_own_ + a] = in[a].g;
   }
 }
 

@@ -86,6 +86,24 @@ void Decomposed::place_bonds(std::vector<HeldBond>& received) {
   }
 }
 
+// A pair's or bond's force and torques to the ends this rank owns: i's now,
+// j's now when in i's zone, else to `cross` for gather_cross (the engine's
+// cross slots).
+void Decomposed::add_to_ends(uint32_t i, uint32_t j, const Vec3& force_on_i, const Vec3& torque_on_i,
+                             const Vec3& torque_on_j, std::vector<CrossEnd>& cross) {
+  if (owned(i)) {
+    p_.force[i] += force_on_i;
+    p_.torque[i] += torque_on_i;
+  }
+  if (!owned(j)) return;
+  if (zone_of(i) == zone_of(j)) {
+    p_.force[j] -= force_on_i;
+    p_.torque[j] += torque_on_j;
+  } else {
+    cross.push_back({j, force_on_i, torque_on_j});
+  }
+}
+
 // Engine::bond_forces and bond_batch, one bond at a time in the single
 // process's bond order, after the pairs: each end's sum on its owner, a j end
 // in another zone after the pairs' cross ends; a bond that breaks acts on
@@ -116,18 +134,7 @@ void Decomposed::bond_pass() {
     BondLoad load = bond.load;
     const BondResult r = evaluate_bond(kin, laws[bond.law], load);
     if (r.broke == BondBreak::none) {
-      if (owned(i)) {
-        p_.force[i] += r.force_on_i;
-        p_.torque[i] += r.torque_on_i;
-      }
-      if (owned(j)) {
-        if (zone_of(i) == zone_of(j)) {
-          p_.force[j] -= r.force_on_i;
-          p_.torque[j] += r.torque_on_j;
-        } else {
-          bond_cross_.push_back({j, r.force_on_i, r.torque_on_j});
-        }
-      }
+      add_to_ends(i, j, r.force_on_i, r.torque_on_i, r.torque_on_j, bond_cross_);
       bond.load = load;
       continue;
     }
@@ -197,18 +204,7 @@ void Decomposed::pair_pass() {
     result_[k] = {f.force_on_i, f.torque_on_j};
     max_excess = std::max(max_excess, c.overlap - limit * (ri < rj ? ri : rj));
     max_fn = std::max(max_fn, -dot(f.force_on_i, c.normal));
-    if (owned(i)) {
-      p_.force[i] += f.force_on_i;
-      p_.torque[i] += f.torque_on_i;
-    }
-    if (owned(j)) {
-      if (zone_of(i) == zone_of(j)) {
-        p_.force[j] -= f.force_on_i;
-        p_.torque[j] += f.torque_on_j;
-      } else {
-        cross_.push_back({j, f.force_on_i, f.torque_on_j});
-      }
-    }
+    add_to_ends(i, j, f.force_on_i, f.torque_on_i, f.torque_on_j, cross_);
   }
   pair_excess_ = all_max(max_excess, comm_);
   pair_max_fn_ = all_max(max_fn, comm_);

@@ -12,19 +12,7 @@ namespace caldem::decomposed_detail {
 // and Engine's diagnostics read of it.
 void Decomposed::gathered(State& out, Diagnostics& d, bool whole) const {
   std::vector<Moving> mine(n_own_);
-  for (size_t k = 0; k < n_own_; ++k)
-    mine[k] = {p_.id[k],
-               g_[k],
-               p_.material[k],
-               0,
-               {p_.image[k][0], p_.image[k][1]},
-               p_.radius[k],
-               p_.inv_mass[k],
-               p_.inv_inertia[k],
-               p_.position[k],
-               p_.velocity[k],
-               p_.angular_velocity[k],
-               p_.start_position[k]};
+  for (size_t k = 0; k < n_own_; ++k) mine[k] = as_moving(p_, k, g_[k]);
   std::vector<PairRecord> pairs;
   for (size_t k = 0; k < pi_.size(); ++k)
     if (owned(pi_[k]))
@@ -53,13 +41,7 @@ void Decomposed::gathered(State& out, Diagnostics& d, bool whole) const {
   const size_t n = all.size();
   ParticleArrays& p = out.particles;
   p.resize(n);
-  for (const Moving& m : all) {
-    const size_t k = m.g;
-    p.id[k] = m.id, p.material[k] = m.material, p.image[k] = {m.image[0], m.image[1]};
-    p.radius[k] = m.radius, p.inv_mass[k] = m.inv_mass, p.inv_inertia[k] = m.inv_inertia;
-    p.position[k] = m.position, p.velocity[k] = m.velocity, p.angular_velocity[k] = m.angular_velocity;
-    p.start_position[k] = m.start_position;
-  }
+  for (const Moving& m : all) put(p, m.g, m);
   // A particle's pairs all come from its owner, in order: a stable sort by i.
   std::stable_sort(all_pairs.begin(), all_pairs.end(),
                    [](const PairRecord& a, const PairRecord& b) { return a.gi < b.gi; });
@@ -180,10 +162,8 @@ void Decomposed::adopt(const SavedState& from) {
   reference_.resize(mine.size());
   for (size_t a = 0; a < mine.size(); ++a) {
     const size_t k = mine[a];
-    p_.id[a] = q.id[k], g_[a] = static_cast<uint32_t>(k), p_.material[a] = q.material[k], p_.image[a] = q.image[k];
-    p_.radius[a] = q.radius[k], p_.inv_mass[a] = q.inv_mass[k], p_.inv_inertia[a] = q.inv_inertia[k];
-    p_.position[a] = q.position[k], p_.velocity[a] = q.velocity[k], p_.angular_velocity[a] = q.angular_velocity[k];
-    p_.start_position[a] = q.start_position[k], p_.force[a] = q.force[k], p_.torque[a] = q.torque[k];
+    put(p_, a, as_moving(q, k, static_cast<uint32_t>(k)));
+    g_[a] = static_cast<uint32_t>(k), p_.force[a] = q.force[k], p_.torque[a] = q.torque[k];
     reference_[a] = c.reference_position[k];
     for (size_t w = 0; w < walls_.size(); ++w) {
       const WallState& surface = w < n_walls_ ? st.walls[w] : st.tools[w - n_walls_];

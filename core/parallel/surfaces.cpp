@@ -58,12 +58,8 @@ void Decomposed::finish(bool kick) {
       max_ratio = std::max(max_ratio, overlap / r);
     }
     if (!kick) continue;
-    p_.velocity[k] += (h * p_.inv_mass[k]) * p_.force[k];
-    if (gravity) p_.velocity[k] += h_gravity;
-    p_.angular_velocity[k] += (h * p_.inv_inertia[k]) * p_.torque[k];
-    const Vec3& x = p_.position[k];
-    const Vec3& v = p_.velocity[k];
-    finite = finite && std::isfinite(x.x + x.y + x.z + v.x + v.y + v.z);
+    engine_detail::half_kick(p_, k, h, h_gravity, gravity);
+    finite = finite && engine_detail::finite_motion(p_, k);
   }
   surface_ratio_ = all_max(max_ratio, comm_);
   int ok = finite ? 1 : 0;
