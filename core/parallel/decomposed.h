@@ -7,12 +7,13 @@
 // states.cpp (the gathered state, saved states and their resume) and
 // decomposed.cpp (set-up and the step); decomposed_run.cpp drives it.
 //
-// Each rank steps its own particles with the engine's arithmetic, particle by particle, and
-// adds every force to a particle in the order the single process adds it:
-// the single process's pair order is its cell order (neighbor/neighbor_list.h)
-// restricted to the pairs a rank holds, so each rank sorts its pairs by the
-// key of that order (the global index of i, of the particle that found the
-// pair, and the place of the other in the finder's stencil).
+// Each rank steps its own particles with the engine's arithmetic, particle
+// by particle, and adds every force to a particle in the order the single
+// process adds it: the single process's pair order is its cell order
+// (neighbor/neighbor_list.h) restricted to the pairs a rank holds, so each
+// rank sorts its pairs by the key of that order (the global index of i, of
+// the particle that found the pair, and the place of the other in the
+// finder's stencil).
 #pragma once
 
 #include <mpi.h>
@@ -37,7 +38,6 @@ namespace caldem::decomposed_detail {
 using engine_detail::kBlock;
 
 // What travels between ranks.
-
 // A particle that changes owner at a rebuild (no forces: they are spent by
 // the first half kick and summed anew after the rebuild).
 struct Moving {
