@@ -10,9 +10,14 @@ double bond_distance_ratio(BondCriterion criterion, double factor) {
   return criterion == BondCriterion::gimenez2018 ? 1.0 + factor : factor;
 }
 
+BondRadius bond_radius_rule(const BondRecipe& recipe) {
+  return recipe.radius.value_or(recipe.criterion == BondCriterion::gimenez2018 ? BondRadius::reduced
+                                                                               : BondRadius::lambda_min);
+}
+
 double bond_radius(const BondRecipe& recipe, double r_a, double r_b) {
   // gimenez2018 eq. 7 (printed with a typo, r_i + r_i, in the denominator) / ge2022 eq. 28.
-  if (recipe.criterion == BondCriterion::gimenez2018) return r_a * r_b / (r_a + r_b);
+  if (bond_radius_rule(recipe) == BondRadius::reduced) return r_a * r_b / (r_a + r_b);
   return recipe.radius_multiplier * std::min(r_a, r_b);
 }
 

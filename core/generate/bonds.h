@@ -27,6 +27,8 @@ struct Bond {
 // Distance ratio L / (r_a + r_b) below which the criterion bonds, for a factor.
 double bond_distance_ratio(BondCriterion criterion, double factor);
 
+// The recipe's radius rule: the one it names, or its criterion's.
+BondRadius bond_radius_rule(const BondRecipe& recipe);
 double bond_radius(const BondRecipe& recipe, double r_a, double r_b);
 
 // A pair's fixed random number in [0, 1), from its ends and the seed, so the

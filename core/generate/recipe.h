@@ -76,8 +76,17 @@ enum class BondCriterion {
   ge2022,       // ||P_A - P_B|| <= zeta_b (R_A + R_B), R_b = lambda_b min(R_A, R_B)   (eqs. 27-28)
 };
 
+// The bond's radius, in its volume and its mechanics.
+enum class BondRadius {
+  reduced,     // r_i r_j / (r_i + r_j): gimenez2018 eq. 7
+  lambda_min,  // lambda min(r_i, r_j): ge2022 eq. 28, and the bond_gran code of the
+               // LIGGGHTS-WITH-BONDS lineage (Potyondy and Cundall's lambda; docs/validation.md)
+};
+
 struct BondRecipe {
   BondCriterion criterion = BondCriterion::gimenez2018;
+  // Without it, the criterion's own: reduced for gimenez2018, lambda_min for ge2022.
+  std::optional<BondRadius> radius;
   // The distance factor (f_b or zeta_b). Without it, it is calibrated so the bond
   // volume equals the volume of the implicit phases (gimenez2018 §3.1).
   std::optional<double> factor;
@@ -86,7 +95,7 @@ struct BondRecipe {
   // condition and still balancing the binder content". With a given factor
   // and no probability, the probability is calibrated to the binder volume.
   std::optional<double> probability;
-  double radius_multiplier = 0.5;  // lambda_b of ge2022 eq. 28
+  double radius_multiplier = 0.5;  // lambda_b of ge2022 eq. 28, for the lambda_min radius
   // Length of the bond cylinder in its volume pi r_b^2 L: the surface gap
   // L_ij - r_i - r_j, or the centre distance L_ij (see docs/validation.md:
   // only the gap reading is consistent with gimenez2018's f_b and binder content).

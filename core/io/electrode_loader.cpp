@@ -139,7 +139,7 @@ void read_growth(const YamlField& f, GrowthRecipe& g) {
 }
 
 BondRecipe read_bonds(const YamlField& f) {
-  f.allow_only({"criterion", "factor", "probability", "radius_multiplier", "volume_length"});
+  f.allow_only({"criterion", "factor", "probability", "radius", "radius_multiplier", "volume_length"});
   BondRecipe b;
   const YamlField c = f.at("criterion");
   if (c.text() == "gimenez2018") b.criterion = BondCriterion::gimenez2018;
@@ -155,8 +155,16 @@ BondRecipe read_bonds(const YamlField& f) {
     if (v->text() == "centre_distance") b.volume_from_centre_distance = true;
     else if (v->text() != "gap") v->fail("must be 'gap' (L_ij - r_i - r_j) or 'centre_distance' (L_ij)");
   }
+  if (auto v = f.find("radius")) {
+    if (v->text() == "reduced") b.radius = BondRadius::reduced;
+    else if (v->text() == "min") b.radius = BondRadius::lambda_min;
+    else
+      v->fail("must be 'reduced' (r_i r_j / (r_i + r_j), gimenez2018 eq. 7) or 'min' (radius_multiplier x min(r_i, "
+              "r_j), ge2022 eq. 28)");
+  }
   if (auto v = f.find("radius_multiplier")) {
-    if (b.criterion != BondCriterion::ge2022) v->fail("only the ge2022 criterion takes a radius multiplier (lambda_b)");
+    if (bond_radius_rule(b) != BondRadius::lambda_min)
+      v->fail("only the 'min' bond radius takes a radius multiplier (lambda_b): give 'radius: min'");
     b.radius_multiplier = v->quantity(dim::none, 0.0);
   }
   return b;

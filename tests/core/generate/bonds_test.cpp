@@ -59,6 +59,28 @@ TEST(Bonds, GeCriterionUsesTheSmallerRadius) {
   EXPECT_NEAR(bonds[0].radius, 0.5 * um, 1e-18);  // eq. 28: 0.5 x min(1, 2) um
 }
 
+TEST(Bonds, TheRadiusRuleIsNamedApartFromTheCriterion) {
+  // r = 1 and 2 um at 3.2 um: eq. 6 bonds them for f_b > 0.0667.
+  const std::vector<ParticleInit> s = {ball(10 * um, 10 * um, 20 * um, 1 * um),
+                                       ball(13.2 * um, 10 * um, 20 * um, 2 * um)};
+  const auto candidates = close_pairs(s, 100 * um, 100 * um, 2.0);
+  BondRecipe recipe;  // gimenez2018
+  EXPECT_EQ(bond_radius_rule(recipe), BondRadius::reduced);
+  EXPECT_NEAR(make_bonds(s, candidates, recipe, 0.1).at(0).radius, 2.0 / 3.0 * um, 1e-18);  // 1 x 2 / 3
+  recipe.radius = BondRadius::lambda_min;
+  recipe.radius_multiplier = 1.0;  // bond_gran's lambda = 1
+  const std::vector<Bond> b = make_bonds(s, candidates, recipe, 0.1);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_NEAR(b[0].radius, 1.0 * um, 1e-18);
+  // The volume goes with the radius: pi (1 um)^2 over the 0.2 um gap.
+  EXPECT_NEAR(b[0].volume, std::numbers::pi * 0.2 * 1e-18, 1e-27);
+  BondRecipe ge;
+  ge.criterion = BondCriterion::ge2022;
+  EXPECT_EQ(bond_radius_rule(ge), BondRadius::lambda_min);
+  ge.radius = BondRadius::reduced;
+  EXPECT_NEAR(make_bonds(s, candidates, ge, 1.1).at(0).radius, 2.0 / 3.0 * um, 1e-18);
+}
+
 TEST(Bonds, BondsAcrossThePeriodicEdge) {
   const std::vector<ParticleInit> s = {ball(0.5 * um, 50 * um, 20 * um, 1 * um),
                                        ball(98.4 * um, 50 * um, 20 * um, 1 * um)};

@@ -67,6 +67,30 @@ TEST(ElectrodeRecipe, BadFractionNamesTheKey) {
   }
 }
 
+TEST(ElectrodeRecipe, BondRadiusIsNamedAndItsMultiplierNeedsTheMinRule) {
+  std::string text = kRecipe;
+  test::replace_once(text, "bonds: {criterion: gimenez2018}",
+                     "bonds: {criterion: gimenez2018, radius: min, radius_multiplier: 1}");
+  const Scenario s = load_scenario_text(text, "small.yaml", ".");
+  EXPECT_EQ(s.electrode->bonds->radius, BondRadius::lambda_min);
+  EXPECT_DOUBLE_EQ(s.electrode->bonds->radius_multiplier, 1.0);
+  for (const char* bad :
+       {"bonds: {criterion: gimenez2018, radius_multiplier: 1}", "bonds: {criterion: gimenez2018, radius: harmonic}"}) {
+    std::string t = kRecipe;
+    test::replace_once(t, "bonds: {criterion: gimenez2018}", bad);
+    try {
+      load_scenario_text(t, "small.yaml", ".");
+      ADD_FAILURE() << "expected an error for " << bad;
+    } catch (const ScenarioError& e) {
+      EXPECT_NE(std::string(e.what()).find("small.yaml:"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(
+                    std::string(bad).find("harmonic") != std::string::npos ? "radius" : "radius_multiplier"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(ElectrodeGeneration, HitsPorosityAndThicknessAndIsDeterministic) {
   const Scenario s = small();
   const ElectrodeStructure a = build_electrode(s);
