@@ -128,6 +128,12 @@ set_tests_properties(docs.models_table PROPERTIES LABELS "unit")
 # check refusing what run refuses, names that are paths, signals, a locked or
 # unwritable output folder, a resumed process's curves.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# docs/validation.md quotes the committed `caldem validate --full` report: each
+# "VALUE (full #N)" must be that report's caldem value of row N.
+add_test(NAME docs.validation_cites_the_full_report COMMAND ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/app/validation_citations.py ${CMAKE_SOURCE_DIR}/docs/validation.md
+  ${CMAKE_SOURCE_DIR}/docs/validation_full/validation_report.md)
+set_tests_properties(docs.validation_cites_the_full_report PROPERTIES LABELS "unit")
 foreach(cli_case
     threads_not_a_number check_refuses_a_stiff_bond check_refuses_a_self_bond check_refuses_a_bond_across_100_cells
     check_refuses_an_empty_particle_list name_is_not_a_path sigint_finishes_the_step_and_writes_the_outputs
@@ -147,7 +153,11 @@ set_tests_properties(fuzz.corpus PROPERTIES LABELS "fuzz" TIMEOUT 1800 ENVIRONME
 
 # Every example scenario loads and validates (keys, units, ranges, models).
 file(GLOB example_scenarios ${CMAKE_SOURCE_DIR}/resources/scenarios/*.yaml)
-add_test(NAME e2e.examples_check COMMAND caldem check ${example_scenarios})
+# The scenarios of docs/validation.md's readings and calibration starts load too
+# (comparisons.yaml is the validate table, not a scenario).
+file(GLOB validation_scenarios ${CMAKE_SOURCE_DIR}/resources/validation/*.yaml)
+list(FILTER validation_scenarios EXCLUDE REGEX "comparisons\\.yaml$")
+add_test(NAME e2e.examples_check COMMAND caldem check ${example_scenarios} ${validation_scenarios})
 set_tests_properties(e2e.examples_check PROPERTIES LABELS "unit" ENVIRONMENT "${CALDEM_TEST_ENV}")
 # A 20 m/s glass impact at the default step: `caldem check` warns and names the key (issue 38).
 add_test(NAME e2e.check_warns_of_a_coarse_step COMMAND caldem check ${CMAKE_CURRENT_SOURCE_DIR}/data/glass_impact.yaml)
