@@ -14,24 +14,31 @@ RunBed run_bed(const Scenario& s, const ElectrodeStructure& e) {
     repeat_along_x(bed.particles, bed.bonds, bed.box_x, copies);
     bed.box_x *= copies;
   }
-  bool any_law = false;
-  for (const ContactSpec& c : s.contacts) any_law = any_law || !c.bond_model.empty();
-  if (!any_law && !bed.bonds.empty()) {
+  if (!names_a_bond_law(s) && !bed.bonds.empty()) {
     bed.bonds.clear();
     bed.bonds_dropped = true;
   }
   return bed;
 }
 
+bool names_a_bond_law(const Scenario& s) {
+  for (const ContactSpec& c : s.contacts)
+    if (!c.bond_model.empty()) return true;
+  return false;
+}
+
+void place_on_bed(Scenario& s, RunBed bed) {
+  s.particles = std::move(bed.particles);
+  s.bonds = std::move(bed.bonds);
+  s.box_x = bed.box_x;
+  set_up_process(s.process, s);
+}
+
 bool prepare_scenario(Scenario& s, const BuildProgress& progress) {
   if (!s.particles.empty() || !s.electrode) return false;
   const ElectrodeStructure e = build_electrode(s, progress);
-  RunBed bed = run_bed(s, e);
-  Scenario built = s;
-  built.particles = std::move(bed.particles);
-  built.bonds = std::move(bed.bonds);
-  built.box_x = bed.box_x;
-  set_up_process(built.process, built);
+  Scenario built = s;  // s is left as it was when the process cannot be set up
+  place_on_bed(built, run_bed(s, e));
   s = std::move(built);
   return true;
 }

@@ -27,6 +27,15 @@ struct RunBed {
 };
 RunBed run_bed(const Scenario& s, const ElectrodeStructure& e);
 
+// Whether a contact entry names a bond law (without one, run_bed drops the bonds).
+bool names_a_bond_law(const Scenario& s);
+
+// A recipe-only scenario `s` (as loaded: no particles, no process set up) on
+// a bed built for it: its particles, bonds and box, and the process set up on
+// them. prepare_scenario ends with it; the GUI's Reset puts the edited
+// scenario on the structure Generate built with it.
+void place_on_bed(Scenario& s, RunBed bed);
+
 // Returns true when it generated the structure. With `progress`, the build
 // reports how far it is and throws BuildCancelled when it is cancelled; the
 // scenario is then left as it was.
