@@ -278,6 +278,10 @@ if(TARGET caldem_widgets)
       GravityTypedIsWrittenAsThatKeyAlone GravityOfTheWrongDimensionIsRefusedWithTheLoadersMessage
       RigidTickedWritesItAndUntickedTakesItOut AFileWithGravityAndRigidShowsThem
       RunWithGravityGivesTheParticlesOfCaldemRun)
+  # Reset after Generate and the edits made since.
+  caldem_gui_tests(widgets_reset_tests widgets/gui_reset_test.cpp
+      ResetAfterGenerateTakesTheRunStepsTypedSince ResetAfterGenerateRunsTheContactLawEditedSince
+      ResetAfterARecipeEditSaysTheStructureIsFromBeforeIt)
   # The sweep dialog (widgets/sweep_dialog.h) and its wiring into the main window.
   caldem_gui_tests(sweep_dialog_tests widgets/sweep_dialog_test.cpp
       ListsTheVariantsAndOpensOneWithItsRun AFolderThatIsNotASweepIsRefusedWithItsReason)

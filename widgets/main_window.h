@@ -148,6 +148,7 @@ class MainWindow : public QMainWindow {
   ScenarioDocument doc_;
   std::optional<Scenario> scenario_;   // the document, resolved
   std::optional<Scenario> generated_;  // with a structure from Generate
+  std::string generated_recipe_;       // recipe_key() of what Generate built
   std::string resume_from_;            // the state the next engine adopts (open_state)
   std::string resume_after_generate_;  // a state to continue once the structure is generated again
   QUndoStack* undo_ = nullptr;
@@ -227,6 +228,15 @@ class MainWindow : public QMainWindow {
   void on_published();
   void on_stopped();
   void start_engine(const Scenario& s);
+  // What the structure Generate builds depends on: the electrode section, the
+  // seed, and whether a bond law keeps its bonds (run/prepare.h).
+  std::string recipe_key() const;
+  // The engine's scenario after Generate: the structure it built (particles,
+  // bonds, its box) under everything else as the document has it now, the
+  // process set up on it as a fresh start does. `note` says what of the
+  // structure no longer matches the document. Throws when the process cannot
+  // be set up on it.
+  Scenario on_generated_structure(QString& note) const;
   void start_generation();
   void drop_pictures();
   void outputs_done(const QString& dir, const QStringList& files);

@@ -66,10 +66,7 @@ bool same_law(const ContactSpec& a, const ContactSpec& b) {
 std::string bond_law_for(BondCriterion c) { return c == BondCriterion::ge2022 ? "parallel_bond" : "hertzian_bond"; }
 
 bool recipe_bonds_dropped(const Scenario& s) {
-  if (!s.electrode || !s.electrode->bonds || !s.particles.empty()) return false;
-  for (const ContactSpec& c : s.contacts)
-    if (!c.bond_model.empty()) return false;
-  return true;
+  return s.electrode && s.electrode->bonds && s.particles.empty() && !names_a_bond_law(s);
 }
 
 }  // namespace
@@ -369,7 +366,8 @@ void MainWindow::start_generation() {
   const bool dropped = recipe_bonds_dropped(*scenario_);
   // The build runs on its own thread; it polls the flag between growth steps
   // and posts its progress and its result back to this (GUI) thread.
-  QThread* thread = QThread::create([this, s = *scenario_, cancel = cancel_generation_, id, dropped]() mutable {
+  const std::string recipe = recipe_key();
+  QThread* thread = QThread::create([this, s = *scenario_, cancel = cancel_generation_, id, dropped, recipe]() mutable {
     BuildProgress progress;
     progress.cancelled = [cancel] { return cancel->load(); };
     progress.fraction = [this, id](double done) {
@@ -386,7 +384,7 @@ void MainWindow::start_generation() {
       outcome = "failed";
       problem = e.what();
     }
-    QMetaObject::invokeMethod(this, [this, id, outcome, problem, dropped, g = std::move(s)] {
+    QMetaObject::invokeMethod(this, [this, id, outcome, problem, dropped, recipe, g = std::move(s)] {
       if (id != generation_) return;  // a newer document or build took over
       generating_ = false;
       const std::string resume = std::exchange(resume_after_generate_, {});
@@ -395,14 +393,23 @@ void MainWindow::start_generation() {
         if (dropped) counts += " (no bond law)";
         recipe_->set_generating(false, counts, true);
         generated_ = g;
+        generated_recipe_ = recipe;
         resume_from_ = resume;
-        start_engine(*generated_);
+        // With the edits made while it was built, as a Reset takes them.
+        QString note;
+        try {
+          start_engine(on_generated_structure(note));
+        } catch (const std::exception& e) {
+          show_error("The process cannot be set up on the generated structure", e.what());
+          emit generation_finished("failed");
+          return;
+        }
         QString message = "generated " + counts + " (kept for this session; caldem generate writes them as CSV files)";
         if (dropped)
           message = "generated " + QString("%1 particles").arg(g.particles.size()) +
                     "; the recipe's binder bonds were dropped: no contact entry names a bond law (Contacts tab)";
         if (!resume.empty()) message = "generated again; continuing " + QString::fromStdString(resume);
-        show_message(message);
+        show_message(message + note, !note.isEmpty());
       } else if (outcome == "cancelled") {
         recipe_->set_generating(false, "cancelled");
         show_message("generation cancelled: the scenario is as it was");

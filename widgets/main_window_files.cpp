@@ -342,6 +342,7 @@ void MainWindow::load_document(ScenarioDocument doc) {
   doc_ = std::move(doc);
   scenario_ = std::move(s);
   generated_.reset();
+  generated_recipe_.clear();
   resume_after_generate_.clear();
   resume_from_.clear();
   undo_->clear();

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include <yaml-cpp/yaml.h>
 #include <QAction>
 #include <QLabel>
 #include <QLineEdit>
@@ -13,6 +14,7 @@
 #include <QStyle>
 #include <QToolBar>
 
+#include "core/run/prepare.h"
 #include "widgets/engine_worker.h"
 #include "widgets/live_plots.h"
 #include "widgets/run_pictures_gui.h"
@@ -193,8 +195,41 @@ void MainWindow::reset() {
     show_error("The scenario is not valid", e.what());
     return;
   }
-  start_engine(generated_ ? *generated_ : *scenario_);
-  show_message("reset to time 0");
+  QString note;
+  Scenario s;
+  try {
+    s = generated_ ? on_generated_structure(note) : *scenario_;
+  } catch (const std::exception& e) {
+    show_error("The process cannot be set up on the generated structure", e.what());
+    return;
+  }
+  start_engine(s);
+  show_message("reset to time 0" + note, !note.isEmpty());
+}
+
+std::string MainWindow::recipe_key() const {
+  YAML::Emitter recipe;
+  if (const YAML::Node e = doc_.root()["electrode"]) recipe << e;
+  return std::string(recipe.c_str()) + "\nseed: " + std::to_string(scenario_->seed) +
+         "\nbond law: " + (names_a_bond_law(*scenario_) ? "yes" : "no");
+}
+
+Scenario MainWindow::on_generated_structure(QString& note) const {
+  Scenario s = *scenario_;
+  if (!s.electrode || !s.particles.empty()) return s;  // no longer a recipe: the document's particles
+  RunBed bed{generated_->particles, generated_->bonds, generated_->box_x};
+  // After an edit of the recipe the structure is kept, not dropped: the user
+  // goes on seeing and running what they built (dropping it would leave an
+  // empty box until Generate), and is told it is not the edited recipe's.
+  if (recipe_key() != generated_recipe_)
+    note = "; the structure was generated before the recipe was edited: Generate (Recipe tab) builds the edited "
+           "recipe's";
+  if (!names_a_bond_law(s) && !bed.bonds.empty()) {  // the engine refuses bonds without a law, as caldem run drops them
+    bed.bonds.clear();
+    note += "; its binder bonds dropped: no contact entry names a bond law";
+  }
+  place_on_bed(s, std::move(bed));
+  return s;
 }
 
 void MainWindow::set_output_dir(const QString& dir) {
