@@ -278,10 +278,10 @@ if(TARGET caldem_widgets)
       GravityTypedIsWrittenAsThatKeyAlone GravityOfTheWrongDimensionIsRefusedWithTheLoadersMessage
       RigidTickedWritesItAndUntickedTakesItOut AFileWithGravityAndRigidShowsThem
       RunWithGravityGivesTheParticlesOfCaldemRun)
-  # Reset after Generate and the edits made since.
+  # Reset after Generate and the edits made since; Reset or Open right after Run.
   caldem_gui_tests(widgets_reset_tests widgets/gui_reset_test.cpp
       ResetAfterGenerateTakesTheRunStepsTypedSince ResetAfterGenerateRunsTheContactLawEditedSince
-      ResetAfterARecipeEditSaysTheStructureIsFromBeforeIt)
+      ResetAfterARecipeEditSaysTheStructureIsFromBeforeIt ResetOrOpenRightAfterRunStopsThatRun)
   # The sweep dialog (widgets/sweep_dialog.h) and its wiring into the main window.
   caldem_gui_tests(sweep_dialog_tests widgets/sweep_dialog_test.cpp
       ListsTheVariantsAndOpensOneWithItsRun AFolderThatIsNotASweepIsRefusedWithItsReason)

@@ -228,12 +228,12 @@ bool EngineWorker::between_steps(double& rate) {
       loop_.last_snapshot_ms = std::chrono::duration<double, std::milli>(loop_.last_publish - t0).count();
     }
   }
-  return pause_requested_;
+  return paused_through_ >= ticket_;
 }
 
-void EngineWorker::run(int64_t steps) {
-  pause_requested_ = false;
-  if (!driver_) {
+void EngineWorker::run(int64_t steps, uint64_t ticket) {
+  ticket_ = ticket;
+  if (!driver_ || paused_through_ >= ticket) {
     emit stopped();
     return;
   }

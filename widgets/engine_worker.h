@@ -63,8 +63,11 @@ class EngineWorker : public QObject {
   explicit EngineWorker(QObject* parent = nullptr);
   ~EngineWorker() override;
 
-  // Thread-safe, from the GUI.
-  void request_pause() { pause_requested_ = true; }
+  // Thread-safe, from the GUI. A pause stops every run queued before it,
+  // also one the worker has not begun yet (Run, then at once Reset or Open).
+  void request_pause() { paused_through_ = runs_queued_.load(); }
+  // The ticket of the next run(), taken on the GUI thread as it queues it.
+  uint64_t next_run() { return ++runs_queued_; }
   void queue_contact(const ContactSpec& spec);
   Publication take();  // what was published since the last take
   void set_publish_hz(double hz) { publish_interval_ms_ = 1000.0 / hz; }
@@ -78,7 +81,7 @@ class EngineWorker : public QObject {
   // this scenario, io/state_file.h) it adopts that state and continues it.
   void reset(const Scenario& scenario, const std::string& out_dir, uint64_t epoch, bool pictures = false,
              const std::string& resume_from = "");
-  void run(int64_t steps);  // < 0: to the end of the scenario's run
+  void run(int64_t steps, uint64_t ticket);  // steps < 0: to the end of the scenario's run
   void set_output_dir(const std::string& dir);
 
  signals:
@@ -92,7 +95,9 @@ class EngineWorker : public QObject {
  private:
   std::unique_ptr<RunDriver> driver_;
   const Engine* engine_ = nullptr;  // the driver's
-  std::atomic<bool> pause_requested_{false};
+  // Runs are numbered as the GUI queues them; a run stops once a pause came after it was queued.
+  std::atomic<uint64_t> runs_queued_{0}, paused_through_{0};
+  uint64_t ticket_ = 0;  // of the run in progress
   std::atomic<bool> snapshot_wanted_{true};
   std::atomic<int64_t> snapshots_taken_{0};
   std::mutex edits_mutex_;

@@ -171,7 +171,7 @@ void MainWindow::run() {
   running_ = true;
   view_->set_running(true);
   update_run_actions();
-  QMetaObject::invokeMethod(worker_, [w = worker_] { w->run(-1); });
+  QMetaObject::invokeMethod(worker_, [w = worker_, ticket = worker_->next_run()] { w->run(-1, ticket); });
 }
 
 void MainWindow::step_n(int64_t n) {
@@ -179,7 +179,7 @@ void MainWindow::step_n(int64_t n) {
   running_ = true;
   view_->set_running(true);
   update_run_actions();
-  QMetaObject::invokeMethod(worker_, [w = worker_, n] { w->run(n); });
+  QMetaObject::invokeMethod(worker_, [w = worker_, n, ticket = worker_->next_run()] { w->run(n, ticket); });
 }
 
 void MainWindow::pause() {

@@ -1,6 +1,7 @@
 // Reset as the user meets it: after Generate it keeps the built structure and
 // takes every edit made since (run length, contact laws); after an edit of the
-// recipe it says the structure is from before it (tests/widgets/gui_fixture.h).
+// recipe it says the structure is from before it; and Reset or Open right
+// after Run stops that run (tests/widgets/gui_fixture.h).
 #include <QAction>
 #include <QLabel>
 #include <QLineEdit>
@@ -114,6 +115,24 @@ class GuiResetTest : public QObject {
     w.undo_stack()->undo();
     click_tool(w, "Reset");
     QVERIFY2(w.status_text().startsWith("reset to time 0 |"), qPrintable(w.status_text()));
+  }
+
+  void ResetOrOpenRightAfterRunStopsThatRun() {
+    // Run, then Reset before the engine began the run: the run does not go
+    // on (here it would take hours) behind the new engine.
+    QTemporaryDir dir;
+    TestWindow w;
+    const QString file = small_scenario(dir, 10'000'000'000LL);
+    QVERIFY(w.open_file(file));
+    click_tool(w, "Run");
+    click_tool(w, "Reset");
+    QVERIFY(wait_stopped(w, 20000));
+    QTRY_VERIFY2_WITH_TIMEOUT(w.status_text().contains("step 0 / "), qPrintable(w.status_text()), 20000);
+    // Run, then Open: likewise.
+    click_tool(w, "Run");
+    QVERIFY(w.open_file(file));
+    QVERIFY(wait_stopped(w, 20000));
+    QVERIFY(!w.running());
   }
 };
 
