@@ -198,6 +198,10 @@ class MainWindow : public QMainWindow {
   QLabel *time_label_, *step_label_, *rate_label_, *eta_label_, *inertial_label_, *message_label_;
 
   void build_menus();
+  // New and Open as File and the tool bar give them: unsaved changes first
+  // saved or let go (maybe_save), Open then asks for the file.
+  void new_asked();
+  void open_asked();
   void build_toolbar();
   void build_run_controls(QToolBar* bar);  // Run, Pause, Step N, Reset and Space
   void start_threads();                    // the engine's and the pictures' threads

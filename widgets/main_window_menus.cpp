@@ -23,14 +23,8 @@ namespace caldem::widgets {
 
 void MainWindow::build_menus() {
   QMenu* file = menuBar()->addMenu("&File");
-  file->addAction("&New", QKeySequence::New, this, [this] {
-    if (maybe_save()) new_scenario();
-  });
-  file->addAction("&Open...", QKeySequence::Open, this, [this] {
-    if (!maybe_save()) return;
-    const QString path = QFileDialog::getOpenFileName(this, "Open scenario", save_folder(), "Scenarios (*.yaml *.yml)");
-    if (!path.isEmpty()) open_file(path);
-  });
+  file->addAction("&New", QKeySequence::New, this, &MainWindow::new_asked);
+  file->addAction("&Open...", QKeySequence::Open, this, &MainWindow::open_asked);
   file->addAction("Open &State...", this, [this] {
     if (!maybe_save()) return;
     const QString path = QFileDialog::getOpenFileName(this, "Open a saved state", out_dir_, "States (*.cdst)");
@@ -147,20 +141,24 @@ void MainWindow::build_menus() {
   });
 }
 
+void MainWindow::new_asked() {
+  if (maybe_save()) new_scenario();
+}
+
+void MainWindow::open_asked() {
+  if (!maybe_save()) return;
+  const QString path = QFileDialog::getOpenFileName(this, "Open scenario", save_folder(), "Scenarios (*.yaml *.yml)");
+  if (!path.isEmpty()) open_file(path);
+}
+
 void MainWindow::build_toolbar() {
   QToolBar* bar = addToolBar("Run");
   bar->setObjectName("run_toolbar");
   bar->setMovable(false);
   bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
   auto icon = [this](QStyle::StandardPixmap p) { return style()->standardIcon(p); };
-  bar->addAction(icon(QStyle::SP_FileDialogNewFolder), "New", this, [this] {
-    if (maybe_save()) new_scenario();
-  });
-  bar->addAction(icon(QStyle::SP_DialogOpenButton), "Open", this, [this] {
-    if (!maybe_save()) return;
-    const QString path = QFileDialog::getOpenFileName(this, "Open scenario", save_folder(), "Scenarios (*.yaml *.yml)");
-    if (!path.isEmpty()) open_file(path);
-  });
+  bar->addAction(icon(QStyle::SP_FileDialogNewFolder), "New", this, &MainWindow::new_asked);
+  bar->addAction(icon(QStyle::SP_DialogOpenButton), "Open", this, &MainWindow::open_asked);
   bar->addAction(icon(QStyle::SP_DialogSaveButton), "Save", this, &MainWindow::save);
   bar->addSeparator();
   build_run_controls(bar);
