@@ -218,6 +218,7 @@ Scenario MainWindow::on_generated_structure(QString& note) const {
   Scenario s = *scenario_;
   if (!s.electrode || !s.particles.empty()) return s;  // no longer a recipe: the document's particles
   RunBed bed{generated_->particles, generated_->bonds, generated_->box_x};
+  s.box_y = generated_->box_y;  // the box the particles were built in, whatever the recipe's is now
   // After an edit of the recipe the structure is kept, not dropped: the user
   // goes on seeing and running what they built (dropping it would leave an
   // empty box until Generate), and is told it is not the edited recipe's.

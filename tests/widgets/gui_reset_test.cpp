@@ -31,7 +31,9 @@ void click_tool(MainWindow& w, const QString& text) {
   qWarning("no tool bar button '%s'", qPrintable(text));
 }
 
-bool generate_and_wait(MainWindow& w) {
+// The recipe of `file` opened and generated, as the user does it.
+bool open_and_generate(MainWindow& w, const QString& file) {
+  if (!w.open_file(file)) return false;
   QSignalSpy finished(&w, &MainWindow::generation_finished);
   click_generate(w);
   return finished.wait(120000) && finished.front().front().toString() == "done";
@@ -54,8 +56,7 @@ class GuiResetTest : public QObject {
   void ResetAfterGenerateTakesTheRunStepsTypedSince() {
     QTemporaryDir dir;
     TestWindow w;
-    QVERIFY(w.open_file(small_recipe(dir)));
-    QVERIFY(generate_and_wait(w));
+    QVERIFY(open_and_generate(w, small_recipe(dir)));
     const size_t n = w.generated()->particles.size();
     w.show_editor("Output");
     ParamField* steps = w.output_form()->field("run steps");
@@ -75,8 +76,7 @@ class GuiResetTest : public QObject {
     // (same seed, same structure), and not the run before the edit.
     QTemporaryDir dir;
     TestWindow w;
-    QVERIFY(w.open_file(small_recipe(dir)));
-    QVERIFY(generate_and_wait(w));
+    QVERIFY(open_and_generate(w, small_recipe(dir)));
     const std::string before_edit = run_to_end(w, dir.filePath("before"));
     type_into(w.contact_editor()->params(0)->field("restitution")->edit(), "0.9");
     QCOMPARE(w.scenario()->contacts.front().params.at("restitution"), 0.9);
@@ -87,9 +87,8 @@ class GuiResetTest : public QObject {
     QVERIFY(w.save_to(edited_file));
 
     TestWindow fresh;
-    QVERIFY(fresh.open_file(edited_file));
+    QVERIFY(open_and_generate(fresh, edited_file));
     QCOMPARE(fresh.scenario()->contacts.front().params.at("restitution"), 0.9);
-    QVERIFY(generate_and_wait(fresh));
     const std::string fresh_run = run_to_end(fresh, dir.filePath("fresh"));
     QVERIFY(!before_edit.empty() && !after_edit.empty() && !fresh_run.empty());
     QVERIFY2(after_edit != before_edit, "the restitution edit changed nothing the run wrote");
@@ -99,8 +98,7 @@ class GuiResetTest : public QObject {
   void ResetAfterARecipeEditSaysTheStructureIsFromBeforeIt() {
     QTemporaryDir dir;
     TestWindow w;
-    QVERIFY(w.open_file(small_recipe(dir)));
-    QVERIFY(generate_and_wait(w));
+    QVERIFY(open_and_generate(w, small_recipe(dir)));
     const size_t n = w.generated()->particles.size();
     auto* thickness = w.recipe_editor()->findChild<QLineEdit*>("param_thickness");
     QVERIFY(thickness != nullptr);
