@@ -1,0 +1,91 @@
+# Flat-punch nanoindentation of gimenez2018 anode V1 with the bond radius
+# of the LIGGGHTS-WITH-BONDS bond_gran, lambda min(r_i, r_j) with lambda = 1
+# (`radius: min`), on the bonds of eq. 7's binder volume (the factor f_b that
+# `caldem generate` calibrates for this electrode with eq. 7's radius, given,
+# and probability 1: the same bonds, wider). S_b is C1's calibrated 2.731e13
+# N/m3 over 3.117, the ratio of C1's summed bond areas under the two radii;
+# the relaxation time is C1's calibrated 59.88 us; otherwise as
+# gimenez2018_v1_indentation_calibrated.yaml (docs/validation.md, "the bond
+# radius lambda min").
+# Measured: F_max 32.83 mN, W_el/W_tot 0.357 (21 053 steps, 3.5 s with 2 threads; predicted).
+#
+# gimenez2018 anode V1: MCMB graphite with SBR/CMC binder, 96:04 wt%, coating
+# 79.86 um, porosity 0.59, x10,3 / x50,3 / x90,3 = 10.34 / 17.45 / 30.89 um
+# (table 1), on a 200 um x 200 um periodic section (§4.2). Bonds by eqs. 6-7,
+# f_b calibrated to the binder volume (§3.1).
+# Assumption (not in the paper): SBR/CMC density 1.2 g/cm3 (SBR 0.96, CMC 1.59,
+# 1:1 by mass), needed to turn 4 wt% into a binder volume.
+caldem: 1
+name: gimenez2018-v1-indentation-lambda-min
+seed: 2018
+
+materials:
+  mcmb:
+    density: 2.2 g/cm3
+    youngs_modulus: 0.52 GPa
+    poisson_ratio: 0.30
+  copper:
+    density: 8.96 g/cm3
+    youngs_modulus: 110 GPa
+    poisson_ratio: 0.34
+  steel:
+    density: 7.85 g/cm3
+    youngs_modulus: 210 GPa
+    poisson_ratio: 0.30
+
+electrode:
+  box: {x: 200 um, y: 200 um}
+  thickness: 79.86 um
+  porosity: 0.59
+  finish: plate
+  phases:
+    - name: graphite
+      material: mcmb
+      mass_fraction: 0.96
+      size: {x10: 10.34 um, x50: 17.45 um, x90: 30.89 um, classes: 5}
+    - name: sbr_cmc
+      mass_fraction: 0.04
+      density: 1.2 g/cm3
+      implicit: true
+  # f_b calibrated to the binder volume (the paper reports f_b = 0.25; give
+  # 'factor: 0.25' to use it, and the bond probability is calibrated instead).
+  bonds: {criterion: gimenez2018, factor: 0.2379488929400395, probability: 1, radius: min, radius_multiplier: 1}
+
+walls:
+  - name: collector
+    z: 0 um
+    facing: up
+    material: copper
+
+contacts:
+  - between: [mcmb, mcmb]
+    model: hertz_mindlin
+    restitution: 0.25
+    friction: 0
+    bond:
+      model: hertzian_bond
+      reading: relaxation
+      normal_stiffness: 8.7622e+12 N/m3
+      shear_stiffness: 8.7622e+12 N/m3
+      tensile_strength: 1 GPa
+      shear_strength: 1 GPa
+      relaxation_time: 59.878531 us
+  - between: [mcmb, copper]
+    model: hertz_mindlin
+    restitution: 0.25
+    friction: 0
+  - between: [mcmb, steel]
+    model: hertz_mindlin
+    restitution: 0.25
+    friction: 0
+
+process:
+  indentation:
+    diameter: 100 um
+    depth_fraction: 0.1
+    speed: 0.05 m/s
+    material: steel
+
+time_step: {rayleigh_fraction: 0.2}
+run: {steps: 2000000}
+output: {every: 200}
