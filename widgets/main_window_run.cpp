@@ -225,10 +225,8 @@ Scenario MainWindow::on_generated_structure(QString& note) const {
   if (recipe_key() != generated_recipe_)
     note = "; the structure was generated before the recipe was edited: Generate (Recipe tab) builds the edited "
            "recipe's";
-  if (!names_a_bond_law(s) && !bed.bonds.empty()) {  // the engine refuses bonds without a law, as caldem run drops them
-    bed.bonds.clear();
-    note += "; its binder bonds dropped: no contact entry names a bond law";
-  }
+  drop_bonds_without_a_law(s, bed);  // as caldem run does: the engine refuses bonds without a law
+  if (bed.bonds_dropped) note += "; its binder bonds dropped: no contact entry names a bond law";
   place_on_bed(s, std::move(bed));
   return s;
 }

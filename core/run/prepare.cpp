@@ -14,11 +14,14 @@ RunBed run_bed(const Scenario& s, const ElectrodeStructure& e) {
     repeat_along_x(bed.particles, bed.bonds, bed.box_x, copies);
     bed.box_x *= copies;
   }
-  if (!names_a_bond_law(s) && !bed.bonds.empty()) {
-    bed.bonds.clear();
-    bed.bonds_dropped = true;
-  }
+  drop_bonds_without_a_law(s, bed);
   return bed;
+}
+
+void drop_bonds_without_a_law(const Scenario& s, RunBed& bed) {
+  if (names_a_bond_law(s) || bed.bonds.empty()) return;
+  bed.bonds.clear();
+  bed.bonds_dropped = true;
 }
 
 bool names_a_bond_law(const Scenario& s) {

@@ -29,6 +29,8 @@ RunBed run_bed(const Scenario& s, const ElectrodeStructure& e);
 
 // Whether a contact entry names a bond law (without one, run_bed drops the bonds).
 bool names_a_bond_law(const Scenario& s);
+// Drops the bed's bonds (and says so in bonds_dropped) when `s` names no bond law.
+void drop_bonds_without_a_law(const Scenario& s, RunBed& bed);
 
 // A recipe-only scenario `s` (as loaded: no particles, no process set up) on
 // a bed built for it: its particles, bonds and box, and the process set up on
