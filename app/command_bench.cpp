@@ -22,6 +22,10 @@
 #include "core/engine/engine.h"
 #include "core/engine/time_step.h"
 #include "core/io/particle_files.h"
+#include "core/parallel/launch.h"
+#ifdef CALDEM_MPI
+#include "core/parallel/decomposed_run.h"
+#endif
 
 namespace caldem::app {
 
@@ -48,6 +52,13 @@ compaction, bonding, bonded set-up, dense stage) in bytes per particle.
 Hertz-Mindlin: e = 0.5, mu = 0.4 as the peer case, n = 1.5, lambda_p = 0.5,
 surface energy 0.1 J/m2, X = 1.5 (for the speed of plastic, adhesive beds;
 LAMMPS has no such law).
+
+Under mpirun (`mpirun -np 2 caldem bench --n 10000 --threads 1`) the same
+case runs decomposed over the ranks (docs/parallel.md), one thread each;
+rank 0 prints the stages as above (threads shown as ranks x 1) and, per
+stage and step, the payload a rank handed to MPI for the others (mean over
+the ranks, most of one) and the time spent in MPI calls, waiting included.
+--profile, --memory and --bonds are not run under mpirun.
 )";
 
 std::vector<int> parse_list(const std::string& s) {
@@ -234,6 +245,64 @@ void run_one(const std::string& data_file, int64_t dense_steps, int threads, boo
   }
 }
 
+
+void print_header() {
+  std::printf("%-8s %-7s %-4s | %-8s %-10s %-5s %-8s | %-8s %-10s %-5s %-8s | %-8s %s\n", "N", "threads", "rep",
+              "s1 [s]", "s1 p-st/s", "Z1", "F1 [N]", "s2 [s]", "s2 p-st/s", "Z2", "F2 [N]", "peak MB",
+              "B/particle  pairs/p  rebuilds");
+}
+
+// `mpirun -np N caldem bench`: each configuration in this process (no fork
+// under MPI), decomposed over the ranks; rank 0 prints.
+int bench_under_mpi(const std::vector<int>& sizes, const std::string& dir, int reps, int64_t dense_override,
+                    bool eepa) {
+#ifndef CALDEM_MPI
+  (void)sizes, (void)dir, (void)reps, (void)dense_override, (void)eepa;
+  std::fprintf(stderr, "caldem bench: started by mpirun, but this caldem was built without MPI\n");
+  return 1;
+#else
+  int rc = 0;
+  try {
+    for (int n : sizes) {
+      const std::string file = (std::filesystem::path(dir) / ("data.n" + std::to_string(n))).string();
+      if (!std::filesystem::exists(file))
+        throw std::runtime_error(file + " is missing; run bench/make_packings.sh first");
+      const int64_t dense_steps = dense_override > 0 ? dense_override : static_cast<int64_t>(1.2e8 / n);
+      const Scenario s = peer_scenario(file, dense_steps, eepa);
+      for (int rep = 0; rep < reps; ++rep) {
+        const DecomposedBench b = bench_decomposed(s, {3000, dense_steps}, 1);
+        if (mpi_rank() != 0) continue;
+        if (n == sizes.front() && rep == 0) print_header();
+        const DecomposedStage& a = b.stages[0];
+        const DecomposedStage& c = b.stages[1];
+        const std::string layout = std::to_string(b.ranks) + "x1";
+        std::printf("%-8d %-7s %-4d | %-8.2f %-10.3g %-5.2f %-8.4f | %-8.2f %-10.3g %-5.2f %-8.4f | %-8.1f %-11.0f "
+                    "%-8.2f %lld\n",
+                    n, layout.c_str(), rep, a.seconds, n * 3000.0 / a.seconds, a.coordination, a.wall_force, c.seconds,
+                    n * static_cast<double>(dense_steps) / c.seconds, c.coordination, c.wall_force,
+                    b.most_peak_kb / 1024.0, b.most_peak_kb * 1024.0 / n * b.ranks, b.pairs_per_particle,
+                    static_cast<long long>(b.rebuilds));
+        for (int k = 0; k < 2; ++k) {
+          const DecomposedStage& x = b.stages[k];
+          std::printf("  stage %d per step: MPI payload %.0f B a rank (most %.0f), %.1f calls, %.1f us in MPI a rank "
+                      "(most %.1f) of %.1f us\n",
+                      k + 1, x.bytes_per_step, x.most_bytes_per_step, x.calls_per_step, 1e6 * x.mpi_seconds_per_step,
+                      1e6 * x.most_mpi_seconds_per_step, 1e6 * x.seconds / (k == 0 ? 3000.0 : dense_steps));
+        }
+        std::printf("  %lld particles changed rank, a rank held at most %lld ghosts\n",
+                    static_cast<long long>(b.migrations), static_cast<long long>(b.most_ghosts));
+        std::fflush(stdout);
+      }
+    }
+  } catch (const std::exception& e) {
+    if (mpi_rank() == 0) std::fprintf(stderr, "caldem bench: %s\n", e.what());
+    rc = 1;
+  }
+  finalize_mpi();
+  return rc;
+#endif
+}
+
 }  // namespace
 
 int command_bench(const Args& args) {
@@ -244,7 +313,7 @@ int command_bench(const Args& args) {
   std::vector<int> sizes = {10000, 100000}, thread_counts = {1, 2};
   int reps = 1;
   int64_t dense_override = 0;
-  bool profile = false, memory = false, eepa = false;
+  bool profile = false, memory = false, eepa = false, threads_given = false;
   double bond_coordination = 0.0;
   std::string dir = "bench/data";
   if (args.size() % 2) {
@@ -255,6 +324,7 @@ int command_bench(const Args& args) {
       if (args[k] == "--n") sizes = parse_list(args[k + 1]);
       else if (args[k] == "--threads") {
         thread_counts = parse_list(args[k + 1]);
+        threads_given = true;
         for (int t : thread_counts)
           if (t > kMaxThreads) throw std::invalid_argument("--threads: at most " + std::to_string(kMaxThreads));
       } else if (args[k] == "--reps") reps = static_cast<int>(parse_whole("--reps", args[k + 1], 1, 1000000));
@@ -276,9 +346,15 @@ int command_bench(const Args& args) {
       std::fprintf(stderr, "caldem bench: %s\n", e.what());
       return 2;
     }
-  std::printf("%-8s %-7s %-4s | %-8s %-10s %-5s %-8s | %-8s %-10s %-5s %-8s | %-8s %s\n", "N", "threads", "rep",
-              "s1 [s]", "s1 p-st/s", "Z1", "F1 [N]", "s2 [s]", "s2 p-st/s", "Z2", "F2 [N]", "peak MB",
-              "B/particle  pairs/p  rebuilds");
+  const bool under_mpi = launched_by_mpi();
+  if (under_mpi && !threads_given) thread_counts = {1};
+  if (under_mpi && (profile || memory || bond_coordination > 0.0 || thread_counts != std::vector<int>{1})) {
+    std::fprintf(stderr, "caldem bench: under mpirun each rank steps on one thread (--threads 1), without --profile, "
+                         "--memory or --bonds\n");
+    return 2;
+  }
+  if (under_mpi) return bench_under_mpi(sizes, dir, reps, dense_override, eepa);
+  print_header();
   for (int n : sizes) {
     const std::string file = (std::filesystem::path(dir) / ("data.n" + std::to_string(n))).string();
     if (!std::filesystem::exists(file)) {

@@ -20,6 +20,9 @@
 # bonded bed (`--bonds 6`) of the same packing on 1 and 2 threads, reported
 # against LAMMPS's Hertz bed (LAMMPS has neither law: those ratios only say
 # what the heavier physics costs).
+# With MPI=1 each repetition also runs caldem decomposed over 2 MPI ranks of
+# one thread (`mpirun -np 2 caldem bench`, docs/parallel.md), reported as
+# cores "2r" against LAMMPS's 2 ranks, with its communication per step.
 # Installs lammps and openmpi-bin (Debian, --no-install-recommends) if missing.
 # Raw logs in ${OUT:-bench/results}/.
 set -euo pipefail
@@ -29,6 +32,7 @@ NS=${NS:-"10000 100000"}
 REPS=${REPS:-3}
 CEILING=${CEILING:-0}
 BEDS=${BEDS:-0}
+MPI=${MPI:-0}
 OUT=${OUT:-bench/results}
 CALDEM=${CALDEM:-build/app/caldem}
 
@@ -72,6 +76,14 @@ run_caldem() {  # n threads rep [cpu: pinned there, log tagged with it] [bed: ee
   awk -v n="$n" '$1 == n {print $11}' "$log"
 }
 
+# caldem decomposed over 2 ranks of one thread (its log has the MPI traffic per step).
+run_caldem_mpi() {  # n rep
+  local n=$1 rep=$2 log
+  log="$out_dir/caldem_n${n}_np2_r${rep}.log"
+  mpirun --allow-run-as-root --bind-to core -np 2 "$CALDEM" bench --n "$n" --threads 1 --data "$data_dir" > "$log" 2>&1
+  awk -v n="$n" '$1 == n {print $11}' "$log"
+}
+
 # Two single-threaded runs at once, one on each core: the sum of their speeds.
 run_pair() {  # run_caldem|run_lammps n rep
   local run=$1 n=$2 rep=$3 a b
@@ -100,6 +112,13 @@ for n in $NS; do
         echo "  N = $n rep $rep cores $c: caldem EEPA $re  bonded $rb"
       fi
     done
+    if [ "$MPI" = 1 ]; then
+      rc=$(run_caldem_mpi "$n" "$rep"); got[caldem_2r]+="$rc "
+      got[lammps_2r]+="$(echo "${got[lammps_2]}" | awk '{print $NF}') "  # this repetition's 2 ranks
+      echo "  N = $n rep $rep 2 ranks: caldem $rc  lammps (above) $(echo "${got[lammps_2]}" | awk '{print $NF}')"
+      sed -n 's/^  stage 2 per step: /  N = '"$n"' rep '"$rep"' 2 ranks, dense stage per step: /p' \
+        "$out_dir/caldem_n${n}_np2_r${rep}.log"
+    fi
     if [ "$CEILING" = 1 ]; then
       rc=$(run_pair run_caldem "$n" "$rep"); got[caldem_2x1]+="$rc "
       rl=$(run_pair run_lammps "$n" "$rep"); got[lammps_2x1]+="$rl "
@@ -107,13 +126,14 @@ for n in $NS; do
     fi
   done
   cases="1 2"
-  [ "$CEILING" = 1 ] && cases="1 2 2x1"
+  [ "$MPI" = 1 ] && cases="$cases 2r"
+  [ "$CEILING" = 1 ] && cases="$cases 2x1"
   for c in $cases; do
     mc=$(echo "${got[caldem_$c]}" | tr ' ' '\n' | grep . | median)
     ml=$(echo "${got[lammps_$c]}" | tr ' ' '\n' | grep . | median)
     printf "N = %-7s cores = %-3s  caldem median %.3g (%s)  lammps median %.3g (%s)  ratio %.2f\n" "$n" "$c" "$mc" \
       "$(echo ${got[caldem_$c]})" "$ml" "$(echo ${got[lammps_$c]})" "$(awk -v a="$mc" -v b="$ml" 'BEGIN {print a / b}')"
-    if [ "$BEDS" = 1 ] && [ "$c" != 2x1 ]; then
+    if [ "$BEDS" = 1 ] && [ "$c" != 2x1 ] && [ "$c" != 2r ]; then
       for bed in eepa bonded; do
         mb=$(echo "${got[${bed}_$c]}" | tr ' ' '\n' | grep . | median)
         printf "N = %-7s cores = %-3s  caldem %-6s median %.3g (%s)  against lammps Hertz %.2f, caldem Hertz %.2f\n" \

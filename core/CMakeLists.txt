@@ -98,7 +98,8 @@ target_sources(caldem_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.
 # its arithmetic must give the core's bits.
 if(CALDEM_MPI)
   add_library(caldem_parallel STATIC parallel/decomposed_run.cpp parallel/decomposed.cpp parallel/exchange.cpp
-              parallel/pair_search.cpp parallel/force_passes.cpp parallel/surfaces.cpp parallel/states.cpp)
+              parallel/pair_search.cpp parallel/force_passes.cpp parallel/surfaces.cpp parallel/states.cpp
+              parallel/decomposed_bench.cpp)
   target_link_libraries(caldem_parallel PUBLIC caldem_core MPI::MPI_CXX)
   target_compile_options(caldem_parallel PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
   if(CALDEM_NATIVE)

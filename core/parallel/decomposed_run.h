@@ -4,8 +4,10 @@
 // process (docs/parallel.md says how, and what is not supported yet).
 #pragma once
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/model/scenario.h"
 #include "core/run/runner.h"
@@ -24,6 +26,29 @@ struct DecompositionRefused : std::runtime_error {
 // (finalize_mpi). Every rank returns the same stats; only rank 0's `files`
 // are written.
 RunResult run_decomposed(const Scenario& scenario, const RunOptions& options);
+// One stage of bench_decomposed: its wall time (between barriers), the bed at
+// its end, and per step the payload a rank handed to MPI for the others and
+// the time it spent in MPI calls (waiting for the others included): the mean
+// over the ranks and the most of one.
+struct DecomposedStage {
+  double seconds = 0.0, coordination = 0.0, wall_force = 0.0, wall_z = 0.0;
+  double bytes_per_step = 0.0, most_bytes_per_step = 0.0;
+  double mpi_seconds_per_step = 0.0, most_mpi_seconds_per_step = 0.0;
+  double calls_per_step = 0.0;
+};
+struct DecomposedBench {
+  std::vector<DecomposedStage> stages;
+  int64_t rebuilds = 0, migrations = 0, most_ghosts = 0;
+  double pairs_per_particle = 0.0;
+  long most_peak_kb = 0;  // the largest peak resident memory of a rank
+  int ranks = 1;
+};
+// The peer bench under MPI (`mpirun -np N caldem bench`): the scenario
+// stepped in stages of the given lengths by the decomposed run, no outputs.
+// `wall` is the wall whose force and height each stage reports. Collective;
+// every rank returns the same figures.
+DecomposedBench bench_decomposed(const Scenario& scenario, const std::vector<int64_t>& stage_steps, size_t wall);
+
 int mpi_rank();  // 0 before MPI_Init
 void finalize_mpi();
 

@@ -162,7 +162,10 @@ void Decomposed::order_owned() {
     cell[k] = static_cast<uint32_t>(grid_.cell_index(cx, cy, cz));
     ++count[cell[k] + 1];
   }
-  MPI_Allreduce(MPI_IN_PLACE, count.data(), static_cast<int>(cells + 1), MPI_UINT32_T, MPI_SUM, comm_);
+  {
+    const Counted counted(static_cast<int64_t>(count.size() * sizeof(uint32_t)));
+    MPI_Allreduce(MPI_IN_PLACE, count.data(), static_cast<int>(cells + 1), MPI_UINT32_T, MPI_SUM, comm_);
+  }
   for (size_t c = 0; c < cells; ++c) count[c + 1] += count[c];
   cell_start_ = count;  // for a saved state's continuation
   std::vector<uint32_t> order(n_own_);
@@ -204,7 +207,10 @@ void Decomposed::derive_zones(double r_max) {
   if (zones_ == 1) return;
   std::vector<double> y(n_total_, 0.0);  // one rank's nonzero per entry: the sum over ranks is exact
   for (size_t k = 0; k < n_own_; ++k) y[g_[k]] = reference_[k].y;
-  MPI_Allreduce(MPI_IN_PLACE, y.data(), static_cast<int>(n_total_), MPI_DOUBLE, MPI_SUM, comm_);
+  {
+    const Counted counted(static_cast<int64_t>(y.size() * sizeof(double)));
+    MPI_Allreduce(MPI_IN_PLACE, y.data(), static_cast<int>(n_total_), MPI_DOUBLE, MPI_SUM, comm_);
+  }
   const size_t blocks = (n_total_ + kBlock - 1) / kBlock;
   block_zone_.resize(blocks);
   for (size_t b = 0; b < blocks; ++b) {
@@ -247,7 +253,10 @@ void Decomposed::exchange_ghosts() {
   // The counts per source, to place each source's ghosts in a run.
   std::vector<int> send_count(P_), recv_count(P_);
   for (int s = 0; s < P_; ++s) send_count[s] = static_cast<int>(out[s].size());
-  MPI_Alltoall(send_count.data(), 1, MPI_INT, recv_count.data(), 1, MPI_INT, comm_);
+  {
+    const Counted counted(P_ * int64_t{sizeof(int)});
+    MPI_Alltoall(send_count.data(), 1, MPI_INT, recv_count.data(), 1, MPI_INT, comm_);
+  }
   const std::vector<GhostInit> in = all_to_all(out, comm_);
   ghost_from_.assign(P_ + 1, n_own_);
   for (int s = 0; s < P_; ++s) ghost_from_[s + 1] = ghost_from_[s] + recv_count[s];

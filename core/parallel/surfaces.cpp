@@ -63,7 +63,10 @@ void Decomposed::finish(bool kick) {
   }
   surface_ratio_ = all_max(max_ratio, comm_);
   int ok = finite ? 1 : 0;
-  MPI_Allreduce(MPI_IN_PLACE, &ok, 1, MPI_INT, MPI_MIN, comm_);
+  {
+    const Counted counted(sizeof ok);
+    MPI_Allreduce(MPI_IN_PLACE, &ok, 1, MPI_INT, MPI_MIN, comm_);
+  }
   finite_ = ok != 0;
   // The totals: every rank gets the contacts' forces, sorted into the single
   // process's order; each block's sum, then the blocks' in order (a block
