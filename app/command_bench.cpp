@@ -245,7 +245,6 @@ void run_one(const std::string& data_file, int64_t dense_steps, int threads, boo
   }
 }
 
-
 void print_header() {
   std::printf("%-8s %-7s %-4s | %-8s %-10s %-5s %-8s | %-8s %-10s %-5s %-8s | %-8s %s\n", "N", "threads", "rep",
               "s1 [s]", "s1 p-st/s", "Z1", "F1 [N]", "s2 [s]", "s2 p-st/s", "Z2", "F2 [N]", "peak MB",
@@ -289,8 +288,10 @@ int bench_under_mpi(const std::vector<int>& sizes, const std::string& dir, int r
                       k + 1, x.bytes_per_step, x.most_bytes_per_step, x.calls_per_step, 1e6 * x.mpi_seconds_per_step,
                       1e6 * x.most_mpi_seconds_per_step, 1e6 * x.seconds / (k == 0 ? 3000.0 : dense_steps));
         }
-        std::printf("  %lld particles changed rank, a rank held at most %lld ghosts\n",
-                    static_cast<long long>(b.migrations), static_cast<long long>(b.most_ghosts));
+        std::printf("  %lld particles changed rank, a rank held at most %lld ghosts; %lld re-cuts, the most loaded "
+                    "rank had at most %.3f of the mean work\n",
+                    static_cast<long long>(b.migrations), static_cast<long long>(b.most_ghosts),
+                    static_cast<long long>(b.recuts), b.most_imbalance);
         std::fflush(stdout);
       }
     }

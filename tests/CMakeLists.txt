@@ -95,7 +95,8 @@ if(CALDEM_MPI)
                 "bonded\;${CMAKE_CURRENT_SOURCE_DIR}/data/mpi_bonded.yaml"
                 "compaction\;${CMAKE_CURRENT_SOURCE_DIR}/data/mpi_compaction.yaml"
                 "indentation\;${CMAKE_CURRENT_SOURCE_DIR}/data/mpi_indentation.yaml"
-                "roll\;${CMAKE_CURRENT_SOURCE_DIR}/data/mpi_roll.yaml")
+                "roll\;${CMAKE_CURRENT_SOURCE_DIR}/data/mpi_roll.yaml"
+                "drift\;${CMAKE_CURRENT_SOURCE_DIR}/data/mpi_drift.yaml")
   foreach(mpi_case ${mpi_cases})
     list(GET mpi_case 0 name)
     list(GET mpi_case 1 scenario)
@@ -110,6 +111,12 @@ if(CALDEM_MPI)
     -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/data/mpi_bonded.yaml
     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mpi_resume -P ${CMAKE_CURRENT_SOURCE_DIR}/app/mpi_resume.cmake)
   set_tests_properties(mpi.resume_on_other_rank_counts PROPERTIES LABELS "mpi;e2e" TIMEOUT 600
+    SKIP_REGULAR_EXPRESSION "SKIP: " ENVIRONMENT "${CALDEM_TEST_ENV}")
+  add_test(NAME mpi.cuts_follow_the_work COMMAND ${CMAKE_COMMAND}
+    -DCALDEM=$<TARGET_FILE:caldem> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+    -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/data/mpi_drift.yaml -DMOST=1.3
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mpi_balance -P ${CMAKE_CURRENT_SOURCE_DIR}/app/mpi_balance.cmake)
+  set_tests_properties(mpi.cuts_follow_the_work PROPERTIES LABELS "mpi;e2e" TIMEOUT 600
     SKIP_REGULAR_EXPRESSION "SKIP: " ENVIRONMENT "${CALDEM_TEST_ENV}")
   add_test(NAME mpi.refused COMMAND ${CMAKE_COMMAND}
     -DCALDEM=$<TARGET_FILE:caldem> -DMPIEXEC=${MPIEXEC_EXECUTABLE}

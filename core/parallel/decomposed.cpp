@@ -129,11 +129,16 @@ void Decomposed::step() {
   check_state();
 }
 
-std::array<int64_t, 2> Decomposed::traffic() const {
-  int64_t v[2] = {migrated_, most_ghosts_};
-  MPI_Allreduce(MPI_IN_PLACE, &v[0], 1, MPI_INT64_T, MPI_SUM, comm_);
-  MPI_Allreduce(MPI_IN_PLACE, &v[1], 1, MPI_INT64_T, MPI_MAX, comm_);
-  return {v[0], v[1]};
+DecompositionStats Decomposed::traffic() const {
+  DecompositionStats s;
+  s.migrations = migrated_;
+  s.most_ghosts = most_ghosts_;
+  MPI_Allreduce(MPI_IN_PLACE, &s.migrations, 1, MPI_INT64_T, MPI_SUM, comm_);
+  MPI_Allreduce(MPI_IN_PLACE, &s.most_ghosts, 1, MPI_INT64_T, MPI_MAX, comm_);
+  s.recuts = recuts_;  // the same on every rank, as the imbalances
+  s.imbalance = imbalance_;
+  s.most_imbalance = most_imbalance_;
+  return s;
 }
 
 }  // namespace caldem::decomposed_detail

@@ -151,6 +151,17 @@ struct WallForce {
   Vec3 f;
 };
 
+// What the decomposition did over a run (summary.json's `decomposition`).
+struct DecompositionStats {
+  int64_t migrations = 0;   // particles that changed rank (not the first share-out)
+  int64_t most_ghosts = 0;  // the most ghosts a rank held after a rebuild
+  int64_t recuts = 0;       // rebuilds that moved the cuts to follow the work
+  // The most loaded rank's work over the mean at a rebuild: with the cuts
+  // in use after the last rebuild, and the largest found at a rebuild with
+  // the cuts the ranks had stepped with (before a re-cut; the first share-out's).
+  double imbalance = 1.0, most_imbalance = 1.0;
+};
+
 class Decomposed {
  public:
   // From the scenario, or continuing a saved state of it (every rank has
@@ -173,9 +184,12 @@ class Decomposed {
   void gathered(State& out, Diagnostics& d, bool whole = false) const;
   int rank() const { return me_; }
   size_t particles() const { return n_total_; }
-  // Collective: the particles that changed rank over the run, and the most
-  // ghosts a rank held after a rebuild.
-  std::array<int64_t, 2> traffic() const;
+  // Collective: what the decomposition did over the run.
+  DecompositionStats traffic() const;
+  // The slabs are re-cut at a rebuild when the most loaded rank has more
+  // than kRecutAbove times the mean work and the new cuts lower it by
+  // kRecutGain of the mean (`cut_columns`).
+  static constexpr double kRecutAbove = 1.1, kRecutGain = 0.05;
 
  private:
   const Scenario& sc_;
@@ -243,7 +257,11 @@ class Decomposed {
   void add_to_ends(uint32_t i, uint32_t j, const Vec3& force_on_i, const Vec3& torque_on_i, const Vec3& torque_on_j,
                    std::vector<CrossEnd>& cross);
 
-  int64_t migrated_ = 0, most_ghosts_ = 0;
+  int64_t migrated_ = 0, most_ghosts_ = 0, recuts_ = 0;
+  double imbalance_ = 1.0, most_imbalance_ = 1.0;
+  // The cuts that follow the work: a column's work is its particles' 1 +
+  // half the pairs each is an end of (the pairs of the last rebuild).
+  void cut_columns(const std::vector<double>& weight);
   double pair_max_fn_ = 0, pair_excess_ = -INFINITY, surface_ratio_ = 0;
   bool finite_ = true;
 

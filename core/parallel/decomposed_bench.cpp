@@ -52,8 +52,9 @@ DecomposedBench bench_decomposed(const Scenario& scenario, const std::vector<int
   MPI_Bcast(&pairs, 1, MPI_DOUBLE, 0, comm);
   out.pairs_per_particle = pairs;
   out.rebuilds = run.rebuilds();
-  const std::array<int64_t, 2> t = run.traffic();
-  out.migrations = t[0], out.most_ghosts = t[1];
+  const decomposed_detail::DecompositionStats t = run.traffic();
+  out.migrations = t.migrations, out.most_ghosts = t.most_ghosts;
+  out.recuts = t.recuts, out.most_imbalance = t.most_imbalance;
   struct rusage usage {};
   getrusage(RUSAGE_SELF, &usage);
   long peak = usage.ru_maxrss;

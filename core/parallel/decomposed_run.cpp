@@ -164,9 +164,11 @@ RunResult run_decomposed(const Scenario& scenario, const RunOptions& options) {
     run.save((fs::path(states) / name).string());
   };
   auto write = [&] {
-    const std::array<int64_t, 2> traffic = run.traffic();
-    result.stats.migrations = traffic[0];
-    result.stats.most_ghosts = traffic[1];
+    const decomposed_detail::DecompositionStats traffic = run.traffic();
+    result.stats.migrations = traffic.migrations;
+    result.stats.most_ghosts = traffic.most_ghosts;
+    result.stats.recuts = traffic.recuts;
+    result.stats.most_imbalance = traffic.most_imbalance;
     result.stats.steps = run.steps_done();
     result.stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (me != 0) return;

@@ -38,7 +38,8 @@ struct DecomposedStage {
 };
 struct DecomposedBench {
   std::vector<DecomposedStage> stages;
-  int64_t rebuilds = 0, migrations = 0, most_ghosts = 0;
+  int64_t rebuilds = 0, migrations = 0, most_ghosts = 0, recuts = 0;
+  double most_imbalance = 1.0;  // the most loaded rank's work over the mean, at a rebuild
   double pairs_per_particle = 0.0;
   long most_peak_kb = 0;  // the largest peak resident memory of a rank
   int ranks = 1;

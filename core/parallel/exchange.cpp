@@ -36,6 +36,12 @@ void Decomposed::rebuild() {
                     shift_[k][1] + p_.image[i][1] - p_.image[j][1], hist_[k]});
   }
   measure_bonds();
+  // Each owned particle's work for the cuts (cut_columns).
+  std::vector<double> weight(n_own_, 1.0);
+  for (size_t k = 0; k < pi_.size(); ++k) {
+    if (owned(pi_[k])) weight[pi_[k]] += 0.5;
+    if (owned(pj_[k])) weight[pj_[k]] += 0.5;
+  }
   // The ghosts go; the owned particles wrap (wrap_and_sort's arithmetic).
   p_.resize(n_own_);
   g_.resize(n_own_);
@@ -58,8 +64,7 @@ void Decomposed::rebuild() {
       << " ranks";
     throw DecompositionRefused(s.str());
   }
-  column_first_.resize(P_ + 1);
-  for (int s = 0; s <= P_; ++s) column_first_[s] = static_cast<int>(static_cast<int64_t>(grid_.nx) * s / P_);
+  cut_columns(weight);
   std::vector<HeldBond> bonds_in;
   migrate(held, bonds_in);
   order_owned();
@@ -76,6 +81,62 @@ void Decomposed::rebuild() {
              held.end());
   find_pairs(held);
   ++rebuilds_;
+}
+
+// The slabs' cuts. Every rank sums the work of each cell column over the
+// ranks; the cuts stay where they are unless the most loaded rank has more
+// than kRecutAbove times the mean (and a new cut does better), or the grid
+// changed its columns. Then
+// each cut goes to the column boundary nearest to s/P of the work (the 1-D
+// form of recursive bisection), at least a column per rank. Which rank owns
+// a particle changes no sum's order (docs/parallel.md), so the cuts are free
+// to follow the work: the roll's nip moves along the bed.
+void Decomposed::cut_columns(const std::vector<double>& weight) {
+  const int nx = grid_.nx;
+  std::vector<double> work(nx, 0.0);
+  for (size_t k = 0; k < n_own_; ++k) work[grid_.coords_of(p_.position[k])[0]] += weight[k];
+  {
+    const Counted counted(static_cast<int64_t>(work.size() * sizeof(double)));
+    MPI_Allreduce(MPI_IN_PLACE, work.data(), nx, MPI_DOUBLE, MPI_SUM, comm_);
+  }
+  double total = 0.0;
+  for (const double w : work) total += w;
+  const double mean = total / P_;
+  auto imbalance_of = [&](const std::vector<int>& first) {
+    double most = 0.0;
+    for (int s = 0; s < P_; ++s) {
+      double slab = 0.0;
+      for (int c = first[s]; c < first[s + 1]; ++c) slab += work[c];
+      most = std::max(most, slab);
+    }
+    return mean > 0.0 ? most / mean : 1.0;
+  };
+  const bool same_grid = column_first_.size() == static_cast<size_t>(P_ + 1) && column_first_[P_] == nx;
+  if (same_grid) {
+    imbalance_ = imbalance_of(column_first_);
+    most_imbalance_ = std::max(most_imbalance_, imbalance_);
+    if (imbalance_ <= kRecutAbove) return;
+  }
+  std::vector<int> first(P_ + 1, 0);
+  first[P_] = nx;
+  double before = 0.0;  // the work of the columns before c
+  int c = 0;
+  for (int s = 1; s < P_; ++s) {
+    const double target = total * s / P_;
+    while (c < nx && before + work[c] <= target) before += work[c++];
+    // Between c and c + 1, the boundary nearer the target.
+    int cut = (c < nx && target - before > before + work[c] - target) ? c + 1 : c;
+    cut = std::clamp(cut, first[s - 1] + 1, nx - (P_ - s));
+    first[s] = cut;
+  }
+  // Whole columns may not allow a better cut: keep the old one unless the
+  // new one lowers the most loaded rank's work by kRecutGain of the mean
+  // (no cuts that swing to and fro over a column's width).
+  if (same_grid && imbalance_of(first) > imbalance_ - kRecutGain) return;
+  if (same_grid) ++recuts_;
+  column_first_ = first;
+  imbalance_ = imbalance_of(column_first_);
+  if (!same_grid) most_imbalance_ = std::max(most_imbalance_, imbalance_);
 }
 
 // Each owned particle to the rank of its cell column, with its wall contacts

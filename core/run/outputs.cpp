@@ -212,7 +212,9 @@ std::string summary_json(const Scenario& s, const State& st, const Diagnostics& 
   if (stats.ranks > 1)
     j["decomposition"] = {{"ranks", stats.ranks},
                           {"migrations", stats.migrations},
-                          {"most_ghosts_on_a_rank", stats.most_ghosts}};
+                          {"most_ghosts_on_a_rank", stats.most_ghosts},
+                          {"recuts", stats.recuts},
+                          {"most_imbalance", stats.most_imbalance}};
   nlohmann::ordered_json fin;
   fin["kinetic_energy_J"] = d.kinetic_energy;
   fin["elastic_energy_J"] = d.elastic_energy;
