@@ -135,6 +135,12 @@ DecompositionStats Decomposed::traffic() const {
   s.most_ghosts = most_ghosts_;
   MPI_Allreduce(MPI_IN_PLACE, &s.migrations, 1, MPI_INT64_T, MPI_SUM, comm_);
   MPI_Allreduce(MPI_IN_PLACE, &s.most_ghosts, 1, MPI_INT64_T, MPI_MAX, comm_);
+  s.mpi_seconds.resize(P_);
+  s.mpi_bytes.resize(P_);
+  const double mine[2] = {traffic_of_rank.seconds, static_cast<double>(traffic_of_rank.bytes)};
+  std::vector<double> all(2 * P_);
+  MPI_Allgather(mine, 2, MPI_DOUBLE, all.data(), 2, MPI_DOUBLE, comm_);
+  for (int r = 0; r < P_; ++r) s.mpi_seconds[r] = all[2 * r], s.mpi_bytes[r] = all[2 * r + 1];
   s.recuts = recuts_;  // the same on every rank, as the imbalances
   s.imbalance = imbalance_;
   s.most_imbalance = most_imbalance_;

@@ -160,6 +160,9 @@ struct DecompositionStats {
   // in use after the last rebuild, and the largest found at a rebuild with
   // the cuts the ranks had stepped with (before a re-cut; the first share-out's).
   double imbalance = 1.0, most_imbalance = 1.0;
+  // Per rank: the seconds it spent in MPI calls (waiting for the others
+  // included) and the bytes it handed to MPI for the others (collectives.h).
+  std::vector<double> mpi_seconds, mpi_bytes;
 };
 
 class Decomposed {
@@ -260,7 +263,7 @@ class Decomposed {
   int64_t migrated_ = 0, most_ghosts_ = 0, recuts_ = 0;
   double imbalance_ = 1.0, most_imbalance_ = 1.0;
   // The cuts that follow the work: a column's work is its particles' 1 +
-  // half the pairs each is an end of (the pairs of the last rebuild).
+  // half the pairs and intact bonds each is an end of (as of the last rebuild).
   void cut_columns(const std::vector<double>& weight);
   double pair_max_fn_ = 0, pair_excess_ = -INFINITY, surface_ratio_ = 0;
   bool finite_ = true;

@@ -169,6 +169,8 @@ RunResult run_decomposed(const Scenario& scenario, const RunOptions& options) {
     result.stats.most_ghosts = traffic.most_ghosts;
     result.stats.recuts = traffic.recuts;
     result.stats.most_imbalance = traffic.most_imbalance;
+    result.stats.mpi_seconds = traffic.mpi_seconds;
+    result.stats.mpi_bytes = traffic.mpi_bytes;
     result.stats.steps = run.steps_done();
     result.stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (me != 0) return;

@@ -42,6 +42,11 @@ void Decomposed::rebuild() {
     if (owned(pi_[k])) weight[pi_[k]] += 0.5;
     if (owned(pj_[k])) weight[pj_[k]] += 0.5;
   }
+  for (size_t k = 0; k < bonds_.size(); ++k) {
+    if (!bonds_[k].intact || rebuilds_ == 0) continue;  // before the first rebuild bi_, bj_ are not set
+    if (owned(bi_[k])) weight[bi_[k]] += 0.5;
+    if (owned(bj_[k])) weight[bj_[k]] += 0.5;
+  }
   // The ghosts go; the owned particles wrap (wrap_and_sort's arithmetic).
   p_.resize(n_own_);
   g_.resize(n_own_);

@@ -214,7 +214,9 @@ std::string summary_json(const Scenario& s, const State& st, const Diagnostics& 
                           {"migrations", stats.migrations},
                           {"most_ghosts_on_a_rank", stats.most_ghosts},
                           {"recuts", stats.recuts},
-                          {"most_imbalance", stats.most_imbalance}};
+                          {"most_imbalance", stats.most_imbalance},
+                          {"seconds_in_mpi_per_rank", stats.mpi_seconds},
+                          {"bytes_sent_per_rank", stats.mpi_bytes}};
   nlohmann::ordered_json fin;
   fin["kinetic_energy_J"] = d.kinetic_energy;
   fin["elastic_energy_J"] = d.elastic_energy;

@@ -48,14 +48,15 @@ struct RunStats {
   std::string resumed_from;  // the state file it resumed from, or empty
   double wall_seconds = 0.0;
   int threads = 1;
-  int ranks = 1;                            // MPI ranks of a decomposed run (parallel/)
-  int64_t migrations = 0, most_ghosts = 0;  // its particles that changed rank, the most ghosts on a rank
-  int64_t recuts = 0;                       // rebuilds that moved its cuts to follow the work
-  double most_imbalance = 1.0;              // the most loaded rank's work over the mean, the largest at a rebuild
-  std::string error;                        // empty when the run finished
-  bool interrupted = false;                 // stopped by SIGINT or SIGTERM after a whole step (run/interrupt.h)
-  std::string process_json;                 // the process's numbers (process/process.h), a JSON object
-  std::string overlaps_json;                // TimeSeries::overlaps_json
+  int ranks = 1;                               // MPI ranks of a decomposed run (parallel/)
+  int64_t migrations = 0, most_ghosts = 0;     // its particles that changed rank, the most ghosts on a rank
+  int64_t recuts = 0;                          // rebuilds that moved its cuts to follow the work
+  double most_imbalance = 1.0;                 // the most loaded rank's work over the mean, the largest at a rebuild
+  std::vector<double> mpi_seconds, mpi_bytes;  // per rank: in MPI calls (waits included), handed to MPI for others
+  std::string error;                           // empty when the run finished
+  bool interrupted = false;                    // stopped by SIGINT or SIGTERM after a whole step (run/interrupt.h)
+  std::string process_json;                    // the process's numbers (process/process.h), a JSON object
+  std::string overlaps_json;                   // TimeSeries::overlaps_json
   std::vector<std::string> warnings;
 };
 
