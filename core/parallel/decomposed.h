@@ -280,6 +280,8 @@ class Decomposed {
   void forward_ghosts();
   void find_pairs(const std::vector<HeldContact>& held);
   void pair_pass();
+  template <bool kOneLaw, bool kPlastic, class Evaluate>
+  void pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate_law, double& max_excess, double& max_fn);
   void finish(bool kick);
   void check_state();
   void resize_owned(size_t n);

@@ -3,9 +3,12 @@
 // process's order.
 #include "core/parallel/decomposed.h"
 
+#include <cstring>
 #include <sstream>
 
 #include "core/engine/kinematics.h"
+#include "core/engine/pair_lanes.h"
+#include "core/math/flags.h"
 #include "core/parallel/collectives.h"
 
 namespace caldem::decomposed_detail {
@@ -167,45 +170,70 @@ void Decomposed::gather_cross() {
     }
 }
 
-// Engine::pair_loop and pair_batch, one pair at a time in the single
-// process's order: the overlap test, a released contact's slots cleared, the
-// law, and each end's sum on the rank that owns it; a j end in another zone
-// than i's after all others, in pair order (Engine::gather_block: a pair not
-// touching leaves a zero slot, which adds nothing to a sum that began at +0).
+// Engine::pair_batch on up to kBatch touching pairs (list, in pair order):
+// their lanes, the law across them (pair_lanes.h, the engine's code), then
+// each end's sum on the rank that owns it, in list order.
+template <bool kOneLaw, bool kPlastic, class Evaluate>
+void Decomposed::pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate_law, double& max_excess,
+                            double& max_fn) {
+  const double lx = sc_.box_x, ly = sc_.box_y;
+  engine_detail::PairLanes L;
+  for (size_t b = 0; b < count; ++b) {
+    const uint32_t k = list[b], i = pi_[k], j = pj_[k];
+    engine_detail::fill_pair_lane(L, b, p_, i, j, separation(p_.position[i], p_.position[j], shift_[k], lx, ly));
+    const ContactHistory& h = hist_[k];
+    L.sx[b] = h.tangential_spring.x, L.sy[b] = h.tangential_spring.y, L.sz[b] = h.tangential_spring.z;
+    L.pn[b] = kPlastic ? h.plastic_overlap_n : 0.0;
+    L.ka[b] = kPlastic ? h.adhesive_stiffness : 0.0;
+    if constexpr (!kOneLaw) L.law[b] = static_cast<uint32_t>(model_.index(p_.material[i], p_.material[j]));
+  }
+  engine_detail::evaluate_pair_lanes<kOneLaw>(L, count, dt_, sc_.checks.max_overlap_fraction, evaluate_law);
+  for (size_t b = 0; b < count; ++b) {
+    const uint32_t k = list[b];
+    ContactHistory& h = hist_[k];
+    h.tangential_spring = {L.sx[b], L.sy[b], L.sz[b]};
+    if constexpr (kPlastic) h.plastic_overlap_n = L.pn[b], h.adhesive_stiffness = L.ka[b];
+    const Vec3 f{L.fx[b], L.fy[b], L.fz[b]}, t_j{L.tjx[b], L.tjy[b], L.tjz[b]};
+    result_[k] = {f, t_j};
+    add_to_ends(pi_[k], pj_[k], f, {L.tix[b], L.tiy[b], L.tiz[b]}, t_j, cross_);
+    max_excess = std::max(max_excess, L.excess[b]);
+    max_fn = std::max(max_fn, L.fn[b]);
+  }
+}
+
+// Engine::pair_loop on the pairs here, in the single process's order, a run
+// of pairs at a time: the overlap test, a released contact's slots cleared
+// (history and result: a pair not touching has a zero result), then the
+// touching pairs in batches with the law's fastest kernel, as the engine
+// chooses it (the same bits as the general kernel). Each end's sum is on the
+// rank that owns it; a j end in another zone than i's is added after all
+// others, in pair order (Engine::gather_block: a pair not touching leaves a
+// zero slot, which adds nothing to a sum that began at +0).
 void Decomposed::pair_pass() {
   for (size_t k = 0; k < n_own_; ++k) p_.force[k] = Vec3{}, p_.torque[k] = Vec3{};
   cross_.clear();
-  const double lx = sc_.box_x, ly = sc_.box_y, limit = sc_.checks.max_overlap_fraction;
   double max_excess = -INFINITY, max_fn = 0.0;
-  for (size_t k = 0; k < pi_.size(); ++k) {
-    const uint32_t i = pi_[k], j = pj_[k];
-    {  // overlap_test's arithmetic
-      const double sx = shift_[k][0], sy = shift_[k][1];
-      const Vec3 &xi = p_.position[i], &xj = p_.position[j];
-      const double dx = xj.x + sx * lx - xi.x, dy = xj.y + sy * ly - xi.y, dz = xj.z - xi.z;
-      const double r_sum = p_.radius[i] + p_.radius[j];
-      const bool touch = dx * dx + dy * dy + dz * dz < r_sum * r_sum;
-      if (touching_[k] && !touch) hist_[k] = ContactHistory{};
-      touching_[k] = touch;
-      if (!touch) {
-        result_[k] = PairArrays::Force{};
-        continue;
-      }
+  const size_t m = pi_.size();
+  engine_detail::with_pair_kernel(model_, [&]<bool kOneLaw, bool kPlastic>(auto&& evaluate_law) {
+    constexpr size_t kRun = 1024;  // pairs per overlap test: its flags and list stay in L1
+    uint8_t now[kRun];
+    uint32_t list[kRun];
+    for (size_t begin = 0; begin < m; begin += kRun) {
+      const size_t end = std::min(m, begin + kRun);
+      if (engine_detail::overlap_test(pi_.data(), pj_.data(), reinterpret_cast<const int8_t*>(shift_.data()),
+                                      &p_.position[0].x, p_.radius.data(), touching_.data(), now, begin, end, sc_.box_x,
+                                      sc_.box_y))
+        engine_detail::for_each_release(touching_.data(), now, begin, end, [this](size_t k) {
+          hist_[k] = ContactHistory{};
+          result_[k] = PairArrays::Force{};
+        });
+      std::memcpy(touching_.data() + begin, now, end - begin);
+      const size_t count = compact_flags(now, end - begin, static_cast<uint32_t>(begin), list);
+      for (size_t from = 0; from < count; from += engine_detail::kBatch)
+        pair_batch<kOneLaw, kPlastic>(list + from, std::min(engine_detail::kBatch, count - from), evaluate_law,
+                                      max_excess, max_fn);
     }
-    const Vec3 d = separation(p_.position[i], p_.position[j], shift_[k], lx, ly);
-    const double ri = p_.radius[i], rj = p_.radius[j];
-    const Vec3 v_ij{p_.velocity[j].x - p_.velocity[i].x, p_.velocity[j].y - p_.velocity[i].y,
-                    p_.velocity[j].z - p_.velocity[i].z};
-    const ContactKinematics c = pair_kinematics(d, ri, rj, p_.inv_mass[i] + p_.inv_mass[j], v_ij,
-                                                p_.angular_velocity[i], p_.angular_velocity[j], dt_);
-    const size_t law = model_.index(p_.material[i], p_.material[j]);
-    const ContactForce f =
-        rolling_ ? model_.evaluate<true>(c, law, hist_[k]) : model_.evaluate<false>(c, law, hist_[k]);
-    result_[k] = {f.force_on_i, f.torque_on_j};
-    max_excess = std::max(max_excess, c.overlap - limit * (ri < rj ? ri : rj));
-    max_fn = std::max(max_fn, -dot(f.force_on_i, c.normal));
-    add_to_ends(i, j, f.force_on_i, f.torque_on_i, f.torque_on_j, cross_);
-  }
+  });
   pair_excess_ = all_max(max_excess, comm_);
   pair_max_fn_ = all_max(max_fn, comm_);
 }
