@@ -35,49 +35,71 @@ class Counted {
   double start_;
 };
 
-// out[s] to rank s, for every s; what every rank sent to this one, in rank order.
+// The buffers of the collectives below, kept by a caller across steps so
+// that a call in the step loop allocates nothing once they have grown.
+struct CollectiveScratch {
+  std::vector<int> send_bytes, recv_bytes, send_at, recv_at;
+  std::vector<char> send;
+};
+
+// out[s] to rank s, for every s; in: what every rank sent to this one, in rank order.
 template <class T>
-std::vector<T> all_to_all(const std::vector<std::vector<T>>& out, MPI_Comm comm) {
+void all_to_all(const std::vector<std::vector<T>>& out, std::vector<T>& in, CollectiveScratch& s, MPI_Comm comm) {
   const int P = static_cast<int>(out.size());
   int me = 0;
   MPI_Comm_rank(comm, &me);
-  std::vector<int> send_bytes(P), recv_bytes(P), send_at(P), recv_at(P);
+  s.send_bytes.resize(P), s.recv_bytes.resize(P), s.send_at.resize(P), s.recv_at.resize(P);
   int64_t to_others = 0;
-  for (int s = 0; s < P; ++s) {
-    send_bytes[s] = static_cast<int>(out[s].size() * sizeof(T));
-    if (s != me) to_others += send_bytes[s];
+  for (int r = 0; r < P; ++r) {
+    s.send_bytes[r] = static_cast<int>(out[r].size() * sizeof(T));
+    if (r != me) to_others += s.send_bytes[r];
   }
   const Counted counted(to_others + P * int64_t{sizeof(int)});
-  MPI_Alltoall(send_bytes.data(), 1, MPI_INT, recv_bytes.data(), 1, MPI_INT, comm);
-  std::vector<char> send;
-  for (int s = 0; s < P; ++s) {
-    send_at[s] = static_cast<int>(send.size());
-    const char* b = reinterpret_cast<const char*>(out[s].data());
-    send.insert(send.end(), b, b + send_bytes[s]);
+  MPI_Alltoall(s.send_bytes.data(), 1, MPI_INT, s.recv_bytes.data(), 1, MPI_INT, comm);
+  s.send.clear();
+  for (int r = 0; r < P; ++r) {
+    s.send_at[r] = static_cast<int>(s.send.size());
+    const char* b = reinterpret_cast<const char*>(out[r].data());
+    s.send.insert(s.send.end(), b, b + s.send_bytes[r]);
   }
   int total = 0;
-  for (int s = 0; s < P; ++s) recv_at[s] = total, total += recv_bytes[s];
-  std::vector<T> in(static_cast<size_t>(total) / sizeof(T));
-  MPI_Alltoallv(send.data(), send_bytes.data(), send_at.data(), MPI_BYTE, in.data(), recv_bytes.data(), recv_at.data(),
-                MPI_BYTE, comm);
+  for (int r = 0; r < P; ++r) s.recv_at[r] = total, total += s.recv_bytes[r];
+  in.resize(static_cast<size_t>(total) / sizeof(T));
+  MPI_Alltoallv(s.send.data(), s.send_bytes.data(), s.send_at.data(), MPI_BYTE, in.data(), s.recv_bytes.data(),
+                s.recv_at.data(), MPI_BYTE, comm);
+}
+template <class T>
+std::vector<T> all_to_all(const std::vector<std::vector<T>>& out, MPI_Comm comm) {
+  CollectiveScratch s;
+  std::vector<T> in;
+  all_to_all(out, in, s, comm);
   return in;
 }
 
-// Every rank's `mine`, concatenated in rank order, on every rank (root < 0) or on root.
+// all: every rank's `mine`, concatenated in rank order, on every rank (root
+// < 0) or on root; rank r's part begins at byte s.recv_at[r].
 template <class T>
-std::vector<T> gather(const std::vector<T>& mine, MPI_Comm comm, int root = -1) {
+void gather(const std::vector<T>& mine, std::vector<T>& all, CollectiveScratch& s, MPI_Comm comm, int root = -1) {
   int P = 1, me = 0;
   MPI_Comm_size(comm, &P);
   MPI_Comm_rank(comm, &me);
   const int bytes = static_cast<int>(mine.size() * sizeof(T));
   const Counted counted((root < 0 ? P - 1 : (me == root ? 0 : 1)) * int64_t{bytes} + int64_t{sizeof(int)});
-  std::vector<int> counts(P), at(P);
-  MPI_Allgather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+  s.recv_bytes.resize(P), s.recv_at.resize(P);
+  MPI_Allgather(&bytes, 1, MPI_INT, s.recv_bytes.data(), 1, MPI_INT, comm);
   int total = 0;
-  for (int s = 0; s < P; ++s) at[s] = total, total += counts[s];
-  std::vector<T> all(root < 0 || root == me ? static_cast<size_t>(total) / sizeof(T) : 0);
-  if (root < 0) MPI_Allgatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), at.data(), MPI_BYTE, comm);
-  else MPI_Gatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), at.data(), MPI_BYTE, root, comm);
+  for (int r = 0; r < P; ++r) s.recv_at[r] = total, total += s.recv_bytes[r];
+  all.resize(root < 0 || root == me ? static_cast<size_t>(total) / sizeof(T) : 0);
+  if (root < 0)
+    MPI_Allgatherv(mine.data(), bytes, MPI_BYTE, all.data(), s.recv_bytes.data(), s.recv_at.data(), MPI_BYTE, comm);
+  else
+    MPI_Gatherv(mine.data(), bytes, MPI_BYTE, all.data(), s.recv_bytes.data(), s.recv_at.data(), MPI_BYTE, root, comm);
+}
+template <class T>
+std::vector<T> gather(const std::vector<T>& mine, MPI_Comm comm, int root = -1) {
+  CollectiveScratch s;
+  std::vector<T> all;
+  gather(mine, all, s, comm, root);
   return all;
 }
 

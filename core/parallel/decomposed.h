@@ -31,6 +31,7 @@
 #include "core/io/state_file.h"
 #include "core/model/scenario.h"
 #include "core/neighbor/cell_grid.h"
+#include "core/parallel/collectives.h"
 #include "core/parallel/decomposed_run.h"
 
 namespace caldem::decomposed_detail {
@@ -286,6 +287,26 @@ class Decomposed {
   void check_state();
   void resize_owned(size_t n);
   void adopt(const SavedState& from);
+
+  // Per pair, the ends this rank adds (derive_pair_ends, after the pairs are set).
+  enum PairEnds : uint8_t { kAddI = 1, kAddJ = 2, kCrossJ = 4 };
+  std::vector<uint8_t> pair_ends_;
+  void derive_pair_ends();
+
+  // The step loop's buffers, kept so that it allocates nothing: the
+  // collectives', forward_ghosts' and finish's (the walls' contacts of this
+  // rank, of all ranks, merged, and each wall's running sums).
+  CollectiveScratch scratch_;
+  std::vector<std::vector<GhostMotion>> ghost_out_;
+  std::vector<GhostMotion> ghost_in_;
+  std::vector<WallForce> wall_mine_, wall_all_, wall_merged_;
+  std::vector<size_t> run_bounds_;
+  struct WallSums {
+    Vec3 total, block_sum;
+    size_t block = SIZE_MAX;
+  };
+  std::vector<WallSums> wall_sums_;
+  void merge_rank_runs();
 };
 
 }  // namespace caldem::decomposed_detail

@@ -340,10 +340,14 @@ void Decomposed::exchange_ghosts() {
 // without a rebuild; the lists are the rebuild's).
 void Decomposed::forward_ghosts() {
   if (P_ == 1) return;
-  std::vector<std::vector<GhostMotion>> out(P_);
-  for (int s = 0; s < P_; ++s)
+  std::vector<std::vector<GhostMotion>>& out = ghost_out_;
+  out.resize(P_);
+  for (int s = 0; s < P_; ++s) {
+    out[s].clear();
     for (const uint32_t k : send_[s]) out[s].push_back({p_.position[k], p_.velocity[k], p_.angular_velocity[k]});
-  const std::vector<GhostMotion> in = all_to_all(out, comm_);
+  }
+  std::vector<GhostMotion>& in = ghost_in_;
+  all_to_all(out, in, scratch_, comm_);
   for (size_t a = 0; a < in.size(); ++a) {
     const size_t k = n_own_ + a;
     p_.position[k] = in[a].position, p_.velocity[k] = in[a].velocity, p_.angular_velocity[k] = in[a].angular_velocity;

@@ -170,6 +170,18 @@ void Decomposed::gather_cross() {
     }
 }
 
+// Which ends of each pair this rank adds (add_to_ends), for pair_batch:
+// ownership and zones change only at a rebuild.
+void Decomposed::derive_pair_ends() {
+  pair_ends_.resize(pi_.size());
+  for (size_t k = 0; k < pi_.size(); ++k) {
+    const uint32_t i = pi_[k], j = pj_[k];
+    uint8_t ends = owned(i) ? kAddI : 0;
+    if (owned(j)) ends |= zone_of(i) == zone_of(j) ? kAddJ : kCrossJ;
+    pair_ends_[k] = ends;
+  }
+}
+
 // Engine::pair_batch on up to kBatch touching pairs (list, in pair order):
 // their lanes, the law across them (pair_lanes.h, the engine's code), then
 // each end's sum on the rank that owns it, in list order.
@@ -195,7 +207,18 @@ void Decomposed::pair_batch(const uint32_t* list, size_t count, Evaluate& evalua
     if constexpr (kPlastic) h.plastic_overlap_n = L.pn[b], h.adhesive_stiffness = L.ka[b];
     const Vec3 f{L.fx[b], L.fy[b], L.fz[b]}, t_j{L.tjx[b], L.tjy[b], L.tjz[b]};
     result_[k] = {f, t_j};
-    add_to_ends(pi_[k], pj_[k], f, {L.tix[b], L.tiy[b], L.tiz[b]}, t_j, cross_);
+    const uint32_t i = pi_[k], j = pj_[k];
+    const uint8_t ends = pair_ends_[k];  // add_to_ends, its tests made at the rebuild
+    if (ends & kAddI) {
+      p_.force[i] += f;
+      p_.torque[i] += Vec3{L.tix[b], L.tiy[b], L.tiz[b]};
+    }
+    if (ends & kAddJ) {
+      p_.force[j] -= f;
+      p_.torque[j] += t_j;
+    } else if (ends & kCrossJ) {
+      cross_.push_back({j, f, t_j});
+    }
     max_excess = std::max(max_excess, L.excess[b]);
     max_fn = std::max(max_fn, L.fn[b]);
   }

@@ -125,6 +125,7 @@ void Decomposed::find_pairs(const std::vector<HeldContact>& held) {
       touching_[k] = 1;
     }
   }
+  derive_pair_ends();
 }
 
 }  // namespace caldem::decomposed_detail

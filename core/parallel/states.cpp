@@ -202,6 +202,7 @@ void Decomposed::adopt(const SavedState& from) {
     if (own_i) max_fn = std::max(max_fn, pair_normal_force(st, k, sc_.box_x, sc_.box_y));
   }
   pair_max_fn_ = all_max(max_fn, comm_);  // as Engine::adopt: from the file's record of the last pass
+  derive_pair_ends();
   bonds_.clear();
   const BondArrays& b = st.bonds;
   for (size_t k = 0; k < b.size(); ++k) {

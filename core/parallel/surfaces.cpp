@@ -3,6 +3,8 @@
 // and the second half kick.
 #include "core/parallel/decomposed.h"
 
+#include <algorithm>
+
 #include "core/engine/kinematics.h"
 #include "core/geometry/tools.h"
 #include "core/geometry/wall.h"
@@ -19,7 +21,8 @@ void Decomposed::finish(bool kick) {
   const bool gravity = sc_.gravity.x != 0.0 || sc_.gravity.y != 0.0 || sc_.gravity.z != 0.0;
   double max_ratio = 0.0;
   bool finite = true;
-  std::vector<WallForce> contributions;
+  std::vector<WallForce>& contributions = wall_mine_;
+  contributions.clear();
   for (size_t k = 0; k < n_own_; ++k) {
     for (size_t w = 0; w < walls_.size(); ++w) {  // walls, then tools (Engine::wall_block, tool_block)
       const WallState& surface = walls_[w];
@@ -68,26 +71,52 @@ void Decomposed::finish(bool kick) {
     MPI_Allreduce(MPI_IN_PLACE, &ok, 1, MPI_INT, MPI_MIN, comm_);
   }
   finite_ = ok != 0;
-  // The totals: every rank gets the contacts' forces, sorted into the single
-  // process's order; each block's sum, then the blocks' in order (a block
-  // without a contact adds nothing: its sum is +0).
-  std::vector<WallForce> all = gather(contributions, comm_);
-  std::sort(all.begin(), all.end(),
-            [](const WallForce& a, const WallForce& b) { return a.w != b.w ? a.w < b.w : a.g < b.g; });
-  for (size_t w = 0; w < walls_.size(); ++w) {
-    Vec3 total, block_sum;
-    size_t block = SIZE_MAX;
-    for (const WallForce& c : all) {
-      if (c.w != w) continue;
-      if (c.g / kBlock != block) {
-        if (block != SIZE_MAX) total += block_sum;
-        block = c.g / kBlock;
-        block_sum = Vec3{};
-      }
-      block_sum += c.f;
+  // The totals: every rank gets the contacts' forces, merged into the single
+  // process's order (each rank's are in (g, wall) order); per wall, each
+  // block's sum, then the blocks' in order (a block without a contact adds
+  // nothing: its sum is +0).
+  gather(contributions, wall_all_, scratch_, comm_);
+  merge_rank_runs();
+  wall_sums_.resize(walls_.size());
+  for (WallSums& w : wall_sums_) w = WallSums{};
+  for (const WallForce& c : wall_all_) {
+    WallSums& w = wall_sums_[c.w];
+    if (c.g / kBlock != w.block) {
+      if (w.block != SIZE_MAX) w.total += w.block_sum;
+      w.block = c.g / kBlock;
+      w.block_sum = Vec3{};
     }
-    if (block != SIZE_MAX) total += block_sum;
-    walls_[w].force = -total;
+    w.block_sum += c.f;
+  }
+  for (size_t w = 0; w < walls_.size(); ++w) {
+    WallSums& sums = wall_sums_[w];
+    if (sums.block != SIZE_MAX) sums.total += sums.block_sum;
+    walls_[w].force = -sums.total;
+  }
+}
+
+// wall_all_, the ranks' runs in rank order (gather's offsets in scratch_),
+// each in (g, wall) order, merged into that order: neighbouring runs in
+// pairs until one is left (no sort of the whole, and no allocation once the
+// buffers have grown).
+void Decomposed::merge_rank_runs() {
+  run_bounds_.clear();
+  for (int s = 0; s < P_; ++s) run_bounds_.push_back(static_cast<size_t>(scratch_.recv_at[s]) / sizeof(WallForce));
+  run_bounds_.push_back(wall_all_.size());
+  const auto before = [](const WallForce& a, const WallForce& b) { return a.g != b.g ? a.g < b.g : a.w < b.w; };
+  while (run_bounds_.size() > 2) {
+    wall_merged_.resize(wall_all_.size());
+    size_t kept = 0;
+    for (size_t q = 0; q + 1 < run_bounds_.size(); q += 2) {
+      const size_t lo = run_bounds_[q], mid = run_bounds_[q + 1];
+      const size_t hi = q + 2 < run_bounds_.size() ? run_bounds_[q + 2] : mid;
+      std::merge(wall_all_.begin() + lo, wall_all_.begin() + mid, wall_all_.begin() + mid, wall_all_.begin() + hi,
+                 wall_merged_.begin() + lo, before);
+      run_bounds_[kept++] = lo;
+    }
+    run_bounds_[kept++] = wall_all_.size();
+    run_bounds_.resize(kept);
+    wall_all_.swap(wall_merged_);
   }
 }
 
