@@ -307,6 +307,24 @@ class Decomposed {
   };
   std::vector<WallSums> wall_sums_;
   void merge_rank_runs();
+
+  // find_pairs' scratch: a pair as found; a candidate of a cell's stencil
+  // (shifted to the image of the cell's particles).
+  struct Found {
+    uint32_t i, j;
+    int8_t sx, sy;
+  };
+  struct Candidate {
+    Vec3 x;
+    double r;
+    uint32_t k;
+    uint8_t ahead;
+    std::array<int8_t, 2> image;
+    std::array<int, 3> offset;
+  };
+  std::vector<uint32_t> search_cell_, search_start_, search_sorted_, search_fill_;
+  std::vector<Found> found_, found_ordered_;
+  std::vector<Candidate> stencil_;
 };
 
 }  // namespace caldem::decomposed_detail

@@ -2,6 +2,8 @@
 // walk over one rank's particles and ghosts, in the single process's pair order.
 #include "core/parallel/decomposed.h"
 
+#include <stdexcept>
+
 #include "core/parallel/collectives.h"
 
 namespace caldem::decomposed_detail {
@@ -11,36 +13,34 @@ namespace caldem::decomposed_detail {
 // particle of the cell tested against them by the same rule (found from the
 // larger particle, ties by index, here the global index g, and image), the
 // pairs with an owned end kept. The single process lists a particle's pairs
-// in the order they were found: sorting by (g of i, g of the finder, place in
-// the finder's stencil) gives its order restricted to the pairs here.
+// in the order they were found: ordered by (g of i, g of the finder, place in
+// the finder's stencil), the pairs here are in its order.
 void Decomposed::find_pairs(const std::vector<HeldContact>& held) {
   const size_t n = p_.size();
   const size_t cells = grid_.cells();
-  std::vector<uint32_t> cell(n), start(cells + 1, 0), sorted(n);
+  // The particles by cell, a stable counting sort: that is g order, since g
+  // is the cell order of these positions (order_owned) and a cell's
+  // particles are all of one rank, which has them in g order.
+  std::vector<uint32_t>& cell = search_cell_;
+  std::vector<uint32_t>& start = search_start_;
+  std::vector<uint32_t>& sorted = search_sorted_;
+  cell.resize(n), sorted.resize(n);
+  start.assign(cells + 1, 0);
   for (size_t k = 0; k < n; ++k) {
     const auto [cx, cy, cz] = grid_.coords_of(p_.position[k]);
     cell[k] = static_cast<uint32_t>(grid_.cell_index(cx, cy, cz));
     ++start[cell[k] + 1];
   }
   for (size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
-  for (size_t k = 0; k < n; ++k) sorted[k] = static_cast<uint32_t>(k);
-  std::sort(sorted.begin(), sorted.end(),
-            [&](uint32_t a, uint32_t b) { return cell[a] != cell[b] ? cell[a] < cell[b] : g_[a] < g_[b]; });
-  struct Found {
-    uint32_t gi, gf, place;  // the sort key
-    uint32_t i, j;
-    int8_t sx, sy;
-  };
-  std::vector<Found> found;
-  struct Candidate {
-    Vec3 x;
-    double r;
-    uint32_t k;
-    uint8_t ahead;
-    std::array<int8_t, 2> image;
-    std::array<int, 3> offset;
-  };
-  std::vector<Candidate> stencil;
+  std::vector<uint32_t>& fill = search_fill_;
+  fill.assign(start.begin(), start.end() - 1);
+  for (size_t k = 0; k < n; ++k) sorted[fill[cell[k]]++] = static_cast<uint32_t>(k);
+  for (size_t q = 1; q < n; ++q)
+    if (g_[sorted[q - 1]] >= g_[sorted[q]])
+      throw std::logic_error("the decomposed pair search: the cells' particles are not in the single process's order");
+  std::vector<Found>& found = found_;
+  found.clear();
+  std::vector<Candidate>& stencil = stencil_;
   const double box_x = sc_.box_x, box_y = sc_.box_y;
   for (size_t c = 0; c < cells; ++c) {
     const uint32_t a = start[c], b = start[c + 1];
@@ -93,25 +93,37 @@ void Decomposed::find_pairs(const std::vector<HeldContact>& held) {
           pass = pass & (std::abs(cand.offset[0]) <= reach[0]) & (std::abs(cand.offset[1]) <= reach[1]) &
                  (std::abs(cand.offset[2]) <= reach[2]);
         if (!pass) continue;
-        Found f{0, g_[i], static_cast<uint32_t>(s), i, j, cand.image[0], cand.image[1]};
+        Found f{i, j, cand.image[0], cand.image[1]};
         if (p_.id[j] < p_.id[i]) {
           std::swap(f.i, f.j);
           f.sx = static_cast<int8_t>(-f.sx);
           f.sy = static_cast<int8_t>(-f.sy);
         }
-        f.gi = g_[f.i];
         found.push_back(f);
       }
     }
   }
-  std::sort(found.begin(), found.end(), [](const Found& x, const Found& y) {
-    return std::tie(x.gi, x.gf, x.place) < std::tie(y.gi, y.gf, y.place);
-  });
+  // found is in (g of the finder, place) order, the finders taken in g
+  // order: a stable counting sort by g of i (its place in `sorted`) gives
+  // (g of i, g of the finder, place).
   const size_t m = found.size();
-  pi_.resize(m), pj_.resize(m), shift_.resize(m), hist_.assign(m, ContactHistory{}), touching_.assign(m, 0);
-  result_.assign(m, PairArrays::Force{});
+  std::vector<uint32_t>& rank = search_cell_;  // the cells are not needed any more
+  for (size_t q = 0; q < n; ++q) rank[sorted[q]] = static_cast<uint32_t>(q);
+  fill.assign(n + 1, 0);
+  for (const Found& f : found) ++fill[rank[f.i] + 1];
+  for (size_t q = 0; q < n; ++q) fill[q + 1] += fill[q];
+  std::vector<Found>& ordered = found_ordered_;
+  ordered.resize(m);
+  for (const Found& f : found) ordered[fill[rank[f.i]]++] = f;
+  // Grown by an eighth, not to the exact size: the pairs grow a little at
+  // most rebuilds of a compaction.
+  resize_discarding(pi_, m), resize_discarding(pj_, m), resize_discarding(shift_, m);
+  resize_discarding(hist_, m), resize_discarding(touching_, m), resize_discarding(result_, m);
+  std::fill(hist_.begin(), hist_.end(), ContactHistory{});
+  std::fill(touching_.begin(), touching_.end(), 0);
+  std::fill(result_.begin(), result_.end(), PairArrays::Force{});
   for (size_t k = 0; k < m; ++k) {
-    const Found& f = found[k];
+    const Found& f = ordered[k];
     pi_[k] = f.i, pj_[k] = f.j, shift_[k] = {f.sx, f.sy};
     // restore_contacts: the history of the same contact, if one was held.
     HeldContact key{p_.id[f.i],
