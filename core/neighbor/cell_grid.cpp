@@ -47,4 +47,21 @@ void CellGrid::derive_bands(size_t n) {
   }
 }
 
+void CellGrid::sort_by_cell(const std::vector<Vec3>& position, std::vector<uint32_t>& cell,
+                            std::vector<uint32_t>& start, std::vector<uint32_t>& order,
+                            std::vector<uint32_t>& fill) const {
+  const size_t n = position.size();
+  cell.resize(n);
+  start.assign(cells() + 1, 0);
+  for (size_t k = 0; k < n; ++k) {
+    const auto [cx, cy, cz] = coords_of(position[k]);
+    cell[k] = static_cast<uint32_t>(cell_index(cx, cy, cz));
+    ++start[cell[k] + 1];
+  }
+  for (size_t c = 0; c < cells(); ++c) start[c + 1] += start[c];
+  order.resize(n);
+  fill.assign(start.begin(), start.end() - 1);
+  for (size_t k = 0; k < n; ++k) order[fill[cell[k]]++] = static_cast<uint32_t>(k);
+}
+
 }  // namespace caldem

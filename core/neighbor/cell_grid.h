@@ -73,6 +73,11 @@ struct CellGrid {
     return {static_cast<int>(std::ceil(reach / hx)), static_cast<int>(std::ceil(reach / hy)),
             static_cast<int>(std::ceil(reach / hz))};
   }
+  // The positions' cells, a stable counting sort by cell: cell[k] of each
+  // position, start[c] the first place of cell c (cells() + 1 entries), and
+  // order the positions' indices in cell order. fill: scratch.
+  void sort_by_cell(const std::vector<Vec3>& position, std::vector<uint32_t>& cell, std::vector<uint32_t>& start,
+                    std::vector<uint32_t>& order, std::vector<uint32_t>& fill) const;
   // A cell index wrapped into [0, n), and the image w it lies in.
   static int wrap(int c, int n, int& w) {
     w = c >= 0 && c < n ? 0 : static_cast<int>(std::floor(static_cast<double>(c) / n));

@@ -116,19 +116,7 @@ void NeighborList::wrap_and_sort(State& state, double box_x, double box_y) {
   }
   r_max_ = r_max;
   grid_.size_for(r_min, r_max, z_min, z_max, n, skin_, box_x, box_y);
-  const size_t cells = grid_.cells();
-
-  cell_of_.resize(n);
-  cell_start_.assign(cells + 1, 0);
-  for (size_t k = 0; k < n; ++k) {
-    const auto [cx, cy, cz] = grid_.coords_of(p.position[k]);
-    cell_of_[k] = static_cast<uint32_t>(grid_.cell_index(cx, cy, cz));
-    ++cell_start_[cell_of_[k] + 1];
-  }
-  for (size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
-  order_.resize(n);
-  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
-  for (size_t k = 0; k < n; ++k) order_[fill_[cell_of_[k]]++] = static_cast<uint32_t>(k);
+  grid_.sort_by_cell(p.position, cell_of_, cell_start_, order_, fill_);
   state.permute_particles(order_);
   restored_ = false;
 }

@@ -21,20 +21,10 @@ void Decomposed::find_pairs(const std::vector<HeldContact>& held) {
   // The particles by cell, a stable counting sort: that is g order, since g
   // is the cell order of these positions (order_owned) and a cell's
   // particles are all of one rank, which has them in g order.
-  std::vector<uint32_t>& cell = search_cell_;
   std::vector<uint32_t>& start = search_start_;
   std::vector<uint32_t>& sorted = search_sorted_;
-  cell.resize(n), sorted.resize(n);
-  start.assign(cells + 1, 0);
-  for (size_t k = 0; k < n; ++k) {
-    const auto [cx, cy, cz] = grid_.coords_of(p_.position[k]);
-    cell[k] = static_cast<uint32_t>(grid_.cell_index(cx, cy, cz));
-    ++start[cell[k] + 1];
-  }
-  for (size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
   std::vector<uint32_t>& fill = search_fill_;
-  fill.assign(start.begin(), start.end() - 1);
-  for (size_t k = 0; k < n; ++k) sorted[fill[cell[k]]++] = static_cast<uint32_t>(k);
+  grid_.sort_by_cell(p_.position, search_cell_, start, sorted, fill);
   for (size_t q = 1; q < n; ++q)
     if (g_[sorted[q - 1]] >= g_[sorted[q]])
       throw std::logic_error("the decomposed pair search: the cells' particles are not in the single process's order");
@@ -107,7 +97,7 @@ void Decomposed::find_pairs(const std::vector<HeldContact>& held) {
   // order: a stable counting sort by g of i (its place in `sorted`) gives
   // (g of i, g of the finder, place).
   const size_t m = found.size();
-  std::vector<uint32_t>& rank = search_cell_;  // the cells are not needed any more
+  std::vector<uint32_t>& rank = search_cell_;  // the particles' cells are not needed any more
   for (size_t q = 0; q < n; ++q) rank[sorted[q]] = static_cast<uint32_t>(q);
   fill.assign(n + 1, 0);
   for (const Found& f : found) ++fill[rank[f.i] + 1];
