@@ -17,7 +17,6 @@ Decomposed::Decomposed(const Scenario& scenario, MPI_Comm comm, const SavedState
   n_total_ = sc_.particles.size();
   dt_ = resolve_time_step(sc_);
   model_ = Model(sc_, materials_used(sc_), dt_);
-  rolling_ = model_.any_rolling();
   total_steps_ = run_steps(sc_, dt_);
   skin_ = neighbor_skin(sc_);
   n_walls_ = sc_.walls.size();

@@ -204,7 +204,6 @@ class Decomposed {
   Model model_;
   int64_t step_ = 0, total_steps_ = 0, rebuilds_ = 0;
   double time_ = 0;
-  bool rolling_ = false;
 
   // Owned particles [0, n_own), then ghosts, in the single process's order
   // (ascending g) each.
