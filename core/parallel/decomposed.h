@@ -31,6 +31,7 @@
 #include "core/io/state_file.h"
 #include "core/model/scenario.h"
 #include "core/neighbor/cell_grid.h"
+#include "core/parallel/collectives.h"
 #include "core/parallel/decomposed_run.h"
 
 namespace caldem::decomposed_detail {
@@ -203,7 +204,6 @@ class Decomposed {
   Model model_;
   int64_t step_ = 0, total_steps_ = 0, rebuilds_ = 0;
   double time_ = 0;
-  bool rolling_ = false;
 
   // Owned particles [0, n_own), then ghosts, in the single process's order
   // (ascending g) each.
@@ -280,10 +280,50 @@ class Decomposed {
   void forward_ghosts();
   void find_pairs(const std::vector<HeldContact>& held);
   void pair_pass();
+  template <bool kOneLaw, bool kPlastic, class Evaluate>
+  void pair_batch(const uint32_t* list, size_t count, Evaluate& evaluate_law, double& max_excess, double& max_fn);
   void finish(bool kick);
   void check_state();
   void resize_owned(size_t n);
   void adopt(const SavedState& from);
+
+  // Per pair, the ends this rank adds (derive_pair_ends, after the pairs are set).
+  enum PairEnds : uint8_t { kAddI = 1, kAddJ = 2, kCrossJ = 4 };
+  std::vector<uint8_t> pair_ends_;
+  void derive_pair_ends();
+
+  // The step loop's buffers, kept so that it allocates nothing: the
+  // collectives', forward_ghosts' and finish's (the walls' contacts of this
+  // rank, of all ranks, merged, and each wall's running sums).
+  CollectiveScratch scratch_;
+  std::vector<std::vector<GhostMotion>> ghost_out_;
+  std::vector<GhostMotion> ghost_in_;
+  std::vector<WallForce> wall_mine_, wall_all_, wall_merged_;
+  std::vector<size_t> run_bounds_;
+  struct WallSums {
+    Vec3 total, block_sum;
+    size_t block = SIZE_MAX;
+  };
+  std::vector<WallSums> wall_sums_;
+  void merge_rank_runs();
+
+  // find_pairs' scratch: a pair as found; a candidate of a cell's stencil
+  // (shifted to the image of the cell's particles).
+  struct Found {
+    uint32_t i, j;
+    int8_t sx, sy;
+  };
+  struct Candidate {
+    Vec3 x;
+    double r;
+    uint32_t k;
+    uint8_t ahead;
+    std::array<int8_t, 2> image;
+    std::array<int, 3> offset;
+  };
+  std::vector<uint32_t> search_cell_, search_start_, search_sorted_, search_fill_;
+  std::vector<Found> found_, found_ordered_;
+  std::vector<Candidate> stencil_;
 };
 
 }  // namespace caldem::decomposed_detail
