@@ -5,13 +5,10 @@
 # held more than MOST times the mean at a rebuild. The bits are
 # mpi.same_bits_drift's.
 cmake_minimum_required(VERSION 3.20)
-if(NOT MPIEXEC OR NOT EXISTS "${MPIEXEC}")
-  message("SKIP: no mpirun (MPIEXEC='${MPIEXEC}'); install openmpi-bin (scripts/setup.sh) to test the decomposed run")
+include(${CMAKE_CURRENT_LIST_DIR}/mpi_setup.cmake)
+if(mpi_missing)
   return()
 endif()
-set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
-set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
-file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${MPIEXEC} --oversubscribe -np 2 ${CALDEM} run ${SCENARIO} --out ${OUT} --threads 1
                 RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE log TIMEOUT 300)
 if(NOT rc EQUAL 0)

@@ -5,13 +5,10 @@
 # curves) must be there and the same bytes, and summary.json must say the run was cut into that many
 # ranks. Skipped (ctest's SKIP_REGULAR_EXPRESSION) when there is no mpirun.
 cmake_minimum_required(VERSION 3.20)  # if(IN_LIST)
-if(NOT MPIEXEC OR NOT EXISTS "${MPIEXEC}")
-  message("SKIP: no mpirun (MPIEXEC='${MPIEXEC}'); install openmpi-bin (scripts/setup.sh) to test the decomposed run")
+include(${CMAKE_CURRENT_LIST_DIR}/mpi_setup.cmake)
+if(mpi_missing)
   return()
 endif()
-set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
-set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
-file(REMOVE_RECURSE ${OUT})
 # Each run gets 5 min (seconds when the machine is free), so a hang names
 # its rank count instead of ending in ctest's timeout.
 execute_process(COMMAND ${CALDEM} run ${SCENARIO} --out ${OUT}/single --threads 2

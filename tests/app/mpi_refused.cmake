@@ -1,13 +1,10 @@
 # What the decomposed run cannot do is refused on every rank before any step,
 # with a message that names it, and nothing is written: more ranks than the
 # box has cell columns, and a feature not supported yet (SCENARIO, FEATURE).
-if(NOT MPIEXEC OR NOT EXISTS "${MPIEXEC}")
-  message("SKIP: no mpirun (MPIEXEC='${MPIEXEC}')")
+include(${CMAKE_CURRENT_LIST_DIR}/mpi_setup.cmake)
+if(mpi_missing)
   return()
 endif()
-set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
-set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
-file(REMOVE_RECURSE ${OUT})
 function(expect_refusal np scenario pattern)
   set(out ${OUT}/np${np})
   execute_process(COMMAND ${MPIEXEC} --oversubscribe -np ${np} ${CALDEM} run ${scenario} --out ${out}

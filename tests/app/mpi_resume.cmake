@@ -6,13 +6,10 @@
 # uninterrupted run's bytes, and its timeseries.csv the uninterrupted run's
 # rows from step 1000 on.
 cmake_minimum_required(VERSION 3.20)
-if(NOT MPIEXEC OR NOT EXISTS "${MPIEXEC}")
-  message("SKIP: no mpirun (MPIEXEC='${MPIEXEC}')")
+include(${CMAKE_CURRENT_LIST_DIR}/mpi_setup.cmake)
+if(mpi_missing)
   return()
 endif()
-set(ENV{OMPI_ALLOW_RUN_AS_ROOT} 1)
-set(ENV{OMPI_ALLOW_RUN_AS_ROOT_CONFIRM} 1)
-file(REMOVE_RECURSE ${OUT})
 function(run_caldem label)
   # 5 min each (seconds when the machine is free): a hang names its run.
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE log TIMEOUT 300)
